@@ -1,0 +1,2 @@
+# app/: the programs. strippilot-cli is the headless front end; the desktop app comes later.
+add_subdirectory(cli)

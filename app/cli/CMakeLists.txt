@@ -1,0 +1,11 @@
+qt_add_executable(strippilot-cli
+    main.cpp
+    cli_common.h cli_common.cpp
+    cmd_import.cpp
+    cmd_uturn.cpp
+    cmd_spline.cpp
+    cmd_plan.cpp
+)
+set_target_properties(strippilot-cli PROPERTIES MACOSX_BUNDLE OFF WIN32_EXECUTABLE OFF)
+target_link_libraries(strippilot-cli PRIVATE StripPilot::core Qt6::Core StripPilot::warnings)
+install(TARGETS strippilot-cli RUNTIME DESTINATION bin)

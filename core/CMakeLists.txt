@@ -1,0 +1,64 @@
+# core/: the planning core, one static library per pipeline stage. Links Qt Core at most;
+# PROJ and GDAL are private to sp_geo and never appear in a public header.
+# Dependencies point one way: geo, field <- plan <- mission.
+
+set(STRIPPILOT_CORE_INCLUDE ${CMAKE_CURRENT_SOURCE_DIR})
+
+# --- geo: WGS-84 <-> plane CRS (PROJ), anchor import (GDAL/OGR) -------------------------------
+add_library(sp_geo STATIC
+    common/error.h
+    geo/coordinates.h
+    geo/anchor.h geo/anchor.cpp
+    geo/crs.h geo/crs.cpp
+    geo/anchor_import.h geo/anchor_import.cpp
+)
+target_include_directories(sp_geo PUBLIC ${STRIPPILOT_CORE_INCLUDE})
+target_link_libraries(sp_geo
+    PUBLIC Qt6::Core Eigen3::Eigen
+    PRIVATE PROJ::proj GDAL::GDAL StripPilot::warnings)
+
+# --- field: Table II field model, beds, headland, rows ------------------------------------------
+add_library(sp_field STATIC
+    field/field_params.h field/field_params.cpp
+    field/row.h field/row.cpp
+    field/field_model.h field/field_model.cpp
+)
+target_include_directories(sp_field PUBLIC ${STRIPPILOT_CORE_INCLUDE})
+target_link_libraries(sp_field
+    PUBLIC Qt6::Core Eigen3::Eigen
+    PRIVATE StripPilot::warnings)
+
+# --- plan: Table III U-turns, clamped cubic spline, path checks ----------------------------------
+add_library(sp_plan STATIC
+    plan/cubic_spline.h plan/cubic_spline.cpp
+    plan/segment_times.h plan/segment_times.cpp
+    plan/uturn.h plan/uturn.cpp
+    plan/path_planner.h plan/path_planner.cpp
+    plan/path_check.h plan/path_check.cpp
+)
+target_include_directories(sp_plan PUBLIC ${STRIPPILOT_CORE_INCLUDE})
+target_link_libraries(sp_plan
+    PUBLIC sp_field Qt6::Core Eigen3::Eigen
+    PRIVATE StripPilot::warnings)
+
+# --- mission: the whole pipeline, the mission file, the embedded demo ----------------------------
+add_library(sp_mission STATIC
+    mission/mission.h mission/mission.cpp
+    mission/mission_file.h mission/mission_file.cpp
+    mission/demo.h mission/demo.cpp
+)
+target_include_directories(sp_mission PUBLIC ${STRIPPILOT_CORE_INCLUDE})
+target_link_libraries(sp_mission
+    PUBLIC sp_geo sp_plan Qt6::Core
+    PRIVATE StripPilot::warnings)
+qt_add_resources(sp_mission demo_resources
+    PREFIX /demo
+    BASE ${PROJECT_SOURCE_DIR}/resources/demo
+    FILES
+        ${PROJECT_SOURCE_DIR}/resources/demo/pingtung-demo-anchors.csv
+        ${PROJECT_SOURCE_DIR}/resources/demo/pingtung-demo-settings.json
+)
+
+add_library(strippilot_core INTERFACE)
+target_link_libraries(strippilot_core INTERFACE sp_geo sp_field sp_plan sp_mission)
+add_library(StripPilot::core ALIAS strippilot_core)

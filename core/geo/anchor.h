@@ -1,0 +1,39 @@
+#pragma once
+
+#include "geo/coordinates.h"
+
+#include <QString>
+#include <QStringList>
+
+#include <optional>
+#include <vector>
+
+namespace sp {
+
+/// RTK solution quality of a surveyed point, as far as the file says.
+enum class FixQuality { Unknown, RtkFixed, RtkFloat, Dgps, Single };
+
+/// "rtk-fixed", "rtk-float", "dgps", "single" or "unknown".
+[[nodiscard]] QString toString(FixQuality q);
+/// Accepts the names above, case-insensitively, plus common aliases: "fixed"/"rtk"/"4" for
+/// rtk-fixed, "float"/"5" for rtk-float, "dgps"/"dgnss"/"2" for dgps, "single"/"gps"/"autonomous"/"1"
+/// for single (the numbers are NMEA GGA fix qualities). Returns nullopt if not recognised.
+[[nodiscard]] std::optional<FixQuality> parseFixQuality(const QString& text);
+
+/// One surveyed anchor point.
+struct Anchor {
+    QString name;
+    Geodetic position;                ///< WGS-84; degrees, ellipsoidal height in metres
+    FixQuality fix = FixQuality::Unknown;
+    QString source;                   ///< where it came from, for messages: "anchors.csv:3", "track.gpx: waypoint 2"
+};
+
+/// The result of an import: every anchor of the file, in file order, or nothing.
+struct AnchorSet {
+    std::vector<Anchor> anchors;
+    QStringList warnings;             ///< e.g. "anchors.csv:4: p7 is rtk-float, not rtk-fixed"
+    QString sourceFile;               ///< the file name as given
+    std::optional<int> sourceEpsg;    ///< set when the file held easting/northing in this CRS
+};
+
+}  // namespace sp

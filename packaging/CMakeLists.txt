@@ -1,0 +1,11 @@
+# Debian package of the programs: `cpack -G DEB` in the build directory.
+set(CPACK_PACKAGE_NAME "strippilot")
+set(CPACK_PACKAGE_VENDOR "StripPilot")
+set(CPACK_PACKAGE_CONTACT "StripPilot developers")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "${PROJECT_DESCRIPTION}")
+set(CPACK_PACKAGE_VERSION "${PROJECT_VERSION}")
+set(CPACK_GENERATOR "DEB")
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+set(CPACK_DEBIAN_PACKAGE_SECTION "science")
+include(CPack)

@@ -1,0 +1,44 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+set(STRIPPILOT_TEST_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/data)
+
+# One test binary per core library; test data found by a compile definition.
+function(strippilot_add_test_binary name)
+    cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+    add_executable(${name} ${ARG_SOURCES})
+    target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gmock GTest::gtest_main
+        StripPilot::warnings)
+    target_compile_definitions(${name} PRIVATE
+        STRIPPILOT_TEST_DATA_DIR="${STRIPPILOT_TEST_DATA_DIR}"
+        STRIPPILOT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    gtest_discover_tests(${name}
+        PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen"
+        DISCOVERY_TIMEOUT 60)
+endfunction()
+
+strippilot_add_test_binary(geo_tests
+    SOURCES geo/crs_test.cpp geo/anchor_import_test.cpp
+    LIBS sp_geo)
+
+strippilot_add_test_binary(field_tests
+    SOURCES field/field_model_test.cpp
+    LIBS sp_field)
+
+strippilot_add_test_binary(plan_tests
+    SOURCES plan/cubic_spline_test.cpp plan/uturn_test.cpp plan/path_planner_test.cpp plan/path_check_test.cpp
+    LIBS sp_plan)
+
+strippilot_add_test_binary(mission_tests
+    SOURCES mission/mission_test.cpp mission/mission_file_test.cpp
+    LIBS sp_mission)
+
+strippilot_add_test_binary(cli_tests
+    SOURCES cli/cli_test.cpp
+    LIBS Qt6::Core)
+add_dependencies(cli_tests strippilot-cli)
+target_compile_definitions(cli_tests PRIVATE STRIPPILOT_CLI="$<TARGET_FILE:strippilot-cli>")
+
+if(STRIPPILOT_BUILD_BENCHMARKS)
+    add_subdirectory(benchmarks)
+endif()

@@ -1,0 +1,14 @@
+# Performance targets live here, never as timed assertions in the test suite.
+# ctest runs each once with a tiny minimum time, only to prove they still run.
+find_package(benchmark REQUIRED)
+
+function(strippilot_add_benchmark name)
+    cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+    add_executable(${name} ${ARG_SOURCES})
+    target_link_libraries(${name} PRIVATE ${ARG_LIBS} benchmark::benchmark StripPilot::warnings)
+    add_test(NAME ${name}_smoke COMMAND ${name} --benchmark_min_time=0.001)
+    set_tests_properties(${name}_smoke PROPERTIES LABELS benchmark)
+endfunction()
+
+strippilot_add_benchmark(spline_bench SOURCES spline_bench.cpp LIBS sp_plan)
+strippilot_add_benchmark(geo_bench SOURCES geo_bench.cpp LIBS sp_geo)
