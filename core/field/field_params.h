@@ -2,7 +2,10 @@
 
 #include "common/error.h"
 
+#include <QString>
+
 #include <numbers>
+#include <optional>
 
 namespace sp {
 
@@ -40,5 +43,15 @@ struct VehicleFootprint {
 /// ...). The error names the parameter ("w_f", "track", ...) in Error::field.
 [[nodiscard]] Expected<void> validate(const FieldParams& p);
 [[nodiscard]] Expected<void> validate(const VehicleFootprint& v);
+
+/// Clearance of a wheel centre line to the bed edge that the vehicle actually has when it runs
+/// centred on a bed, w/2 - w_f/2 (m; READING-NOTES §3): 0.13 m with Tables I and II.
+[[nodiscard]] double wheelClearance(const FieldParams& field, const VehicleFootprint& vehicle);
+
+/// A Table II w_w that disagrees with w/2 - w_f/2 is not an error (w_w is only a design figure; the
+/// checks use the geometry), but it usually means a mistyped parameter. Returns a sentence for the
+/// user when |w_w - (w/2 - w_f/2)| > toleranceM (m), otherwise nullopt.
+[[nodiscard]] std::optional<QString> wheelClearanceWarning(const FieldParams& field, const VehicleFootprint& vehicle,
+                                                           double toleranceM = 1e-3);
 
 }  // namespace sp
