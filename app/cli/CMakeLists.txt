@@ -8,4 +8,5 @@ qt_add_executable(strippilot-cli
 )
 set_target_properties(strippilot-cli PROPERTIES MACOSX_BUNDLE OFF WIN32_EXECUTABLE OFF)
 target_link_libraries(strippilot-cli PRIVATE StripPilot::core Qt6::Core StripPilot::warnings)
+target_compile_definitions(strippilot-cli PRIVATE STRIPPILOT_VERSION="${PROJECT_VERSION}")
 install(TARGETS strippilot-cli RUNTIME DESTINATION bin)

@@ -1,0 +1,125 @@
+#include "cli_common.h"
+
+#include <QJsonDocument>
+#include <QTextStream>
+
+#include <cmath>
+#include <cstdio>
+
+namespace sp::cli {
+
+namespace {
+
+QTextStream& out()
+{
+    static QTextStream stream(stdout);
+    return stream;
+}
+
+QTextStream& err()
+{
+    static QTextStream stream(stderr);
+    return stream;
+}
+
+}  // namespace
+
+void setUpParser(QCommandLineParser& parser, const QString& synopsis, const QString& description)
+{
+    parser.setApplicationDescription(QStringLiteral("Usage: strippilot-cli %1\n\n%2").arg(synopsis, description));
+    parser.addHelpOption();
+    parser.setSingleDashWordOptionMode(QCommandLineParser::ParseAsLongOptions);
+}
+
+std::optional<int> parseOrExit(QCommandLineParser& parser, const QStringList& args)
+{
+    QStringList withProgram = args;
+    withProgram[0] = QStringLiteral("strippilot-cli ") + args[0];
+    if (!parser.parse(withProgram))
+        return reportUsage(args[0], parser.errorText());
+    if (parser.isSet(QStringLiteral("help"))) {
+        // Qt's help text starts with its own "Usage:" line built from the program path; ours is in
+        // the description, so drop Qt's.
+        QString help = parser.helpText();
+        const qsizetype firstNewline = help.indexOf(u'\n');
+        if (help.startsWith(QLatin1String("Usage:")) && firstNewline >= 0)
+            help = help.mid(firstNewline + 1);
+        out() << help;
+        out().flush();
+        return kExitOk;
+    }
+    return std::nullopt;
+}
+
+int reportError(const Error& error)
+{
+    err() << "strippilot-cli: error: " << error.toString() << '\n';
+    err().flush();
+    return kExitFailure;
+}
+
+int reportUsage(const QString& command, const QString& message)
+{
+    err() << "strippilot-cli " << command << ": " << message << '\n'
+          << "Run 'strippilot-cli " << command << " --help' for the options.\n";
+    err().flush();
+    return kExitUsage;
+}
+
+Expected<double> parseNumber(const QString& option, const QString& text, const QString& unit)
+{
+    bool ok = false;
+    const double v = text.trimmed().toDouble(&ok);
+    if (!ok || !std::isfinite(v))
+        return fail(Error::Kind::Parse,
+                    QStringLiteral("--%1 expects a number%2, got '%3'")
+                        .arg(option, unit.isEmpty() ? QString() : QStringLiteral(" (%1)").arg(unit), text));
+    return v;
+}
+
+Expected<std::vector<double>> parseNumberList(const QString& option, const QString& text, const QString& unit)
+{
+    std::vector<double> values;
+    const QStringList parts = text.split(u',');
+    for (const QString& part : parts) {
+        bool ok = false;
+        const double v = part.trimmed().toDouble(&ok);
+        if (!ok || !std::isfinite(v))
+            return fail(Error::Kind::Parse,
+                        QStringLiteral("--%1 expects comma-separated numbers (%2), but '%3' is not a number")
+                            .arg(option, unit, part));
+        values.push_back(v);
+    }
+    return values;
+}
+
+Expected<Eigen::Vector2d> parseVec2(const QString& option, const QString& text, const QString& unit)
+{
+    auto values = parseNumberList(option, text, unit);
+    if (!values)
+        return std::unexpected(values.error());
+    if (values->size() != 2)
+        return fail(Error::Kind::Parse,
+                    QStringLiteral("--%1 expects two numbers X,Y (%2), got '%3'").arg(option, unit, text));
+    return Eigen::Vector2d((*values)[0], (*values)[1]);
+}
+
+void printJson(const QJsonObject& json)
+{
+    out() << QJsonDocument(json).toJson(QJsonDocument::Indented);
+    out().flush();
+}
+
+void printLine(const QString& line)
+{
+    out() << line << '\n';
+    out().flush();
+}
+
+void printWarning(const QString& line)
+{
+    err() << "strippilot-cli: warning: " << line << '\n';
+    err().flush();
+}
+
+}  // namespace sp::cli

@@ -1,0 +1,55 @@
+#pragma once
+
+// Shared plumbing of the strippilot-cli subcommands: option parsing, value parsing with clear
+// messages, and output. Every subcommand is `int runX(const QStringList& args)`; it returns the
+// process exit code (0 ok, 1 bad input or failed work, 2 bad usage).
+
+#include "common/error.h"
+
+#include <Eigen/Core>
+#include <QCommandLineParser>
+#include <QJsonObject>
+#include <QString>
+#include <QStringList>
+
+#include <optional>
+#include <vector>
+
+namespace sp::cli {
+
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitFailure = 1;
+inline constexpr int kExitUsage = 2;
+
+int runImport(const QStringList& args);
+int runUTurn(const QStringList& args);
+int runSpline(const QStringList& args);
+int runPlan(const QStringList& args);
+
+/// Sets up `parser` for a subcommand: its synopsis and description (shown by --help) and -h/--help.
+void setUpParser(QCommandLineParser& parser, const QString& synopsis, const QString& description);
+
+/// Parses the subcommand's arguments (args[0] is the subcommand name). Returns an exit code if the
+/// command should stop now (--help printed: kExitOk; bad usage reported: kExitUsage).
+std::optional<int> parseOrExit(QCommandLineParser& parser, const QStringList& args);
+
+/// "strippilot-cli: error: <message>" on stderr. Returns kExitFailure.
+int reportError(const Error& error);
+/// Usage error on stderr with a hint to --help. Returns kExitUsage.
+int reportUsage(const QString& command, const QString& message);
+
+/// "X,Y" -> vector. The message names the option and what was expected.
+Expected<Eigen::Vector2d> parseVec2(const QString& option, const QString& text, const QString& unit);
+/// "1.5,2,3" -> numbers.
+Expected<std::vector<double>> parseNumberList(const QString& option, const QString& text, const QString& unit);
+/// One finite number.
+Expected<double> parseNumber(const QString& option, const QString& text, const QString& unit);
+
+/// Writes `json` to stdout, indented, with a final newline.
+void printJson(const QJsonObject& json);
+/// Writes a line to stdout.
+void printLine(const QString& line);
+/// Writes a line to stderr (progress and warnings).
+void printWarning(const QString& line);
+
+}  // namespace sp::cli

@@ -1,1 +1,66 @@
-int main() { return 0; }
+// strippilot-cli: the headless front end of StripPilot's planning core.
+
+#include "cli_common.h"
+
+#include <QCoreApplication>
+#include <QTextStream>
+
+#include <cstdio>
+
+namespace {
+
+struct Command {
+    const char* name;
+    int (*run)(const QStringList&);
+    const char* summary;
+};
+
+constexpr Command kCommands[] = {
+    {"import", sp::cli::runImport, "read surveyed anchors (CSV, GeoJSON, GPX, KML) and project them"},
+    {"uturn", sp::cli::runUTurn, "the Table III U-turn points between two rows"},
+    {"spline", sp::cli::runSpline, "the clamped time-parameterized cubic spline through points"},
+    {"plan", sp::cli::runPlan, "plan a mission from anchors, check it and write the mission file"},
+};
+
+void printUsage(QTextStream& s)
+{
+    s << "Usage: strippilot-cli COMMAND [options]\n\n"
+         "StripPilot plans missions for a four-wheel-steered strip-farming robot.\n\n"
+         "Commands:\n";
+    for (const Command& c : kCommands)
+        s << "  " << QString::fromLatin1(c.name).leftJustified(8) << " " << c.summary << '\n';
+    s << "\nRun 'strippilot-cli COMMAND --help' for a command's options.\n";
+}
+
+}  // namespace
+
+int main(int argc, char** argv)
+{
+    QCoreApplication app(argc, argv);
+    QCoreApplication::setApplicationName(QStringLiteral("strippilot-cli"));
+    QCoreApplication::setApplicationVersion(QStringLiteral(STRIPPILOT_VERSION));
+
+    QStringList args = QCoreApplication::arguments();
+    args.removeFirst();
+    QTextStream out(stdout);
+    QTextStream err(stderr);
+    if (args.isEmpty()) {
+        printUsage(err);
+        return sp::cli::kExitUsage;
+    }
+    const QString name = args.first();
+    if (name == QLatin1String("--help") || name == QLatin1String("-h") || name == QLatin1String("help")) {
+        printUsage(out);
+        return sp::cli::kExitOk;
+    }
+    if (name == QLatin1String("--version")) {
+        out << "strippilot-cli " << QCoreApplication::applicationVersion() << '\n';
+        return sp::cli::kExitOk;
+    }
+    for (const Command& c : kCommands)
+        if (name == QLatin1String(c.name))
+            return c.run(args);
+    err << "strippilot-cli: unknown command '" << name << "'.\n\n";
+    printUsage(err);
+    return sp::cli::kExitUsage;
+}

@@ -1,0 +1,88 @@
+#include "mission/mission.h"
+
+#include "geo/crs.h"
+
+#include <cmath>
+
+namespace sp {
+
+QStringList Mission::allWarnings() const
+{
+    QStringList all = anchors.warnings;
+    all += path.warnings;
+    for (const PathFinding& f : report.findings)
+        if (f.severity == PathFinding::Severity::Warning)
+            all += f.message;
+    return all;
+}
+
+namespace {
+
+Projected centroidRounded(const std::vector<Projected>& points)
+{
+    double e = 0.0;
+    double n = 0.0;
+    for (const Projected& p : points) {
+        e += p.easting;
+        n += p.northing;
+    }
+    const double count = static_cast<double>(points.size());
+    return {std::round(e / count), std::round(n / count)};
+}
+
+}  // namespace
+
+Expected<Mission> buildMission(AnchorSet anchors, const MissionSettings& settings)
+{
+    if (anchors.anchors.empty())
+        return fail(Error::Kind::Invalid, QStringLiteral("No anchors to plan with."), anchors.sourceFile);
+    if (auto ok = validate(settings.field); !ok)
+        return std::unexpected(ok.error());
+    if (auto ok = validate(settings.vehicle); !ok)
+        return std::unexpected(ok.error());
+
+    Mission m;
+    m.settings = settings;
+
+    std::vector<Geodetic> geodetic;
+    geodetic.reserve(anchors.anchors.size());
+    for (const Anchor& a : anchors.anchors)
+        geodetic.push_back(a.position);
+
+    if (!m.settings.epsg)
+        m.settings.epsg = defaultEpsgFor(geodetic);
+    auto crs = CrsTransformer::forEpsg(*m.settings.epsg);
+    if (!crs)
+        return std::unexpected(crs.error());
+    m.crsName = crs->name();
+
+    m.projected.resize(geodetic.size());
+    if (auto ok = crs->forward(geodetic, m.projected); !ok)
+        return std::unexpected(ok.error());
+    if (!m.settings.origin)
+        m.settings.origin = centroidRounded(m.projected);
+
+    const LocalFrame frame{*m.settings.origin};
+    std::vector<LocalAnchor> local;
+    local.reserve(anchors.anchors.size());
+    for (std::size_t i = 0; i < anchors.anchors.size(); ++i)
+        local.push_back({frame.toLocal(m.projected[i]), anchors.anchors[i].name, anchors.anchors[i].source});
+
+    auto rows = rowsFromAnchors(local);
+    if (!rows)
+        return std::unexpected(rows.error());
+    auto field = FieldModel::fromRows(*rows, m.settings.field);
+    if (!field)
+        return std::unexpected(field.error());
+    auto path = planPath(*rows, m.settings.field, m.settings.timing);
+    if (!path)
+        return std::unexpected(path.error());
+
+    m.field = std::move(*field);
+    m.path = std::move(*path);
+    m.report = checkPath(m.path, m.field, m.settings.vehicle);
+    m.anchors = std::move(anchors);
+    return m;
+}
+
+}  // namespace sp

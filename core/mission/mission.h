@@ -1,0 +1,52 @@
+#pragma once
+
+#include "common/error.h"
+#include "field/field_model.h"
+#include "field/field_params.h"
+#include "geo/anchor.h"
+#include "geo/coordinates.h"
+#include "plan/path_check.h"
+#include "plan/path_planner.h"
+
+#include <QString>
+#include <QStringList>
+
+#include <optional>
+#include <vector>
+
+namespace sp {
+
+/// What a mission is planned with, besides its anchors. Unset optionals are resolved by
+/// buildMission and are always set in Mission::settings.
+struct MissionSettings {
+    std::optional<int> epsg;          ///< plane CRS; default: defaultEpsgFor(anchors)
+    std::optional<Projected> origin;  ///< local frame origin (CRS metres); default: anchors' centroid rounded to 1 m
+    FieldParams field;                ///< Table II
+    VehicleFootprint vehicle;         ///< Table I (footprint part)
+    Timing timing;                    ///< segment times or speeds
+
+    friend bool operator==(const MissionSettings&, const MissionSettings&) = default;
+};
+
+/// A planned mission: anchors projected into the mission CRS, the field, the path and its checks.
+struct Mission {
+    AnchorSet anchors;                 ///< as imported (WGS-84)
+    std::vector<Projected> projected;  ///< anchors in the mission CRS, same order
+    MissionSettings settings;          ///< with epsg and origin resolved
+    QString crsName;                   ///< e.g. "TWD97 / TM2 zone 121"
+    FieldModel field;
+    PlannedPath path;
+    PathReport report;
+
+    [[nodiscard]] LocalFrame frame() const { return LocalFrame{*settings.origin}; }
+    /// Import, planning and check warnings together, for display.
+    [[nodiscard]] QStringList allWarnings() const;
+};
+
+/// The whole planning pipeline: project the anchors (PROJ), form rows in driving order, build the
+/// field model, add the mid-points and Table III U-turn points, fit the spline, run the checks.
+/// Fails on invalid parameters, an unknown CRS, unusable rows or a U-turn without solution; a path
+/// that fails its checks is not a failure here (see Mission::report).
+[[nodiscard]] Expected<Mission> buildMission(AnchorSet anchors, const MissionSettings& settings);
+
+}  // namespace sp
