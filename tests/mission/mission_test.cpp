@@ -1,0 +1,109 @@
+#include "mission/demo.h"
+#include "mission/mission.h"
+
+#include <gtest/gtest.h>
+
+namespace sp {
+namespace {
+
+// The demo anchors, projected to EPSG:3826 and shifted by the site's coordinates, are the paper's
+// p1, p3, p7, p9 of Tables IV/V (shared/data/README.md; READING-NOTES §1).
+TEST(DemoMission, LocalFrameReproducesThePapersRowEnds)
+{
+    auto m = demoMission();
+    ASSERT_TRUE(m) << m.error().toString().toStdString();
+    EXPECT_EQ(*m->settings.epsg, 3826);
+    ASSERT_EQ(m->path.points.size(), 9u);
+    const struct {
+        std::size_t index;
+        double x, y;
+    } expected[] = {{0, 4.2990, 0.2982}, {2, 4.2990, 4.7273}, {6, 7.8963, 4.7178}, {8, 7.8963, 0.2886}};
+    for (const auto& e : expected) {
+        EXPECT_NEAR(m->path.points[e.index].position.x(), e.x, 2e-3) << "knot " << e.index;
+        EXPECT_NEAR(m->path.points[e.index].position.y(), e.y, 2e-3) << "knot " << e.index;
+        EXPECT_EQ(m->path.points[e.index].origin, PointOrigin::Anchor);
+    }
+    EXPECT_EQ(m->path.points[1].origin, PointOrigin::RowMidpoint);
+    EXPECT_EQ(m->path.points[4].origin, PointOrigin::UTurn);
+    EXPECT_EQ(m->path.points[0].name, QStringLiteral("p1"));
+}
+
+TEST(DemoMission, PaperTimingAndRestAtBothEnds)
+{
+    auto m = demoMission();
+    ASSERT_TRUE(m);
+    ASSERT_EQ(m->path.segmentTimes.size(), 8u);
+    for (double T : m->path.segmentTimes)
+        EXPECT_DOUBLE_EQ(T, 40.0);
+    EXPECT_DOUBLE_EQ(m->path.spline.duration(), 320.0);
+    EXPECT_LT(m->path.spline.sample(0.0).speed, 1e-12);
+    EXPECT_LT(m->path.spline.sample(320.0).speed, 1e-12);
+}
+
+TEST(DemoMission, ChecksPassWithTheRadiusWarning)
+{
+    auto m = demoMission();
+    ASSERT_TRUE(m);
+    EXPECT_FALSE(m->report.hasErrors());
+    EXPECT_TRUE(m->report.headlandOk);
+    EXPECT_LT(m->report.minRadiusM, m->settings.field.rm);
+    EXPECT_GT(m->report.minRadiusM, m->report.vehicleMinRadiusM);
+    EXPECT_FALSE(m->allWarnings().isEmpty());
+}
+
+TEST(Mission, DefaultCrsAndOriginAreResolved)
+{
+    auto anchors = demoAnchors();
+    ASSERT_TRUE(anchors);
+    auto m = buildMission(*anchors, MissionSettings{});
+    ASSERT_TRUE(m) << m.error().toString().toStdString();
+    EXPECT_EQ(*m->settings.epsg, 3826);  // the anchors lie in Taiwan
+    ASSERT_TRUE(m->settings.origin.has_value());
+    // Origin is the centroid rounded to whole metres, so the local points stay within a few metres.
+    for (const PathPoint& p : m->path.points)
+        EXPECT_LT(p.position.norm(), 10.0);
+    EXPECT_EQ(m->settings.origin->easting, std::round(m->settings.origin->easting));
+}
+
+TEST(Mission, UnknownCrsIsAnError)
+{
+    auto anchors = demoAnchors();
+    ASSERT_TRUE(anchors);
+    MissionSettings s;
+    s.epsg = 4326;  // geographic, not a plane CRS
+    auto m = buildMission(*anchors, s);
+    ASSERT_FALSE(m);
+    EXPECT_EQ(m.error().kind, Error::Kind::Crs);
+}
+
+TEST(Mission, ImpossibleTurnIsAGeometryError)
+{
+    auto anchors = demoAnchors();
+    ASSERT_TRUE(anchors);
+    auto s = demoSettings();
+    ASSERT_TRUE(s);
+    s->field.rm = 1.0;  // (w_f + w_p)/2 = 1.7985 m > r_m
+    auto m = buildMission(*anchors, *s);
+    ASSERT_FALSE(m);
+    EXPECT_EQ(m.error().kind, Error::Kind::Geometry);
+}
+
+TEST(Mission, InvalidParameterIsNamed)
+{
+    auto anchors = demoAnchors();
+    ASSERT_TRUE(anchors);
+    MissionSettings s;
+    s.field.wf = -0.8;
+    auto m = buildMission(*anchors, s);
+    ASSERT_FALSE(m);
+    EXPECT_FALSE(m.error().field.isEmpty());
+}
+
+TEST(Mission, NoAnchors)
+{
+    auto m = buildMission(AnchorSet{}, MissionSettings{});
+    ASSERT_FALSE(m);
+}
+
+}  // namespace
+}  // namespace sp
