@@ -60,9 +60,33 @@ struct PathReport {
     [[nodiscard]] bool hasErrors() const;
 };
 
-/// Runs every check on a planned path over its field, exactly up to root-finding tolerance
-/// (1e-9 s): row deviation from the cubic's exact extrema, minimum radius by dense sampling
-/// refined with Brent's method, wheel-track crossings of bed edges located by bisection.
-[[nodiscard]] PathReport checkPath(const PlannedPath& path, const FieldModel& field, const VehicleFootprint& vehicle);
+/// Tolerances of the checks (docs/field-and-checks.md).
+struct PathCheckOptions {
+    /// A Row segment further than this from its row's straight centre line is reported (warning), m.
+    double rowDeviationToleranceM = 0.02;
+    /// Arc length left out of the radius check on either side of every instant where the path is
+    /// at rest (its clamped ends), m. Leaving rest the curvature of a cubic diverges like 1/t
+    /// (radius ~ sqrt(arc length)), a mathematical artefact the robot never drives.
+    double restEndExclusionM = 0.01;
+    /// Dense sampling: at most this arc length between samples, m, ...
+    double sampleSpacingM = 0.01;
+    /// ... and at least this many samples per segment.
+    int minSamplesPerSegment = 64;
+};
+
+/// Runs every check on a planned path over its field (docs/field-and-checks.md): row deviation
+/// from the cubic's exact extrema; minimum radius, lane margins and headland clearance by dense
+/// sampling refined with Brent's method (values exact to rounding, their times to about 1e-6 s);
+/// wheel-track crossings of bed edges located by bisection to 1e-10 s, with the arc length of the
+/// offset curve integrated by Gauss-Legendre quadrature in between.
+///
+/// Preconditions (broken ones throw std::invalid_argument, since they are programming errors, not
+/// input errors): the path's roles and segmentRow have one entry per spline segment, and every
+/// segmentRow indexes field.rows(). Field and vehicle are expected to be validated.
+///
+/// Values with nothing to measure are +infinity: minRadiusM on a straight path, the wheel margins
+/// of a path without Row segments, headlandWorstM of a path without Turn segments.
+[[nodiscard]] PathReport checkPath(const PlannedPath& path, const FieldModel& field, const VehicleFootprint& vehicle,
+                                   const PathCheckOptions& options = {});
 
 }  // namespace sp
