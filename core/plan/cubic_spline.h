@@ -44,8 +44,9 @@ public:
     static Expected<CubicSpline> fitClamped(std::span<const Eigen::Vector2d> knots, std::span<const double> times,
                                             const Eigen::Vector2d& v0, const Eigen::Vector2d& vN);
 
-    /// Builds a spline directly from segments (e.g. read back from a mission file). Fails if any
-    /// T is not finite and positive.
+    /// Builds a spline directly from segments (e.g. read back from a mission file). Fails if there
+    /// are no segments, or if any T is not finite and positive or any coefficient is not finite
+    /// (naming the segment). Continuity between the segments is the caller's business.
     static Expected<CubicSpline> fromSegments(std::vector<SplineSegment> segments);
 
     [[nodiscard]] const std::vector<SplineSegment>& segments() const { return segments_; }
@@ -59,12 +60,20 @@ public:
     /// segment owns t == duration(). O(log N).
     [[nodiscard]] std::size_t segmentAt(double t) const;
 
-    /// Position at time t (s; clamped to [0, duration()]), m.
+    /// Position at time t (s; clamped to [0, duration()]), m. The origin for an empty spline.
     [[nodiscard]] Eigen::Vector2d position(double t) const;
     /// Position, velocity, acceleration, jerk, heading and curvature at time t (clamped).
+    /// At rest (speed at rounding level) the heading is the limiting direction of travel: that of
+    /// the acceleration, or of the jerk where the acceleration is zero too; at t = duration() it
+    /// is the limit from before the end (minus the acceleration: braking), elsewhere from after
+    /// t. The curvature is 0 there. A default-constructed (empty) spline samples as all zeros.
+    /// See docs/spline.md.
     [[nodiscard]] SplineSample sample(double t) const;
 
 private:
+    /// Time since the start of segment i at global time t (already clamped), in [0, T_i].
+    [[nodiscard]] double localTime(std::size_t i, double t) const;
+
     std::vector<SplineSegment> segments_;
     std::vector<double> knotTimes_;
 };

@@ -1,0 +1,209 @@
+#include "plan/path_planner.h"
+
+#include "plan/uturn.h"
+
+#include <cmath>
+
+namespace sp {
+
+namespace {
+
+/// A next row's start further than this from the U-turn circle is worth a warning: the surveyed
+/// row spacing then differs noticeably from w_f + w_p.
+constexpr double kOffCircleWarnM = 0.05;
+
+QString metres(double v)
+{
+    return QString::number(v, 'f', 3) + QStringLiteral(" m");
+}
+
+/// "row 2 (anchors C -> D)" for messages; rows are counted from 1 for people.
+QString describeRow(const std::vector<Row>& rows, std::size_t k)
+{
+    const Row& r = rows[k];
+    if (r.startName.isEmpty() && r.endName.isEmpty())
+        return QStringLiteral("row %1").arg(k + 1);
+    return QStringLiteral("row %1 (anchors %2 -> %3)")
+        .arg(k + 1)
+        .arg(r.startName.isEmpty() ? QStringLiteral("?") : r.startName,
+             r.endName.isEmpty() ? QStringLiteral("?") : r.endName);
+}
+
+/// The first letter in upper case, for a sentence that starts with a row description.
+QString sentence(QString s)
+{
+    if (!s.isEmpty())
+        s[0] = s[0].toUpper();
+    return s;
+}
+
+QString sizeMismatch(std::size_t knots, std::size_t got, const QString& what)
+{
+    return QStringLiteral("%1 knots make %2 segments, but %3 %4 were given.")
+        .arg(knots)
+        .arg(knots == 0 ? 0 : knots - 1)
+        .arg(got)
+        .arg(what);
+}
+
+}  // namespace
+
+QString toString(PointOrigin o)
+{
+    switch (o) {
+    case PointOrigin::Anchor:
+        return QStringLiteral("anchor");
+    case PointOrigin::RowMidpoint:
+        return QStringLiteral("row-midpoint");
+    case PointOrigin::UTurn:
+        return QStringLiteral("uturn");
+    }
+    return QStringLiteral("anchor");
+}
+
+Expected<PlannedPath> pathFromKnots(std::vector<PathPoint> points, std::vector<SegmentRole> roles,
+                                    std::vector<int> segmentRow, std::vector<double> segmentTimes,
+                                    const Eigen::Vector2d& v0, const Eigen::Vector2d& vN)
+{
+    if (points.size() < 2)
+        return fail(Error::Kind::Invalid,
+                    QStringLiteral("A path needs at least 2 knots, but %1 were given.").arg(points.size()));
+    const std::size_t n = points.size() - 1;
+    if (roles.size() != n)
+        return fail(Error::Kind::Invalid, sizeMismatch(points.size(), roles.size(), QStringLiteral("segment roles")));
+    if (segmentRow.size() != n)
+        return fail(Error::Kind::Invalid, sizeMismatch(points.size(), segmentRow.size(), QStringLiteral("segment rows")));
+    if (segmentTimes.size() != n)
+        return fail(Error::Kind::Invalid,
+                    sizeMismatch(points.size(), segmentTimes.size(), QStringLiteral("segment times")));
+
+    std::vector<Eigen::Vector2d> knots;
+    knots.reserve(points.size());
+    for (const PathPoint& p : points)
+        knots.push_back(p.position);
+    auto spline = CubicSpline::fitClamped(knots, segmentTimes, v0, vN);
+    if (!spline)
+        return std::unexpected(spline.error());
+
+    PlannedPath path;
+    path.points = std::move(points);
+    path.roles = std::move(roles);
+    path.segmentRow = std::move(segmentRow);
+    path.segmentTimes = std::move(segmentTimes);
+    path.spline = std::move(*spline);
+    return path;
+}
+
+Expected<PlannedPath> planPath(const std::vector<Row>& rows, const FieldParams& field, const Timing& timing)
+{
+    if (rows.empty())
+        return fail(Error::Kind::Invalid, QStringLiteral("There are no rows to plan a path through."));
+    if (auto ok = validate(field); !ok)
+        return std::unexpected(ok.error());
+    if (timing.segmentTimeS && (!std::isfinite(*timing.segmentTimeS) || *timing.segmentTimeS <= 0.0))
+        return fail(Error::Kind::Invalid,
+                    QStringLiteral("The segment time is %1 s; it must be finite and positive.")
+                        .arg(*timing.segmentTimeS, 0, 'g', 6),
+                    {}, -1, {}, QStringLiteral("segmentTime"));
+    for (std::size_t k = 0; k < rows.size(); ++k) {
+        const Row& r = rows[k];
+        if (!r.start.allFinite() || !r.end.allFinite())
+            return fail(Error::Kind::Invalid,
+                        QStringLiteral("The end points of %1 are not finite positions.").arg(describeRow(rows, k)), {},
+                        -1, QStringLiteral("row %1").arg(k + 1));
+        if ((r.end - r.start).norm() <= 1e-9)
+            return fail(Error::Kind::Invalid,
+                        sentence(QStringLiteral("%1 has zero length: its start and end coincide, so it has no direction.")
+                                     .arg(describeRow(rows, k))),
+                        {}, -1, QStringLiteral("row %1").arg(k + 1));
+    }
+
+    // Per row 3 knots; per turn 3 more (p4, p5, p6). The paper's two rows give p1..p9.
+    const std::size_t knotCount = 3 * rows.size() + 3 * (rows.size() - 1);
+    std::vector<PathPoint> points;
+    std::vector<SegmentRole> roles;
+    std::vector<int> segmentRow;
+    points.reserve(knotCount);
+    roles.reserve(knotCount - 1);
+    segmentRow.reserve(knotCount - 1);
+    QStringList warnings;
+
+    const auto addPoint = [&](const Eigen::Vector2d& pos, PointOrigin origin, int row, const QString& name) {
+        points.push_back(PathPoint{pos, origin, row, QStringLiteral("p%1").arg(points.size() + 1), name});
+    };
+    const auto addSegment = [&](SegmentRole role, int row) {
+        roles.push_back(role);
+        segmentRow.push_back(row);
+    };
+
+    for (std::size_t k = 0; k < rows.size(); ++k) {
+        const Row& r = rows[k];
+        const int row = static_cast<int>(k);
+        if (k > 0)
+            addSegment(SegmentRole::Turn, row - 1);  // p6 of the previous turn -> this row's start
+        addPoint(r.start, PointOrigin::Anchor, row, r.startName);
+        addSegment(SegmentRole::Row, row);
+        addPoint((r.start + r.end) / 2.0, PointOrigin::RowMidpoint, row, {});
+        addSegment(SegmentRole::Row, row);
+        addPoint(r.end, PointOrigin::Anchor, row, r.endName);
+        if (k + 1 == rows.size())
+            break;
+
+        // READING-NOTES §2: Table III with the designed spacing w_f + w_p, not the surveyed one.
+        const Row& next = rows[k + 1];
+        const double heading = r.heading();
+        auto turn = tableIIIUTurn(r.end, next.start, heading, field.rowSpacing(), field.rm);
+        if (!turn) {
+            Error e = turn.error();
+            e.message = QStringLiteral("Cannot plan the U-turn from %1 to %2: %3")
+                            .arg(describeRow(rows, k), describeRow(rows, k + 1), e.message);
+            e.feature = QStringLiteral("row %1 -> row %2").arg(k + 1).arg(k + 2);
+            return std::unexpected(std::move(e));
+        }
+        const double offCircle = (next.start - turn->pc).norm() - field.rm;
+        if (std::abs(offCircle) > kOffCircleWarnM) {
+            const Eigen::Vector2d forward(std::cos(heading), std::sin(heading));
+            const Eigen::Vector2d rel = next.start - r.end;
+            const double surveyed = std::abs(rel.x() * forward.y() - rel.y() * forward.x());
+            const double along = rel.dot(forward);
+            warnings << QStringLiteral("The start of %1 lies %2 %3 the U-turn circle (radius r_m = %4) from %5: "
+                                       "the surveyed row spacing is %6 and the start is %7 %8 the end of the row, "
+                                       "but the turn is planned for w_f + w_p = %9, so the turn does not end "
+                                       "on the circle.")
+                            .arg(describeRow(rows, k + 1), metres(std::abs(offCircle)),
+                                 offCircle > 0.0 ? QStringLiteral("outside") : QStringLiteral("inside"),
+                                 metres(field.rm), describeRow(rows, k), metres(surveyed),
+                                 metres(std::abs(along)),
+                                 along >= 0.0 ? QStringLiteral("beyond") : QStringLiteral("short of"),
+                                 metres(field.rowSpacing()));
+        }
+        addSegment(SegmentRole::Turn, row);  // end -> p4
+        addPoint(turn->p4, PointOrigin::UTurn, row, {});
+        addSegment(SegmentRole::Turn, row);  // p4 -> p5
+        addPoint(turn->p5, PointOrigin::UTurn, row, {});
+        addSegment(SegmentRole::Turn, row);  // p5 -> p6
+        addPoint(turn->p6, PointOrigin::UTurn, row, {});
+    }
+
+    std::vector<double> times;
+    if (timing.segmentTimeS) {
+        times.assign(roles.size(), *timing.segmentTimeS);
+    } else {
+        std::vector<Eigen::Vector2d> knots;
+        knots.reserve(points.size());
+        for (const PathPoint& p : points)
+            knots.push_back(p.position);
+        auto t = segmentTimesFromSpeeds(knots, roles, timing.rowSpeedMps, timing.turnSpeedMps);
+        if (!t)
+            return std::unexpected(t.error());
+        times = std::move(*t);
+    }
+
+    auto path = pathFromKnots(std::move(points), std::move(roles), std::move(segmentRow), std::move(times));
+    if (!path)
+        return path;
+    path->warnings = std::move(warnings);
+    return path;
+}
+
+}  // namespace sp
