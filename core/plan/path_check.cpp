@@ -235,9 +235,11 @@ std::vector<double> quadraticRootsIn(double A, double B, double C, double T)
 QString cm(double m) { return QString::number(m * 100.0, 'f', 1) + QStringLiteral(" cm"); }
 QString metres(double m) { return QString::number(m, 'f', 2) + QStringLiteral(" m"); }
 QString atTime(double t) { return QStringLiteral("t = %1 s").arg(t, 0, 'f', 1); }
+// Rounded to the printed centimetre first, so that -0.001 reads "0.00", not "-0.00".
+double centimetres(double v) { return std::round(v * 100.0) / 100.0 + 0.0; }
 QString where(const Eigen::Vector2d& p)
 {
-    return QStringLiteral("(x = %1 m, y = %2 m)").arg(p.x(), 0, 'f', 2).arg(p.y(), 0, 'f', 2);
+    return QStringLiteral("(x = %1 m, y = %2 m)").arg(centimetres(p.x()), 0, 'f', 2).arg(centimetres(p.y()), 0, 'f', 2);
 }
 
 struct Interval {
@@ -484,22 +486,29 @@ private:
         // Gauss-Legendre arc length of the offset curve in between.
         out.onBedM = 0.0;
         double stretch = 0.0, stretchT = 0.0;
+        int stretchBed = -1;
         double longest = 0.0, longestT = 0.0;
+        int longestBed = -1;
         bool on = false;  // inside a stretch over a bed, which may run on across knots
-        auto open = [&](double t) {
+        auto bedOf = [&](const Cubic& c, double tau) { return field_.bedAt(c.offsetPoint(tau, offset), tyreHalf); };
+        auto onBed = [&](const Cubic& c, double tau) { return bedOf(c, tau) >= 0; };
+        // A stretch opens at t; the bed it starts on is read at tauOn, a sample known to be on it
+        // (the crossing itself lies on the edge, where either answer is rounding).
+        auto open = [&](double t, const Cubic& c, double tauOn) {
             on = true;
             stretch = 0.0;
             stretchT = t;
+            stretchBed = bedOf(c, tauOn);
         };
         auto close = [&] {
             out.onBedM += stretch;
             if (stretch > longest) {
                 longest = stretch;
                 longestT = stretchT;
+                longestBed = stretchBed;
             }
             on = false;
         };
-        auto onBed = [&](const Cubic& c, double tau) { return field_.bedAt(c.offsetPoint(tau, offset), tyreHalf) >= 0; };
         for (std::size_t i = 0; i < cubics_.size(); ++i) {
             const Cubic& c = cubics_[i];
             auto arc = [&](double lo, double hi) {
@@ -507,7 +516,7 @@ private:
             };
             bool prev = onBed(c, 0.0);
             if (prev && !on)
-                open(t0_[i]);
+                open(t0_[i], c, 0.0);
             else if (!prev && on)  // only by rounding at a knot: the path is continuous
                 close();
             const int n = samples(i);
@@ -529,7 +538,7 @@ private:
                         stretch += arc(prevTau, x);
                         close();
                     } else {  // entering one
-                        open(t0_[i] + x);
+                        open(t0_[i] + x, c, tau);
                         stretch += arc(x, tau);
                     }
                 }
@@ -543,9 +552,8 @@ private:
             const std::size_t i = segmentAtTime(longestT);
             const double tau = std::clamp(longestT - t0_[i], 0.0, cubics_[i].T);
             const Eigen::Vector2d p = cubics_[i].offsetPoint(tau, offset);
-            // The point found is on the bed edge; look a little further along for which bed it is.
-            int bed = field_.bedAt(p, tyreHalf + 1e-6);
-            const QString bedName = bed >= 0 ? QStringLiteral("row %1's bed").arg(bed + 1) : QStringLiteral("a bed");
+            const QString bedName =
+                longestBed >= 0 ? QStringLiteral("row %1's bed").arg(longestBed + 1) : QStringLiteral("a bed");
             add(PathFinding::Severity::Error, PathFinding::Kind::WheelOnBed,
                 QStringLiteral("The %1 wheel runs over beds for %2 in all; the longest stretch, %3, starts on %4 at "
                                "%5 %6.")

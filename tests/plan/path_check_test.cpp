@@ -294,6 +294,8 @@ TEST(PathCheck, shiftedPathPutsOneWheelOnTheBed)
     EXPECT_EQ(onBed->severity, Severity::Error);
     EXPECT_TRUE(onBed->message.contains(QStringLiteral("right wheel"))) << onBed->message.toStdString();
     EXPECT_TRUE(onBed->message.contains(QStringLiteral("20.00 m")));
+    EXPECT_TRUE(onBed->message.contains(QStringLiteral("row 1's bed"))) << onBed->message.toStdString();
+    EXPECT_TRUE(onBed->message.contains(QStringLiteral("(x = 0.00 m, y = -0.23 m)"))) << onBed->message.toStdString();
     EXPECT_NEAR(onBed->position.x(), 0.0, 1e-6);  // enters at the bed start
     EXPECT_NEAR(onBed->position.y(), 0.3 - 0.53, 1e-6);
     ASSERT_NE(find(r, Kind::RowDeviation), nullptr);
