@@ -64,6 +64,8 @@ struct Cubic {
     {
         const Eigen::Vector2d v = vel(tau);
         const double s = v.norm();
+        if (s == 0.0)
+            return kInf;
         return cross(v, acc(tau)) / (s * s * s);
     }
 
@@ -283,7 +285,7 @@ private:
     [[nodiscard]] int samples(std::size_t i, double fraction = 1.0) const
     {
         const double byLength = std::ceil(fraction * lengths_[i] / options_.sampleSpacingM);
-        return std::max(options_.minSamplesPerSegment, static_cast<int>(std::min(byLength, 1e7)));
+        return std::max({2, options_.minSamplesPerSegment, static_cast<int>(std::min(byLength, 1e7))});
     }
 
     [[nodiscard]] bool isRow(std::size_t i) const { return path_.roles[i] == SegmentRole::Row; }
