@@ -73,8 +73,9 @@ Expected<CubicSpline> CubicSpline::fitClamped(std::span<const Eigen::Vector2d> k
     //   T_{k+1} v_k + 2 (T_k + T_{k+1}) v_{k+1} + T_k v_{k+2}
     //     = 3 / (T_k T_{k+1}) [T_k^2 (p_{k+2} - p_{k+1}) + T_{k+1}^2 (p_{k+1} - p_k)],
     // with the known v_0 and v_n moved to the right-hand side. Thomas algorithm, x and y
-    // together; no pivoting is needed since every row is strictly diagonally dominant
-    // (2 (T_k + T_{k+1}) > T_k + T_{k+1}), so every pivot stays >= T_k + T_{k+1} (docs/spline.md).
+    // together. No pivoting is needed: every row is strictly diagonally dominant
+    // (2 (T_k + T_{k+1}) > T_k + T_{k+1}), so 0 <= c'_k < 1/2 and every pivot exceeds
+    // 2 T_k + 1.5 T_{k+1} > 0; back substitution damps errors by c'_k < 1/2 (docs/spline.md).
     double cPrime = 0.0;
     Eigen::Vector2d dPrime = Eigen::Vector2d::Zero();
     for (std::size_t k = 0; k + 1 < n; ++k) {

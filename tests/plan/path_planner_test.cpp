@@ -1,9 +1,11 @@
 #include "plan/path_planner.h"
+#include "plan/segment_times.h"
 #include "plan/uturn.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 using sp::FieldParams;
@@ -299,4 +301,59 @@ TEST(PathPlanner, pointOriginNames)
     EXPECT_EQ(sp::toString(PointOrigin::Anchor), QStringLiteral("anchor"));
     EXPECT_EQ(sp::toString(PointOrigin::RowMidpoint), QStringLiteral("row-midpoint"));
     EXPECT_EQ(sp::toString(PointOrigin::UTurn), QStringLiteral("uturn"));
+}
+
+// --- segment times ----------------------------------------------------------------------------------
+
+TEST(SegmentTimes, chordOverSpeedByRole)
+{
+    const std::vector<Eigen::Vector2d> knots = {{0, 0}, {3, 4}, {3, 6}, {0, 6}};
+    const std::vector<SegmentRole> roles = {SegmentRole::Row, SegmentRole::Turn, SegmentRole::Row};
+    auto t = sp::segmentTimesFromSpeeds(knots, roles, 0.5, 0.25);
+    ASSERT_TRUE(t) << t.error().message.toStdString();
+    ASSERT_EQ(t->size(), 3u);
+    EXPECT_DOUBLE_EQ((*t)[0], 5.0 / 0.5);
+    EXPECT_DOUBLE_EQ((*t)[1], 2.0 / 0.25);
+    EXPECT_DOUBLE_EQ((*t)[2], 3.0 / 0.5);
+}
+
+TEST(SegmentTimes, badSpeedsAreRejected)
+{
+    const std::vector<Eigen::Vector2d> knots = {{0, 0}, {1, 0}};
+    const std::vector<SegmentRole> roles = {SegmentRole::Row};
+    for (double bad : {0.0, -0.5, std::nan(""), std::numeric_limits<double>::infinity()}) {
+        auto row = sp::segmentTimesFromSpeeds(knots, roles, bad, 0.3);
+        ASSERT_FALSE(row) << bad;
+        EXPECT_EQ(row.error().field, QStringLiteral("rowSpeed"));
+        EXPECT_TRUE(row.error().message.contains(QStringLiteral("m/s")));
+        auto turn = sp::segmentTimesFromSpeeds(knots, roles, 0.5, bad);
+        ASSERT_FALSE(turn) << bad;
+        EXPECT_EQ(turn.error().field, QStringLiteral("turnSpeed"));
+    }
+}
+
+TEST(SegmentTimes, zeroLengthSegmentIsNamed)
+{
+    const std::vector<Eigen::Vector2d> knots = {{0, 0}, {1, 0}, {1, 0}, {2, 0}};
+    const std::vector<SegmentRole> roles = {SegmentRole::Row, SegmentRole::Turn, SegmentRole::Row};
+    auto t = sp::segmentTimesFromSpeeds(knots, roles, 0.5, 0.3);
+    ASSERT_FALSE(t);
+    EXPECT_EQ(t.error().kind, sp::Error::Kind::Invalid);
+    EXPECT_EQ(t.error().feature, QStringLiteral("segment 1"));
+    EXPECT_TRUE(t.error().message.contains(QStringLiteral("knots 1 and 2 coincide at (1 m, 0 m)")))
+        << t.error().message.toStdString();
+}
+
+TEST(SegmentTimes, mismatchedRolesAndNonFiniteKnots)
+{
+    const std::vector<Eigen::Vector2d> knots = {{0, 0}, {1, 0}, {2, 0}};
+    auto few = sp::segmentTimesFromSpeeds(knots, std::vector<SegmentRole>{SegmentRole::Row}, 0.5, 0.3);
+    ASSERT_FALSE(few);
+    EXPECT_TRUE(few.error().message.contains(QStringLiteral("3 knots make 2 segments, but 1 segment roles")));
+    const std::vector<Eigen::Vector2d> one = {{0, 0}};
+    EXPECT_FALSE(sp::segmentTimesFromSpeeds(one, std::vector<SegmentRole>{}, 0.5, 0.3));
+    const std::vector<Eigen::Vector2d> nan = {{0, 0}, {std::nan(""), 0}};
+    auto n = sp::segmentTimesFromSpeeds(nan, std::vector<SegmentRole>{SegmentRole::Row}, 0.5, 0.3);
+    ASSERT_FALSE(n);
+    EXPECT_EQ(n.error().feature, QStringLiteral("segment 0"));
 }
