@@ -12,6 +12,7 @@
 #include <QFileInfo>
 #include <QJsonArray>
 
+#include <cmath>
 #include <numbers>
 
 namespace sp::cli {
@@ -54,7 +55,12 @@ double* targetFor(const char* name, MissionSettings& s)
     return nullptr;  // steer-limit is converted from degrees by the caller
 }
 
-QString metres(double v, int decimals = 3) { return QStringLiteral("%1 m").arg(v, 0, 'f', decimals); }
+/// "1.234 m"; checks with nothing to measure (a straight path's radius, margins without rows) are
+/// infinite and print as "none".
+QString metres(double v, int decimals = 3)
+{
+    return std::isfinite(v) ? QStringLiteral("%1 m").arg(v, 0, 'f', decimals) : QStringLiteral("none");
+}
 
 void printReport(const Mission& m, const QString& outPath)
 {
