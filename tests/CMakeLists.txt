@@ -19,7 +19,7 @@ endfunction()
 
 strippilot_add_test_binary(geo_tests
     SOURCES geo/crs_test.cpp geo/anchor_import_test.cpp
-    LIBS sp_geo)
+    LIBS sp_geo GDAL::GDAL)  # GDAL only to check that /vsimem/ is left empty
 
 strippilot_add_test_binary(field_tests
     SOURCES field/field_params_test.cpp field/row_test.cpp field/field_model_test.cpp

@@ -1,0 +1,900 @@
+#include "geo/anchor_import.h"
+
+#include "geo/crs.h"
+
+#include <cpl_error.h>
+#include <cpl_vsi.h>
+#include <gdal.h>
+#include <ogr_api.h>
+#include <ogr_srs_api.h>
+
+#include <QFile>
+#include <QFileInfo>
+#include <QHash>
+
+#include <atomic>
+#include <cmath>
+#include <memory>
+#include <mutex>
+#include <numbers>
+#include <string>
+#include <vector>
+
+namespace sp {
+
+namespace {
+
+// ---------------------------------------------------------------------------------------------
+// GDAL plumbing: registration, quiet error capture, in-memory files, handles.
+
+void registerGdalOnce()
+{
+    static std::once_flag once;
+    std::call_once(once, [] { GDALAllRegister(); });
+}
+
+/// Captures GDAL's messages for the calling thread (GDAL's handler stack is per thread) instead
+/// of letting them reach stderr; the first failure message goes into the Error.
+class GdalMessages {
+public:
+    GdalMessages() { CPLPushErrorHandlerEx(&GdalMessages::handle, this); }
+    ~GdalMessages() { CPLPopErrorHandler(); }
+    GdalMessages(const GdalMessages&) = delete;
+    GdalMessages& operator=(const GdalMessages&) = delete;
+
+    [[nodiscard]] bool hasFailure() const { return !failures_.isEmpty(); }
+    [[nodiscard]] QString firstFailure() const { return failures_.isEmpty() ? QString() : failures_.front(); }
+
+private:
+    static void CPL_STDCALL handle(CPLErr level, CPLErrorNum, const char* message)
+    {
+        auto* self = static_cast<GdalMessages*>(CPLGetErrorHandlerUserData());
+        if (self != nullptr && level >= CE_Failure && message != nullptr)
+            self->failures_ << QString::fromUtf8(message).trimmed();
+    }
+    QStringList failures_;
+};
+
+/// The bytes of a file, mounted under a unique /vsimem/ directory for the lifetime of this
+/// object and always removed afterwards (GDAL drivers may look for side-car files next to it,
+/// hence a directory of its own).
+class MemFile {
+public:
+    MemFile(QByteArray data, const QString& fileName) : data_(std::move(data))
+    {
+        static std::atomic<unsigned long long> counter{0};
+        dir_ = "/vsimem/strippilot-anchors-" + std::to_string(++counter);
+        path_ = dir_ + "/" + fileName.toStdString();
+        VSILFILE* f = VSIFileFromMemBuffer(path_.c_str(), reinterpret_cast<GByte*>(data_.data()),
+                                           static_cast<vsi_l_offset>(data_.size()), FALSE);
+        if (f != nullptr)
+            VSIFCloseL(f);  // the in-memory file lives on until unlinked
+        ok_ = f != nullptr;
+    }
+    ~MemFile() { VSIRmdirRecursive(dir_.c_str()); }
+    MemFile(const MemFile&) = delete;
+    MemFile& operator=(const MemFile&) = delete;
+
+    [[nodiscard]] bool ok() const { return ok_; }
+    [[nodiscard]] const char* path() const { return path_.c_str(); }
+
+private:
+    QByteArray data_;  // must outlive the /vsimem/ file, which does not own it
+    std::string dir_;
+    std::string path_;
+    bool ok_ = false;
+};
+
+struct DatasetDeleter {
+    void operator()(void* ds) const noexcept { GDALClose(ds); }
+};
+struct FeatureDeleter {
+    void operator()(OGRFeatureH f) const noexcept { OGR_F_Destroy(f); }
+};
+using DatasetPtr = std::unique_ptr<void, DatasetDeleter>;
+using FeaturePtr = std::unique_ptr<std::remove_pointer_t<OGRFeatureH>, FeatureDeleter>;
+
+// ---------------------------------------------------------------------------------------------
+// Formats and fields.
+
+enum class Format { Csv, GeoJson, Gpx, Kml };
+
+QString formatName(Format f)
+{
+    switch (f) {
+    case Format::Csv:
+        return QStringLiteral("CSV");
+    case Format::GeoJson:
+        return QStringLiteral("GeoJSON");
+    case Format::Gpx:
+        return QStringLiteral("GPX");
+    case Format::Kml:
+        return QStringLiteral("KML");
+    }
+    return {};
+}
+
+QString canonicalExtension(Format f)
+{
+    switch (f) {
+    case Format::Csv:
+        return QStringLiteral("csv");
+    case Format::GeoJson:
+        return QStringLiteral("geojson");
+    case Format::Gpx:
+        return QStringLiteral("gpx");
+    case Format::Kml:
+        return QStringLiteral("kml");
+    }
+    return {};
+}
+
+std::optional<Format> formatFromExtension(const QString& suffix)
+{
+    const QString s = suffix.toLower();
+    if (s == u"csv")
+        return Format::Csv;
+    if (s == u"geojson" || s == u"json")
+        return Format::GeoJson;
+    if (s == u"gpx")
+        return Format::Gpx;
+    if (s == u"kml")
+        return Format::Kml;
+    return std::nullopt;
+}
+
+/// For names without a known extension: JSON starts with '{', GPX and KML are XML with a
+/// telling root element. CSV has no signature, so it needs its extension.
+std::optional<Format> formatFromContent(const QByteArray& data)
+{
+    const QByteArray head = data.left(4096).trimmed();
+    const QByteArray start = head.startsWith("\xEF\xBB\xBF") ? head.mid(3).trimmed() : head;
+    if (start.startsWith('{'))
+        return Format::GeoJson;
+    if (start.startsWith('<')) {
+        if (start.contains("<gpx"))
+            return Format::Gpx;
+        if (start.contains("<kml"))
+            return Format::Kml;
+    }
+    return std::nullopt;
+}
+
+/// What a column or property means. The accepted names, in order of preference.
+enum class Role { Latitude, Longitude, Altitude, Name, Fix, Easting, Northing };
+
+struct RoleSpec {
+    Role role;
+    const char* label;  // as used in messages
+    std::vector<const char*> names;
+};
+
+const std::vector<RoleSpec>& roleSpecs()
+{
+    static const std::vector<RoleSpec> specs = {
+        {Role::Latitude, "latitude", {"lat", "latitude"}},
+        {Role::Longitude, "longitude", {"lon", "lng", "long", "longitude"}},
+        {Role::Altitude, "altitude", {"alt", "alt_m", "height", "h", "ele", "elevation"}},
+        {Role::Name, "name", {"name", "id"}},
+        {Role::Fix, "fix quality", {"fix", "quality"}},
+        {Role::Easting, "easting", {"easting", "e", "x"}},
+        {Role::Northing, "northing", {"northing", "n", "y"}},
+    };
+    return specs;
+}
+
+const RoleSpec& specOf(Role role)
+{
+    for (const RoleSpec& s : roleSpecs())
+        if (s.role == role)
+            return s;
+    return roleSpecs().front();
+}
+
+/// "lon, lng, long or longitude".
+QString acceptedNames(Role role)
+{
+    const auto& names = specOf(role).names;
+    QString text;
+    for (std::size_t i = 0; i < names.size(); ++i) {
+        if (i > 0)
+            text += i + 1 == names.size() ? QStringLiteral(" or ") : QStringLiteral(", ");
+        text += QString::fromLatin1(names[i]);
+    }
+    return text;
+}
+
+struct FieldRef {
+    int index = -1;
+    QString column;  // as spelled in the file
+    int rank = 0;    // position of the matched name in the role's list
+    [[nodiscard]] bool found() const { return index >= 0; }
+};
+
+struct FieldMap {
+    FieldRef lat, lon, alt, name, fix, east, north;
+
+    FieldRef& of(Role r)
+    {
+        switch (r) {
+        case Role::Latitude:
+            return lat;
+        case Role::Longitude:
+            return lon;
+        case Role::Altitude:
+            return alt;
+        case Role::Name:
+            return name;
+        case Role::Fix:
+            return fix;
+        case Role::Easting:
+            return east;
+        case Role::Northing:
+            return north;
+        }
+        return lat;
+    }
+};
+
+// ---------------------------------------------------------------------------------------------
+// The import.
+
+/// One anchor as read, before the checks that need the whole file.
+struct Candidate {
+    Anchor anchor;
+    bool named = false;
+    bool hasFix = false;       // the file stated a fix quality for this anchor
+    bool gpxFixNone = false;   // GPX <fix>none</fix>: the receiver had no fix at all
+    int line = -1;             // CSV line of the record
+    QString feature;           // other formats: "waypoint 2 (p3)"
+    Projected planar;          // CSV easting/northing, before conversion
+};
+
+struct ImportContext {
+    QString errorFile;  // as given: the path or display name
+    QString shortName;  // file name without directory, for Anchor::source and warnings
+    Format format = Format::Csv;
+};
+
+std::unexpected<Error> failAt(Error::Kind kind, const ImportContext& ctx, const QString& message, int line = -1,
+                              const QString& feature = {}, const QString& field = {})
+{
+    return fail(kind, message, ctx.errorFile, line, feature, field);
+}
+
+QString number(double v)
+{
+    return QString::number(v, 'g', 12);
+}
+
+/// Maps the layer's fields to roles by name, case-insensitively.
+Expected<FieldMap> mapFields(OGRFeatureDefnH defn, const ImportContext& ctx, int headerLine)
+{
+    FieldMap map;
+    const int count = OGR_FD_GetFieldCount(defn);
+    for (int i = 0; i < count; ++i) {
+        const QString column = QString::fromUtf8(OGR_Fld_GetNameRef(OGR_FD_GetFieldDefn(defn, i)));
+        const QString key = column.trimmed().toLower();
+        for (const RoleSpec& spec : roleSpecs()) {
+            for (std::size_t rank = 0; rank < spec.names.size(); ++rank) {
+                if (key != QLatin1String(spec.names[rank]))
+                    continue;
+                FieldRef& ref = map.of(spec.role);
+                const FieldRef candidate{i, column, static_cast<int>(rank)};
+                if (!ref.found()) {
+                    ref = candidate;
+                } else if (spec.role == Role::Name) {
+                    if (candidate.rank < ref.rank)  // "name" beats "id"
+                        ref = candidate;
+                } else {
+                    return failAt(Error::Kind::Format, ctx,
+                                  QStringLiteral("columns \"%1\" and \"%2\" both give the %3; keep only one")
+                                      .arg(ref.column, column, QLatin1String(spec.label)),
+                                  headerLine, {}, column);
+                }
+            }
+        }
+    }
+    return map;
+}
+
+QString fieldText(OGRFeatureH f, const FieldRef& ref)
+{
+    if (!ref.found() || OGR_F_IsFieldSetAndNotNull(f, ref.index) == 0)
+        return {};
+    return QString::fromUtf8(OGR_F_GetFieldAsString(f, ref.index));
+}
+
+/// Parses a decimal number the way the file wrote it (C locale, no thousands separators).
+Expected<double> parseNumber(const QString& text, const QString& what, const QString& column,
+                             const QString& expected, const ImportContext& ctx, int line, const QString& feature)
+{
+    const QString t = text.trimmed();
+    if (t.isEmpty())
+        return failAt(Error::Kind::Parse, ctx,
+                      QStringLiteral("%1 in column \"%2\" is empty; expected %3").arg(what, column, expected), line,
+                      feature, column);
+    bool ok = false;
+    const double v = t.toDouble(&ok);
+    if (!ok || !std::isfinite(v))
+        return failAt(Error::Kind::Parse, ctx,
+                      QStringLiteral("%1 \"%2\" in column \"%3\" is not a number; expected %4")
+                          .arg(what, t, column, expected),
+                      line, feature, column);
+    return v;
+}
+
+Expected<void> checkRange(const Geodetic& g, const ImportContext& ctx, int line, const QString& feature,
+                          const QString& latField, const QString& lonField, const QString& latSuffix = {},
+                          const QString& lonSuffix = {})
+{
+    if (g.latDeg < -90.0 || g.latDeg > 90.0)
+        return failAt(Error::Kind::Parse, ctx,
+                      QStringLiteral("latitude %1%2 is outside [-90, 90] degrees").arg(number(g.latDeg), latSuffix),
+                      line, feature, latField);
+    if (g.lonDeg < -180.0 || g.lonDeg > 180.0)
+        return failAt(Error::Kind::Parse, ctx,
+                      QStringLiteral("longitude %1%2 is outside [-180, 180] degrees").arg(number(g.lonDeg), lonSuffix),
+                      line, feature, lonField);
+    return {};
+}
+
+Expected<FixQuality> parseFixCell(const QString& text, const QString& field, const ImportContext& ctx, int line,
+                                  const QString& feature)
+{
+    if (const auto q = parseFixQuality(text))
+        return *q;
+    return failAt(Error::Kind::Parse, ctx,
+                  QStringLiteral("fix quality \"%1\" in column \"%2\" is not recognised; expected rtk-fixed, rtk-float, "
+                                 "dgps or single (or the NMEA GGA numbers 4, 5, 2, 1)")
+                      .arg(text.trimmed(), field),
+                  line, feature, field);
+}
+
+/// Start line (1-based) of every CSV record, header first, following the GDAL CSV reader:
+/// empty lines are skipped, and a quoted field may span lines (any odd count of '"' on a line
+/// leaves the record open).
+std::vector<int> csvRecordLines(const QByteArray& data)
+{
+    std::vector<int> starts;
+    bool inQuotes = false;
+    int lineNo = 0;
+    qsizetype pos = 0;
+    while (pos < data.size()) {
+        ++lineNo;
+        qsizetype end = data.indexOf('\n', pos);
+        if (end < 0)
+            end = data.size();
+        QByteArrayView line(data.constData() + pos, end - pos);
+        if (line.endsWith('\r'))
+            line.chop(1);
+        if (!inQuotes && !line.isEmpty())
+            starts.push_back(lineNo);
+        if (line.count('"') % 2 == 1)
+            inQuotes = !inQuotes;
+        pos = end + 1;
+    }
+    return starts;
+}
+
+Expected<std::vector<Candidate>> readCsv(GDALDatasetH ds, const QByteArray& data, const ImportContext& ctx,
+                                         const AnchorImportOptions& options, std::optional<int>& sourceEpsg)
+{
+    OGRLayerH layer = GDALDatasetGetLayer(ds, 0);
+    if (layer == nullptr)
+        return failAt(Error::Kind::Format, ctx, QStringLiteral("could not be read as CSV; it has no table"));
+    auto mapped = mapFields(OGR_L_GetLayerDefn(layer), ctx, 1);
+    if (!mapped)
+        return std::unexpected(mapped.error());
+    const FieldMap& map = *mapped;
+
+    const bool geodetic = map.lat.found() || map.lon.found() || !(map.east.found() || map.north.found());
+    if (geodetic) {
+        if (!map.lat.found())
+            return failAt(Error::Kind::Format, ctx,
+                          QStringLiteral("has no latitude column; expected a column named %1 (any case)%2")
+                              .arg(acceptedNames(Role::Latitude),
+                                   map.lon.found() ? QString()
+                                                   : QStringLiteral(", or easting (%1) and northing (%2) columns "
+                                                                    "with --crs EPSG:N")
+                                                         .arg(acceptedNames(Role::Easting),
+                                                              acceptedNames(Role::Northing))),
+                          1, {}, QStringLiteral("latitude"));
+        if (!map.lon.found())
+            return failAt(Error::Kind::Format, ctx,
+                          QStringLiteral("has no longitude column; expected a column named %1 (any case)")
+                              .arg(acceptedNames(Role::Longitude)),
+                          1, {}, QStringLiteral("longitude"));
+    } else {
+        if (!map.east.found())
+            return failAt(Error::Kind::Format, ctx,
+                          QStringLiteral("has a northing column \"%1\" but no easting column; expected a column "
+                                         "named %2 (any case)")
+                              .arg(map.north.column, acceptedNames(Role::Easting)),
+                          1, {}, QStringLiteral("easting"));
+        if (!map.north.found())
+            return failAt(Error::Kind::Format, ctx,
+                          QStringLiteral("has an easting column \"%1\" but no northing column; expected a column "
+                                         "named %2 (any case)")
+                              .arg(map.east.column, acceptedNames(Role::Northing)),
+                          1, {}, QStringLiteral("northing"));
+        if (!options.csvEpsg)
+            return failAt(Error::Kind::Invalid, ctx,
+                          QStringLiteral("holds easting and northing (columns \"%1\", \"%2\") but no CRS was given; "
+                                         "pass --crs EPSG:N with the EPSG code of the projected CRS they are in "
+                                         "(e.g. --crs EPSG:3826)")
+                              .arg(map.east.column, map.north.column),
+                          1, {}, map.east.column);
+    }
+
+    std::optional<CrsTransformer> crs;
+    if (!geodetic) {
+        auto t = CrsTransformer::forEpsg(*options.csvEpsg);
+        if (!t)
+            return failAt(Error::Kind::Crs, ctx, t.error().message, 1, {}, map.east.column);
+        crs = *t;
+        sourceEpsg = *options.csvEpsg;
+    }
+    const QString crsCode = crs ? crs->authorityCode() : QString();
+
+    const std::vector<int> lines = csvRecordLines(data);
+    const auto featureCount = OGR_L_GetFeatureCount(layer, TRUE);
+    // Line numbers come from our own record scan; if it ever disagrees with GDAL's count, name
+    // records by number rather than quote a wrong line.
+    const bool linesKnown = featureCount >= 0 && static_cast<std::size_t>(featureCount) + 1 == lines.size();
+
+    std::vector<Candidate> out;
+    OGR_L_ResetReading(layer);
+    long long record = 0;
+    const QString latExpect = QStringLiteral("decimal degrees between -90 and 90");
+    const QString lonExpect = QStringLiteral("decimal degrees between -180 and 180");
+    const QString altExpect = QStringLiteral("a height in metres");
+    const QString planeExpect = QStringLiteral("metres in %1").arg(crsCode);
+    while (FeaturePtr f{OGR_L_GetNextFeature(layer)}) {
+        ++record;
+        const int line = linesKnown ? lines[static_cast<std::size_t>(record)] : -1;
+        const int fieldCount = OGR_F_GetFieldCount(f.get());
+        bool blank = true;
+        for (int i = 0; i < fieldCount && blank; ++i)
+            blank = OGR_F_IsFieldSetAndNotNull(f.get(), i) == 0
+                    || QString::fromUtf8(OGR_F_GetFieldAsString(f.get(), i)).trimmed().isEmpty();
+        if (blank)
+            continue;  // a row of empty cells, as spreadsheets leave behind
+
+        Candidate c;
+        c.line = line;
+        c.anchor.name = fieldText(f.get(), map.name).trimmed();
+        c.named = !c.anchor.name.isEmpty();
+        const QString feature = linesKnown ? c.anchor.name : QStringLiteral("record %1").arg(record);
+        c.anchor.source = linesKnown ? QStringLiteral("%1:%2").arg(ctx.shortName).arg(line)
+                                     : QStringLiteral("%1: record %2").arg(ctx.shortName).arg(record);
+
+        if (geodetic) {
+            auto lat = parseNumber(fieldText(f.get(), map.lat), QStringLiteral("latitude"), map.lat.column,
+                                   latExpect, ctx, line, feature);
+            if (!lat)
+                return std::unexpected(lat.error());
+            auto lon = parseNumber(fieldText(f.get(), map.lon), QStringLiteral("longitude"), map.lon.column,
+                                   lonExpect, ctx, line, feature);
+            if (!lon)
+                return std::unexpected(lon.error());
+            c.anchor.position.latDeg = *lat;
+            c.anchor.position.lonDeg = *lon;
+            if (auto r = checkRange(c.anchor.position, ctx, line, feature, map.lat.column, map.lon.column,
+                                    QStringLiteral(" in column \"%1\"").arg(map.lat.column),
+                                    QStringLiteral(" in column \"%1\"").arg(map.lon.column));
+                !r)
+                return std::unexpected(r.error());
+        } else {
+            auto e = parseNumber(fieldText(f.get(), map.east), QStringLiteral("easting"), map.east.column,
+                                 planeExpect, ctx, line, feature);
+            if (!e)
+                return std::unexpected(e.error());
+            auto n = parseNumber(fieldText(f.get(), map.north), QStringLiteral("northing"), map.north.column,
+                                 planeExpect, ctx, line, feature);
+            if (!n)
+                return std::unexpected(n.error());
+            c.planar = {*e, *n};
+        }
+        if (map.alt.found()) {
+            auto h = parseNumber(fieldText(f.get(), map.alt), QStringLiteral("altitude"), map.alt.column, altExpect,
+                                 ctx, line, feature);
+            if (!h)
+                return std::unexpected(h.error());
+            c.anchor.position.heightM = *h;
+        }
+        const QString fixText = fieldText(f.get(), map.fix).trimmed();
+        if (!fixText.isEmpty()) {
+            auto q = parseFixCell(fixText, map.fix.column, ctx, line, feature);
+            if (!q)
+                return std::unexpected(q.error());
+            c.anchor.fix = *q;
+            c.hasFix = true;
+        }
+        out.push_back(std::move(c));
+    }
+
+    if (crs) {
+        for (Candidate& c : out) {
+            const QString feature = c.named ? c.anchor.name : QString();
+            auto g = crs->inverse(c.planar, c.anchor.position.heightM);
+            if (!g)
+                return failAt(Error::Kind::Crs, ctx, g.error().message, c.line, feature, map.east.column);
+            c.anchor.position = *g;
+            const QString converted = QStringLiteral(" (converted from %1)").arg(crsCode);
+            if (auto r = checkRange(*g, ctx, c.line, feature, map.north.column, map.east.column, converted,
+                                    converted);
+                !r)
+                return std::unexpected(r.error());
+        }
+    }
+    return out;
+}
+
+QString geometryName(OGRGeometryH g)
+{
+    switch (wkbFlatten(OGR_G_GetGeometryType(g))) {
+    case wkbPoint:
+        return QStringLiteral("Point");
+    case wkbLineString:
+        return QStringLiteral("LineString");
+    case wkbPolygon:
+        return QStringLiteral("Polygon");
+    case wkbMultiPoint:
+        return QStringLiteral("MultiPoint");
+    case wkbMultiLineString:
+        return QStringLiteral("MultiLineString");
+    case wkbMultiPolygon:
+        return QStringLiteral("MultiPolygon");
+    case wkbGeometryCollection:
+        return QStringLiteral("GeometryCollection");
+    default:
+        return QString::fromUtf8(OGR_G_GetGeometryName(g));
+    }
+}
+
+/// GPX 1.1 <fix> is one of none, 2d, 3d, dgps, pps; it cannot say RTK.
+std::optional<FixQuality> gpxFix(const QString& text, bool& none)
+{
+    const QString t = text.trimmed().toLower();
+    none = t == u"none";
+    if (none)
+        return FixQuality::Unknown;
+    if (t == u"2d" || t == u"3d")
+        return FixQuality::Single;
+    if (t == u"dgps" || t == u"pps")  // PPS: military precise positioning, no better than DGPS here
+        return FixQuality::Dgps;
+    return parseFixQuality(t);
+}
+
+Expected<std::vector<Candidate>> readFeatures(GDALDatasetH ds, const ImportContext& ctx)
+{
+    const QString noun = ctx.format == Format::Gpx       ? QStringLiteral("waypoint")
+                         : ctx.format == Format::Kml     ? QStringLiteral("placemark")
+                                                         : QStringLiteral("feature");
+    std::vector<OGRLayerH> layers;
+    if (ctx.format == Format::Gpx) {
+        // GPX anchors are waypoints; route and track points are paths, not surveyed marks.
+        if (OGRLayerH l = GDALDatasetGetLayerByName(ds, "waypoints"))
+            layers.push_back(l);
+    } else {
+        for (int i = 0; i < GDALDatasetGetLayerCount(ds); ++i)
+            layers.push_back(GDALDatasetGetLayer(ds, i));
+    }
+
+    std::vector<Candidate> out;
+    int ordinal = 0;
+    for (OGRLayerH layer : layers) {
+        if (OGRSpatialReferenceH srs = OGR_L_GetSpatialRef(layer); srs != nullptr && OSRIsProjected(srs) != 0)
+            return failAt(Error::Kind::Format, ctx,
+                          QStringLiteral("layer \"%1\" holds projected coordinates (%2); expected WGS-84 "
+                                         "longitude and latitude in degrees")
+                              .arg(QString::fromUtf8(OGR_L_GetName(layer)), QString::fromUtf8(OSRGetName(srs))));
+        auto mapped = mapFields(OGR_L_GetLayerDefn(layer), ctx, -1);
+        if (!mapped)
+            return std::unexpected(mapped.error());
+        const FieldMap& map = *mapped;
+        OGR_L_ResetReading(layer);
+        while (FeaturePtr f{OGR_L_GetNextFeature(layer)}) {
+            ++ordinal;
+            Candidate c;
+            c.anchor.name = fieldText(f.get(), map.name).trimmed();
+            c.named = !c.anchor.name.isEmpty();
+            c.feature = c.named ? QStringLiteral("%1 %2 (%3)").arg(noun).arg(ordinal).arg(c.anchor.name)
+                                : QStringLiteral("%1 %2").arg(noun).arg(ordinal);
+            c.anchor.source = ctx.shortName + QStringLiteral(": ") + c.feature;
+
+            OGRGeometryH g = OGR_F_GetGeometryRef(f.get());
+            if (g == nullptr)
+                return failAt(Error::Kind::Invalid, ctx, QStringLiteral("has no geometry; expected a Point"), -1,
+                              c.feature, QStringLiteral("geometry"));
+            if (wkbFlatten(OGR_G_GetGeometryType(g)) != wkbPoint)
+                return failAt(Error::Kind::Invalid, ctx,
+                              QStringLiteral("is a %1, not a Point; each anchor must be a single surveyed point")
+                                  .arg(geometryName(g)),
+                              -1, c.feature, QStringLiteral("geometry"));
+            if (OGR_G_IsEmpty(g) != 0)
+                return failAt(Error::Kind::Invalid, ctx, QStringLiteral("has an empty Point; expected coordinates"),
+                              -1, c.feature, QStringLiteral("geometry"));
+            // OGR keeps these formats' coordinates in file order: x is longitude, y latitude.
+            c.anchor.position.lonDeg = OGR_G_GetX(g, 0);
+            c.anchor.position.latDeg = OGR_G_GetY(g, 0);
+            if (!std::isfinite(c.anchor.position.latDeg) || !std::isfinite(c.anchor.position.lonDeg))
+                return failAt(Error::Kind::Parse, ctx, QStringLiteral("has coordinates that are not numbers"), -1,
+                              c.feature, QStringLiteral("geometry"));
+            if (auto r = checkRange(c.anchor.position, ctx, -1, c.feature, QStringLiteral("latitude"),
+                                    QStringLiteral("longitude"));
+                !r)
+                return std::unexpected(r.error());
+
+            if (OGR_G_Is3D(g) != 0) {
+                c.anchor.position.heightM = OGR_G_GetZ(g, 0);
+            } else if (map.alt.found() && OGR_F_IsFieldSetAndNotNull(f.get(), map.alt.index) != 0) {
+                const OGRFieldType type =
+                    OGR_Fld_GetType(OGR_FD_GetFieldDefn(OGR_L_GetLayerDefn(layer), map.alt.index));
+                if (type == OFTReal || type == OFTInteger || type == OFTInteger64) {
+                    c.anchor.position.heightM = OGR_F_GetFieldAsDouble(f.get(), map.alt.index);
+                } else {
+                    auto h = parseNumber(fieldText(f.get(), map.alt), QStringLiteral("altitude"), map.alt.column,
+                                         QStringLiteral("a height in metres"), ctx, -1, c.feature);
+                    if (!h)
+                        return std::unexpected(h.error());
+                    c.anchor.position.heightM = *h;
+                }
+            }
+            if (!std::isfinite(c.anchor.position.heightM))
+                return failAt(Error::Kind::Parse, ctx, QStringLiteral("has an altitude that is not a number"), -1,
+                              c.feature, map.alt.found() ? map.alt.column : QStringLiteral("geometry"));
+
+            const QString fixText = fieldText(f.get(), map.fix).trimmed();
+            if (!fixText.isEmpty()) {
+                std::optional<FixQuality> q;
+                if (ctx.format == Format::Gpx)
+                    q = gpxFix(fixText, c.gpxFixNone);
+                else
+                    q = parseFixQuality(fixText);
+                if (!q)
+                    return failAt(Error::Kind::Parse, ctx,
+                                  QStringLiteral("fix quality \"%1\" in %2 is not recognised; expected %3")
+                                      .arg(fixText,
+                                           ctx.format == Format::Gpx
+                                               ? QStringLiteral("<%1>").arg(map.fix.column)
+                                               : QStringLiteral("property \"%1\"").arg(map.fix.column),
+                                           ctx.format == Format::Gpx
+                                               ? QStringLiteral("none, 2d, 3d, dgps or pps")
+                                               : QStringLiteral("rtk-fixed, rtk-float, dgps or single")),
+                                  -1, c.feature, map.fix.column);
+                c.anchor.fix = *q;
+                c.hasFix = true;
+            }
+            out.push_back(std::move(c));
+        }
+    }
+    return out;
+}
+
+/// Horizontal distance in metres between two nearby positions, on the WGS-84 ellipsoid's local
+/// radii of curvature (exact enough at the 1 mm scale it is used for).
+double nearbyDistanceM(const Geodetic& a, const Geodetic& b)
+{
+    constexpr double kA = 6378137.0;
+    constexpr double kE2 = 6.69437999014e-3;
+    const double phi = 0.5 * (a.latDeg + b.latDeg) * std::numbers::pi / 180.0;
+    const double s2 = std::sin(phi) * std::sin(phi);
+    const double w = std::sqrt(1.0 - kE2 * s2);
+    const double meridian = kA * (1.0 - kE2) / (w * w * w);
+    const double primeVertical = kA / w;
+    double dLon = b.lonDeg - a.lonDeg;
+    if (dLon > 180.0)
+        dLon -= 360.0;
+    if (dLon < -180.0)
+        dLon += 360.0;
+    const double dn = (b.latDeg - a.latDeg) * std::numbers::pi / 180.0 * meridian;
+    const double de = dLon * std::numbers::pi / 180.0 * primeVertical * std::cos(phi);
+    return std::hypot(dn, de);
+}
+
+/// "anchors.csv:4: p7" or "track.gpx: waypoint 2 (p7)", for warnings.
+QString who(const Candidate& c, const ImportContext& ctx)
+{
+    if (ctx.format == Format::Csv || !c.named)
+        return c.anchor.source + QStringLiteral(": ") + c.anchor.name;
+    return c.anchor.source;
+}
+
+/// "p3 (anchors.csv:2)".
+QString nameAndPlace(const Candidate& c)
+{
+    return QStringLiteral("%1 (%2)").arg(c.anchor.name, c.anchor.source);
+}
+
+QString errorFeature(const Candidate& c, const ImportContext& ctx)
+{
+    return ctx.format == Format::Csv ? c.anchor.name : c.feature;
+}
+
+/// Checks that need the whole file, then builds the result: names, duplicates, count, fixes.
+Expected<AnchorSet> finish(std::vector<Candidate> candidates, const ImportContext& ctx, const QString& sourceFile,
+                           std::optional<int> sourceEpsg)
+{
+    QHash<QString, std::size_t> byName;
+    for (std::size_t i = 0; i < candidates.size(); ++i)
+        if (candidates[i].named && !byName.contains(candidates[i].anchor.name))
+            byName.insert(candidates[i].anchor.name, i);
+    // Unnamed anchors are called A<n> after their position in the file, skipping names in use.
+    for (std::size_t i = 0; i < candidates.size(); ++i) {
+        if (candidates[i].named)
+            continue;
+        QString name = QStringLiteral("A%1").arg(i + 1);
+        for (int k = 2; byName.contains(name); ++k)
+            name = QStringLiteral("A%1_%2").arg(i + 1).arg(k);
+        candidates[i].anchor.name = name;
+        byName.insert(name, i);
+    }
+
+    for (std::size_t i = 0; i < candidates.size(); ++i) {
+        const Candidate& c = candidates[i];
+        const std::size_t first = byName.value(c.anchor.name);
+        if (first != i)
+            return failAt(Error::Kind::Invalid, ctx,
+                          QStringLiteral("anchor name \"%1\" is used twice, here and at %2; anchor names must be "
+                                         "unique")
+                              .arg(c.anchor.name, candidates[first].anchor.source),
+                          c.line, errorFeature(c, ctx), QStringLiteral("name"));
+        for (std::size_t j = 0; j < i; ++j) {
+            const double d = nearbyDistanceM(candidates[j].anchor.position, c.anchor.position);
+            if (d <= 1e-3)
+                return failAt(Error::Kind::Invalid, ctx,
+                              QStringLiteral("%1 lies %2 mm from %3, the same point; each anchor must be a "
+                                             "separate surveyed point more than 1 mm from the others")
+                                  .arg(c.anchor.name, QString::number(d * 1e3, 'f', 2), nameAndPlace(candidates[j])),
+                              c.line, errorFeature(c, ctx), QStringLiteral("position"));
+        }
+    }
+
+    const QString hint = ctx.format == Format::Gpx
+                             ? QStringLiteral(" (GPX anchors are read from waypoints, <wpt>; routes and tracks are "
+                                              "ignored)")
+                             : QString();
+    if (candidates.size() < 2)
+        return failAt(Error::Kind::Invalid, ctx,
+                      QStringLiteral("holds %1; a field needs at least 2 anchors, the two surveyed end points of a "
+                                     "row%2")
+                          .arg(candidates.empty() ? QStringLiteral("no anchors") : QStringLiteral("only 1 anchor"),
+                               hint));
+    if (candidates.size() % 2 != 0) {
+        const Candidate& last = candidates.back();
+        return failAt(Error::Kind::Invalid, ctx,
+                      QStringLiteral("%1 is the last of %2 anchors, an odd number, so it has no partner; each "
+                                     "row needs its two surveyed end points")
+                          .arg(last.anchor.name)
+                          .arg(candidates.size()),
+                      last.line, errorFeature(last, ctx));
+    }
+
+    AnchorSet set;
+    set.sourceFile = sourceFile;
+    set.sourceEpsg = sourceEpsg;
+    bool anyFix = false;
+    for (const Candidate& c : candidates)
+        anyFix = anyFix || c.hasFix || c.gpxFixNone;
+    if (!anyFix) {
+        set.warnings << QStringLiteral("%1: no anchor carries a fix quality (a fix or quality column or property, "
+                                       "or GPX <fix>), so it could not be checked that they are rtk-fixed")
+                            .arg(ctx.shortName);
+    } else {
+        for (const Candidate& c : candidates) {
+            if (c.gpxFixNone)
+                set.warnings << QStringLiteral("%1 has GPX fix \"none\" (the receiver had no fix), not rtk-fixed")
+                                    .arg(who(c, ctx));
+            else if (!c.hasFix)
+                set.warnings << QStringLiteral("%1 has no fix quality, so it could not be checked to be rtk-fixed")
+                                    .arg(who(c, ctx));
+            else if (c.anchor.fix != FixQuality::RtkFixed)
+                set.warnings << QStringLiteral("%1 is %2, not rtk-fixed").arg(who(c, ctx), toString(c.anchor.fix));
+        }
+    }
+    set.anchors.reserve(candidates.size());
+    for (Candidate& c : candidates)
+        set.anchors.push_back(std::move(c.anchor));
+    return set;
+}
+
+Expected<AnchorSet> importImpl(const QByteArray& data, const QString& errorFile, const QString& sourceFile,
+                               const AnchorImportOptions& options)
+{
+    ImportContext ctx;
+    ctx.errorFile = errorFile;
+    ctx.shortName = QFileInfo(errorFile).fileName();
+    if (ctx.shortName.isEmpty())
+        ctx.shortName = errorFile;
+
+    if (data.trimmed().isEmpty())
+        return failAt(Error::Kind::Format, ctx,
+                      QStringLiteral("is empty; expected anchors as CSV, GeoJSON, GPX or KML"));
+    const QString suffix = QFileInfo(errorFile).suffix();
+    std::optional<Format> format = formatFromExtension(suffix);
+    if (!format)
+        format = formatFromContent(data);
+    if (!format)
+        return failAt(Error::Kind::Format, ctx,
+                      QStringLiteral("has an unknown format%1; expected CSV (.csv), GeoJSON (.geojson, .json), "
+                                     "GPX (.gpx) or KML (.kml)")
+                          .arg(suffix.isEmpty() ? QString() : QStringLiteral(" (extension \".%1\")").arg(suffix)));
+    ctx.format = *format;
+
+    registerGdalOnce();
+    const GdalMessages messages;
+    const MemFile file(data, QStringLiteral("anchors.") + canonicalExtension(ctx.format));
+    if (!file.ok())
+        return failAt(Error::Kind::Io, ctx, QStringLiteral("could not be placed in GDAL's memory file system"));
+
+    std::vector<const char*> drivers;
+    std::vector<const char*> openOptions;
+    switch (ctx.format) {
+    case Format::Csv:
+        drivers = {"CSV"};
+        // All strings, so that "abc" is reported as not a number instead of becoming null.
+        openOptions = {"AUTODETECT_TYPE=NO", "HEADERS=YES", "KEEP_GEOM_COLUMNS=YES"};
+        break;
+    case Format::GeoJson:
+        drivers = {"GeoJSON"};
+        break;
+    case Format::Gpx:
+        drivers = {"GPX"};
+        break;
+    case Format::Kml:
+        drivers = {"LIBKML", "KML"};  // whichever this GDAL was built with; LIBKML reads ExtendedData
+        break;
+    }
+    drivers.push_back(nullptr);
+    openOptions.push_back(nullptr);
+
+    const DatasetPtr ds{GDALOpenEx(file.path(), GDAL_OF_VECTOR | GDAL_OF_READONLY, drivers.data(),
+                                   openOptions.data(), nullptr)};
+    const auto unreadable = [&] {
+        const QString detail = messages.firstFailure();
+        return failAt(Error::Kind::Format, ctx,
+                      QStringLiteral("could not be read as %1%2")
+                          .arg(formatName(ctx.format), detail.isEmpty() ? QString() : QStringLiteral(": ") + detail));
+    };
+    if (!ds)
+        return unreadable();
+
+    std::optional<int> sourceEpsg;
+    auto candidates = ctx.format == Format::Csv ? readCsv(ds.get(), data, ctx, options, sourceEpsg)
+                                                : readFeatures(ds.get(), ctx);
+    if (messages.hasFailure())
+        return unreadable();  // a parse error part-way through: nothing is half-imported
+    if (!candidates)
+        return std::unexpected(candidates.error());
+    return finish(std::move(*candidates), ctx, sourceFile, sourceEpsg);
+}
+
+}  // namespace
+
+Expected<AnchorSet> importAnchors(const QString& path, const AnchorImportOptions& options)
+{
+    const QFileInfo info(path);
+    if (!info.exists())
+        return fail(Error::Kind::Io, QStringLiteral("does not exist; expected an anchor file (CSV, GeoJSON, GPX or "
+                                                    "KML)"),
+                    path);
+    if (info.isDir())
+        return fail(Error::Kind::Io, QStringLiteral("is a directory; expected an anchor file"), path);
+    QFile file(path);
+    if (!file.open(QIODevice::ReadOnly))
+        return fail(Error::Kind::Io, QStringLiteral("could not be opened: %1").arg(file.errorString()), path);
+    const QByteArray data = file.readAll();
+    if (file.error() != QFileDevice::NoError)
+        return fail(Error::Kind::Io, QStringLiteral("could not be read: %1").arg(file.errorString()), path);
+    return importImpl(data, path, path, options);
+}
+
+Expected<AnchorSet> importAnchorsFromBytes(const QByteArray& data, const QString& displayName,
+                                           const AnchorImportOptions& options)
+{
+    return importImpl(data, displayName, displayName, options);
+}
+
+}  // namespace sp
