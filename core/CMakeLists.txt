@@ -59,6 +59,17 @@ qt_add_resources(sp_mission demo_resources
         ${PROJECT_SOURCE_DIR}/resources/demo/pingtung-demo-settings.json
 )
 
+# --- vehicle: planar 4WS dynamics, brush tyre, actuators (READING-NOTES §4) --------------------
+add_library(sp_vehicle STATIC
+    vehicle/vehicle_params.h vehicle/vehicle_params.cpp
+    vehicle/tyre_model.h vehicle/tyre_model.cpp
+    vehicle/vehicle_model.h vehicle/vehicle_model.cpp
+)
+target_include_directories(sp_vehicle PUBLIC ${STRIPPILOT_CORE_INCLUDE})
+target_link_libraries(sp_vehicle
+    PUBLIC Qt6::Core Eigen3::Eigen
+    PRIVATE StripPilot::warnings)
+
 add_library(strippilot_core INTERFACE)
-target_link_libraries(strippilot_core INTERFACE sp_geo sp_field sp_plan sp_mission)
+target_link_libraries(strippilot_core INTERFACE sp_geo sp_field sp_plan sp_mission sp_vehicle)
 add_library(StripPilot::core ALIAS strippilot_core)

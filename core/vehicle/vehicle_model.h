@@ -25,7 +25,7 @@ struct ActuatorCommand {
 
 /// Forces and slip angles at the end of a step, for logging. Body frame, N and rad.
 struct PlantOutputs {
-    double Fyf = 0.0;     ///< lateral force of the front axle, N (0 in the kinematic range)
+    double Fyf = 0.0;     ///< lateral force of the front axle, N, times dynamicWeight (0 in the kinematic range)
     double Fyr = 0.0;     ///< lateral force of the rear axle, N
     double Fx = 0.0;      ///< total longitudinal force Fxf + Fxr = m a_x (limited), N
     double alphaF = 0.0;  ///< front slip angle, rad (0 in the kinematic range)
