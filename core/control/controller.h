@@ -37,8 +37,8 @@ public:
     virtual ~Controller();
     /// Forgets all internal state (previous command, closest-point index); the next update starts afresh.
     virtual void reset();
-    /// Computes the actuator command. Never allocates, never throws; non-finite inputs give a
-    /// finite command (straight wheels, braking) with saturated = true.
+    /// Computes the actuator command. Never allocates, never throws; a non-finite input gives a
+    /// finite command (the previous steering command, a_x = 0) with saturated = true.
     virtual ControlOutput update(const ControlInput& in) = 0;
 };
 
@@ -71,10 +71,9 @@ struct ControllerParams {
     double lookAheadMinM = 0.8;     ///< m
     double lookAheadTimeS = 1.5;    ///< s
 
-    // Stanley: delta = psi_e + atan(k_s e_fa / (v + v_soft)) + curvature feed-forward.
-    double stanleyGain = 1.5;         ///< 1/s
-    double stanleySofteningMps = 0.3; ///< m/s, keeps the law finite at rest
-    double stanleyCurvatureFeedForward = 1.0;  ///< 0..1, weight of atan(L kappa / 2)
+    // Stanley at the front axle: delta_f = psi_e - atan(k e_fa / (v + v_soft)), delta_r = -delta_f.
+    double stanleyGain = 1.5;          ///< k, 1/s
+    double stanleySofteningMps = 0.3;  ///< v_soft, m/s, keeps the law finite at rest
 
     // Speed loop of pure pursuit and Stanley, on the time-parameterized reference.
     double alongTrackGain = 0.5;  ///< 1/s: v_cmd = v_ref + gain (s_ref - s)
@@ -83,9 +82,9 @@ struct ControllerParams {
     friend bool operator==(const ControllerParams&, const ControllerParams&) = default;
 };
 
-/// Checks that every gain is finite and in range (C1, h, k, phi, periods, look-ahead > 0;
-/// rhoBar >= 0; 0 <= low-speed start < end; 0 <= curvature feed-forward <= 1). The error names
-/// the parameter ("C1", "phi", ...) in Error::field and in its sentence.
+/// Checks that every gain is finite and in range (C1, h, k, phi, period, look-ahead, Stanley and
+/// speed-loop gains > 0; rhoBar, lookAheadTimeS >= 0; 0 <= low-speed start < end). The error
+/// names the parameter ("C1", "phi", ...) in Error::field and in its sentence.
 [[nodiscard]] Expected<void> validate(const ControllerParams& p);
 
 /// "bsmc", "feedforward", "pure-pursuit", "stanley".
