@@ -104,11 +104,12 @@ int runSpline(const QStringList& args)
         if (!parsed)
             return reportError(parsed.error());
         if (parsed->size() != segmentCount)
-            return reportError(Error{Error::Kind::Invalid,
-                                     QStringLiteral("--times gives %1 segment times, but %2 points make %3 segments")
-                                         .arg(parsed->size())
-                                         .arg(points->size())
-                                         .arg(segmentCount)});
+            return reportError(fail(Error::Kind::Invalid,
+                                    QStringLiteral("--times gives %1 segment times, but %2 points make %3 segments")
+                                        .arg(parsed->size())
+                                        .arg(points->size())
+                                        .arg(segmentCount))
+                                   .error());
         times = std::move(*parsed);
     } else {
         auto T = parseNumber(QStringLiteral("segment-time"), parser.value(QStringLiteral("segment-time")), QStringLiteral("seconds"));

@@ -39,6 +39,8 @@ struct Timing {
     std::optional<double> segmentTimeS;  ///< if set, T_i = segmentTimeS for every segment
     double rowSpeedMps = 0.5;            ///< used when segmentTimeS is not set
     double turnSpeedMps = 0.3;           ///< used when segmentTimeS is not set
+
+    friend bool operator==(const Timing&, const Timing&) = default;
 };
 
 /// A planned path: knots with provenance, the role of each segment, segment times and the spline.

@@ -16,7 +16,7 @@ namespace {
 
 const QString kDataDir = QStringLiteral(STRIPPILOT_TEST_DATA_DIR "/cli");
 
-struct Run {
+struct CliRun {
     int exitCode = -1;
     QByteArray out;
     QByteArray err;
@@ -30,12 +30,12 @@ struct Run {
     }
 };
 
-Run cli(const QStringList& args)
+CliRun cli(const QStringList& args)
 {
     QProcess p;
     p.start(QStringLiteral(STRIPPILOT_CLI), args);
     EXPECT_TRUE(p.waitForFinished(60000)) << "strippilot-cli did not finish";
-    Run r;
+    CliRun r;
     r.exitCode = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1;
     r.out = p.readAllStandardOutput();
     r.err = p.readAllStandardError();
@@ -55,22 +55,22 @@ void expectXY(const QJsonValue& v, double x, double y, double tol)
 TEST(Cli, EveryCommandHasHelp)
 {
     for (const char* command : {"import", "uturn", "spline", "plan"}) {
-        const Run r = cli({QLatin1String(command), QStringLiteral("--help")});
+        const CliRun r = cli({QLatin1String(command), QStringLiteral("--help")});
         EXPECT_EQ(r.exitCode, 0) << command;
         EXPECT_TRUE(r.out.contains(QByteArray("Usage: strippilot-cli ") + command)) << r.out.toStdString();
         EXPECT_TRUE(r.out.contains("--json")) << command;
     }
-    const Run top = cli({QStringLiteral("--help")});
+    const CliRun top = cli({QStringLiteral("--help")});
     EXPECT_EQ(top.exitCode, 0);
     EXPECT_TRUE(top.out.contains("plan"));
 }
 
 TEST(Cli, UnknownCommandAndOptionAreUsageErrors)
 {
-    const Run r = cli({QStringLiteral("fly")});
+    const CliRun r = cli({QStringLiteral("fly")});
     EXPECT_EQ(r.exitCode, 2);
     EXPECT_TRUE(r.err.contains("unknown command 'fly'"));
-    const Run o = cli({QStringLiteral("uturn"), QStringLiteral("--bogus")});
+    const CliRun o = cli({QStringLiteral("uturn"), QStringLiteral("--bogus")});
     EXPECT_EQ(o.exitCode, 2);
     EXPECT_TRUE(o.err.contains("bogus"));
 }
@@ -78,7 +78,7 @@ TEST(Cli, UnknownCommandAndOptionAreUsageErrors)
 // READING-NOTES §2: Table III with Table II values, relative to p3.
 TEST(Cli, UTurnGoldenTableIII)
 {
-    const Run r = cli({QStringLiteral("uturn"), QStringLiteral("--p3"), QStringLiteral("0,0"), QStringLiteral("--p7"),
+    const CliRun r = cli({QStringLiteral("uturn"), QStringLiteral("--p3"), QStringLiteral("0,0"), QStringLiteral("--p7"),
                        QStringLiteral("3.597,0"), QStringLiteral("--wf"), QStringLiteral("0.8"), QStringLiteral("--wp"),
                        QStringLiteral("2.797"), QStringLiteral("--rm"), QStringLiteral("2.5"), QStringLiteral("--json")});
     ASSERT_EQ(r.exitCode, 0) << r.err.toStdString();
@@ -92,7 +92,7 @@ TEST(Cli, UTurnGoldenTableIII)
 TEST(Cli, UTurnRotatedFrameAndOffset)
 {
     // Rows along +x (heading 0), next row to the right (-y): the golden turn rotated by -90 deg.
-    const Run r = cli({QStringLiteral("uturn"), QStringLiteral("--p3"), QStringLiteral("10,20"), QStringLiteral("--p7"),
+    const CliRun r = cli({QStringLiteral("uturn"), QStringLiteral("--p3"), QStringLiteral("10,20"), QStringLiteral("--p7"),
                        QStringLiteral("10,16.403"), QStringLiteral("--row-heading"), QStringLiteral("0"),
                        QStringLiteral("--json")});
     ASSERT_EQ(r.exitCode, 0) << r.err.toStdString();
@@ -103,7 +103,7 @@ TEST(Cli, UTurnRotatedFrameAndOffset)
 
 TEST(Cli, UTurnWithoutSolutionSaysWhy)
 {
-    const Run r = cli({QStringLiteral("uturn"), QStringLiteral("--p3"), QStringLiteral("0,0"), QStringLiteral("--p7"),
+    const CliRun r = cli({QStringLiteral("uturn"), QStringLiteral("--p3"), QStringLiteral("0,0"), QStringLiteral("--p7"),
                        QStringLiteral("6,0"), QStringLiteral("--wp"), QStringLiteral("5.2"), QStringLiteral("--json")});
     EXPECT_EQ(r.exitCode, 1);
     EXPECT_TRUE(r.out.isEmpty());
@@ -112,7 +112,7 @@ TEST(Cli, UTurnWithoutSolutionSaysWhy)
 
 TEST(Cli, UTurnBadNumberNamesTheOption)
 {
-    const Run r = cli({QStringLiteral("uturn"), QStringLiteral("--p3"), QStringLiteral("0,zero"), QStringLiteral("--p7"),
+    const CliRun r = cli({QStringLiteral("uturn"), QStringLiteral("--p3"), QStringLiteral("0,zero"), QStringLiteral("--p7"),
                        QStringLiteral("3.597,0")});
     EXPECT_EQ(r.exitCode, 1);
     EXPECT_TRUE(r.err.contains("--p3")) << r.err.toStdString();
@@ -122,7 +122,7 @@ TEST(Cli, UTurnBadNumberNamesTheOption)
 // READING-NOTES §1: Tables IV/V from the nine points with T_i = 1 and zero end velocities.
 TEST(Cli, SplineGoldenTablesIVandV)
 {
-    const Run r = cli({QStringLiteral("spline"), QStringLiteral("--points"), data("paper-nine-points.csv"),
+    const CliRun r = cli({QStringLiteral("spline"), QStringLiteral("--points"), data("paper-nine-points.csv"),
                        QStringLiteral("--segment-time"), QStringLiteral("1"), QStringLiteral("--json")});
     ASSERT_EQ(r.exitCode, 0) << r.err.toStdString();
     const QJsonArray segments = r.json()[QStringLiteral("segments")].toArray();
@@ -150,7 +150,7 @@ TEST(Cli, SplineGoldenTablesIVandV)
 
 TEST(Cli, SplineTimesMustMatchSegments)
 {
-    const Run r = cli({QStringLiteral("spline"), QStringLiteral("--points"), data("paper-nine-points.csv"),
+    const CliRun r = cli({QStringLiteral("spline"), QStringLiteral("--points"), data("paper-nine-points.csv"),
                        QStringLiteral("--times"), QStringLiteral("1,1,1"), QStringLiteral("--json")});
     EXPECT_EQ(r.exitCode, 1);
     EXPECT_TRUE(r.err.contains("8 segments")) << r.err.toStdString();
@@ -158,7 +158,7 @@ TEST(Cli, SplineTimesMustMatchSegments)
 
 TEST(Cli, SplineBadPointNamesLine)
 {
-    const Run r = cli({QStringLiteral("spline"), QStringLiteral("--points"), data("bad-points.csv"),
+    const CliRun r = cli({QStringLiteral("spline"), QStringLiteral("--points"), data("bad-points.csv"),
                        QStringLiteral("--segment-time"), QStringLiteral("1")});
     EXPECT_EQ(r.exitCode, 1);
     EXPECT_TRUE(r.err.contains("bad-points.csv:3")) << r.err.toStdString();
@@ -167,7 +167,7 @@ TEST(Cli, SplineBadPointNamesLine)
 
 TEST(Cli, ImportProjectsDemoAnchorsToTwd97)
 {
-    const Run r = cli({QStringLiteral("import"), data("demo-anchors.csv"), QStringLiteral("--json")});
+    const CliRun r = cli({QStringLiteral("import"), data("demo-anchors.csv"), QStringLiteral("--json")});
     ASSERT_EQ(r.exitCode, 0) << r.err.toStdString();
     const QJsonObject j = r.json();
     EXPECT_EQ(j[QStringLiteral("crs")].toString(), QStringLiteral("EPSG:3826"));
@@ -186,7 +186,7 @@ TEST(Cli, ImportProjectsDemoAnchorsToTwd97)
 
 TEST(Cli, ImportWithStatedUtmCrs)
 {
-    const Run r = cli({QStringLiteral("import"), data("demo-anchors.csv"), QStringLiteral("--crs"),
+    const CliRun r = cli({QStringLiteral("import"), data("demo-anchors.csv"), QStringLiteral("--crs"),
                        QStringLiteral("EPSG:32651"), QStringLiteral("--json")});
     ASSERT_EQ(r.exitCode, 0) << r.err.toStdString();
     EXPECT_EQ(r.json()[QStringLiteral("crs")].toString(), QStringLiteral("EPSG:32651"));
@@ -194,7 +194,7 @@ TEST(Cli, ImportWithStatedUtmCrs)
 
 TEST(Cli, ImportBadLatitudeNamesFileAndLine)
 {
-    const Run r = cli({QStringLiteral("import"), data("bad-latitude.csv"), QStringLiteral("--json")});
+    const CliRun r = cli({QStringLiteral("import"), data("bad-latitude.csv"), QStringLiteral("--json")});
     EXPECT_EQ(r.exitCode, 1);
     EXPECT_TRUE(r.out.isEmpty());
     EXPECT_TRUE(r.err.contains("bad-latitude.csv:3")) << r.err.toStdString();
@@ -203,7 +203,7 @@ TEST(Cli, ImportBadLatitudeNamesFileAndLine)
 
 TEST(Cli, ImportMissingFile)
 {
-    const Run r = cli({QStringLiteral("import"), data("no-such-file.csv")});
+    const CliRun r = cli({QStringLiteral("import"), data("no-such-file.csv")});
     EXPECT_EQ(r.exitCode, 1);
     EXPECT_TRUE(r.err.contains("no-such-file.csv")) << r.err.toStdString();
 }
@@ -213,7 +213,7 @@ TEST(Cli, PlanDemoWritesMissionAndReport)
     QTemporaryDir dir;
     ASSERT_TRUE(dir.isValid());
     const QString out = dir.filePath(QStringLiteral("demo.json"));
-    const Run r = cli({QStringLiteral("plan"), QStringLiteral("--demo"), QStringLiteral("--out"), out, QStringLiteral("--json")});
+    const CliRun r = cli({QStringLiteral("plan"), QStringLiteral("--demo"), QStringLiteral("--out"), out, QStringLiteral("--json")});
     ASSERT_EQ(r.exitCode, 0) << r.err.toStdString();
     const QJsonObject j = r.json();
     for (const char* key : {"row_deviation_max_m", "min_radius_m", "min_radius_t_s", "vehicle_min_radius_m",
@@ -245,7 +245,7 @@ TEST(Cli, PlanHumanReportSaysWhereTheMissionIs)
 {
     QTemporaryDir dir;
     const QString out = dir.filePath(QStringLiteral("m.json"));
-    const Run r = cli({QStringLiteral("plan"), QStringLiteral("--demo"), QStringLiteral("--out"), out});
+    const CliRun r = cli({QStringLiteral("plan"), QStringLiteral("--demo"), QStringLiteral("--out"), out});
     ASSERT_EQ(r.exitCode, 0) << r.err.toStdString();
     EXPECT_TRUE(r.out.contains("Minimum radius of curvature"));
     EXPECT_TRUE(r.out.contains(out.toUtf8())) << r.out.toStdString();
@@ -255,7 +255,7 @@ TEST(Cli, PlanFromAnchorFileWithSpeeds)
 {
     QTemporaryDir dir;
     const QString out = dir.filePath(QStringLiteral("m.json"));
-    const Run r = cli({QStringLiteral("plan"), QStringLiteral("--anchors"), data("demo-anchors.csv"), QStringLiteral("--row-speed"),
+    const CliRun r = cli({QStringLiteral("plan"), QStringLiteral("--anchors"), data("demo-anchors.csv"), QStringLiteral("--row-speed"),
                        QStringLiteral("0.5"), QStringLiteral("--turn-speed"), QStringLiteral("0.3"), QStringLiteral("--out"), out,
                        QStringLiteral("--json")});
     ASSERT_EQ(r.exitCode, 0) << r.err.toStdString();
@@ -272,7 +272,7 @@ TEST(Cli, PlanImpossibleTurnFailsWithoutWritingAMission)
 {
     QTemporaryDir dir;
     const QString out = dir.filePath(QStringLiteral("m.json"));
-    const Run r = cli({QStringLiteral("plan"), QStringLiteral("--demo"), QStringLiteral("--rm"), QStringLiteral("1.0"),
+    const CliRun r = cli({QStringLiteral("plan"), QStringLiteral("--demo"), QStringLiteral("--rm"), QStringLiteral("1.0"),
                        QStringLiteral("--out"), out});
     EXPECT_EQ(r.exitCode, 1);
     EXPECT_TRUE(r.err.contains("r_m")) << r.err.toStdString();
@@ -294,7 +294,7 @@ TEST(Cli, PlanStrictFailsOnCheckErrors)
     QTemporaryDir dir;
     const QString out = dir.filePath(QStringLiteral("m.json"));
     // A 17.7 deg steering limit makes the demo turn infeasible (READING-NOTES §3).
-    const Run r = cli({QStringLiteral("plan"), QStringLiteral("--demo"), QStringLiteral("--steer-limit"), QStringLiteral("17.7"),
+    const CliRun r = cli({QStringLiteral("plan"), QStringLiteral("--demo"), QStringLiteral("--steer-limit"), QStringLiteral("17.7"),
                        QStringLiteral("--out"), out, QStringLiteral("--json"), QStringLiteral("--strict")});
     EXPECT_EQ(r.exitCode, 3) << r.err.toStdString();
     EXPECT_FALSE(r.json()[QStringLiteral("errors")].toArray().isEmpty());
