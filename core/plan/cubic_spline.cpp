@@ -62,11 +62,14 @@ Expected<CubicSpline> CubicSpline::fitClamped(std::span<const Eigen::Vector2d> k
     // scratch space: the forward sweep leaves the Thomas d'_k in b and c'_k in c.x of segment
     // k + 1, and the backward sweep reads them and writes the final coefficients over them in
     // the same visit. At 10^6 knots the fit is memory-bound, so passes are what costs.
-    s.segments_.resize(n);
-    s.knotTimes_.resize(n + 1);
+    // reserve + emplace rather than resize: resize would first write every element, one more
+    // pass over ~80 bytes per segment.
     std::vector<SplineSegment>& seg = s.segments_;
     std::vector<double>& knotTimes = s.knotTimes_;
-    knotTimes[0] = 0.0;
+    seg.reserve(n);
+    knotTimes.reserve(n + 1);
+    seg.emplace_back();  // segment 0 needs no scratch: v_0 is given
+    knotTimes.push_back(0.0);
 
     // Forward sweep. eqs. (9)-(10), READING-NOTES §1: A v = c for the interior velocities
     // v_1..v_{n-1}; row k (unknown v_{k+1}) is
@@ -81,7 +84,7 @@ Expected<CubicSpline> CubicSpline::fitClamped(std::span<const Eigen::Vector2d> k
     for (std::size_t k = 0; k + 1 < n; ++k) {
         const double Tk = times[k];
         const double Tk1 = times[k + 1];
-        knotTimes[k + 1] = knotTimes[k] + Tk;
+        knotTimes.push_back(knotTimes.back() + Tk);
         Eigen::Vector2d rhs =
             (3.0 / (Tk * Tk1)) * (Tk * Tk * (knots[k + 2] - knots[k + 1]) + Tk1 * Tk1 * (knots[k + 1] - knots[k]));
         double sub = Tk1;
@@ -98,11 +101,12 @@ Expected<CubicSpline> CubicSpline::fitClamped(std::span<const Eigen::Vector2d> k
         const double invPivot = 1.0 / (diag - sub * cPrime);
         cPrime = sup * invPivot;
         dPrime = (rhs - sub * dPrime) * invPivot;
-        seg[k + 1].x[1] = dPrime.x();
-        seg[k + 1].y[1] = dPrime.y();
-        seg[k + 1].x[2] = cPrime;
+        SplineSegment& scratch = seg.emplace_back();  // segment k + 1
+        scratch.x[1] = dPrime.x();
+        scratch.y[1] = dPrime.y();
+        scratch.x[2] = cPrime;
     }
-    knotTimes[n] = knotTimes[n - 1] + times[n - 1];
+    knotTimes.push_back(knotTimes.back() + times[n - 1]);
 
     // Backward sweep: back substitution v_i = d'_{i-1} - c'_{i-1} v_{i+1} (c'_{n-2} = 0, so
     // v_{n-1} = d'_{n-2}), and with v_i and v_{i+1} known, eqs. (7)-(8) for segment i: with
