@@ -70,6 +70,21 @@ target_link_libraries(sp_vehicle
     PUBLIC Qt6::Core Eigen3::Eigen
     PRIVATE StripPilot::warnings)
 
+# --- control: BSMC, feed-forward, pure pursuit, Stanley behind one interface (READING-NOTES §5) ---
+add_library(sp_control STATIC
+    control/reference.h control/reference.cpp
+    control/controller.h control/controller.cpp
+    control/force_inversion.h control/force_inversion.cpp
+    control/bsmc_controller.h control/bsmc_controller.cpp
+    control/path_projection.h control/path_projection.cpp
+    control/pure_pursuit_controller.h control/pure_pursuit_controller.cpp
+    control/stanley_controller.h control/stanley_controller.cpp
+)
+target_include_directories(sp_control PUBLIC ${STRIPPILOT_CORE_INCLUDE})
+target_link_libraries(sp_control
+    PUBLIC sp_vehicle sp_plan Qt6::Core Eigen3::Eigen
+    PRIVATE StripPilot::warnings)
+
 add_library(strippilot_core INTERFACE)
-target_link_libraries(strippilot_core INTERFACE sp_geo sp_field sp_plan sp_mission sp_vehicle)
+target_link_libraries(strippilot_core INTERFACE sp_geo sp_field sp_plan sp_mission sp_vehicle sp_control)
 add_library(StripPilot::core ALIAS strippilot_core)

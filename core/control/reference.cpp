@@ -1,0 +1,45 @@
+#include "control/reference.h"
+
+#include <cmath>
+#include <numbers>
+
+namespace sp {
+
+double wrapAngle(double a)
+{
+    if (!std::isfinite(a))
+        return a;
+    a = std::remainder(a, 2.0 * std::numbers::pi);  // [-pi, pi]
+    return a <= -std::numbers::pi ? a + 2.0 * std::numbers::pi : a;
+}
+
+Reference referenceAt(const CubicSpline& spline, double t)
+{
+    Reference ref;
+    const SplineSample s = spline.sample(t);
+    ref.p << s.position, s.heading;
+    ref.dp << s.velocity, 0.0;
+    ref.ddp << s.acceleration, 0.0;
+    ref.speed = s.speed;
+    // READING-NOTES §5: at rest the heading is the limiting direction (from the spline) and the
+    // heading rates are set to zero; the analytic limit of psi' at a clamped end is finite but
+    // the robot cannot yaw without moving anyway.
+    constexpr double kRestSpeed = 1e-9;  // m/s
+    if (s.speed <= kRestSpeed)
+        return ref;
+
+    const Eigen::Vector2d& v = s.velocity;
+    const Eigen::Vector2d& a = s.acceleration;
+    const Eigen::Vector2d& j = s.jerk;
+    // psi = atan2(y', x'):  psi' = (x' y'' - y' x'') / |v|^2 = N / D,
+    // psi'' = (N' D - N D') / D^2 with N' = x' y''' - y' x''' (the x'' y'' terms cancel), D' = 2 v.a.
+    const double N = v.x() * a.y() - v.y() * a.x();
+    const double D = v.squaredNorm();
+    const double dN = v.x() * j.y() - v.y() * j.x();
+    const double dD = 2.0 * v.dot(a);
+    ref.dp.z() = N / D;
+    ref.ddp.z() = (dN * D - N * dD) / (D * D);
+    return ref;
+}
+
+}  // namespace sp
