@@ -22,6 +22,15 @@ constexpr double kRoundingFactor = 64.0 * std::numeric_limits<double>::epsilon()
 Expected<CubicSpline> CubicSpline::fitClamped(std::span<const Eigen::Vector2d> knots, std::span<const double> times,
                                               const Eigen::Vector2d& v0, const Eigen::Vector2d& vN)
 {
+    CubicSpline s;
+    if (auto ok = s.refitClamped(knots, times, v0, vN); !ok)
+        return std::unexpected(ok.error());
+    return s;
+}
+
+Expected<void> CubicSpline::refitClamped(std::span<const Eigen::Vector2d> knots, std::span<const double> times,
+                                         const Eigen::Vector2d& v0, const Eigen::Vector2d& vN)
+{
     if (knots.size() < 2)
         return fail(Error::Kind::Invalid,
                     QStringLiteral("A spline needs at least 2 knots, but %1 were given.").arg(knots.size()));
@@ -57,15 +66,18 @@ Expected<CubicSpline> CubicSpline::fitClamped(std::span<const Eigen::Vector2d> k
                     {}, -1, QStringLiteral("knot %1").arg(knots.size() - 1));
 
     const std::size_t n = times.size();  // segments; knots p_0..p_n, velocities v_0..v_n
-    CubicSpline s;
     // Two allocations and two passes for the whole fit. The segments double as the solver's
     // scratch space: the forward sweep leaves the Thomas d'_k in b and c'_k in c.x of segment
     // k + 1, and the backward sweep reads them and writes the final coefficients over them in
     // the same visit. At 10^6 knots the fit is memory-bound, so passes are what costs.
     // reserve + emplace rather than resize: resize would first write every element, one more
     // pass over ~80 bytes per segment.
-    std::vector<SplineSegment>& seg = s.segments_;
-    std::vector<double>& knotTimes = s.knotTimes_;
+    // The inputs are valid, so from here on the fit cannot fail: overwriting this spline is safe.
+    // clear() keeps the capacity, so a refit of a spline of similar size allocates nothing.
+    std::vector<SplineSegment>& seg = segments_;
+    std::vector<double>& knotTimes = knotTimes_;
+    seg.clear();
+    knotTimes.clear();
     seg.reserve(n);
     knotTimes.reserve(n + 1);
     seg.emplace_back();  // segment 0 needs no scratch: v_0 is given
@@ -126,7 +138,7 @@ Expected<CubicSpline> CubicSpline::fitClamped(std::span<const Eigen::Vector2d> k
         g.y = Eigen::Vector4d(knots[i].y(), vi.y(), c.y(), d.y());
         vNext = vi;
     }
-    return s;
+    return {};
 }
 
 Expected<CubicSpline> CubicSpline::fromSegments(std::vector<SplineSegment> segments)

@@ -44,6 +44,12 @@ public:
     static Expected<CubicSpline> fitClamped(std::span<const Eigen::Vector2d> knots, std::span<const double> times,
                                             const Eigen::Vector2d& v0, const Eigen::Vector2d& vN);
 
+    /// As fitClamped, but into this spline, reusing its storage: re-planning after an edit, or
+    /// fitting many splines of similar size, then allocates nothing. All inputs are checked before
+    /// anything changes; on error the spline is left as it was.
+    [[nodiscard]] Expected<void> refitClamped(std::span<const Eigen::Vector2d> knots, std::span<const double> times,
+                                              const Eigen::Vector2d& v0, const Eigen::Vector2d& vN);
+
     /// Builds a spline directly from segments (e.g. read back from a mission file). Fails if there
     /// are no segments, or if any T is not finite and positive or any coefficient is not finite
     /// (naming the segment). Continuity between the segments is the caller's business.

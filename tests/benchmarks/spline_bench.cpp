@@ -4,14 +4,14 @@
 // A fit through 10^6 knots writes ~88 MB (80 B per segment plus the knot times). Two variants:
 //  - BM_FitClamped: every fit gets fresh memory from the OS (glibc maps blocks this large with
 //    mmap and unmaps them on free), so it includes the kernel's first-touch page faults.
-//  - BM_FitClampedReusedMemory: glibc is told to keep freed memory, so a fit reuses pages that an
-//    earlier fit touched, as a long-running planner does; this is the cost of solve + coefficients.
+//  - BM_RefitClamped: CubicSpline::refitClamped into a spline that holds a fit of the same size,
+//    so no memory is new, as when the planner re-plans after an edit; this is the cost of the
+//    solve and the coefficients (the 50 ms target).
 //  BM_FirstTouchBaseline allocates and writes the same 88 MB and does nothing else: it is the
 //  page-fault floor of the first variant on this machine.
 #include "plan/cubic_spline.h"
 
 #include <benchmark/benchmark.h>
-#include <malloc.h>
 
 #include <cstring>
 #include <random>
@@ -59,17 +59,26 @@ void BM_FitClamped(benchmark::State& state)
 }
 BENCHMARK(BM_FitClamped)->RangeMultiplier(10)->Range(1000, 1000000)->Unit(benchmark::kMillisecond)->Complexity(benchmark::oN);
 
-void BM_FitClampedReusedMemory(benchmark::State& state)
+void BM_RefitClamped(benchmark::State& state)
 {
-    // Serve every block from the heap and never give it back, so that freed pages are reused.
-    mallopt(M_MMAP_MAX, 0);
-    mallopt(M_TRIM_THRESHOLD, 1 << 30);
-    runFit(state);
-    mallopt(M_MMAP_MAX, 65536);
-    mallopt(M_TRIM_THRESHOLD, 128 * 1024);
-    malloc_trim(0);
+    // The re-planning case: refit into a spline that already holds a fit of this size, so its
+    // storage is reused and the figure is the solve and the coefficients alone.
+    const Input in = makeInput(static_cast<std::size_t>(state.range(0)));
+    const Eigen::Vector2d zero = Eigen::Vector2d::Zero();
+    auto s = sp::CubicSpline::fitClamped(in.knots, in.times, zero, zero);
+    if (!s) {
+        state.SkipWithError("fitClamped failed");
+        return;
+    }
+    for (auto _ : state) {
+        auto ok = s->refitClamped(in.knots, in.times, zero, zero);
+        benchmark::DoNotOptimize(ok);
+        benchmark::ClobberMemory();
+    }
+    state.SetItemsProcessed(state.iterations() * state.range(0));
+    state.SetComplexityN(state.range(0));
 }
-BENCHMARK(BM_FitClampedReusedMemory)
+BENCHMARK(BM_RefitClamped)
     ->RangeMultiplier(10)
     ->Range(1000, 1000000)
     ->Unit(benchmark::kMillisecond)

@@ -489,3 +489,29 @@ TEST(CubicSplineErrors, fromSegmentsRejectsBadSegments)
     ASSERT_FALSE(e2);
     EXPECT_EQ(e2.error().feature, QStringLiteral("segment 2"));
 }
+
+TEST(CubicSplineProperty, refitEqualsAFreshFitAndKeepsTheSplineOnError)
+{
+    std::mt19937 rng(77u);
+    auto spline = CubicSpline::fitClamped(kPaperKnots, std::vector<double>(8, 1.0), Eigen::Vector2d::Zero(),
+                                          Eigen::Vector2d::Zero());
+    ASSERT_TRUE(spline);
+    for (int trial = 0; trial < 50; ++trial) {
+        const RandomSpline r = makeRandom(rng);
+        auto fresh = CubicSpline::fitClamped(r.knots, r.times, r.v0, r.vN);
+        ASSERT_TRUE(fresh);
+        ASSERT_TRUE(spline->refitClamped(r.knots, r.times, r.v0, r.vN));
+        ASSERT_EQ(spline->segmentCount(), fresh->segmentCount());
+        EXPECT_EQ(spline->knotTimes(), fresh->knotTimes());
+        for (std::size_t i = 0; i < fresh->segmentCount(); ++i) {
+            EXPECT_EQ(spline->segments()[i].x, fresh->segments()[i].x);
+            EXPECT_EQ(spline->segments()[i].y, fresh->segments()[i].y);
+        }
+        // A refit with bad input fails and leaves the last good fit in place.
+        std::vector<double> bad = r.times;
+        bad.back() = -1.0;
+        EXPECT_FALSE(spline->refitClamped(r.knots, bad, r.v0, r.vN));
+        EXPECT_EQ(spline->knotTimes(), fresh->knotTimes());
+    }
+}
+
