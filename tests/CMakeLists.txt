@@ -33,6 +33,10 @@ strippilot_add_test_binary(mission_tests
     SOURCES mission/mission_test.cpp mission/mission_file_test.cpp
     LIBS sp_mission)
 
+strippilot_add_test_binary(vehicle_tests
+    SOURCES vehicle/vehicle_params_test.cpp vehicle/tyre_model_test.cpp vehicle/vehicle_model_test.cpp
+    LIBS sp_vehicle)
+
 strippilot_add_test_binary(cli_tests
     SOURCES cli/cli_test.cpp
     LIBS Qt6::Core)
