@@ -85,6 +85,20 @@ target_link_libraries(sp_control
     PUBLIC sp_vehicle sp_plan Qt6::Core Eigen3::Eigen
     PRIVATE StripPilot::warnings)
 
+# --- sim: sensors, disturbances, pose estimator, closed-loop simulator, metrics (READING-NOTES §5-§6) ---
+add_library(sp_sim STATIC
+    sim/sim_config.h sim/sim_config.cpp
+    sim/pose_estimator.h
+    sim/closest_point.h
+    sim/sim_result.h
+    sim/simulator.h
+    sim/sim_metrics.h
+)
+target_include_directories(sp_sim PUBLIC ${STRIPPILOT_CORE_INCLUDE})
+target_link_libraries(sp_sim
+    PUBLIC sp_control sp_field sp_plan sp_vehicle Qt6::Core Eigen3::Eigen
+    PRIVATE StripPilot::warnings)
+
 add_library(strippilot_core INTERFACE)
-target_link_libraries(strippilot_core INTERFACE sp_geo sp_field sp_plan sp_mission sp_vehicle sp_control)
+target_link_libraries(strippilot_core INTERFACE sp_geo sp_field sp_plan sp_mission sp_vehicle sp_control sp_sim)
 add_library(StripPilot::core ALIAS strippilot_core)
