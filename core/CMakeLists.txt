@@ -88,11 +88,12 @@ target_link_libraries(sp_control
 # --- sim: sensors, disturbances, pose estimator, closed-loop simulator, metrics (READING-NOTES §5-§6) ---
 add_library(sp_sim STATIC
     sim/sim_config.h sim/sim_config.cpp
-    sim/pose_estimator.h
-    sim/closest_point.h
-    sim/sim_result.h
-    sim/simulator.h
-    sim/sim_metrics.h
+    sim/gaussian_noise.h
+    sim/pose_estimator.h sim/pose_estimator.cpp
+    sim/closest_point.h sim/closest_point.cpp
+    sim/sim_result.h sim/sim_result.cpp
+    sim/simulator.h sim/simulator.cpp
+    sim/sim_metrics.h sim/sim_metrics.cpp
 )
 target_include_directories(sp_sim PUBLIC ${STRIPPILOT_CORE_INCLUDE})
 target_link_libraries(sp_sim

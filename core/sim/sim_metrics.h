@@ -2,7 +2,6 @@
 
 #include "field/field_model.h"
 #include "field/field_params.h"
-#include "plan/path_planner.h"
 #include "sim/sim_result.h"
 
 #include <QJsonObject>
@@ -29,6 +28,12 @@ struct SimMetrics {
     double crossTrackRmsM = 0.0;
     double crossTrackMaxM = 0.0;   ///< max |.|
     double crossTrackP95M = 0.0;   ///< 95th percentile of |.| (linear interpolation between order statistics)
+    // The same split by where the closest point lies: on Row segments (over a bed) and on Turn
+    // segments (headland); NaN where the run has no sample of that kind.
+    double crossTrackRowRmsM = 0.0;
+    double crossTrackRowMaxM = 0.0;
+    double crossTrackTurnRmsM = 0.0;
+    double crossTrackTurnMaxM = 0.0;
     double alongTrackRmsM = 0.0;
     double alongTrackMaxM = 0.0;   ///< max |.|
     double headingRmsRad = 0.0;    ///< of SimSample::headingError
@@ -77,9 +82,11 @@ struct SimMetrics {
 };
 
 /// Computes the metrics of an annotated run (SimResult from simulate(), or a series passed through
-/// annotateSeries()) on the path and field it ran on. The series needs at least two samples at a
-/// constant period; otherwise the per-second and spectral values are 0.
-[[nodiscard]] SimMetrics computeMetrics(const SimResult& result, const PlannedPath& path, const FieldModel& field,
+/// annotateSeries()) on the field it ran on; the path enters through the annotation. The wheels
+/// sit result.config.vehicle.lf ahead of the pose and footprint.wheelbase - lf behind it. The
+/// series needs at least two samples at a constant period; otherwise the per-second and spectral
+/// values are 0.
+[[nodiscard]] SimMetrics computeMetrics(const SimResult& result, const FieldModel& field,
                                         const VehicleFootprint& footprint, const MetricsOptions& options = {});
 
 /// Total variation of x per second: sum |x_{k+1} - x_k| / ((n - 1) dt), in x's unit per second.

@@ -52,7 +52,8 @@ struct SimSample {
     /// Lane margins w_dl, w_dr (READING-NOTES §3, Fig. 8): the signed lateral offsets (m, positive
     /// to the left of the bed's start -> end) of the left and right wheel tracks from the worked
     /// bed's centre line. Each side's value is that of its front or rear wheel contact point,
-    /// whichever is nearer the centre line (the binding one). NaN where bed == -1.
+    /// whichever is nearer the centre line (the binding one), of those beside the bed (between its
+    /// ends). NaN where bed == -1 or neither wheel of the side is beside the bed.
     double laneLeft = 0.0;
     double laneRight = 0.0;
 };

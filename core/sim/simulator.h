@@ -42,9 +42,13 @@ namespace sp {
                                            ControllerKind kind, const ControllerParams& params);
 
 /// Fills the derived columns of a series (crossTrack, closestT, alongTrack, headingError, bed,
-/// laneLeft, laneRight) from t, ref and pose, as simulate() does. For tests and for series that
-/// come from elsewhere. The path's roles and segment rows must match its spline and the field.
+/// laneLeft, laneRight) from ref and pose, as simulate() does; for tests and for series that come
+/// from elsewhere. The wheels sit lfM (m) ahead of and footprint.wheelbase - lfM behind the
+/// centre of gravity (the pose), footprint.track / 2 to either side. The closest-point search runs
+/// through the samples in order, warm-started from the previous one. The path's roles and segment
+/// rows must match its spline and index the field's beds; samples whose closest segment does not
+/// are given bed = -1.
 void annotateSeries(std::span<SimSample> samples, const PlannedPath& path, const FieldModel& field,
-                    const VehicleFootprint& footprint);
+                    const VehicleFootprint& footprint, double lfM);
 
 }  // namespace sp

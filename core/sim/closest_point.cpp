@@ -1,0 +1,112 @@
+#include "sim/closest_point.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace sp {
+
+namespace {
+
+// First path-time step of the bracketing walk, s; it doubles at every step. One controller
+// period of path time is a typical move between consecutive queries.
+constexpr double kFirstStepS = 0.01;
+constexpr double kTimeToleranceS = 1e-10;
+constexpr int kMaxIterations = 100;
+
+struct Eval {
+    Eigen::Vector2d p, v, a;
+};
+
+Eval evaluate(const CubicSpline& s, double t)
+{
+    const std::size_t i = s.segmentAt(t);
+    const SplineSegment& g = s.segments()[i];
+    const double tau = std::clamp(t - s.knotTimes()[i], 0.0, g.T);
+    auto at = [&](const Eigen::Vector4d& c) {
+        return Eigen::Vector3d(c[0] + tau * (c[1] + tau * (c[2] + tau * c[3])),
+                               c[1] + tau * (2.0 * c[2] + 3.0 * tau * c[3]), 2.0 * c[2] + 6.0 * tau * c[3]);
+    };
+    const Eigen::Vector3d x = at(g.x), y = at(g.y);
+    return {{x[0], y[0]}, {x[1], y[1]}, {x[2], y[2]}};
+}
+
+// d/dt of half the squared distance, (p - q) . p'.
+double slope(const Eval& e, const Eigen::Vector2d& q) { return (e.p - q).dot(e.v); }
+
+}  // namespace
+
+ClosestPointSearch::ClosestPointSearch(const CubicSpline& spline) : spline_(spline) {}
+
+ClosestPoint ClosestPointSearch::project(const Eigen::Vector2d& q) { return project(q, tPrev_); }
+
+ClosestPoint ClosestPointSearch::project(const Eigen::Vector2d& q, double tGuess)
+{
+    if (spline_.segmentCount() == 0)
+        return {0.0, Eigen::Vector2d::Zero(), q.norm(), 0.0};
+    const double T = spline_.duration();
+    const double t0 = std::isfinite(tGuess) ? std::clamp(tGuess, 0.0, T) : 0.0;
+
+    // Which way is downhill? At a point of rest (the clamped ends) the slope is exactly 0 whatever
+    // q is, so look a small step to either side before deciding.
+    double g0 = slope(evaluate(spline_, t0), q);
+    int dir = g0 < 0.0 ? +1 : (g0 > 0.0 ? -1 : 0);
+    if (dir == 0) {
+        if (t0 < T && slope(evaluate(spline_, std::min(T, t0 + kFirstStepS)), q) < 0.0)
+            dir = +1;
+        else if (t0 > 0.0 && slope(evaluate(spline_, std::max(0.0, t0 - kFirstStepS)), q) > 0.0)
+            dir = -1;
+    }
+
+    double tStar = t0;
+    if (dir != 0) {
+        // Walk downhill with doubling steps until the slope changes sign (or the path ends).
+        double from = t0, h = kFirstStepS;
+        bool bracketed = false;
+        double lo = 0.0, hi = 0.0;
+        for (int n = 0; n < kMaxIterations; ++n) {
+            const double to = std::clamp(from + dir * h, 0.0, T);
+            const double g = slope(evaluate(spline_, to), q);
+            if ((dir > 0 && g >= 0.0) || (dir < 0 && g <= 0.0)) {
+                lo = dir > 0 ? from : to;
+                hi = dir > 0 ? to : from;
+                bracketed = true;
+                break;
+            }
+            if (to == 0.0 || to == T) {
+                tStar = to;
+                break;
+            }
+            from = to;
+            h *= 2.0;
+        }
+        if (bracketed) {
+            // Safeguarded Newton on the slope: slope(lo) < 0 <= slope(hi).
+            double t = 0.5 * (lo + hi);
+            for (int n = 0; n < kMaxIterations && hi - lo > kTimeToleranceS; ++n) {
+                const Eval e = evaluate(spline_, t);
+                const double g = slope(e, q);
+                if (g == 0.0)
+                    break;
+                (g < 0.0 ? lo : hi) = t;
+                const double dg = e.v.squaredNorm() + (e.p - q).dot(e.a);
+                double next = dg > 0.0 ? t - g / dg : lo - 1.0;
+                if (!(next > lo && next < hi))
+                    next = 0.5 * (lo + hi);
+                const double moved = std::abs(next - t);
+                t = next;
+                if (moved < kTimeToleranceS)
+                    break;
+            }
+            tStar = t;
+        }
+    }
+
+    tPrev_ = tStar;
+    const SplineSample s = spline_.sample(tStar);
+    const Eigen::Vector2d d = q - s.position;
+    const Eigen::Vector2d left(-std::sin(s.heading), std::cos(s.heading));
+    const double dist = d.norm();
+    return {tStar, s.position, left.dot(d) < 0.0 ? -dist : dist, s.heading};
+}
+
+}  // namespace sp
