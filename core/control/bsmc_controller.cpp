@@ -13,19 +13,11 @@ bool finiteInput(const ControlInput& in)
            std::isfinite(in.deltaR);
 }
 
-Eigen::Matrix3d rotation(double psi)
-{
-    const double c = std::cos(psi), s = std::sin(psi);
-    Eigen::Matrix3d R;
-    R << c, -s, 0.0, s, c, 0.0, 0.0, 0.0, 1.0;
-    return R;
-}
-
 ControlOutput holdSteering(const SteeringRateLimiter& rate)
 {
     ControlOutput out;
-    out.cmd.deltaF = rate.lastFront();
-    out.cmd.deltaR = rate.lastRear();
+    out.cmd.deltaF = rate.lastFront(0.0);
+    out.cmd.deltaR = rate.lastRear(0.0);
     out.cmd.ax = 0.0;
     out.saturated = true;
     return out;
@@ -43,13 +35,20 @@ BsmcTerms bsmcLaw(const Reference& ref, const Eigen::Vector3d& pose, const Eigen
 
     const double psi = pose.z();
     const double c = std::cos(psi), s = std::sin(psi);
-    const Eigen::Matrix3d R = rotation(psi);
     const double vx = nu.x(), vy = nu.y(), r = nu.z();
+    // R(psi) = [[c, -s, 0], [s, c, 0], [0, 0, 1]], applied by hand: Eigen's 3x3 products cost more
+    // than the law itself.
+    const auto R = [c, s](const Eigen::Vector3d& v) {
+        return Eigen::Vector3d(c * v.x() - s * v.y(), s * v.x() + c * v.y(), v.z());
+    };
+    const auto Rt = [c, s](const Eigen::Vector3d& v) {
+        return Eigen::Vector3d(c * v.x() + s * v.y(), -s * v.x() + c * v.y(), v.z());
+    };
 
     BsmcTerms T;
     T.e1 = pose - ref.p;
     T.e1.z() = wrapAngle(T.e1.z());          // READING-NOTES §5
-    T.e1dot = R * nu - ref.dp;               // p' = R(psi) nu
+    T.e1dot = R(nu) - ref.dp;                // p' = R(psi) nu
     const Eigen::Vector3d e2 = T.e1dot + C1 * T.e1;  // eq. (21), alpha = C1 e1
     T.S = k * T.e1 + e2;                     // eq. (25)
 
@@ -62,10 +61,10 @@ BsmcTerms bsmcLaw(const Reference& ref, const Eigen::Vector3d& pose, const Eigen
         satS = (T.S / gains.phi).cwiseMax(-1.0).cwiseMin(1.0);  // boundary layer instead of sign(S)
 
     // eq. (28) corrected (READING-NOTES §5): S' = -h S - rho_bar sat(S / Phi).
-    const Eigen::Vector3d rhs = ref.ddp - dRnu - R * f - (k + C1) * T.e1dot - h * T.S - rho * satS;
-    T.bodyAccel = R.transpose() * rhs;
+    const Eigen::Vector3d rhs = ref.ddp - dRnu - R(f) - (k + C1) * T.e1dot - h * T.S - rho * satS;
+    T.bodyAccel = Rt(rhs);
     // On S = 0, e1' = -(k + C1) e1: the body velocity that realizes it, for the low-speed range.
-    T.nuKinematic = R.transpose() * (ref.dp - (k + C1) * T.e1);
+    T.nuKinematic = Rt(ref.dp - (k + C1) * T.e1);
     return T;
 }
 
@@ -86,7 +85,8 @@ ControlOutput BsmcController::update(const ControlInput& in)
         return holdSteering(rate_);
     const Reference ref = referenceAt(path_, in.t);
     const BsmcTerms T = bsmcLaw(ref, in.pose, in.nu, gains_);
-    ForceInversion::Result inv = inversion_.invert(T.bodyAccel, in.nu, T.nuKinematic);
+    ForceInversion::Result inv =
+        inversion_.invert(T.bodyAccel, in.nu, T.nuKinematic, rate_.lastFront(in.deltaF), rate_.lastRear(in.deltaR));
     const bool rateLimited = rate_.apply(inv.cmd, in.t, in.deltaF, in.deltaR);
 
     ControlOutput out;
@@ -115,9 +115,11 @@ ControlOutput FeedForwardController::update(const ControlInput& in)
     const Reference ref = referenceAt(path_, in.t);
     // The nominal state of the reference: body aligned with the velocity (psi_ref = atan2(y', x'),
     // so v_y = 0), v_x = |p_ref'|, r = psi_ref'.
-    const Eigen::Vector3d nuRef = rotation(ref.p.z()).transpose() * ref.dp;
+    const double c = std::cos(ref.p.z()), s = std::sin(ref.p.z());
+    const Eigen::Vector3d nuRef(c * ref.dp.x() + s * ref.dp.y(), -s * ref.dp.x() + c * ref.dp.y(), ref.dp.z());
     const BsmcTerms T = bsmcLaw(ref, ref.p, nuRef, gains_, false);
-    ForceInversion::Result inv = inversion_.invert(T.bodyAccel, nuRef, nuRef);
+    ForceInversion::Result inv =
+        inversion_.invert(T.bodyAccel, nuRef, nuRef, rate_.lastFront(in.deltaF), rate_.lastRear(in.deltaR));
     const bool rateLimited = rate_.apply(inv.cmd, in.t, in.deltaF, in.deltaR);
 
     ControlOutput out;

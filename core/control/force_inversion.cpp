@@ -8,6 +8,12 @@ namespace sp {
 
 namespace {
 
+// Standstill speed of the kinematic inversion, m/s. Its tan(delta) divides by the wanted forward
+// speed, floored here so that it stays bounded; and below it (measured and wanted speed alike)
+// steering cannot change anything, so the wheels fade to holding their angle instead of chasing
+// the pose noise at rest.
+constexpr double kStandstillMps = 0.02;
+
 ForceRange forceRange(const TyreModel& tyre, double geometry, double deltaMax)
 {
     // F is strictly decreasing in alpha and alpha = g - delta: the most positive force comes with the
@@ -66,7 +72,8 @@ double ForceInversion::dynamicWeight(double vx) const
 }
 
 ForceInversion::Result ForceInversion::invert(const Eigen::Vector3d& bodyAccel, const Eigen::Vector3d& nu,
-                                              const Eigen::Vector3d& nuKinematic) const
+                                              const Eigen::Vector3d& nuKinematic, double holdDeltaF,
+                                              double holdDeltaR) const
 {
     Result res;
     const double dMax = lim_.steerMaxRad;
@@ -100,7 +107,7 @@ ForceInversion::Result ForceInversion::invert(const Eigen::Vector3d& bodyAccel, 
         // wanted velocity, with v_x floored at the end of the low-speed range so that the ratio
         // stays bounded at rest. Both tangents are scaled together into the limit, which keeps the
         // position of the instantaneous centre's direction and the sign of the yaw rate.
-        const double vx = std::max(nuKinematic.x(), lowEnd_);
+        const double vx = std::max(nuKinematic.x(), kStandstillMps);
         double tF = (nuKinematic.y() + p_.lf * nuKinematic.z()) / vx;
         double tR = (nuKinematic.y() - p_.lr * nuKinematic.z()) / vx;
         const double tMax = std::tan(dMax);
@@ -110,8 +117,12 @@ ForceInversion::Result ForceInversion::invert(const Eigen::Vector3d& bodyAccel, 
             tR *= tMax / biggest;
             res.saturated = true;
         }
-        dF = w * dF + (1.0 - w) * std::atan(tF);
-        dR = w * dR + (1.0 - w) * std::atan(tR);
+        const double moving =
+            std::clamp(std::max(std::abs(nu.x()), std::abs(nuKinematic.x())) / kStandstillMps, 0.0, 1.0);
+        const double kinF = moving * std::atan(tF) + (1.0 - moving) * holdDeltaF;
+        const double kinR = moving * std::atan(tR) + (1.0 - moving) * holdDeltaR;
+        dF = w * dF + (1.0 - w) * std::clamp(kinF, -dMax, dMax);
+        dR = w * dR + (1.0 - w) * std::clamp(kinR, -dMax, dMax);
     }
     res.cmd.deltaF = dF;
     res.cmd.deltaR = dR;

@@ -51,9 +51,11 @@ public:
 
     /// bodyAccel = [a_x (m/s^2), a_y = (Fyf + Fyr)/m (m/s^2), r' (rad/s^2)] = B u, the demanded
     /// body-frame accelerations; nu = [v_x, v_y, r], the state the slip geometry is evaluated at;
-    /// nuKinematic = the body velocity wanted in the low-speed range. Never allocates.
+    /// nuKinematic = the body velocity wanted in the low-speed range; holdDeltaF/R (rad) = the angles
+    /// to hold at a standstill (the previous command), where steering cannot correct anything.
+    /// Never allocates.
     [[nodiscard]] Result invert(const Eigen::Vector3d& bodyAccel, const Eigen::Vector3d& nu,
-                                const Eigen::Vector3d& nuKinematic) const;
+                                const Eigen::Vector3d& nuKinematic, double holdDeltaF, double holdDeltaR) const;
 
     /// Weight of the force inversion at v_x (m/s): 0 below the low-speed start, 1 above its end.
     [[nodiscard]] double dynamicWeight(double vx) const;
@@ -74,9 +76,9 @@ public:
     /// Limits cmd.deltaF / cmd.deltaR against the previous command (the first time against the
     /// current angles). Returns true if it changed the command.
     bool apply(ActuatorCommand& cmd, double t, double currentDeltaF, double currentDeltaR);
-    /// The last command given (after limiting); the current angles before the first.
-    [[nodiscard]] double lastFront() const { return lastF_; }
-    [[nodiscard]] double lastRear() const { return lastR_; }
+    /// The last command given (after limiting); `fallback` before the first (or after reset()).
+    [[nodiscard]] double lastFront(double fallback) const { return valid_ ? lastF_ : fallback; }
+    [[nodiscard]] double lastRear(double fallback) const { return valid_ ? lastR_ : fallback; }
 
 private:
     double rateMax_, period_;

@@ -29,7 +29,7 @@ ControlOutput PurePursuitController::update(const ControlInput& in)
     ControlOutput out;
     if (!(std::isfinite(in.t) && in.pose.allFinite() && in.nu.allFinite() && std::isfinite(in.deltaF) &&
           std::isfinite(in.deltaR))) {
-        out.cmd = {rate_.lastFront(), rate_.lastRear(), 0.0};
+        out.cmd = {rate_.lastFront(0.0), rate_.lastRear(0.0), 0.0};
         out.saturated = true;
         return out;
     }

@@ -7,20 +7,31 @@ namespace sp {
 
 double wrapAngle(double a)
 {
+    constexpr double kPi = std::numbers::pi;
+    if (a > -kPi && a <= kPi)  // the usual case, a difference of two wrapped angles or near it
+        return a;
     if (!std::isfinite(a))
         return a;
-    a = std::remainder(a, 2.0 * std::numbers::pi);  // [-pi, pi]
-    return a <= -std::numbers::pi ? a + 2.0 * std::numbers::pi : a;
+    a = std::remainder(a, 2.0 * kPi);  // [-pi, pi]
+    return a <= -kPi ? a + 2.0 * kPi : a;
 }
 
 Reference referenceAt(const CubicSpline& spline, double t)
 {
     Reference ref;
     const SplineSample s = spline.sample(t);
-    ref.p << s.position, s.heading;
-    ref.dp << s.velocity, 0.0;
-    ref.ddp << s.acceleration, 0.0;
+    ref.p = {s.position.x(), s.position.y(), s.heading};
+    ref.dp = {s.velocity.x(), s.velocity.y(), 0.0};
+    ref.ddp = {s.acceleration.x(), s.acceleration.y(), 0.0};
     ref.speed = s.speed;
+    // Outside the path's time span the reference waits at its end point: at rest, whatever the
+    // spline's end velocity and acceleration (a clamped spline ends braking at a finite rate).
+    if (!(t >= 0.0 && t <= spline.duration())) {
+        ref.dp.setZero();
+        ref.ddp.setZero();
+        ref.speed = 0.0;
+        return ref;
+    }
     // READING-NOTES §5: at rest the heading is the limiting direction (from the spline) and the
     // heading rates are set to zero; the analytic limit of psi' at a clamped end is finite but
     // the robot cannot yaw without moving anyway.

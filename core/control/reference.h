@@ -15,7 +15,8 @@ struct Reference {
     double speed = 0.0;                             ///< |(X_ref', Y_ref')|, m/s
 };
 
-/// The reference at time t (s, clamped to [0, duration]) from the time-parameterized spline.
+/// The reference at time t (s) from the time-parameterized spline. Outside [0, duration] (and for
+/// a NaN t) it waits at the nearer end point with dp = ddp = 0, whatever the spline's end velocity.
 /// psi_ref = atan2(y', x'); psi_ref' = (x' y'' - y' x'') / |v|^2 and psi_ref'' its exact time
 /// derivative, both from the cubic's analytic derivatives. At rest (|v| < 1e-9 m/s or below the
 /// spline's rounding level, i.e. both ends of a clamped path) psi_ref is the limiting direction of

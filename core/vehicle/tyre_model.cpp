@@ -10,15 +10,6 @@ TyreModel::TyreModel(double cAlpha, double mu, double normalLoad)
 {
 }
 
-double TyreModel::force(double alpha) const
-{
-    const double a = std::abs(alpha);
-    if (cAlpha_ * a <= 0.5 * muN_)
-        return -cAlpha_ * alpha;  // eq. (16), linear range
-    // eq. (17) as corrected in READING-NOTES §4; a > mu N / (2 C) > 0 here, so no division by zero.
-    return -std::copysign(muN_ * (1.0 - muN_ / (4.0 * cAlpha_ * a)), alpha);
-}
-
 double TyreModel::slope(double alpha) const
 {
     const double a = std::abs(alpha);

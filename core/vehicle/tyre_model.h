@@ -29,7 +29,16 @@ public:
     TyreModel(double cAlpha, double mu, double normalLoad);
 
     /// Lateral force at slip angle alpha (rad), N; sign opposite to alpha. Never NaN for finite alpha.
-    [[nodiscard]] double force(double alpha) const;
+    /// Inline: the plant evaluates it eight times per RK4 step.
+    [[nodiscard]] double force(double alpha) const
+    {
+        const double a = alpha < 0.0 ? -alpha : alpha;
+        if (cAlpha_ * a <= 0.5 * muN_)
+            return -cAlpha_ * alpha;  // eq. (16), linear range
+        // eq. (17) as corrected in READING-NOTES §4; a > mu N / (2 C) > 0 here, no division by zero.
+        const double f = muN_ * (1.0 - muN_ / (4.0 * cAlpha_ * a));
+        return alpha > 0.0 ? -f : f;
+    }
     /// d F / d alpha (N/rad), always < 0: -C in the linear range.
     [[nodiscard]] double slope(double alpha) const;
     /// The slip angle (rad, >= 0) where the linear range ends, mu N / (2 C).

@@ -79,6 +79,7 @@ private:
     ActuatorLimits lim_;
     TyreModel tyreF_;
     TyreModel tyreR_;
+    double invMass_, invIz_, invBlendWidth_;  // divisions are the slowest arithmetic of the step
 };
 
 }  // namespace sp

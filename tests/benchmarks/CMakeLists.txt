@@ -12,3 +12,5 @@ endfunction()
 
 strippilot_add_benchmark(spline_bench SOURCES spline_bench.cpp LIBS sp_plan)
 strippilot_add_benchmark(geo_bench SOURCES geo_bench.cpp LIBS sp_geo)
+strippilot_add_benchmark(control_bench SOURCES control_bench.cpp LIBS sp_control)
+strippilot_add_benchmark(sim_bench SOURCES sim_bench.cpp LIBS sp_sim sp_mission)
