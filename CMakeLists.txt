@@ -14,7 +14,7 @@ option(STRIPPILOT_WERROR "Treat compiler warnings as errors (CI)" OFF)
 option(STRIPPILOT_BUILD_TESTS "Build the test suite" ON)
 option(STRIPPILOT_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 
-find_package(Qt6 6.4 REQUIRED COMPONENTS Core)
+find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets PrintSupport Test)
 qt_standard_project_setup()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -28,6 +28,7 @@ target_compile_options(strippilot_warnings INTERFACE -Wall -Wextra -Wpedantic
 add_library(StripPilot::warnings ALIAS strippilot_warnings)
 
 add_subdirectory(core)
+add_subdirectory(widgets)
 add_subdirectory(app)
 
 if(STRIPPILOT_BUILD_TESTS)

@@ -46,3 +46,9 @@ target_compile_definitions(cli_tests PRIVATE STRIPPILOT_CLI="$<TARGET_FILE:strip
 if(STRIPPILOT_BUILD_BENCHMARKS)
     add_subdirectory(benchmarks)
 endif()
+
+# Desktop widgets (document, map, docks) under the offscreen platform; its own main makes the
+# QApplication.
+strippilot_add_test_binary(desktop_tests
+    SOURCES desktop/desktop_test_main.cpp desktop/mission_document_test.cpp
+    LIBS sp_document Qt6::Widgets Qt6::Test)

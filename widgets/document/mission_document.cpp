@@ -1,0 +1,214 @@
+#include "mission_document.h"
+
+#include "geo/anchor_import.h"
+#include "geo/crs.h"
+#include "mission/demo.h"
+#include "mission/mission_file.h"
+
+#include <cmath>
+#include <vector>
+
+namespace sp {
+
+namespace {
+
+// The same choice buildMission makes for unset settings, made once here so that later edits
+// keep the frame: a map that shifted under the cursor while an anchor is dragged is unusable.
+Expected<MissionSettings> pinFrame(const AnchorSet& anchors, MissionSettings settings)
+{
+    if (settings.epsg && settings.origin)
+        return settings;
+    std::vector<Geodetic> geodetic;
+    geodetic.reserve(anchors.anchors.size());
+    for (const Anchor& a : anchors.anchors)
+        geodetic.push_back(a.position);
+    if (!settings.epsg) {
+        if (geodetic.empty())
+            return fail(Error::Kind::Invalid,
+                        QObject::tr("The mission has no anchors and no CRS, so there is no map frame to show it in."));
+        settings.epsg = defaultEpsgFor(geodetic);
+    }
+    auto crs = CrsTransformer::forEpsg(*settings.epsg);
+    if (!crs)
+        return std::unexpected(crs.error());
+    if (!settings.origin) {
+        std::vector<Projected> projected(geodetic.size());
+        if (auto ok = crs->forward(geodetic, projected); !ok)
+            return std::unexpected(ok.error());
+        double e = 0.0, n = 0.0;
+        for (const Projected& p : projected) {
+            e += p.easting;
+            n += p.northing;
+        }
+        const auto count = static_cast<double>(projected.size());
+        settings.origin = Projected{std::round(e / count), std::round(n / count)};
+    }
+    return settings;
+}
+
+}  // namespace
+
+MissionDocument::MissionDocument(QObject* parent)
+    : QObject(parent)
+{
+    connect(&undoStack_, &QUndoStack::cleanChanged, this, [this] { emit dirtyChanged(isDirty()); });
+}
+
+bool MissionDocument::isDirty() const
+{
+    return forcedDirty_ || !undoStack_.isClean();
+}
+
+Expected<void> MissionDocument::reset(AnchorSet anchors, MissionSettings settings, const QString& filePath)
+{
+    auto pinned = pinFrame(anchors, std::move(settings));
+    if (!pinned)
+        return std::unexpected(pinned.error());
+    const bool wasDirty = isDirty();
+    undoStack_.clear();
+    forcedDirty_ = false;
+    anchors_ = std::move(anchors);
+    settings_ = std::move(*pinned);
+    setFilePath(filePath);
+    replan();
+    if (wasDirty)
+        emit dirtyChanged(false);
+    return {};
+}
+
+Expected<void> MissionDocument::loadDemo()
+{
+    auto anchors = demoAnchors();
+    if (!anchors)
+        return std::unexpected(anchors.error());
+    auto settings = demoSettings();
+    if (!settings)
+        return std::unexpected(settings.error());
+    return reset(std::move(*anchors), std::move(*settings));
+}
+
+Expected<void> MissionDocument::open(const QString& path)
+{
+    auto loaded = loadMission(path);
+    if (!loaded)
+        return std::unexpected(loaded.error());
+    return reset(std::move(loaded->anchors), loaded->settings, path);
+}
+
+Expected<void> MissionDocument::save()
+{
+    if (filePath_.isEmpty())
+        return fail(Error::Kind::Io, tr("The mission has no file yet; choose one with Save As."));
+    if (!mission_)
+        return fail(Error::Kind::Invalid,
+                    tr("The mission cannot be saved while it cannot be planned: %1")
+                        .arg(planError_ ? planError_->toString() : QString()),
+                    filePath_);
+    if (auto ok = saveMission(*mission_, filePath_); !ok)
+        return ok;
+    undoStack_.setClean();
+    setForcedDirty(false);
+    return {};
+}
+
+Expected<void> MissionDocument::saveAs(const QString& path)
+{
+    const QString previous = filePath_;
+    filePath_ = path;
+    if (auto ok = save(); !ok) {
+        filePath_ = previous;
+        return ok;
+    }
+    filePath_ = previous;
+    setFilePath(path);
+    return {};
+}
+
+Expected<void> MissionDocument::importAnchors(const QString& path)
+{
+    auto imported = sp::importAnchors(path);
+    if (!imported)
+        return std::unexpected(imported.error());
+    MissionSettings settings = settings_;
+    settings.epsg.reset();
+    settings.origin.reset();
+    if (imported->sourceEpsg)
+        settings.epsg = imported->sourceEpsg;
+    if (auto ok = reset(std::move(*imported), settings); !ok)
+        return ok;
+    setForcedDirty(true);
+    return {};
+}
+
+Projected MissionDocument::localToProjected(const Eigen::Vector2d& local) const
+{
+    return LocalFrame{settings_.origin.value_or(Projected{})}.toProjected(local);
+}
+
+Expected<Geodetic> MissionDocument::localToGeodetic(const Eigen::Vector2d& local, double heightM) const
+{
+    if (!settings_.epsg)
+        return fail(Error::Kind::Crs, tr("The mission has no CRS yet."));
+    auto crs = CrsTransformer::forEpsg(*settings_.epsg);
+    if (!crs)
+        return std::unexpected(crs.error());
+    return crs->inverse(localToProjected(local), heightM);
+}
+
+Expected<Eigen::Vector2d> MissionDocument::geodeticToLocal(const Geodetic& g) const
+{
+    if (!settings_.epsg)
+        return fail(Error::Kind::Crs, tr("The mission has no CRS yet."));
+    auto crs = CrsTransformer::forEpsg(*settings_.epsg);
+    if (!crs)
+        return std::unexpected(crs.error());
+    auto p = crs->forward(g);
+    if (!p)
+        return std::unexpected(p.error());
+    return LocalFrame{settings_.origin.value_or(Projected{})}.toLocal(*p);
+}
+
+void MissionDocument::applyState(const AnchorSet& anchors, const MissionSettings& settings)
+{
+    anchors_ = anchors;
+    settings_ = settings;
+    replan();
+}
+
+void MissionDocument::replan()
+{
+    crsDisplayName_.clear();
+    if (settings_.epsg) {
+        if (auto crs = CrsTransformer::forEpsg(*settings_.epsg))
+            crsDisplayName_ = QStringLiteral("%1 (%2)").arg(crs->name(), crs->authorityCode());
+    }
+    auto built = buildMission(anchors_, settings_);
+    if (built) {
+        mission_ = std::move(*built);
+        planError_.reset();
+    } else {
+        mission_.reset();
+        planError_ = built.error();
+    }
+    emit changed();
+    if (mission_)
+        emit planned();
+}
+
+void MissionDocument::setFilePath(const QString& path)
+{
+    if (path == filePath_)
+        return;
+    filePath_ = path;
+    emit filePathChanged(path);
+}
+
+void MissionDocument::setForcedDirty(bool dirty)
+{
+    const bool before = isDirty();
+    forcedDirty_ = dirty;
+    if (before != isDirty())
+        emit dirtyChanged(isDirty());
+}
+
+}  // namespace sp
