@@ -37,6 +37,11 @@ strippilot_add_test_binary(vehicle_tests
     SOURCES vehicle/vehicle_params_test.cpp vehicle/tyre_model_test.cpp vehicle/vehicle_model_test.cpp
     LIBS sp_vehicle)
 
+strippilot_add_test_binary(control_tests
+    SOURCES control/reference_test.cpp control/controller_test.cpp control/bsmc_test.cpp
+        control/saturation_test.cpp control/geometric_controllers_test.cpp
+    LIBS sp_control)
+
 strippilot_add_test_binary(cli_tests
     SOURCES cli/cli_test.cpp
     LIBS Qt6::Core)

@@ -55,8 +55,12 @@ struct ControllerParams {
     double C1 = 2.0;        ///< 1/s: e2 = e1' + C1 e1, eq. (21)
     double h = 3.0;         ///< 1/s: reaching gain, S' = -h S - rho_bar sat(S/Phi)
     double k = 1.0;         ///< 1/s: S = k e1 + e2, eq. (25)
-    double rhoBar = 0.05;   ///< m/s^2 (rad/s^2 for heading): switching gain against bounded disturbances
-    double phi = 0.05;      ///< m/s (rad/s for heading): boundary layer of sat(S/Phi)
+    /// m/s^2 (rad/s^2 for heading): switching gain, above the disturbance acceleration it must
+    /// reject (a 2 % cross slope gives 0.196 m/s^2). docs/controllers.md.
+    double rhoBar = 0.2;
+    /// m/s (rad/s for heading): boundary layer of sat(S/Phi). Inside it |e1| settles below
+    /// Phi / (k + C1) = 1.3 cm (13 mrad) when rhoBar exceeds the disturbance.
+    double phi = 0.04;
 
     /// Below this |v_x| (m/s) the BSMC and feed-forward steer by the kinematic inversion, above
     /// lowSpeedEndMps by the tyre-force inversion, smoothly blended between (docs/controllers.md).

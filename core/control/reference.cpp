@@ -36,8 +36,11 @@ Reference referenceAt(const CubicSpline& spline, double t)
     // heading rates are set to zero; the analytic limit of psi' at a clamped end is finite but
     // the robot cannot yaw without moving anyway.
     constexpr double kRestSpeed = 1e-9;  // m/s
-    if (s.speed <= kRestSpeed)
+    if (s.speed <= kRestSpeed) {
+        ref.dp.setZero();  // a rounding-level velocity is rest
+        ref.speed = 0.0;
         return ref;
+    }
 
     const Eigen::Vector2d& v = s.velocity;
     const Eigen::Vector2d& a = s.acceleration;
