@@ -3,3 +3,5 @@
 
 # --- the desktop app's document, map canvas and docks ---------------------------------------------
 add_subdirectory(document)
+add_subdirectory(map)
+add_subdirectory(docks)

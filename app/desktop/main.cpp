@@ -1,0 +1,128 @@
+// strippilot: the desktop mission planner. With no file it opens the embedded demo field.
+//   strippilot [FILE]                       open a mission file or import an anchor file
+//   strippilot --screenshot FILE [--view plan|simulation] [--lang zh_TW]
+//                                           render the main window on the demo to a PNG and exit
+
+#include "main_window.h"
+#include "map_view.h"
+#include "mission_document.h"
+
+#include <QApplication>
+#include <QCommandLineParser>
+#include <QDir>
+#include <QLibraryInfo>
+#include <QLocale>
+#include <QStatusBar>
+#include <QTextStream>
+#include <QTimer>
+#include <QTranslator>
+
+namespace {
+
+// Looks for strippilot_<lang>.qm next to the executable, in its translations/ folder and in the
+// resources; missing translations are not an error (the English source strings remain).
+bool installTranslation(QApplication& app, const QString& lang)
+{
+    auto* translator = new QTranslator(&app);
+    const QString exeDir = QCoreApplication::applicationDirPath();
+    for (const QString& dir : {QStringLiteral(":/i18n"), exeDir, exeDir + QStringLiteral("/translations"),
+                               exeDir + QStringLiteral("/../share/strippilot/translations")}) {
+        if (translator->load(QStringLiteral("strippilot_") + lang, dir)) {
+            app.installTranslator(translator);
+            auto* qt = new QTranslator(&app);
+            if (qt->load(QStringLiteral("qtbase_") + lang, QLibraryInfo::path(QLibraryInfo::TranslationsPath)))
+                app.installTranslator(qt);
+            return true;
+        }
+    }
+    delete translator;
+    return false;
+}
+
+}  // namespace
+
+int main(int argc, char** argv)
+{
+    QApplication app(argc, argv);
+    QCoreApplication::setOrganizationName(QStringLiteral("StripPilot"));
+    QCoreApplication::setApplicationName(QStringLiteral("StripPilot"));
+    QCoreApplication::setApplicationVersion(QStringLiteral(STRIPPILOT_VERSION));
+    QGuiApplication::setApplicationDisplayName(QStringLiteral("StripPilot"));
+
+    QCommandLineParser parser;
+    parser.setApplicationDescription(QCoreApplication::translate("main", "Mission planner for a four-wheel-steered strip-farming robot."));
+    parser.addHelpOption();
+    parser.addVersionOption();
+    const QCommandLineOption screenshot(QStringLiteral("screenshot"),
+                                        QCoreApplication::translate("main", "Render the main window on the demo to the PNG <file> and exit."),
+                                        QStringLiteral("file"));
+    const QCommandLineOption view(QStringLiteral("view"), QCoreApplication::translate("main", "View to show: plan or simulation."),
+                                  QStringLiteral("view"), QStringLiteral("plan"));
+    const QCommandLineOption lang(QStringLiteral("lang"), QCoreApplication::translate("main", "Interface language, e.g. zh_TW."),
+                                  QStringLiteral("lang"));
+    const QCommandLineOption size(QStringLiteral("size"), QCoreApplication::translate("main", "Screenshot size in pixels, WIDTHxHEIGHT."),
+                                  QStringLiteral("size"), QStringLiteral("1600x1000"));
+    parser.addOptions({screenshot, view, lang, size});
+    parser.addPositionalArgument(QStringLiteral("file"), QCoreApplication::translate("main", "Mission or anchor file to open."));
+    parser.process(app);
+
+    QTextStream err(stderr);
+    const QString language = parser.isSet(lang) ? parser.value(lang) : QLocale::system().name();
+    if (!installTranslation(app, language) && parser.isSet(lang))
+        err << QCoreApplication::translate("main", "No %1 translation is installed; the interface stays in English.\n").arg(language);
+
+    const QString viewName = parser.value(view);
+    if (viewName != QLatin1String("plan") && viewName != QLatin1String("simulation")) {
+        err << QCoreApplication::translate("main", "Unknown view \"%1\"; use plan or simulation.\n").arg(viewName);
+        return 2;
+    }
+
+    sp::MissionDocument doc;
+    const QStringList files = parser.positionalArguments();
+    const bool shot = parser.isSet(screenshot);
+    if (shot || files.isEmpty()) {
+        if (auto ok = doc.loadDemo(); !ok) {
+            err << QCoreApplication::translate("main", "The embedded demo could not be planned: %1\n").arg(ok.error().toString());
+            return 1;
+        }
+    }
+
+    sp::MainWindow window(&doc);
+    if (!shot) {
+        window.restoreLayout();
+        window.show();
+        if (!files.isEmpty() && !window.openPath(files.first(), true) && doc.anchors().anchors.empty()) {
+            // Nothing to show: fall back to the demo so the window is not empty.
+            (void)doc.loadDemo();
+        }
+        return app.exec();
+    }
+
+    const QStringList wh = parser.value(size).split(QLatin1Char('x'));
+    const int w = wh.size() == 2 ? wh[0].toInt() : 0;
+    const int h = wh.size() == 2 ? wh[1].toInt() : 0;
+    if (w < 200 || h < 200) {
+        err << QCoreApplication::translate("main", "The screenshot size \"%1\" is not WIDTHxHEIGHT of at least 200x200 pixels.\n")
+                   .arg(parser.value(size));
+        return 2;
+    }
+    window.resize(w, h);
+    window.show();
+    for (int i = 0; i < 5; ++i)
+        QCoreApplication::processEvents();
+    window.map()->fitToField();
+    if (viewName == QLatin1String("simulation"))
+        window.statusBar()->showMessage(QCoreApplication::translate("main", "The simulation view is not available yet; this is the plan view."));
+    else
+        window.statusBar()->showMessage(QCoreApplication::translate("main", "Demo field: %1 anchors, %2 path points.")
+                                            .arg(doc.anchors().anchors.size())
+                                            .arg(doc.mission() ? doc.mission()->path.points.size() : 0));
+    for (int i = 0; i < 5; ++i)
+        QCoreApplication::processEvents();
+    const QString out = parser.value(screenshot);
+    if (!window.grab().save(out, "PNG")) {
+        err << QCoreApplication::translate("main", "Could not write the screenshot to %1.\n").arg(out);
+        return 1;
+    }
+    return 0;
+}

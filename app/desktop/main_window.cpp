@@ -1,0 +1,364 @@
+#include "main_window.h"
+
+#include "anchor_table_dock.h"
+#include "check_report_dock.h"
+#include "commands.h"
+#include "map_view.h"
+#include "mission_document.h"
+#include "parameter_dock.h"
+
+#include <QAction>
+#include <QActionGroup>
+#include <QApplication>
+#include <QCloseEvent>
+#include <QDragEnterEvent>
+#include <QDropEvent>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QLabel>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QMimeData>
+#include <QSettings>
+#include <QStatusBar>
+#include <QStyle>
+#include <QToolBar>
+#include <QUndoStack>
+
+namespace sp {
+
+namespace {
+
+QIcon themeIcon(const char* name, QStyle::StandardPixmap fallback)
+{
+    return QIcon::fromTheme(QString::fromLatin1(name), QApplication::style()->standardIcon(fallback));
+}
+
+constexpr int kMaxRecent = 8;
+
+bool isMissionFile(const QString& path)
+{
+    return path.endsWith(QLatin1String(".strippilot.json"), Qt::CaseInsensitive)
+           || path.endsWith(QLatin1String(".mission.json"), Qt::CaseInsensitive);
+}
+
+}  // namespace
+
+MainWindow::MainWindow(MissionDocument* doc, QWidget* parent)
+    : QMainWindow(parent)
+    , doc_(doc)
+    , map_(new MapView(doc, this))
+    , anchorDock_(new AnchorTableDock(doc, this))
+    , parameterDock_(new ParameterDock(doc, this))
+    , checkDock_(new CheckReportDock(doc, this))
+    , cursorLabel_(new QLabel)
+    , crsLabel_(new QLabel)
+    , planLabel_(new QLabel)
+{
+    setCentralWidget(map_);
+    setAcceptDrops(true);
+    setDockOptions(AnimatedDocks | AllowTabbedDocks | AllowNestedDocks);
+    for (QDockWidget* d : {static_cast<QDockWidget*>(anchorDock_), static_cast<QDockWidget*>(parameterDock_),
+                           static_cast<QDockWidget*>(checkDock_)})
+        d->setFeatures(QDockWidget::DockWidgetClosable | QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable);
+    addDockWidget(Qt::LeftDockWidgetArea, anchorDock_);
+    addDockWidget(Qt::LeftDockWidgetArea, parameterDock_);
+    addDockWidget(Qt::RightDockWidgetArea, checkDock_);
+    resizeDocks({anchorDock_, checkDock_}, {430, 360}, Qt::Horizontal);
+    resizeDocks({anchorDock_, parameterDock_}, {200, 600}, Qt::Vertical);
+
+    statusBar()->addPermanentWidget(planLabel_);
+    statusBar()->addPermanentWidget(crsLabel_);
+    statusBar()->addPermanentWidget(cursorLabel_);
+    cursorLabel_->setMinimumWidth(cursorLabel_->fontMetrics().horizontalAdvance(QString(86, QLatin1Char('0'))));
+
+    connect(map_, &MapView::cursorMoved, this, &MainWindow::showCursor);
+    connect(map_, &MapView::anchorSelected, anchorDock_, &AnchorTableDock::selectAnchor);
+    connect(anchorDock_, &AnchorTableDock::anchorSelected, map_, &MapView::selectAnchor);
+    connect(checkDock_, &CheckReportDock::findingActivated, map_, &MapView::centreOn);
+    for (auto* source : {static_cast<QObject*>(map_), static_cast<QObject*>(anchorDock_), static_cast<QObject*>(parameterDock_)})
+        connect(source, SIGNAL(message(QString)), statusBar(), SLOT(showMessage(QString)));
+    connect(doc_, &MissionDocument::dirtyChanged, this, &MainWindow::updateTitle);
+    connect(doc_, &MissionDocument::filePathChanged, this, &MainWindow::updateTitle);
+    connect(doc_, &MissionDocument::changed, this, [this] {
+        crsLabel_->setText(doc_->crsDisplayName());
+        if (doc_->planError()) {
+            planLabel_->setText(tr("<b style='color:#c00000'>not planned</b>"));
+        } else if (const Mission* m = doc_->mission()) {
+            planLabel_->setText(m->report.hasErrors() ? tr("<b style='color:#c00000'>checks failed</b>") : tr("checks passed"));
+        }
+    });
+
+    createActions();
+    updateTitle();
+    crsLabel_->setText(doc_->crsDisplayName());
+    emit doc_->changed();
+    statusBar()->showMessage(tr("Drag an anchor to move it; Ctrl+click adds one; the wheel zooms."), 8000);
+}
+
+void MainWindow::createActions()
+{
+    QMenu* file = menuBar()->addMenu(tr("&File"));
+    QAction* openAct = file->addAction(themeIcon("document-open", QStyle::SP_DialogOpenButton), tr("&Open..."), this, &MainWindow::open);
+    openAct->setShortcut(QKeySequence::Open);
+    openAct->setStatusTip(tr("Open a StripPilot mission file"));
+    QAction* saveAct = file->addAction(themeIcon("document-save", QStyle::SP_DialogSaveButton), tr("&Save"), this, &MainWindow::save);
+    saveAct->setShortcut(QKeySequence::Save);
+    QAction* saveAsAct = file->addAction(themeIcon("document-save-as", QStyle::SP_DialogSaveButton), tr("Save &As..."), this, &MainWindow::saveAs);
+    saveAsAct->setShortcut(QKeySequence::SaveAs);
+    file->addSeparator();
+    QAction* importAct = file->addAction(themeIcon("document-import", QStyle::SP_FileDialogNewFolder), tr("&Import anchors..."), this,
+                                         &MainWindow::importAnchors);
+    importAct->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_I));
+    importAct->setStatusTip(tr("Replace the anchors with those of a CSV, GeoJSON, GPX or KML survey file"));
+    recentMenu_ = file->addMenu(tr("Open &Recent"));
+    updateRecentMenu();
+    QAction* demoAct = file->addAction(tr("Open &Demo Field"), this, [this] {
+        if (!maybeSave())
+            return;
+        if (auto ok = doc_->loadDemo(); !ok)
+            showError(tr("Demo"), ok.error().toString());
+        map_->fitToField();
+    });
+    demoAct->setStatusTip(tr("The four surveyed anchors of the paper's experiment field"));
+    file->addSeparator();
+    QAction* quitAct = file->addAction(themeIcon("application-exit", QStyle::SP_DialogCloseButton), tr("&Quit"), this, &QWidget::close);
+    quitAct->setShortcut(QKeySequence::Quit);
+
+    QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+    QAction* undo = doc_->undoStack()->createUndoAction(this, tr("&Undo"));
+    undo->setShortcut(QKeySequence::Undo);
+    undo->setIcon(themeIcon("edit-undo", QStyle::SP_ArrowBack));
+    QAction* redo = doc_->undoStack()->createRedoAction(this, tr("&Redo"));
+    redo->setShortcuts({QKeySequence::Redo, QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z)});
+    redo->setIcon(themeIcon("edit-redo", QStyle::SP_ArrowForward));
+    edit->addAction(undo);
+    edit->addAction(redo);
+    edit->addSeparator();
+    QAction* addMode = edit->addAction(themeIcon("list-add", QStyle::SP_FileDialogNewFolder), tr("&Add Anchors by Clicking"));
+    addMode->setCheckable(true);
+    addMode->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_A));
+    addMode->setStatusTip(tr("Each click on the map adds an anchor (Ctrl+click does so at any time)"));
+    connect(addMode, &QAction::toggled, map_, &MapView::setAddMode);
+    QAction* del = edit->addAction(themeIcon("edit-delete", QStyle::SP_TrashIcon), tr("&Delete Anchor"), this, [this] {
+        const int i = map_->selectedAnchor();
+        if (i < 0) {
+            statusBar()->showMessage(tr("Select an anchor on the map or in the table first."), 5000);
+            return;
+        }
+        map_->selectAnchor(-1);
+        if (auto ok = commands::deleteAnchor(*doc_, i); !ok)
+            statusBar()->showMessage(ok.error().toString(), 8000);
+    });
+    del->setShortcut(QKeySequence::Delete);
+    del->setShortcutContext(Qt::WidgetWithChildrenShortcut);
+    map_->addAction(del);
+
+    QMenu* view = menuBar()->addMenu(tr("&View"));
+    QAction* fit = view->addAction(themeIcon("zoom-fit-best", QStyle::SP_DesktopIcon), tr("&Fit to Field"), map_, &MapView::fitToField);
+    fit->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_0));
+    view->addAction(tr("Zoom &In"), map_, [this] { map_->scale(1.25, 1.25); })->setShortcut(QKeySequence::ZoomIn);
+    view->addAction(tr("Zoom &Out"), map_, [this] { map_->scale(0.8, 0.8); })->setShortcut(QKeySequence::ZoomOut);
+    view->addSeparator();
+    QMenu* layers = view->addMenu(tr("&Layers"));
+    for (int i = 0; i < MapView::kLayerCount; ++i) {
+        const auto layer = static_cast<MapView::Layer>(i);
+        QAction* a = layers->addAction(MapView::layerName(layer));
+        a->setCheckable(true);
+        a->setChecked(map_->isLayerVisible(layer));
+        connect(a, &QAction::toggled, map_, [this, layer](bool on) { map_->setLayerVisible(layer, on); });
+    }
+    view->addSeparator();
+    view->addAction(anchorDock_->toggleViewAction());
+    view->addAction(parameterDock_->toggleViewAction());
+    view->addAction(checkDock_->toggleViewAction());
+
+    QToolBar* tools = addToolBar(tr("Main"));
+    tools->setObjectName(QStringLiteral("mainToolBar"));
+    tools->addAction(openAct);
+    tools->addAction(saveAct);
+    tools->addAction(importAct);
+    tools->addSeparator();
+    tools->addAction(undo);
+    tools->addAction(redo);
+    tools->addSeparator();
+    tools->addAction(addMode);
+    tools->addAction(fit);
+}
+
+void MainWindow::restoreLayout()
+{
+    QSettings s;
+    restoreGeometry(s.value(QStringLiteral("window/geometry")).toByteArray());
+    restoreState(s.value(QStringLiteral("window/state")).toByteArray());
+}
+
+void MainWindow::updateTitle()
+{
+    const QString name = doc_->filePath().isEmpty() ? tr("Untitled mission") : QFileInfo(doc_->filePath()).fileName();
+    setWindowTitle(tr("%1[*] — StripPilot").arg(name));
+    setWindowModified(doc_->isDirty());
+}
+
+void MainWindow::showCursor(const CursorPosition& c)
+{
+    QString text = tr("x %1 m, y %2 m | E %3 m, N %4 m")
+                       .arg(c.local.x(), 0, 'f', 2)
+                       .arg(c.local.y(), 0, 'f', 2)
+                       .arg(c.projected.easting, 0, 'f', 2)
+                       .arg(c.projected.northing, 0, 'f', 2);
+    if (c.geodetic)
+        text += tr(" | lat %1°, lon %2°").arg(c.geodetic->latDeg, 0, 'f', 8).arg(c.geodetic->lonDeg, 0, 'f', 8);
+    cursorLabel_->setText(text);
+}
+
+void MainWindow::showError(const QString& title, const QString& text)
+{
+    statusBar()->showMessage(text, 10000);
+    QMessageBox::warning(this, title, text);
+}
+
+bool MainWindow::openPath(const QString& path, bool quiet)
+{
+    Expected<void> result = isMissionFile(path) || path.endsWith(QLatin1String(".json"), Qt::CaseInsensitive)
+                                ? doc_->open(path)
+                                : doc_->importAnchors(path);
+    // A .json that is not a mission may be GeoJSON anchors.
+    if (!result && !isMissionFile(path) && path.endsWith(QLatin1String(".json"), Qt::CaseInsensitive)) {
+        if (auto imported = doc_->importAnchors(path))
+            result = imported;
+    }
+    if (!result) {
+        if (quiet)
+            statusBar()->showMessage(result.error().toString(), 10000);
+        else
+            showError(tr("Cannot open %1").arg(QFileInfo(path).fileName()), result.error().toString());
+        return false;
+    }
+    if (!doc_->filePath().isEmpty())
+        addRecent(doc_->filePath());
+    map_->fitToField();
+    statusBar()->showMessage(tr("Opened %1: %2 anchors.").arg(QFileInfo(path).fileName()).arg(doc_->anchors().anchors.size()), 6000);
+    return true;
+}
+
+void MainWindow::open()
+{
+    if (!maybeSave())
+        return;
+    const QString path = QFileDialog::getOpenFileName(this, tr("Open Mission"), QString(),
+                                                      tr("StripPilot missions (*.json);;All files (*)"));
+    if (!path.isEmpty())
+        openPath(path);
+}
+
+bool MainWindow::save()
+{
+    if (doc_->filePath().isEmpty())
+        return saveAs();
+    if (auto ok = doc_->save(); !ok) {
+        showError(tr("Save"), ok.error().toString());
+        return false;
+    }
+    addRecent(doc_->filePath());
+    statusBar()->showMessage(tr("Saved %1.").arg(doc_->filePath()), 5000);
+    return true;
+}
+
+bool MainWindow::saveAs()
+{
+    QString path = QFileDialog::getSaveFileName(this, tr("Save Mission As"), doc_->filePath(),
+                                                tr("StripPilot missions (*.strippilot.json)"));
+    if (path.isEmpty())
+        return false;
+    if (!path.endsWith(QLatin1String(".json"), Qt::CaseInsensitive))
+        path += QStringLiteral(".strippilot.json");
+    if (auto ok = doc_->saveAs(path); !ok) {
+        showError(tr("Save"), ok.error().toString());
+        return false;
+    }
+    addRecent(path);
+    statusBar()->showMessage(tr("Saved %1.").arg(path), 5000);
+    return true;
+}
+
+void MainWindow::importAnchors()
+{
+    if (!maybeSave())
+        return;
+    const QString path = QFileDialog::getOpenFileName(this, tr("Import Anchors"), QString(),
+                                                      tr("Survey files (*.csv *.geojson *.json *.gpx *.kml);;All files (*)"));
+    if (path.isEmpty())
+        return;
+    if (auto ok = doc_->importAnchors(path); !ok) {
+        showError(tr("Import anchors"), ok.error().toString());
+        return;
+    }
+    map_->fitToField();
+    statusBar()->showMessage(tr("Imported %1 anchors from %2.").arg(doc_->anchors().anchors.size()).arg(QFileInfo(path).fileName()), 6000);
+}
+
+bool MainWindow::maybeSave()
+{
+    if (!doc_->isDirty())
+        return true;
+    const auto answer = QMessageBox::warning(this, tr("Unsaved changes"),
+                                             tr("The mission has unsaved changes. Save them first?"),
+                                             QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);
+    if (answer == QMessageBox::Save)
+        return save();
+    return answer == QMessageBox::Discard;
+}
+
+void MainWindow::addRecent(const QString& path)
+{
+    QSettings s;
+    QStringList recent = s.value(QStringLiteral("recentFiles")).toStringList();
+    recent.removeAll(path);
+    recent.prepend(path);
+    while (recent.size() > kMaxRecent)
+        recent.removeLast();
+    s.setValue(QStringLiteral("recentFiles"), recent);
+    updateRecentMenu();
+}
+
+void MainWindow::updateRecentMenu()
+{
+    recentMenu_->clear();
+    const QStringList recent = QSettings().value(QStringLiteral("recentFiles")).toStringList();
+    for (const QString& path : recent) {
+        recentMenu_->addAction(QFileInfo(path).fileName(), this, [this, path] {
+            if (maybeSave())
+                openPath(path);
+        })->setStatusTip(path);
+    }
+    recentMenu_->setEnabled(!recent.isEmpty());
+}
+
+void MainWindow::closeEvent(QCloseEvent* event)
+{
+    if (!maybeSave()) {
+        event->ignore();
+        return;
+    }
+    QSettings s;
+    s.setValue(QStringLiteral("window/geometry"), saveGeometry());
+    s.setValue(QStringLiteral("window/state"), saveState());
+    event->accept();
+}
+
+void MainWindow::dragEnterEvent(QDragEnterEvent* event)
+{
+    if (event->mimeData()->hasUrls() && !event->mimeData()->urls().isEmpty() && event->mimeData()->urls().first().isLocalFile())
+        event->acceptProposedAction();
+}
+
+void MainWindow::dropEvent(QDropEvent* event)
+{
+    const QString path = event->mimeData()->urls().first().toLocalFile();
+    event->acceptProposedAction();
+    if (maybeSave())
+        openPath(path);
+}
+
+}  // namespace sp

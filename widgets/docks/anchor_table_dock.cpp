@@ -1,0 +1,119 @@
+#include "anchor_table_dock.h"
+
+#include "commands.h"
+#include "mission_document.h"
+
+#include <QHeaderView>
+#include <QSignalBlocker>
+#include <QTableWidget>
+
+namespace sp {
+
+namespace {
+enum Column { kName, kLat, kLon, kEasting, kNorthing, kFix, kColumnCount };
+}
+
+AnchorTableDock::AnchorTableDock(MissionDocument* doc, QWidget* parent)
+    : QDockWidget(tr("Anchors"), parent)
+    , doc_(doc)
+    , table_(new QTableWidget(this))
+{
+    setObjectName(QStringLiteral("anchorDock"));
+    table_->setColumnCount(kColumnCount);
+    table_->setHorizontalHeaderLabels(
+        {tr("Name"), tr("Latitude (°)"), tr("Longitude (°)"), tr("E (m)"), tr("N (m)"), tr("Fix")});
+    table_->horizontalHeaderItem(kLat)->setToolTip(tr("WGS-84 latitude in degrees, positive north; editable"));
+    table_->horizontalHeaderItem(kLon)->setToolTip(tr("WGS-84 longitude in degrees, positive east; editable"));
+    table_->horizontalHeaderItem(kEasting)->setToolTip(tr("Easting in the mission CRS, metres"));
+    table_->horizontalHeaderItem(kNorthing)->setToolTip(tr("Northing in the mission CRS, metres"));
+    table_->horizontalHeaderItem(kFix)->setToolTip(tr("GNSS solution quality of the survey"));
+    table_->setSelectionBehavior(QAbstractItemView::SelectRows);
+    table_->setSelectionMode(QAbstractItemView::SingleSelection);
+    table_->verticalHeader()->setVisible(false);
+    table_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+    table_->horizontalHeader()->setStretchLastSection(true);
+    setWidget(table_);
+
+    connect(doc_, &MissionDocument::changed, this, &AnchorTableDock::refresh);
+    connect(table_, &QTableWidget::cellChanged, this, &AnchorTableDock::onItemChanged);
+    connect(table_, &QTableWidget::currentCellChanged, this, [this](int row, int, int previousRow, int) {
+        if (!refreshing_ && row != previousRow)
+            emit anchorSelected(row);
+    });
+    refresh();
+}
+
+void AnchorTableDock::refresh()
+{
+    refreshing_ = true;
+    const QSignalBlocker block(table_);
+    const int current = table_->currentRow();
+    const auto& anchors = doc_->anchors().anchors;
+    const Mission* mission = doc_->mission();
+    table_->setRowCount(static_cast<int>(anchors.size()));
+    for (std::size_t i = 0; i < anchors.size(); ++i) {
+        const Anchor& a = anchors[i];
+        const int row = static_cast<int>(i);
+        std::optional<Projected> p;
+        if (mission && mission->projected.size() == anchors.size())
+            p = mission->projected[i];
+        else if (auto l = doc_->geodeticToLocal(a.position))
+            p = doc_->localToProjected(*l);
+        auto set = [&](int column, const QString& text, bool editable) {
+            auto* item = new QTableWidgetItem(text);
+            if (!editable)
+                item->setFlags(item->flags() & ~Qt::ItemIsEditable);
+            if (column != kName && column != kFix)
+                item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
+            item->setToolTip(a.source);
+            table_->setItem(row, column, item);
+        };
+        set(kName, a.name, true);
+        set(kLat, QString::number(a.position.latDeg, 'f', 8), true);
+        set(kLon, QString::number(a.position.lonDeg, 'f', 8), true);
+        set(kEasting, p ? QString::number(p->easting, 'f', 3) : tr("n/a"), false);
+        set(kNorthing, p ? QString::number(p->northing, 'f', 3) : tr("n/a"), false);
+        set(kFix, toString(a.fix), false);
+    }
+    if (current >= 0 && current < table_->rowCount())
+        table_->selectRow(current);
+    refreshing_ = false;
+}
+
+void AnchorTableDock::selectAnchor(int index)
+{
+    refreshing_ = true;
+    if (index < 0 || index >= table_->rowCount())
+        table_->clearSelection();
+    else
+        table_->selectRow(index);
+    refreshing_ = false;
+}
+
+void AnchorTableDock::onItemChanged(int row, int column)
+{
+    if (refreshing_ || row < 0 || row >= static_cast<int>(doc_->anchors().anchors.size()))
+        return;
+    const QString text = table_->item(row, column)->text().trimmed();
+    Expected<void> result;
+    if (column == kName) {
+        result = commands::renameAnchor(*doc_, row, text);
+    } else if (column == kLat || column == kLon) {
+        bool ok = false;
+        const double value = QLocale().toDouble(text, &ok);
+        const double value2 = ok ? value : text.toDouble(&ok);
+        if (!ok) {
+            result = fail(Error::Kind::Parse, tr("“%1” is not a number of degrees.").arg(text));
+        } else {
+            Geodetic g = doc_->anchors().anchors[static_cast<std::size_t>(row)].position;
+            (column == kLat ? g.latDeg : g.lonDeg) = value2;
+            result = commands::moveAnchor(*doc_, row, g);
+        }
+    }
+    if (!result) {
+        emit message(tr("Anchor %1: %2").arg(row + 1).arg(result.error().toString()));
+        refresh();
+    }
+}
+
+}  // namespace sp

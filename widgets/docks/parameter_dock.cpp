@@ -1,0 +1,209 @@
+#include "parameter_dock.h"
+
+#include "commands.h"
+#include "geo/crs.h"
+#include "mission_document.h"
+
+#include <QCheckBox>
+#include <QDoubleSpinBox>
+#include <QFormLayout>
+#include <QGroupBox>
+#include <QLabel>
+#include <QLineEdit>
+#include <QPushButton>
+#include <QScrollArea>
+#include <QVBoxLayout>
+
+#include <numbers>
+
+namespace sp {
+
+namespace {
+constexpr double kDeg = std::numbers::pi / 180.0;
+}
+
+ParameterDock::ParameterDock(MissionDocument* doc, QWidget* parent)
+    : QDockWidget(tr("Parameters"), parent)
+    , doc_(doc)
+    , page_(new QWidget)
+{
+    setObjectName(QStringLiteral("parameterDock"));
+    auto* layout = new QVBoxLayout(page_);
+
+    auto* vehicle = new QGroupBox(tr("Vehicle (Table I)"));
+    auto* vf = new QFormLayout(vehicle);
+    vf->addRow(tr("Track w"), addSpin(QStringLiteral("track"), 0.1, 10, 0.01, 3, tr(" m"),
+                                      tr("Distance between the left and right wheel centre lines, metres")));
+    vf->addRow(tr("Body length l"), addSpin(QStringLiteral("body_length"), 0.1, 20, 0.05, 3, tr(" m"),
+                                            tr("Length of the body, for the headland footprint check, metres")));
+    vf->addRow(tr("Wheelbase L"), addSpin(QStringLiteral("wheelbase"), 0.1, 20, 0.05, 3, tr(" m"),
+                                          tr("Distance between the front and rear axles, metres")));
+    vf->addRow(tr("Tyre width"), addSpin(QStringLiteral("tyre_width"), 0.0, 2, 0.01, 3, tr(" m"),
+                                         tr("Width of a tyre; a wheel is on a bed when its edge crosses the bed edge, metres")));
+    vf->addRow(tr("Steering limit δmax"), addSpin(QStringLiteral("steer_limit"), 1, 89, 0.5, 1, tr(" °"),
+                                                  tr("Largest steering angle of each axle, degrees")));
+    layout->addWidget(vehicle);
+
+    auto* field = new QGroupBox(tr("Field (Table II)"));
+    auto* ff = new QFormLayout(field);
+    ff->addRow(tr("Bed width w_f"), addSpin(QStringLiteral("w_f"), 0.05, 20, 0.01, 3, tr(" m"), tr("Width of a crop bed (strip), metres")));
+    ff->addRow(tr("Furrow width w_p"), addSpin(QStringLiteral("w_p"), 0.05, 50, 0.01, 3, tr(" m"), tr("Width of the furrow between two beds, metres")));
+    ff->addRow(tr("Wheel clearance w_w"), addSpin(QStringLiteral("w_w"), 0.0, 5, 0.01, 3, tr(" m"), tr("Design clearance of a wheel centre line to the bed edge, metres")));
+    ff->addRow(tr("Headland depth w_b"), addSpin(QStringLiteral("w_b"), 0.1, 100, 0.1, 2, tr(" m"), tr("Depth of the headland beyond the bed ends, metres")));
+    ff->addRow(tr("Turn radius r_m"), addSpin(QStringLiteral("r_m"), 0.1, 100, 0.05, 3, tr(" m"), tr("Planning radius of the U-turn; must be at least (w_f + w_p)/2, metres")));
+    layout->addWidget(field);
+
+    auto* timing = new QGroupBox(tr("Timing"));
+    auto* tf = new QFormLayout(timing);
+    fixedTime_ = new QCheckBox(tr("Same time for every segment"));
+    fixedTime_->setToolTip(tr("On: every path segment takes the segment time (the paper: 40 s). Off: times from the speeds."));
+    tf->addRow(fixedTime_);
+    tf->addRow(tr("Segment time T"), addSpin(QStringLiteral("segment_time"), 0.1, 3600, 1, 1, tr(" s"), tr("Time for each path segment, seconds")));
+    tf->addRow(tr("Row speed"), addSpin(QStringLiteral("row_speed"), 0.01, 10, 0.05, 2, tr(" m/s"), tr("Speed along the rows, metres per second")));
+    tf->addRow(tr("Turn speed"), addSpin(QStringLiteral("turn_speed"), 0.01, 10, 0.05, 2, tr(" m/s"), tr("Speed in the U-turns, metres per second")));
+    connect(fixedTime_, &QCheckBox::toggled, this, [this] {
+        if (!refreshing_)
+            applyTiming();
+    });
+    layout->addWidget(timing);
+
+    auto* crs = new QGroupBox(tr("Coordinate reference system"));
+    auto* cf = new QFormLayout(crs);
+    epsg_ = new QLineEdit;
+    epsg_->setPlaceholderText(QStringLiteral("EPSG:3826"));
+    epsg_->setToolTip(tr("Plane CRS of the mission as an EPSG code, e.g. EPSG:3826 (TWD97 / TM2 zone 121) or a UTM zone"));
+    auto* apply = new QPushButton(tr("Apply"));
+    auto* row = new QHBoxLayout;
+    row->addWidget(epsg_);
+    row->addWidget(apply);
+    cf->addRow(tr("EPSG"), row);
+    crsName_ = new QLabel;
+    crsName_->setWordWrap(true);
+    cf->addRow(crsName_);
+    connect(apply, &QPushButton::clicked, this, &ParameterDock::applyCrs);
+    connect(epsg_, &QLineEdit::returnPressed, this, &ParameterDock::applyCrs);
+    layout->addWidget(crs);
+    layout->addStretch(1);
+
+    auto* scroll = new QScrollArea;
+    scroll->setWidgetResizable(true);
+    scroll->setWidget(page_);
+    setWidget(scroll);
+
+    connect(doc_, &MissionDocument::changed, this, &ParameterDock::refresh);
+    refresh();
+}
+
+QDoubleSpinBox* ParameterDock::addSpin(const QString& key, double min, double max, double step, int decimals,
+                                       const QString& suffix, const QString& tip)
+{
+    auto* spin = new QDoubleSpinBox(page_);
+    spin->setObjectName(key);
+    spin->setRange(min, max);
+    spin->setSingleStep(step);
+    spin->setDecimals(decimals);
+    spin->setSuffix(suffix);
+    spin->setToolTip(tip);
+    spin->setKeyboardTracking(false);  // one command per finished value, not per keystroke
+    connect(spin, &QDoubleSpinBox::valueChanged, this, [this, key] {
+        if (refreshing_)
+            return;
+        if (key == QLatin1String("track") || key == QLatin1String("body_length") || key == QLatin1String("wheelbase")
+            || key == QLatin1String("tyre_width") || key == QLatin1String("steer_limit"))
+            applyVehicle();
+        else if (key.startsWith(QLatin1String("w_")) || key == QLatin1String("r_m"))
+            applyField();
+        else
+            applyTiming();
+    });
+    return spin;
+}
+
+QDoubleSpinBox* ParameterDock::spinBox(const QString& key) const
+{
+    return page_->findChild<QDoubleSpinBox*>(key);
+}
+
+void ParameterDock::refresh()
+{
+    refreshing_ = true;
+    const MissionSettings& s = doc_->settings();
+    spinBox(QStringLiteral("track"))->setValue(s.vehicle.track);
+    spinBox(QStringLiteral("body_length"))->setValue(s.vehicle.bodyLength);
+    spinBox(QStringLiteral("wheelbase"))->setValue(s.vehicle.wheelbase);
+    spinBox(QStringLiteral("tyre_width"))->setValue(s.vehicle.tyreWidth);
+    spinBox(QStringLiteral("steer_limit"))->setValue(s.vehicle.steerLimitRad / kDeg);
+    spinBox(QStringLiteral("w_f"))->setValue(s.field.wf);
+    spinBox(QStringLiteral("w_p"))->setValue(s.field.wp);
+    spinBox(QStringLiteral("w_w"))->setValue(s.field.ww);
+    spinBox(QStringLiteral("w_b"))->setValue(s.field.wb);
+    spinBox(QStringLiteral("r_m"))->setValue(s.field.rm);
+    fixedTime_->setChecked(s.timing.segmentTimeS.has_value());
+    spinBox(QStringLiteral("segment_time"))->setValue(s.timing.segmentTimeS.value_or(40.0));
+    spinBox(QStringLiteral("segment_time"))->setEnabled(s.timing.segmentTimeS.has_value());
+    spinBox(QStringLiteral("row_speed"))->setValue(s.timing.rowSpeedMps);
+    spinBox(QStringLiteral("row_speed"))->setEnabled(!s.timing.segmentTimeS.has_value());
+    spinBox(QStringLiteral("turn_speed"))->setValue(s.timing.turnSpeedMps);
+    spinBox(QStringLiteral("turn_speed"))->setEnabled(!s.timing.segmentTimeS.has_value());
+    epsg_->setText(s.epsg ? QStringLiteral("EPSG:%1").arg(*s.epsg) : QString());
+    crsName_->setText(doc_->crsDisplayName());
+    refreshing_ = false;
+}
+
+void ParameterDock::applyVehicle()
+{
+    VehicleFootprint v = doc_->settings().vehicle;
+    v.track = spinBox(QStringLiteral("track"))->value();
+    v.bodyLength = spinBox(QStringLiteral("body_length"))->value();
+    v.wheelbase = spinBox(QStringLiteral("wheelbase"))->value();
+    v.tyreWidth = spinBox(QStringLiteral("tyre_width"))->value();
+    v.steerLimitRad = spinBox(QStringLiteral("steer_limit"))->value() * kDeg;
+    if (auto ok = commands::setVehicleFootprint(*doc_, v); !ok) {
+        emit message(ok.error().toString());
+        refresh();
+    }
+}
+
+void ParameterDock::applyField()
+{
+    FieldParams f = doc_->settings().field;
+    f.wf = spinBox(QStringLiteral("w_f"))->value();
+    f.wp = spinBox(QStringLiteral("w_p"))->value();
+    f.ww = spinBox(QStringLiteral("w_w"))->value();
+    f.wb = spinBox(QStringLiteral("w_b"))->value();
+    f.rm = spinBox(QStringLiteral("r_m"))->value();
+    if (auto ok = commands::setFieldParams(*doc_, f); !ok) {
+        emit message(ok.error().toString());
+        refresh();
+    }
+}
+
+void ParameterDock::applyTiming()
+{
+    Timing t = doc_->settings().timing;
+    if (fixedTime_->isChecked())
+        t.segmentTimeS = spinBox(QStringLiteral("segment_time"))->value();
+    else
+        t.segmentTimeS.reset();
+    t.rowSpeedMps = spinBox(QStringLiteral("row_speed"))->value();
+    t.turnSpeedMps = spinBox(QStringLiteral("turn_speed"))->value();
+    if (auto ok = commands::setTiming(*doc_, t); !ok)
+        emit message(ok.error().toString());
+    refresh();
+}
+
+void ParameterDock::applyCrs()
+{
+    auto code = parseEpsg(epsg_->text().trimmed());
+    if (!code) {
+        emit message(code.error().toString());
+        refresh();
+        return;
+    }
+    if (auto ok = commands::setCrs(*doc_, *code); !ok) {
+        emit message(ok.error().toString());
+        refresh();
+    }
+}
+
+}  // namespace sp

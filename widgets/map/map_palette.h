@@ -1,0 +1,21 @@
+#pragma once
+
+// The map's colours, one per meaning, from the Okabe-Ito palette (colour-blind safe), with the
+// same values as the plots' palette. Colour never carries a meaning alone: anchors are circles,
+// generated points diamonds or squares, violations red crosses in a ring.
+
+#include <QColor>
+
+namespace sp::mapcolors {
+
+[[nodiscard]] inline QColor bed() { return QColor(0xB0, 0xB0, 0xB0); }
+[[nodiscard]] inline QColor furrow() { return QColor(0xE8, 0xE2, 0xD6); }
+[[nodiscard]] inline QColor boundary() { return QColor(0x70, 0x70, 0x70); }
+[[nodiscard]] inline QColor path() { return QColor(0x00, 0x00, 0x00); }
+[[nodiscard]] inline QColor wheelTrack() { return QColor(0xD5, 0x5E, 0x00); }  // vermillion
+[[nodiscard]] inline QColor anchor() { return QColor(0x00, 0x72, 0xB2); }      // blue
+[[nodiscard]] inline QColor generated() { return QColor(0xE6, 0x9F, 0x00); }   // orange
+[[nodiscard]] inline QColor violation() { return QColor(0xC0, 0x00, 0x00); }
+[[nodiscard]] inline QColor background() { return QColor(0xF7, 0xF5, 0xEF); }
+
+}  // namespace sp::mapcolors

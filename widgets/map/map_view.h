@@ -1,0 +1,103 @@
+#pragma once
+
+#include "geo/coordinates.h"
+
+#include <QGraphicsView>
+#include <QPointF>
+#include <QString>
+
+#include <array>
+#include <optional>
+
+class QGraphicsItem;
+
+namespace sp {
+
+class MissionDocument;
+
+/// Where the cursor is, in every frame the user may think in.
+struct CursorPosition {
+    QPointF local;                     ///< local frame, m
+    Projected projected;               ///< mission CRS, m
+    std::optional<Geodetic> geodetic;  ///< WGS-84, degrees; empty if the inverse failed
+};
+
+/// The plan map: the field, the anchors, the planned path and its check findings, in the local
+/// frame (metres, x east, y north: the view is flipped so that north is up).
+///
+/// Reads the document; every edit (drag, add, delete) goes through sp::commands. Markers and
+/// lines keep their size on screen (cosmetic pens, markers that ignore the view transform), so
+/// the map is correct on high-DPI screens at any zoom.
+class MapView : public QGraphicsView {
+    Q_OBJECT
+
+public:
+    enum class Layer { Beds, Furrows, Boundary, Path, WheelTracks, Generated, Anchors, Violations };
+    static constexpr int kLayerCount = 8;
+
+    explicit MapView(MissionDocument* doc, QWidget* parent = nullptr);
+
+    void setLayerVisible(Layer layer, bool visible);
+    [[nodiscard]] bool isLayerVisible(Layer layer) const;
+    [[nodiscard]] static QString layerName(Layer layer);
+
+    /// In add mode a click on the map adds an anchor there (otherwise Ctrl+click does).
+    void setAddMode(bool on);
+    [[nodiscard]] bool addMode() const { return addMode_; }
+
+    /// Selected anchor (0-based) or -1.
+    [[nodiscard]] int selectedAnchor() const { return selected_; }
+    void selectAnchor(int index);
+
+    /// Number of items drawn on a layer (anchors, generated points, findings), for tests and status.
+    [[nodiscard]] int itemCount(Layer layer) const;
+    /// Screen position (viewport pixels) of anchor `index`, for tests and tools.
+    [[nodiscard]] QPoint anchorViewportPos(int index) const;
+
+    /// Drags anchor `index` to local position `local` (m) as a mouse drag would.
+    void dragAnchorTo(int index, const QPointF& local);
+
+    /// Zooms so that the field (or, with no field, the anchors) fills the view.
+    void fitToField();
+    /// Centres the view on a local position (m), e.g. a finding from the report.
+    void centreOn(const QPointF& local);
+
+signals:
+    void cursorMoved(const sp::CursorPosition& position);
+    void anchorSelected(int index);
+    /// A message for the status bar: the reason an edit was refused.
+    void message(const QString& text);
+
+protected:
+    void drawForeground(QPainter* painter, const QRectF& rect) override;
+    void drawBackground(QPainter* painter, const QRectF& rect) override;
+    void wheelEvent(QWheelEvent* event) override;
+    void mousePressEvent(QMouseEvent* event) override;
+    void mouseMoveEvent(QMouseEvent* event) override;
+    void mouseReleaseEvent(QMouseEvent* event) override;
+    void keyPressEvent(QKeyEvent* event) override;
+    void resizeEvent(QResizeEvent* event) override;
+
+private:
+    void rebuild();
+    void clearLayer(Layer layer);
+    void addToLayer(Layer layer, QGraphicsItem* item);
+    [[nodiscard]] int anchorAt(const QPoint& viewportPos) const;
+    void addAnchorAt(const QPointF& scenePos);
+    [[nodiscard]] double pixelsPerMetre() const;
+    void zoomBy(double factor);
+
+    MissionDocument* doc_;
+    QGraphicsScene* scene_;
+    std::array<QGraphicsItem*, kLayerCount> layers_{};
+    std::array<bool, kLayerCount> visible_{};
+    QRectF fieldRect_;
+    bool fitted_ = false;
+    bool addMode_ = false;
+    int selected_ = -1;
+    int dragging_ = -1;
+    bool panning_ = false;
+    QPoint panStart_;
+};
+
+}  // namespace sp
