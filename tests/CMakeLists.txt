@@ -55,5 +55,5 @@ endif()
 # Desktop widgets (document, map, docks) under the offscreen platform; its own main makes the
 # QApplication.
 strippilot_add_test_binary(desktop_tests
-    SOURCES desktop/desktop_test_main.cpp desktop/mission_document_test.cpp
-    LIBS sp_document Qt6::Widgets Qt6::Test)
+    SOURCES desktop/desktop_test_main.cpp desktop/mission_document_test.cpp desktop/map_view_test.cpp
+    LIBS sp_document sp_map sp_docks Qt6::Widgets Qt6::Test)

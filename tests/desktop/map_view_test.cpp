@@ -1,0 +1,194 @@
+#include "anchor_table_dock.h"
+#include "check_report_dock.h"
+#include "commands.h"
+#include "map_view.h"
+#include "mission_document.h"
+#include "parameter_dock.h"
+
+#include <QDoubleSpinBox>
+#include <QListWidget>
+#include <QSignalSpy>
+#include <QTableWidget>
+#include <QTest>
+
+#include <gtest/gtest.h>
+
+#include <memory>
+#include <numbers>
+
+namespace sp {
+namespace {
+
+struct Fixture {
+    MissionDocument doc;
+    std::unique_ptr<MapView> map;
+
+    Fixture()
+    {
+        EXPECT_TRUE(doc.loadDemo().has_value());
+        map = std::make_unique<MapView>(&doc);
+        map->resize(900, 700);
+        map->show();
+        QCoreApplication::processEvents();
+        map->fitToField();
+    }
+};
+
+TEST(MapView, demoShowsAnchorsGeneratedPointsAndFindings)
+{
+    Fixture f;
+    EXPECT_EQ(f.map->itemCount(MapView::Layer::Anchors), 4);
+    // p2, p4, p5, p6, p8: two row mid-points and three U-turn points.
+    EXPECT_EQ(f.map->itemCount(MapView::Layer::Generated), 5);
+    EXPECT_EQ(f.map->itemCount(MapView::Layer::Beds), 2);
+    EXPECT_EQ(f.map->itemCount(MapView::Layer::Path), 1);
+    EXPECT_EQ(f.map->itemCount(MapView::Layer::WheelTracks), 2);
+    EXPECT_EQ(f.map->itemCount(MapView::Layer::Boundary), 1);
+    EXPECT_EQ(f.map->itemCount(MapView::Layer::Violations), static_cast<int>(f.doc.mission()->report.findings.size()));
+    EXPECT_GT(f.map->itemCount(MapView::Layer::Violations), 0);
+}
+
+TEST(MapView, fitToFieldPutsEveryAnchorInsideTheView)
+{
+    Fixture f;
+    for (int i = 0; i < 4; ++i) {
+        const QPoint p = f.map->anchorViewportPos(i);
+        EXPECT_TRUE(f.map->viewport()->rect().contains(p)) << i;
+    }
+    // North is up: p3 (north end of row 1) is drawn above p1.
+    EXPECT_LT(f.map->anchorViewportPos(1).y(), f.map->anchorViewportPos(0).y());
+}
+
+TEST(MapView, mouseDragMovesAnAnchorReplansAndUndoRestoresIt)
+{
+    Fixture f;
+    const Geodetic before = f.doc.anchors().anchors[1].position;
+    const Eigen::Vector2d p4Before = f.doc.mission()->path.points[3].position;
+    QSignalSpy planned(&f.doc, &MissionDocument::planned);
+    const QPoint start = f.map->anchorViewportPos(1);
+    const QPoint end = start + QPoint(0, -25);  // up: north
+    QTest::mousePress(f.map->viewport(), Qt::LeftButton, {}, start);
+    QTest::mouseMove(f.map->viewport(), start + QPoint(0, -10));
+    QTest::mouseMove(f.map->viewport(), end);
+    QTest::mouseRelease(f.map->viewport(), Qt::LeftButton, {}, end);
+
+    EXPECT_GE(planned.count(), 1);
+    EXPECT_GT(f.doc.anchors().anchors[1].position.latDeg, before.latDeg);
+    ASSERT_NE(f.doc.mission(), nullptr);
+    EXPECT_GT(f.doc.mission()->path.points[3].position.y(), p4Before.y() + 0.1);  // the U-turn moved north too
+    EXPECT_EQ(f.doc.undoStack()->count(), 1);  // the whole drag is one step
+    EXPECT_TRUE(f.doc.isDirty());
+
+    f.doc.undoStack()->undo();
+    EXPECT_EQ(f.doc.anchors().anchors[1].position, before);
+    EXPECT_EQ(f.doc.mission()->path.points[3].position, p4Before);
+    EXPECT_FALSE(f.doc.isDirty());
+    EXPECT_EQ(f.map->anchorViewportPos(1), start);
+}
+
+TEST(MapView, dragApiMovesTheAnchorToTheLocalPosition)
+{
+    Fixture f;
+    const Eigen::Vector2d target = f.doc.mission()->path.points[0].position + Eigen::Vector2d(0.3, -0.2);
+    f.map->dragAnchorTo(0, QPointF(target.x(), target.y()));
+    ASSERT_NE(f.doc.mission(), nullptr);
+    EXPECT_LT((f.doc.mission()->path.points[0].position - target).norm(), 1e-6);
+}
+
+TEST(MapView, deleteKeyRemovesTheSelectedAnchorAndCtrlClickAddsOne)
+{
+    Fixture f;
+    QTest::mouseClick(f.map->viewport(), Qt::LeftButton, {}, f.map->anchorViewportPos(3));
+    EXPECT_EQ(f.map->selectedAnchor(), 3);
+    QTest::keyClick(f.map.get(), Qt::Key_Delete);
+    EXPECT_EQ(f.doc.anchors().anchors.size(), 3u);
+    EXPECT_EQ(f.map->itemCount(MapView::Layer::Anchors), 3);
+    EXPECT_TRUE(f.doc.planError().has_value());  // odd count: the map still shows the anchors
+
+    const QPoint where = f.map->viewport()->rect().center() + QPoint(40, 60);
+    QTest::mouseClick(f.map->viewport(), Qt::LeftButton, Qt::ControlModifier, where);
+    EXPECT_EQ(f.doc.anchors().anchors.size(), 4u);
+    EXPECT_EQ(f.map->itemCount(MapView::Layer::Anchors), 4);
+    EXPECT_LE((f.map->anchorViewportPos(3) - where).manhattanLength(), 2);
+
+    f.doc.undoStack()->undo();
+    f.doc.undoStack()->undo();
+    EXPECT_EQ(f.doc.anchors().anchors.size(), 4u);
+    EXPECT_EQ(f.doc.anchors().anchors[3].name, QStringLiteral("p9"));
+}
+
+TEST(MapView, layersCanBeSwitchedOff)
+{
+    Fixture f;
+    f.map->setLayerVisible(MapView::Layer::WheelTracks, false);
+    EXPECT_FALSE(f.map->isLayerVisible(MapView::Layer::WheelTracks));
+    f.map->setLayerVisible(MapView::Layer::Anchors, false);
+    // A hidden anchor cannot be grabbed: a press there pans instead of dragging.
+    const QPoint p = f.map->anchorViewportPos(0);
+    QTest::mousePress(f.map->viewport(), Qt::LeftButton, {}, p);
+    QTest::mouseMove(f.map->viewport(), p + QPoint(20, 0));
+    QTest::mouseRelease(f.map->viewport(), Qt::LeftButton, {}, p + QPoint(20, 0));
+    EXPECT_EQ(f.doc.undoStack()->count(), 0);
+}
+
+TEST(MapView, cursorReadoutGivesLocalProjectedAndGeodetic)
+{
+    Fixture f;
+    QSignalSpy spy(f.map.get(), &MapView::cursorMoved);
+    const QPoint at = f.map->anchorViewportPos(0);
+    QTest::mouseMove(f.map->viewport(), at);
+    ASSERT_GE(spy.count(), 1);
+    const auto c = spy.last().at(0).value<CursorPosition>();
+    const Anchor& p1 = f.doc.anchors().anchors[0];
+    ASSERT_TRUE(c.geodetic.has_value());
+    // Within a pixel or so of the anchor (a pixel is a few centimetres here).
+    EXPECT_NEAR(c.geodetic->latDeg, p1.position.latDeg, 1e-6);
+    EXPECT_NEAR(c.geodetic->lonDeg, p1.position.lonDeg, 1e-6);
+    EXPECT_NEAR(c.projected.easting, f.doc.mission()->projected[0].easting, 0.1);
+}
+
+TEST(Docks, anchorTableEditsGoThroughCommandsAndFollowTheMap)
+{
+    Fixture f;
+    AnchorTableDock dock(&f.doc);
+    QTableWidget* t = dock.table();
+    ASSERT_EQ(t->rowCount(), 4);
+    t->item(0, 0)->setText(QStringLiteral("start"));
+    EXPECT_EQ(f.doc.anchors().anchors[0].name, QStringLiteral("start"));
+    t->item(1, 1)->setText(QStringLiteral("not a number"));
+    EXPECT_EQ(f.doc.undoStack()->count(), 1);  // refused, the cell shows the old value again
+    EXPECT_EQ(t->item(1, 1)->text(), QString::number(f.doc.anchors().anchors[1].position.latDeg, 'f', 8));
+    t->item(1, 1)->setText(QStringLiteral("22.6465330"));
+    EXPECT_NEAR(f.doc.anchors().anchors[1].position.latDeg, 22.646533, 1e-12);
+    EXPECT_EQ(f.doc.undoStack()->count(), 2);
+
+    QObject::connect(f.map.get(), &MapView::anchorSelected, &dock, &AnchorTableDock::selectAnchor);
+    f.map->selectAnchor(2);
+    EXPECT_EQ(t->currentRow(), 2);
+}
+
+TEST(Docks, parameterDockEditsAreUndoableAndFailuresReported)
+{
+    Fixture f;
+    ParameterDock dock(&f.doc);
+    CheckReportDock report(&f.doc);
+    const int findings = report.list()->count();
+    EXPECT_GT(findings, 0);
+    dock.spinBox(QStringLiteral("w_p"))->setValue(10.0);  // Table III has no solution
+    EXPECT_EQ(f.doc.mission(), nullptr);
+    EXPECT_EQ(report.list()->count(), 1);  // the planning error
+    EXPECT_EQ(f.map->itemCount(MapView::Layer::Path), 0);
+    f.doc.undoStack()->undo();
+    EXPECT_NE(f.doc.mission(), nullptr);
+    EXPECT_DOUBLE_EQ(dock.spinBox(QStringLiteral("w_p"))->value(), 2.797);
+    EXPECT_EQ(report.list()->count(), findings);
+
+    dock.spinBox(QStringLiteral("track"))->setValue(1.2);
+    EXPECT_DOUBLE_EQ(f.doc.settings().vehicle.track, 1.2);
+    dock.spinBox(QStringLiteral("steer_limit"))->setValue(25.0);
+    EXPECT_NEAR(f.doc.settings().vehicle.steerLimitRad, 25.0 * std::numbers::pi / 180.0, 1e-12);
+    EXPECT_EQ(f.doc.undoStack()->count(), 2);
+}
+
+}  // namespace
+}  // namespace sp
