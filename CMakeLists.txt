@@ -20,6 +20,7 @@ qt_standard_project_setup()
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(PROJ REQUIRED CONFIG)
 find_package(GDAL REQUIRED CONFIG)
+find_package(QCustomPlotQt6 REQUIRED CONFIG)  # Debian: libqcustomplot-dev
 
 # Warning flags travel on an interface target, linked PRIVATE by every project target.
 add_library(strippilot_warnings INTERFACE)
