@@ -8,10 +8,12 @@
 
 #include <Eigen/Core>
 #include <QCommandLineParser>
+#include <QCoreApplication>
 #include <QJsonObject>
 #include <QString>
 #include <QStringList>
 
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -25,6 +27,12 @@ int runImport(const QStringList& args);
 int runUTurn(const QStringList& args);
 int runSpline(const QStringList& args);
 int runPlan(const QStringList& args);
+int runSimulate(const QStringList& args);
+int runCompare(const QStringList& args);
+
+/// The application object: a QApplication on the offscreen platform (unless QT_QPA_PLATFORM is
+/// set) for `simulate --plots`, whose plots are widgets; a QCoreApplication for everything else.
+std::unique_ptr<QCoreApplication> makeApplication(int& argc, char** argv);
 
 /// Sets up `parser` for a subcommand: its synopsis and description (shown by --help) and -h/--help.
 void setUpParser(QCommandLineParser& parser, const QString& synopsis, const QString& description);

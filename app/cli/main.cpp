@@ -20,6 +20,8 @@ constexpr Command kCommands[] = {
     {"uturn", sp::cli::runUTurn, "the Table III U-turn points between two rows"},
     {"spline", sp::cli::runSpline, "the clamped time-parameterized cubic spline through points"},
     {"plan", sp::cli::runPlan, "plan a mission from anchors, check it and write the mission file"},
+    {"simulate", sp::cli::runSimulate, "simulate a controller on a mission: metrics, time series, plots"},
+    {"compare", sp::cli::runCompare, "all four controllers on a mission at two timings, as a markdown table"},
 };
 
 void printUsage(QTextStream& s)
@@ -36,7 +38,7 @@ void printUsage(QTextStream& s)
 
 int main(int argc, char** argv)
 {
-    QCoreApplication app(argc, argv);
+    const auto app = sp::cli::makeApplication(argc, argv);
     QCoreApplication::setApplicationName(QStringLiteral("strippilot-cli"));
     QCoreApplication::setApplicationVersion(QStringLiteral(STRIPPILOT_VERSION));
 
