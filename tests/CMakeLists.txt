@@ -42,6 +42,11 @@ strippilot_add_test_binary(control_tests
         control/saturation_test.cpp control/geometric_controllers_test.cpp
     LIBS sp_control)
 
+strippilot_add_test_binary(sim_tests
+    SOURCES sim/sim_config_test.cpp sim/pose_estimator_test.cpp sim/closest_point_test.cpp
+        sim/sim_metrics_test.cpp sim/simulator_test.cpp sim/claims_test.cpp
+    LIBS sp_sim sp_mission)
+
 strippilot_add_test_binary(cli_tests
     SOURCES cli/cli_test.cpp
     LIBS Qt6::Core)

@@ -11,6 +11,9 @@ namespace {
 // period of path time is a typical move between consecutive queries.
 constexpr double kFirstStepS = 0.01;
 constexpr double kTimeToleranceS = 1e-10;
+// How far inside a resting end the walk reads the slope, s: there it is of order a * 1e-6 s, far
+// above rounding, and the distance differs from the end's by a * 1e-12 s^2, far below it.
+constexpr double kEndOffsetS = 1e-6;
 constexpr int kMaxIterations = 100;
 
 struct Eval {
@@ -46,34 +49,55 @@ ClosestPoint ClosestPointSearch::project(const Eigen::Vector2d& q, double tGuess
     const double T = spline_.duration();
     const double t0 = std::isfinite(tGuess) ? std::clamp(tGuess, 0.0, T) : 0.0;
 
-    // Which way is downhill? At a point of rest (the clamped ends) the slope is exactly 0 whatever
-    // q is, so look a small step to either side before deciding.
-    double g0 = slope(evaluate(spline_, t0), q);
-    int dir = g0 < 0.0 ? +1 : (g0 > 0.0 ? -1 : 0);
-    if (dir == 0) {
-        if (t0 < T && slope(evaluate(spline_, std::min(T, t0 + kFirstStepS)), q) < 0.0)
-            dir = +1;
-        else if (t0 > 0.0 && slope(evaluate(spline_, std::max(0.0, t0 - kFirstStepS)), q) > 0.0)
-            dir = -1;
+    auto distance = [&](double t) { return (evaluate(spline_, t).p - q).norm(); };
+    // Which way is downhill? At a point of rest (the clamped ends) the slope is 0 whatever q is, up
+    // to the rounding of the end velocity; step off it a little if that brings the path closer,
+    // and decide from there.
+    double tFrom = t0;
+    double g0 = slope(evaluate(spline_, tFrom), q);
+    if (g0 == 0.0 || t0 == 0.0 || t0 == T) {
+        const double d0 = distance(tFrom);
+        for (const double cand : {std::min(T, t0 + kFirstStepS), std::max(0.0, t0 - kFirstStepS)})
+            if (cand != t0 && distance(cand) < d0) {
+                tFrom = cand;
+                g0 = slope(evaluate(spline_, tFrom), q);
+                break;
+            }
     }
+    const int dir = g0 < 0.0 ? +1 : (g0 > 0.0 ? -1 : 0);
 
-    double tStar = t0;
+    double tStar = tFrom;
     if (dir != 0) {
         // Walk downhill with doubling steps until the slope changes sign (or the path ends).
-        double from = t0, h = kFirstStepS;
+        double from = tFrom, h = kFirstStepS;
         bool bracketed = false;
         double lo = 0.0, hi = 0.0;
         for (int n = 0; n < kMaxIterations; ++n) {
-            const double to = std::clamp(from + dir * h, 0.0, T);
+            double to = std::clamp(from + dir * h, 0.0, T);
+            const bool atEnd = to == 0.0 || to == T;
+            if (atEnd) {
+                // An end may be at rest, where the slope is 0 (or rounding) whatever q is. Read
+                // the sign just inside it instead, and keep the bracket off the end so Newton
+                // cannot settle on that spurious root.
+                to -= dir * kEndOffsetS;
+                if ((dir > 0 && to <= from) || (dir < 0 && to >= from)) {
+                    tStar = dir > 0 ? T : 0.0;
+                    break;
+                }
+            }
             const double g = slope(evaluate(spline_, to), q);
-            if ((dir > 0 && g >= 0.0) || (dir < 0 && g <= 0.0)) {
+            if ((dir > 0 && g > 0.0) || (dir < 0 && g < 0.0)) {
                 lo = dir > 0 ? from : to;
                 hi = dir > 0 ? to : from;
                 bracketed = true;
                 break;
             }
-            if (to == 0.0 || to == T) {
+            if (g == 0.0 && !atEnd) {
                 tStar = to;
+                break;
+            }
+            if (atEnd) {
+                tStar = dir > 0 ? T : 0.0;
                 break;
             }
             from = to;

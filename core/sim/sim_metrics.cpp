@@ -92,6 +92,14 @@ double highFrequencyShare(std::span<const double> x, double dt, double cutoffHz)
     if (x.size() < 2 || !(dt > 0.0))
         return 0.0;
     const double mean = std::accumulate(x.begin(), x.end(), 0.0) / static_cast<double>(x.size());
+    // A constant signal leaves only the rounding of its mean: no spectrum to share out.
+    double scale = 0.0, spread = 0.0;
+    for (double v : x) {
+        scale = std::max(scale, std::abs(v));
+        spread = std::max(spread, std::abs(v - mean));
+    }
+    if (!(spread > 1e-12 * scale))
+        return 0.0;
     std::size_t n = 1;
     while (n < x.size())
         n <<= 1;
