@@ -23,7 +23,10 @@
 #include <QStatusBar>
 #include <QStyle>
 #include <QToolBar>
+#include <QScreen>
 #include <QUndoStack>
+
+#include <algorithm>
 
 namespace sp {
 
@@ -189,7 +192,10 @@ void MainWindow::createActions()
 void MainWindow::restoreLayout()
 {
     QSettings s;
-    restoreGeometry(s.value(QStringLiteral("window/geometry")).toByteArray());
+    if (!restoreGeometry(s.value(QStringLiteral("window/geometry")).toByteArray())) {
+        const QRect screen = QGuiApplication::primaryScreen() ? QGuiApplication::primaryScreen()->availableGeometry() : QRect(0, 0, 1600, 1000);
+        resize(std::min(1600, screen.width() * 9 / 10), std::min(1000, screen.height() * 9 / 10));
+    }
     restoreState(s.value(QStringLiteral("window/state")).toByteArray());
 }
 

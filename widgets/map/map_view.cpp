@@ -317,7 +317,7 @@ void MapView::rebuild()
     const bool firstField = fieldRect_.isNull() && !bounds.isNull();
     if (!bounds.isNull())
         fieldRect_ = bounds;
-    if (firstField || !fitted_)
+    if (firstField)
         fitToField();
     viewport()->update();
 }
@@ -330,14 +330,17 @@ void MapView::fitToField()
     scene_->setSceneRect(fieldRect_.adjusted(-20 * margin, -20 * margin, 20 * margin, 20 * margin));
     const QRectF r = fieldRect_.adjusted(-0.5, -0.5, 0.5, 0.5);
     const QSize vp = viewport()->size();
-    // Leave room for the legend on the right and the scale bar at the bottom.
-    const double sx = std::max(1.0, vp.width() - 300.0) / r.width();
-    const double sy = std::max(1.0, vp.height() - 110.0) / r.height();
+    // Leave room for the legend on the right and the scale bar at the bottom, as far as the
+    // view is large enough to spare it.
+    const double legendW = std::min(300.0, 0.3 * vp.width());
+    const double bottomH = std::min(110.0, 0.15 * vp.height());
+    const double sx = std::max(1.0, vp.width() - legendW) / r.width();
+    const double sy = std::max(1.0, vp.height() - bottomH) / r.height();
     const double s = std::max(1e-6, std::min(sx, sy));
     setTransform(QTransform::fromScale(s, -s));
     // Shift the field left of centre by half the legend width.
-    centerOn(r.center() + QPointF(150.0 / s, -20.0 / s));
-    fitted_ = vp.width() > 100 && vp.height() > 100;
+    centerOn(r.center() + QPointF(legendW / 2.0 / s, -bottomH / 5.0 / s));
+    userAdjusted_ = false;
 }
 
 void MapView::centreOn(const QPointF& local)
@@ -356,7 +359,7 @@ void MapView::zoomBy(double factor)
     if (ppm < 1e-3 || ppm > 1e5)
         return;
     scale(factor, factor);
-    fitted_ = true;
+    userAdjusted_ = true;
     viewport()->update();
 }
 
@@ -477,7 +480,7 @@ void MapView::mouseMoveEvent(QMouseEvent* event)
         panStart_ = pos;
         horizontalScrollBar()->setValue(horizontalScrollBar()->value() - d.x());
         verticalScrollBar()->setValue(verticalScrollBar()->value() - d.y());
-        fitted_ = true;
+        userAdjusted_ = true;
     }
     QGraphicsView::mouseMoveEvent(event);
 }
@@ -518,13 +521,15 @@ void MapView::keyPressEvent(QKeyEvent* event)
     default:
         break;
     }
+    if (event->key() == Qt::Key_Left || event->key() == Qt::Key_Right || event->key() == Qt::Key_Up || event->key() == Qt::Key_Down)
+        userAdjusted_ = true;
     QGraphicsView::keyPressEvent(event);  // arrow keys pan through the scroll bars
 }
 
 void MapView::resizeEvent(QResizeEvent* event)
 {
     QGraphicsView::resizeEvent(event);
-    if (!fitted_)
+    if (!userAdjusted_)
         fitToField();
 }
 

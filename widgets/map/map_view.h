@@ -92,7 +92,7 @@ private:
     std::array<QGraphicsItem*, kLayerCount> layers_{};
     std::array<bool, kLayerCount> visible_{};
     QRectF fieldRect_;
-    bool fitted_ = false;
+    bool userAdjusted_ = false;  // zoomed or panned by the user: a resize keeps their view
     bool addMode_ = false;
     int selected_ = -1;
     int dragging_ = -1;
