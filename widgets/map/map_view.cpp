@@ -107,7 +107,7 @@ QString MapView::layerName(Layer layer)
     case Layer::WheelTracks: return tr("Planned wheel tracks");
     case Layer::Generated: return tr("Generated points");
     case Layer::Anchors: return tr("Surveyed anchors");
-    case Layer::Violations: return tr("Check findings");
+    case Layer::Violations: return tr("Check errors / warnings");
     }
     return {};
 }
@@ -652,10 +652,15 @@ void MapView::drawForeground(QPainter* painter, const QRectF&)
                 break;
             }
             case Layer::Violations: {
-                MarkerItem m(MarkerItem::Shape::CrossInRing, mapcolors::violation(), 7.0);
+                MarkerItem m(MarkerItem::Shape::CrossInRing, mapcolors::violation(), 6.0);
                 painter->save();
-                painter->translate(s);
+                painter->translate(s - QPointF(6, 0));
                 m.paint(painter, nullptr, nullptr);
+                painter->restore();
+                MarkerItem w(MarkerItem::Shape::Triangle, mapcolors::violation(), 6.0);
+                painter->save();
+                painter->translate(s + QPointF(9, 0));
+                w.paint(painter, nullptr, nullptr);
                 painter->restore();
                 break;
             }
