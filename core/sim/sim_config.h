@@ -41,8 +41,8 @@ struct OdometryConfig {
 /// What the controller is given as its state.
 enum class EstimatorKind {
     Exact,          ///< the true pose and body velocities (no sensing at all; SimConfig::ideal())
-    HoldFix,        ///< the latest GNSS fix held until the next one, odometry velocities; unstable at
-                    ///< 0.5 m/s (READING-NOTES §5), kept to show why
+    HoldFix,        ///< the latest GNSS fix held until the next one, odometry velocities; READING-NOTES
+                    ///< §5 found it unstable at 0.5 m/s; kept to show the lag (docs/simulator.md)
     PropagatedFix,  ///< the latest fix propagated to the present with odometry, re-integrated over
                     ///< the latency (READING-NOTES §5)
     Kalman,         ///< an extended Kalman filter on [X, Y, psi] driven by odometry, with each fix
@@ -63,9 +63,9 @@ struct EstimatorConfig {
     /// assumedVelocitySigmaMps^2 in m^2/s, where |v| is the odometry speed; on psi,
     /// assumedYawRateSigmaRadPerS^2 in rad^2/s. They cover the scale errors, the biases and the
     /// sample noise of OdometryConfig, which the filter does not estimate.
-    double assumedSpeedRelSigma = 0.02;          ///< 1/sqrt(s) per unit of relative speed error
-    double assumedVelocitySigmaMps = 0.003;      ///< m/s/sqrt(Hz), i.e. m/sqrt(s)
-    double assumedYawRateSigmaRadPerS = 0.002;   ///< rad/sqrt(s)
+    double assumedSpeedRelSigma = 0.02;          ///< dimensionless (relative to |v|); variance rate (0.02 |v|)^2
+    double assumedVelocitySigmaMps = 0.003;      ///< m/s; variance rate 0.003^2 m^2/s
+    double assumedYawRateSigmaRadPerS = 0.002;   ///< rad/s; variance rate 0.002^2 rad^2/s
 
     friend bool operator==(const EstimatorConfig&, const EstimatorConfig&) = default;
 };

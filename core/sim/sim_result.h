@@ -77,7 +77,8 @@ struct SeriesColumn {
     double (*value)(const SimSample&);
 };
 
-/// Every scalar of SimSample as a column, in a stable order starting with "t_s"
+/// Every scalar of SimSample as a column, in a stable order starting with "t_s", followed by the
+/// estimation error (estimate - pose) and V2 = 1/2 e1'e1 + 1/2 S'S of eq. (26)
 /// (docs/simulator.md lists them). Booleans give 0 or 1, the bed index as a double.
 [[nodiscard]] std::span<const SeriesColumn> seriesColumns();
 

@@ -2,7 +2,7 @@
 // at 1 kHz, controller at 100 Hz) with BSMC and the default disturbances must take at most 80 ms
 // of wall time on one core. BM_SimulateDemo is simulate() alone (loop and annotation of the
 // series), BM_SimulateDemoWithMetrics adds computeMetrics (FFTs, wheel and footprint checks), and
-// BM_PlantStep one plant step (RK4, 1 kHz) for reference.
+// BM_PlantStep one plant step (RK4, 1 kHz) at two speeds, for reference.
 #include "mission/demo.h"
 #include "sim/sim_metrics.h"
 #include "sim/simulator.h"
@@ -53,11 +53,13 @@ void BM_SimulateDemoWithMetrics(benchmark::State& state)
 }
 BENCHMARK(BM_SimulateDemoWithMetrics)->Unit(benchmark::kMillisecond);
 
+// One plant step at v_x (m/s, the argument in cm/s): 50 is the dynamic range of the 0.5 m/s rows,
+// 7 the blend of kinematic and dynamic model that most of the T = 40 s demo runs in.
 void BM_PlantStep(benchmark::State& state)
 {
     const sp::VehicleModel model(sp::VehicleParams{}, sp::ActuatorLimits{});
     sp::PlantState s;
-    s.nu.x() = 0.5;
+    s.nu.x() = static_cast<double>(state.range(0)) / 100.0;
     const sp::ActuatorCommand u{0.05, -0.05, 0.0};
     for (auto _ : state) {
         model.step(s, u, Eigen::Vector2d::Zero(), 1e-3);
@@ -65,7 +67,7 @@ void BM_PlantStep(benchmark::State& state)
     }
     state.SetItemsProcessed(state.iterations());
 }
-BENCHMARK(BM_PlantStep);
+BENCHMARK(BM_PlantStep)->Arg(50)->Arg(7);
 
 }  // namespace
 
