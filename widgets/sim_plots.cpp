@@ -227,23 +227,6 @@ public:
         }
     }
 
-    /// A note in the top left corner of a panel.
-    void note(int i, const QString& text)
-    {
-        auto* item = new QCPItemText(&plot_);
-        item->setClipAxisRect(panel(i));
-        item->position->setAxisRect(panel(i));
-        item->position->setType(QCPItemPosition::ptAxisRectRatio);
-        item->position->setCoords(0.01, 0.03);
-        item->setPositionAlignment(Qt::AlignLeft | Qt::AlignTop);
-        item->setText(text);
-        QFont f = plot_.font();
-        f.setPointSizeF(10.0);
-        item->setFont(f);
-        item->setBrush(QColor(255, 255, 255, 220));
-        item->setPadding(QMargins(4, 2, 4, 2));
-    }
-
     /// Legend entries per row.
     void setLegendColumns(int n) { plot_.legend->setWrap(n); }
 
@@ -530,6 +513,7 @@ Expected<void> drawLaneMargins(const SimResult& result, const PlannedPath& path,
     const double edge = 0.5 * field.params().wf + 0.5 * footprint.tyreWidth;  // READING-NOTES §3
     const double nominal = 0.5 * footprint.track;
     Figure fig(QStringLiteral("Lane margins: wheel tracks against the bed edges (Fig. 8)"), options.context, 2);
+    fig.setLegendColumns(2);
     const auto headland = headlandIntervals(path);
     fig.shadeHeadland(0, headland, true);
     fig.shadeHeadland(1, headland, false);
@@ -541,11 +525,11 @@ Expected<void> drawLaneMargins(const SimResult& result, const PlannedPath& path,
     bool violationInLegend = false;
     for (int i = 0; i < 2; ++i) {
         const QVector<double>& lane = *lanes[i];
-        fig.level(i, QStringLiteral("wheel centred on the furrow side: +/- w/2 = %1 m").arg(number(nominal, 3)),
+        fig.level(i, QStringLiteral("robot centred on the bed: +/- w/2 = %1 m").arg(number(nominal, 3)),
                   sign[i] * nominal, 0.0, t1, pen(QColor(0x80, 0x80, 0x80), 1.0, Qt::DotLine), i == 0);
         fig.level(i, QStringLiteral("bed edge +/- w_f/2 = %1 m").arg(number(edge, 3)), sign[i] * edge, 0.0, t1,
                   pen(palette::limit(), 1.6, Qt::DashLine), i == 0);
-        fig.line(i, names[i], s.t, lane, pen(colours[i], 1.4));
+        QCPGraph* track = fig.line(i, names[i], s.t, lane, pen(colours[i], 1.4));
 
         // Violations, and where the track came closest to the bed edge.
         QVector<double> badT, badV;
@@ -575,11 +559,10 @@ Expected<void> drawLaneMargins(const SimResult& result, const PlannedPath& path,
                 bad->removeFromLegend();
             violationInLegend = true;
         }
-        fig.note(i, std::isfinite(worst)
-                        ? QStringLiteral("%1: closest to the bed edge %2 m at t = %3 s")
-                              .arg(i == 0 ? QStringLiteral("left") : QStringLiteral("right"), number(worst, 3),
-                                   number(worstT, 1))
-                        : QStringLiteral("no row driven"));
+        // The closest approach goes into the legend, where it can cover no data.
+        if (std::isfinite(worst))
+            track->setName(QStringLiteral("%1 (closest to the bed edge: %2 m at t = %3 s)")
+                               .arg(names[i], number(worst, 3), number(worstT, 1)));
         fig.x(i)->setLabel(QStringLiteral("t (s)"));
         fig.x(i)->setRange(0.0, t1);
         fig.y(i)->setLabel(i == 0 ? QStringLiteral("w_dl (m, left of the bed centre line)")

@@ -241,8 +241,10 @@ int runSimulate(const QStringList& args)
         return config.error();
 
     const Mission& mission = source->mission;
-    if (mission.report.hasErrors())
-        printWarning(QStringLiteral("the path fails its checks ('strippilot-cli plan' lists them); simulating it anyway."));
+    // A path that fails its checks is still simulated: how the robot copes with it is the point.
+    for (const PathFinding& f : mission.report.findings)
+        if (f.severity == PathFinding::Severity::Error)
+            printWarning(QStringLiteral("simulating a path that fails a check: ") + f.message);
 
     auto result = simulate(mission.path, mission.field, mission.settings.vehicle, *config, *kind, *params);
     if (!result)
