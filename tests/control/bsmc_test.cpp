@@ -49,7 +49,8 @@ TEST(Bsmc, convergesOnAStraightLineFromAnOffset)
 //   50 ms from an offset) V2 may rise, by less than 1 % of V2(0); otherwise by less than 1e-6 of
 //   V2(0), since the lag is not in the law's model.
 // Either way V2 falls below 1e-6 of V2(0) within 40 s.
-void checkV2(const CubicSpline& path, const Eigen::Vector3d& offset, const ActuatorLimits& lim, bool ideal)
+void checkV2(const char* label, const CubicSpline& path, const Eigen::Vector3d& offset, const ActuatorLimits& lim,
+             bool ideal)
 {
     const VehicleParams p;
     const VehicleModel plant(p, lim);
@@ -76,25 +77,27 @@ void checkV2(const CubicSpline& path, const Eigen::Vector3d& offset, const Actua
         prev = v2;
     });
     EXPECT_LT(prev, 1e-6 * v20);
-    ::testing::Test::RecordProperty("v2_initial", std::to_string(v20));
-    ::testing::Test::RecordProperty("v2_worst_rise", std::to_string(worst));
-    ::testing::Test::RecordProperty("v2_worst_rise_unsaturated", std::to_string(worstUnsaturated));
+    const std::string l(label);
+    ::testing::Test::RecordProperty(l + "_v2_initial", test::sci(v20));
+    ::testing::Test::RecordProperty(l + "_v2_worst_rise", test::sci(worst));
+    ::testing::Test::RecordProperty(l + "_v2_worst_rise_unsaturated", test::sci(worstUnsaturated));
+    ::testing::Test::RecordProperty(l + "_v2_final", test::sci(prev));
 }
 
 TEST(Bsmc, lyapunovV2NeverIncreasesOnALineWithIdealActuators)
 {
-    checkV2(test::straightLine(0.5, 40.0), {0.0, 0.1, 0.05}, idealActuators(), true);
+    checkV2("line", test::straightLine(0.5, 40.0), {0.0, 0.1, 0.05}, idealActuators(), true);
 }
 
 TEST(Bsmc, lyapunovV2NeverIncreasesOnACircleWithIdealActuators)
 {
-    checkV2(test::circle(5.0, 0.5, 1.0), {0.1, 0.0, 0.05}, idealActuators(), true);
+    checkV2("circle", test::circle(5.0, 0.5, 1.0), {0.1, 0.0, 0.05}, idealActuators(), true);
 }
 
 TEST(Bsmc, lyapunovV2RisesOnlyWhileTheDefaultActuatorsLimit)
 {
-    checkV2(test::straightLine(0.5, 40.0), {0.0, 0.1, 0.05}, ActuatorLimits{}, false);
-    checkV2(test::circle(5.0, 0.5, 1.0), {0.1, 0.0, 0.05}, ActuatorLimits{}, false);
+    checkV2("line", test::straightLine(0.5, 40.0), {0.0, 0.1, 0.05}, ActuatorLimits{}, false);
+    checkV2("circle", test::circle(5.0, 0.5, 1.0), {0.1, 0.0, 0.05}, ActuatorLimits{}, false);
 }
 
 TEST(Bsmc, slopeIsHeldInsideTheBoundaryLayer)
@@ -119,7 +122,7 @@ TEST(Bsmc, slopeIsHeldInsideTheBoundaryLayer)
         slope);
     EXPECT_LT(worstLate, gains.phi / (gains.k + gains.C1));
     EXPECT_GT(worstLate, 1e-4);  // the slope is felt
-    ::testing::Test::RecordProperty("slope_2pc_error_m", std::to_string(worstLate));
+    ::testing::Test::RecordProperty("slope_2pc_error_m", test::sci(worstLate));
 }
 
 struct DemoRun {

@@ -13,6 +13,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <string>
 #include <functional>
 #include <numbers>
 #include <vector>
@@ -96,6 +98,14 @@ inline PlantState stateOnReference(const CubicSpline& path, double t0)
     s.pose = r.p;
     s.nu << r.speed, 0.0, r.dp.z();
     return s;
+}
+
+/// "1.23e-05": figures for RecordProperty that survive being small.
+inline std::string sci(double v)
+{
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.3g", v);
+    return buf;
 }
 
 struct LoopSample {

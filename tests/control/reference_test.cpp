@@ -46,8 +46,8 @@ void checkAgainstFiniteDifferences(const CubicSpline& spline, double h)
         ++checked;
     }
     EXPECT_GT(checked, 500);
-    ::testing::Test::RecordProperty("worst_dpsi_error", std::to_string(worstDpsi));
-    ::testing::Test::RecordProperty("worst_ddpsi_error", std::to_string(worstDdpsi));
+    ::testing::Test::RecordProperty("worst_dpsi_error", test::sci(worstDpsi));
+    ::testing::Test::RecordProperty("worst_ddpsi_error", test::sci(worstDdpsi));
 }
 
 TEST(Reference, derivativesMatchFiniteDifferencesOnTheDemoAtThePapersTiming)

@@ -116,8 +116,8 @@ TEST(Saturation, bsmcTurnsAtItsLimitAndRejoinsWithinTenCentimetres)
     EXPECT_GE(r.timeBackWithin1cm, 0.0);
     EXPECT_LT(r.timeBackWithin1cm, 5.0);
     EXPECT_LT(r.maxStray, 0.2);
-    ::testing::Test::RecordProperty("bsmc_max_stray_m", std::to_string(r.maxStray));
-    ::testing::Test::RecordProperty("bsmc_max_after_tight_m", std::to_string(r.maxAfterTight));
+    ::testing::Test::RecordProperty("bsmc_max_stray_m", test::sci(r.maxStray));
+    ::testing::Test::RecordProperty("bsmc_max_after_tight_m", test::sci(r.maxAfterTight));
     std::printf("saturation, BSMC: tight part %.2f-%.2f s; strayed at most %.4f m, %.4f m after the tight part, "
                 "back within 1 cm %.2f s after it; %d saturated updates\n",
                 tp.tightStart, tp.tightEnd, r.maxStray, r.maxAfterTight, r.timeBackWithin1cm, r.saturatedUpdates);
