@@ -86,6 +86,27 @@ TEST(MapView, mouseDragMovesAnAnchorReplansAndUndoRestoresIt)
     EXPECT_EQ(f.map->anchorViewportPos(1), start);
 }
 
+TEST(MapView, twoDragsAreTwoUndoSteps)
+{
+    Fixture f;
+    const Geodetic before = f.doc.anchors().anchors[0].position;
+    for (int drag = 0; drag < 2; ++drag) {
+        const QPoint start = f.map->anchorViewportPos(0);
+        QTest::mousePress(f.map->viewport(), Qt::LeftButton, {}, start);
+        QTest::mouseMove(f.map->viewport(), start + QPoint(8, 0));
+        QTest::mouseMove(f.map->viewport(), start + QPoint(16, 0));
+        QTest::mouseRelease(f.map->viewport(), Qt::LeftButton, {}, start + QPoint(16, 0));
+    }
+    EXPECT_EQ(f.doc.undoStack()->count(), 2);
+    const Geodetic afterTwo = f.doc.anchors().anchors[0].position;
+    f.doc.undoStack()->undo();
+    const Geodetic afterOne = f.doc.anchors().anchors[0].position;
+    EXPECT_GT(afterOne.lonDeg, before.lonDeg);
+    EXPECT_LT(afterOne.lonDeg, afterTwo.lonDeg);
+    f.doc.undoStack()->undo();
+    EXPECT_EQ(f.doc.anchors().anchors[0].position, before);
+}
+
 TEST(MapView, dragApiMovesTheAnchorToTheLocalPosition)
 {
     Fixture f;

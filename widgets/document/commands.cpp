@@ -7,6 +7,7 @@
 #include <QUndoCommand>
 
 #include <cmath>
+#include <utility>
 
 namespace sp::commands {
 
@@ -24,7 +25,7 @@ enum MergeId { kMoveAnchorId = 1 };
 class StateCommand : public QUndoCommand {
 public:
     StateCommand(MissionDocument& doc, const QString& text, AnchorSet after, MissionSettings afterSettings,
-                 int mergeId = -1, int mergeKey = -1)
+                 int mergeId = -1, std::pair<int, int> mergeKey = {-1, -1})
         : QUndoCommand(text)
         , doc_(doc)
         , before_(doc.anchors())
@@ -56,7 +57,7 @@ private:
     AnchorSet after_;
     MissionSettings afterSettings_;
     int mergeId_;
-    int mergeKey_;
+    std::pair<int, int> mergeKey_;  // (anchor, gesture)
 };
 
 Expected<void> checkIndex(const MissionDocument& doc, int index)
@@ -98,7 +99,7 @@ QString freshAnchorName(const MissionDocument& doc)
     }
 }
 
-Expected<void> moveAnchor(MissionDocument& doc, int index, const Geodetic& position)
+Expected<void> moveAnchor(MissionDocument& doc, int index, const Geodetic& position, int gesture)
 {
     if (auto ok = checkIndex(doc, index); !ok)
         return ok;
@@ -108,7 +109,7 @@ Expected<void> moveAnchor(MissionDocument& doc, int index, const Geodetic& posit
     Anchor& a = after.anchors[static_cast<std::size_t>(index)];
     a.position = position;
     push(doc, new StateCommand(doc, tr("Move anchor %1").arg(a.name), std::move(after), doc.settings(),
-                               kMoveAnchorId, index));
+                               kMoveAnchorId, std::pair{index, gesture}));
     return {};
 }
 

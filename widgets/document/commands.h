@@ -24,8 +24,9 @@ class MissionDocument;
 namespace sp::commands {
 
 /// Moves anchor `index` (0-based) to `position` (WGS-84, degrees; height in metres). Consecutive
-/// moves of the same anchor (a drag) merge into one undo step.
-Expected<void> moveAnchor(MissionDocument& doc, int index, const Geodetic& position);
+/// moves of the same anchor with the same `gesture` merge into one undo step: the map passes a
+/// new gesture number for every drag, so that one drag is one undo step and two drags are two.
+Expected<void> moveAnchor(MissionDocument& doc, int index, const Geodetic& position, int gesture = 0);
 /// Inserts `anchor` before `index` (0-based; -1 or the anchor count appends). An empty name gets
 /// a fresh one ("a5").
 Expected<void> addAnchor(MissionDocument& doc, int index, Anchor anchor);

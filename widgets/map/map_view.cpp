@@ -5,6 +5,7 @@
 #include "map_palette.h"
 #include "mission_document.h"
 
+#include <QGestureEvent>
 #include <QGraphicsPathItem>
 #include <QGraphicsPolygonItem>
 #include <QGraphicsScene>
@@ -91,6 +92,8 @@ MapView::MapView(MissionDocument* doc, QWidget* parent)
     setViewportUpdateMode(QGraphicsView::FullViewportUpdate);  // the overlay is drawn in viewport coordinates
     setMouseTracking(true);
     setFocusPolicy(Qt::StrongFocus);
+    viewport()->grabGesture(Qt::PinchGesture);
+    grabGesture(Qt::PinchGesture);
     setTransform(QTransform::fromScale(20.0, -20.0));  // y up: north is up on screen
     setToolTip(QString());
     connect(doc_, &MissionDocument::changed, this, &MapView::rebuild);
@@ -406,7 +409,7 @@ void MapView::dragAnchorTo(int index, const QPointF& local)
         emit message(g.error().toString());
         return;
     }
-    if (auto ok = commands::moveAnchor(*doc_, index, *g); !ok)
+    if (auto ok = commands::moveAnchor(*doc_, index, *g, gesture_); !ok)
         emit message(ok.error().toString());
 }
 
@@ -431,6 +434,30 @@ void MapView::addAnchorAt(const QPointF& scenePos)
                      .arg(scenePos.y(), 0, 'f', 2));
 }
 
+bool MapView::event(QEvent* event)
+{
+    return pinch(event) || QGraphicsView::event(event);
+}
+
+bool MapView::viewportEvent(QEvent* event)
+{
+    return pinch(event) || QGraphicsView::viewportEvent(event);
+}
+
+bool MapView::pinch(QEvent* event)
+{
+    if (event->type() == QEvent::Gesture) {
+        auto* ge = static_cast<QGestureEvent*>(event);
+        if (auto* pinch = static_cast<QPinchGesture*>(ge->gesture(Qt::PinchGesture))) {
+            if (pinch->changeFlags() & QPinchGesture::ScaleFactorChanged)
+                zoomBy(pinch->scaleFactor());
+            ge->accept(pinch);
+            return true;
+        }
+    }
+    return false;
+}
+
 void MapView::wheelEvent(QWheelEvent* event)
 {
     const double steps = event->angleDelta().y() / 120.0;
@@ -450,6 +477,7 @@ void MapView::mousePressEvent(QMouseEvent* event)
     if (hit >= 0) {
         selectAnchor(hit);
         dragging_ = hit;
+        beginDrag();
         viewport()->setCursor(Qt::ClosedHandCursor);
     } else if (addMode_ || (event->modifiers() & Qt::ControlModifier)) {
         addAnchorAt(mapToScene(pos));

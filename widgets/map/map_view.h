@@ -54,8 +54,11 @@ public:
     /// Screen position (viewport pixels) of anchor `index`, for tests and tools.
     [[nodiscard]] QPoint anchorViewportPos(int index) const;
 
-    /// Drags anchor `index` to local position `local` (m) as a mouse drag would.
+    /// Drags anchor `index` to local position `local` (m) as a mouse drag would; moves within one
+    /// drag (between beginDrag calls) are one undo step.
     void dragAnchorTo(int index, const QPointF& local);
+    /// Starts a new drag gesture: the next dragAnchorTo is a new undo step.
+    void beginDrag() { ++gesture_; }
 
     /// Zooms so that the field (or, with no field, the anchors) fills the view.
     void fitToField();
@@ -69,6 +72,8 @@ signals:
     void message(const QString& text);
 
 protected:
+    bool event(QEvent* event) override;
+    bool viewportEvent(QEvent* event) override;
     void drawForeground(QPainter* painter, const QRectF& rect) override;
     void drawBackground(QPainter* painter, const QRectF& rect) override;
     void wheelEvent(QWheelEvent* event) override;
@@ -86,6 +91,7 @@ private:
     void addAnchorAt(const QPointF& scenePos);
     [[nodiscard]] double pixelsPerMetre() const;
     void zoomBy(double factor);
+    bool pinch(QEvent* event);
 
     MissionDocument* doc_;
     QGraphicsScene* scene_;
@@ -96,6 +102,7 @@ private:
     bool addMode_ = false;
     int selected_ = -1;
     int dragging_ = -1;
+    int gesture_ = 0;  // numbers the drags, one undo step each
     bool panning_ = false;
     QPoint panStart_;
 };
