@@ -17,7 +17,7 @@ namespace sp {
 struct GnssConfig {
     double positionSigmaM = 0.01;                        ///< 1-sigma noise of X and of Y, each, m (RTK: 1 cm)
     double headingSigmaRad = 0.2 * std::numbers::pi / 180.0;  ///< 1-sigma heading noise, rad (dual-antenna RTK, ~1 m baseline)
-    double rateHz = 10.0;                                ///< fixes per second, Hz
+    double rateHz = 10.0;                                ///< fixes per second, Hz (the period rounded to whole plant steps)
     double latencyS = 0.05;                              ///< delay from measurement to delivery, s (rounded to the plant step)
 
     friend bool operator==(const GnssConfig&, const GnssConfig&) = default;
