@@ -77,8 +77,8 @@ void CheckReportDock::refresh()
     int errors = 0, warnings = 0;
     for (const PathFinding& f : r.findings)
         (f.severity == PathFinding::Severity::Error ? errors : warnings) += 1;
-    const QString verdict = errors > 0 ? tr("<b style='color:#c00000'>Checks failed: %1 errors, %2 warnings.</b>").arg(errors).arg(warnings)
-                                       : tr("<b>Checks passed</b> (%1 warnings).").arg(warnings);
+    const QString verdict = errors > 0 ? tr("<b style='color:#c00000'>Checks failed</b> (errors: %1, warnings: %2).").arg(errors).arg(warnings)
+                                       : tr("<b>Checks passed</b> (warnings: %1).").arg(warnings);
     summary_->setText(verdict + QStringLiteral("<br>")
                       + tr("Path %1 s; row deviation max %2; min radius %3 (vehicle %4, r_m %5); "
                            "min lane margin %6; wheels on beds %7; headland %8.")
