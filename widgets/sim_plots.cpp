@@ -622,7 +622,7 @@ Expected<void> drawSlidingSurface(const SimResult& result, const PlannedPath& pa
     fig.shadeHeadland(1, headland, false);
     Span pos, hdg;
     if (smc) {
-        fig.level(0, QStringLiteral("boundary layer +/- Phi = %1").arg(number(phi, 3)), phi, 0.0, t1,
+        fig.level(0, QStringLiteral("boundary layer +/- Phi = %1 m/s (rad/s for S_psi)").arg(number(phi, 3)), phi, 0.0, t1,
                   pen(palette::limit(), 1.4, Qt::DashLine));
         fig.level(0, QString(), -phi, 0.0, t1, pen(palette::limit(), 1.4, Qt::DashLine), false);
         fig.level(1, QString(), phi, 0.0, t1, pen(palette::limit(), 1.4, Qt::DashLine), false);

@@ -77,14 +77,15 @@ struct GainFlag {
     double ControllerParams::*target;
     const char* unit;
     const char* what;
+    const char* unitNote;  ///< for --help only
     Range range;
 };
 const GainFlag kGainFlags[] = {
-    {"C1", &ControllerParams::C1, "1/s", "BSMC gain C1 of e2 = e1' + C1 e1, eq. (21)", kPositive},
-    {"h", &ControllerParams::h, "1/s", "BSMC reaching gain h of S' = -h S - rho sat(S/Phi)", kPositive},
-    {"k", &ControllerParams::k, "1/s", "BSMC gain k of S = k e1 + e2, eq. (25)", kPositive},
-    {"rho", &ControllerParams::rhoBar, "m/s^2", "BSMC switching gain rho_bar", kNonNegative},
-    {"phi", &ControllerParams::phi, "m/s", "BSMC boundary layer Phi of sat(S/Phi)", kPositive},
+    {"C1", &ControllerParams::C1, "1/s", "BSMC gain C1 of e2 = e1' + C1 e1, eq. (21)", "", kPositive},
+    {"h", &ControllerParams::h, "1/s", "BSMC reaching gain h of S' = -h S - rho sat(S/Phi)", "", kPositive},
+    {"k", &ControllerParams::k, "1/s", "BSMC gain k of S = k e1 + e2, eq. (25)", "", kPositive},
+    {"rho", &ControllerParams::rhoBar, "m/s^2", "BSMC switching gain rho_bar", " (rad/s^2 for the heading)", kNonNegative},
+    {"phi", &ControllerParams::phi, "m/s", "BSMC boundary layer Phi of sat(S/Phi)", " (rad/s for the heading)", kPositive},
 };
 
 /// Reports an error and turns it into the exit code.
@@ -130,7 +131,8 @@ void addControllerOptions(QCommandLineParser& parser, bool withController)
     for (const GainFlag& g : kGainFlags) {
         const double def = ControllerParams{}.*g.target;
         parser.addOption({QLatin1String(g.name),
-                          QStringLiteral("%1, %2 (default %3).").arg(QLatin1String(g.what), QLatin1String(g.unit), number(def)),
+                          QStringLiteral("%1, %2%3 (default %4).")
+                              .arg(QLatin1String(g.what), QLatin1String(g.unit), QLatin1String(g.unitNote), number(def)),
                           QStringLiteral("X")});
     }
 }
