@@ -13,6 +13,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <memory>
 #include <numbers>
 
@@ -209,6 +210,26 @@ TEST(Docks, parameterDockEditsAreUndoableAndFailuresReported)
     dock.spinBox(QStringLiteral("steer_limit"))->setValue(25.0);
     EXPECT_NEAR(f.doc.settings().vehicle.steerLimitRad, 25.0 * std::numbers::pi / 180.0, 1e-12);
     EXPECT_EQ(f.doc.undoStack()->count(), 2);
+}
+
+TEST(Docks, clickingAFindingGivesItsPositionAndTheMapCentresOnIt)
+{
+    Fixture f;
+    CheckReportDock report(&f.doc);
+    const auto& findings = f.doc.mission()->report.findings;
+    ASSERT_FALSE(findings.empty());
+    QSignalSpy spy(&report, &CheckReportDock::findingActivated);
+    QObject::connect(&report, &CheckReportDock::findingActivated, f.map.get(), &MapView::centreOn);
+    QListWidgetItem* first = report.list()->item(0);
+    emit report.list()->itemClicked(first);
+    ASSERT_EQ(spy.count(), 1);
+    const QPointF p = spy.last().at(0).toPointF();
+    bool known = false;
+    for (const PathFinding& finding : findings)
+        known = known || (std::abs(finding.position.x() - p.x()) < 1e-9 && std::abs(finding.position.y() - p.y()) < 1e-9);
+    EXPECT_TRUE(known);
+    const QPointF centre = f.map->mapToScene(f.map->viewport()->rect().center());
+    EXPECT_LT(std::hypot(centre.x() - p.x(), centre.y() - p.y()), 0.2);
 }
 
 }  // namespace

@@ -264,7 +264,7 @@ void MapView::rebuild()
                               .arg(pt.position.y(), 0, 'f', 3));
             auto* label = new QGraphicsSimpleTextItem(pt.label, m);
             label->setBrush(mapcolors::generated().darker(170));
-            label->setPos(7, -6);
+            label->setPos(11, -2);  // clear of a finding marker drawn on the same knot
             addToLayer(Layer::Generated, m);
         }
 
