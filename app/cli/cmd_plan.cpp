@@ -87,10 +87,13 @@ void printReport(const Mission& m, const QString& outPath)
                   .arg(metres(r.minRadiusM, 2))
                   .arg(r.minRadiusTS, 0, 'f', 1)
                   .arg(metres(r.vehicleMinRadiusM, 2), metres(r.rmM, 2)));
-    printLine(QStringLiteral("  Lane margin to bed edge         left %1, right %2 (min %3)")
-                  .arg(metres(r.left.minMarginM), metres(r.right.minMarginM), metres(r.minLaneMarginM)));
-    printLine(QStringLiteral("  Wheel track over a bed          %1 (left %2, right %3)")
-                  .arg(metres(r.wheelOnBedM), metres(r.left.onBedM), metres(r.right.onBedM)));
+    printLine(QStringLiteral("  Lane margin, +/-w/2 tracks      left %1, right %2")
+                  .arg(metres(r.left.minMarginM), metres(r.right.minMarginM)));
+    printLine(QStringLiteral("  Lane margin of the wheels       front-left %1, front-right %2, rear-left %3, rear-right %4")
+                  .arg(metres(r.frontLeft.minMarginM), metres(r.frontRight.minMarginM), metres(r.rearLeft.minMarginM),
+                       metres(r.rearRight.minMarginM)));
+    printLine(QStringLiteral("  Smallest lane margin            %1 (negative: on the bed)").arg(metres(r.minLaneMarginM)));
+    printLine(QStringLiteral("  Wheels over a bed               %1 (wheel-metres, all four wheels)").arg(metres(r.wheelOnBedM)));
     printLine(QStringLiteral("  Footprint inside headland       %1 (closest corner %2 %3 the field boundary)")
                   .arg(r.headlandOk ? QStringLiteral("yes") : QStringLiteral("NO"))
                   .arg(metres(std::abs(r.headlandWorstM)))

@@ -15,6 +15,10 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
+// Lane margin of a wheel that is not alongside its bed (m): large and finite, so that the
+// minimum search can still bracket the bed's ends.
+constexpr double kNotAlongside = 1e9;
+
 // Below this speed the path is at rest. The clamped ends have exactly zero velocity at tau = 0 and
 // rounding-level velocity (1e-16 m/s) at tau = T; any moving robot is many orders faster.
 constexpr double kRestSpeedMps = 1e-9;
@@ -69,21 +73,25 @@ struct Cubic {
         return cross(v, acc(tau)) / (s * s * s);
     }
 
-    // Speed of the curve offset by `offset` along the left normal: |v| |1 - offset kappa|
-    // (q = p + h n, n' = -kappa |v| u). Written as | |v| - h (v x a)/|v|^2 | it stays finite at rest.
-    [[nodiscard]] double offsetSpeed(double tau, double offset) const
+    // A point fixed to the body, `lx` ahead of and `ly` left of the path point (m), the body
+    // heading along the path tangent as the controllers steer it (psi_ref = atan2(y', x'),
+    // READING-NOTES §5). lx = 0 gives the path offset sideways by ly.
+    [[nodiscard]] Eigen::Vector2d bodyPoint(double tau, double lx, double ly) const
+    {
+        const Eigen::Vector2d u = tangent(tau);
+        return pos(tau) + lx * u + ly * leftNormal(u);
+    }
+
+    // Speed of that body point: with the yaw rate w = kappa |v| = (v x a) / |v|^2,
+    // q' = (|v| - w ly) u + w lx n, so |q'| = hypot(|v| - w ly, w lx); finite at rest.
+    [[nodiscard]] double bodySpeed(double tau, double lx, double ly) const
     {
         const Eigen::Vector2d v = vel(tau);
         const double s2 = v.squaredNorm();
         if (s2 == 0.0)
             return 0.0;
-        return std::abs(std::sqrt(s2) - offset * cross(v, acc(tau)) / s2);
-    }
-
-    // A point offset sideways from the path by `offset` (m, left positive).
-    [[nodiscard]] Eigen::Vector2d offsetPoint(double tau, double offset) const
-    {
-        return pos(tau) + offset * leftNormal(tangent(tau));
+        const double w = cross(v, acc(tau)) / s2;
+        return std::hypot(std::sqrt(s2) - w * ly, w * lx);
     }
 };
 
@@ -454,18 +462,29 @@ private:
                 bestT, p);
     }
 
-    // Wheel tracks: the path offset by +-w/2 along its left normal.
+    // Wheel tracks: the path offset by +-w/2 along its left normal (the paper's w_dl, w_dr), and
+    // the four wheels themselves, +-L/2 ahead and behind: where the body turns off the row's
+    // direction (the global spline bends the row ends), the rear wheels cut inside the centre's
+    // tracks, so only the wheels tell whether the crop is driven over (docs/field-and-checks.md).
     void checkWheels()
     {
         const double half = vehicle_.track / 2.0;
+        const double axle = vehicle_.wheelbase / 2.0;
         const double tyreHalf = vehicle_.tyreWidth / 2.0;
-        wheel(+half, tyreHalf, report_.left, QStringLiteral("left"));
-        wheel(-half, tyreHalf, report_.right, QStringLiteral("right"));
-        report_.minLaneMarginM = std::min(report_.left.minMarginM, report_.right.minMarginM);
-        report_.wheelOnBedM = report_.left.onBedM + report_.right.onBedM;
+        wheel(0.0, +half, tyreHalf, report_.left, QStringLiteral("left"), false);
+        wheel(0.0, -half, tyreHalf, report_.right, QStringLiteral("right"), false);
+        wheel(+axle, +half, tyreHalf, report_.frontLeft, QStringLiteral("front-left"), true);
+        wheel(+axle, -half, tyreHalf, report_.frontRight, QStringLiteral("front-right"), true);
+        wheel(-axle, +half, tyreHalf, report_.rearLeft, QStringLiteral("rear-left"), true);
+        wheel(-axle, -half, tyreHalf, report_.rearRight, QStringLiteral("rear-right"), true);
+        report_.minLaneMarginM = std::min({report_.left.minMarginM, report_.right.minMarginM, report_.frontLeft.minMarginM,
+                                           report_.frontRight.minMarginM, report_.rearLeft.minMarginM,
+                                           report_.rearRight.minMarginM});
+        report_.wheelOnBedM =
+            report_.frontLeft.onBedM + report_.frontRight.onBedM + report_.rearLeft.onBedM + report_.rearRight.onBedM;
     }
 
-    void wheel(double offset, double tyreHalf, WheelTrackReport& out, const QString& name)
+    void wheel(double lx, double ly, double tyreHalf, WheelTrackReport& out, const QString& name, bool isWheel)
     {
         // Lane margin on Row segments, READING-NOTES §3 (the paper's "> w_f" read as w_f/2).
         const double clear = field_.params().wf / 2.0 + tyreHalf;
@@ -476,9 +495,17 @@ private:
             const Cubic& c = cubics_[i];
             const Bed& bed = field_.beds()[static_cast<std::size_t>(path_.segmentRow[i])];
             const Extremum e = sampledMinimum(
-                [&](double tau) { return std::abs(bed.lateralOffset(c.offsetPoint(tau, offset))) - clear; }, 0.0, c.T,
+                [&](double tau) {
+                    // Only where the wheel runs alongside the bed: a front wheel past the bed's end
+                    // (or a rear one before its start) is in the headland, with no crop beside it.
+                    const Eigen::Vector2d q = c.bodyPoint(tau, lx, ly);
+                    const double along = bed.along(q);
+                    if (along < 0.0 || along > bed.length())
+                        return kNotAlongside;
+                    return std::abs(bed.lateralOffset(q)) - clear;
+                }, 0.0, c.T,
                 samples(i));
-            if (e.value < out.minMarginM) {
+            if (e.value < kNotAlongside && e.value < out.minMarginM) {
                 out.minMarginM = e.value;
                 out.minMarginTS = t0_[i] + e.tau;
             }
@@ -492,7 +519,7 @@ private:
         double longest = 0.0, longestT = 0.0;
         int longestBed = -1;
         bool on = false;  // inside a stretch over a bed, which may run on across knots
-        auto bedOf = [&](const Cubic& c, double tau) { return field_.bedAt(c.offsetPoint(tau, offset), tyreHalf); };
+        auto bedOf = [&](const Cubic& c, double tau) { return field_.bedAt(c.bodyPoint(tau, lx, ly), tyreHalf); };
         auto onBed = [&](const Cubic& c, double tau) { return bedOf(c, tau) >= 0; };
         // A stretch opens at t; the bed it starts on is read at tauOn, a sample known to be on it
         // (the crossing itself lies on the edge, where either answer is rounding).
@@ -514,7 +541,7 @@ private:
         for (std::size_t i = 0; i < cubics_.size(); ++i) {
             const Cubic& c = cubics_[i];
             auto arc = [&](double lo, double hi) {
-                return integrate([&](double tau) { return c.offsetSpeed(tau, offset); }, lo, hi, 2);
+                return integrate([&](double tau) { return c.bodySpeed(tau, lx, ly); }, lo, hi, 2);
             };
             bool prev = onBed(c, 0.0);
             if (prev && !on)
@@ -550,10 +577,10 @@ private:
         }
         if (on)
             close();
-        if (out.onBedM > 0.0) {
+        if (isWheel && out.onBedM > 0.0) {
             const std::size_t i = segmentAtTime(longestT);
             const double tau = std::clamp(longestT - t0_[i], 0.0, cubics_[i].T);
-            const Eigen::Vector2d p = cubics_[i].offsetPoint(tau, offset);
+            const Eigen::Vector2d p = cubics_[i].bodyPoint(tau, lx, ly);
             const QString bedName =
                 longestBed >= 0 ? QStringLiteral("row %1's bed").arg(longestBed + 1) : QStringLiteral("a bed");
             add(PathFinding::Severity::Error, PathFinding::Kind::WheelOnBed,

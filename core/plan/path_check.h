@@ -35,7 +35,9 @@ struct RowDeviation {
     double tS = 0.0;        ///< where, s
 };
 
-/// A wheel track (the path offset by +/- w/2 along its normal) and its margins to the beds.
+/// A wheel track and its margins to the beds: either the path offset by +/- w/2 along its normal
+/// (the paper's w_dl, w_dr), or the trace of one wheel, +/- L/2 ahead of or behind the centre with
+/// the body along the path tangent.
 struct WheelTrackReport {
     double minMarginM = 0.0;   ///< min over the rows of |w_d| - (w_f/2 + tyre/2), m; < 0 means on the bed
     double minMarginTS = 0.0;  ///< where, s
@@ -50,9 +52,10 @@ struct PathReport {
     double minRadiusTS = 0.0;        ///< where, s
     double vehicleMinRadiusM = 0.0;  ///< physical minimum from the steering limit, m
     double rmM = 0.0;                ///< planning radius r_m, m
-    WheelTrackReport left, right;
-    double minLaneMarginM = 0.0;     ///< min(left.minMarginM, right.minMarginM)
-    double wheelOnBedM = 0.0;        ///< left.onBedM + right.onBedM
+    WheelTrackReport left, right;    ///< the path offset by +/- w/2 (the paper's lane margins w_dl, w_dr)
+    WheelTrackReport frontLeft, frontRight, rearLeft, rearRight;  ///< the four wheels, at +/- L/2 and +/- w/2
+    double minLaneMarginM = 0.0;     ///< min over left, right and the four wheels, m
+    double wheelOnBedM = 0.0;        ///< sum of the four wheels' onBedM (wheel-metres over beds)
     bool headlandOk = true;          ///< footprint inside the field boundary on every turn
     double headlandWorstM = 0.0;     ///< smallest clearance of a footprint corner to the boundary on a turn (m, < 0 outside)
     std::vector<PathFinding> findings;

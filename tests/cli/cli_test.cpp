@@ -224,8 +224,13 @@ TEST(Cli, PlanDemoWritesMissionAndReport)
     // READING-NOTES §3: the demo turn's tightest radius is about 1.48 m: below r_m, above the
     // physical minimum.
     EXPECT_NEAR(j[QStringLiteral("min_radius_m")].toDouble(), 1.48, 0.02);
-    EXPECT_TRUE(j[QStringLiteral("errors")].toArray().isEmpty()) << r.out.toStdString();
+    // Two wheels cut onto the beds where the global spline bends the row ends (an error), and
+    // the turn is tighter than r_m (a warning); the mission file is written all the same.
+    EXPECT_LT(j[QStringLiteral("min_lane_margin_m")].toDouble(), 0.0);
+    EXPECT_GT(j[QStringLiteral("wheel_on_bed_m")].toDouble(), 0.0);
+    EXPECT_FALSE(j[QStringLiteral("errors")].toArray().isEmpty()) << r.out.toStdString();
     EXPECT_FALSE(j[QStringLiteral("warnings")].toArray().isEmpty());
+    EXPECT_TRUE(j[QStringLiteral("wheels")].toObject().contains(QStringLiteral("rear_left")));
 
     QFile f(out);
     ASSERT_TRUE(f.open(QIODevice::ReadOnly));

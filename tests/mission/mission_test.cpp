@@ -40,11 +40,19 @@ TEST(DemoMission, PaperTimingAndRestAtBothEnds)
     EXPECT_LT(m->path.spline.sample(320.0).speed, 1e-12);
 }
 
-TEST(DemoMission, ChecksPassWithTheRadiusWarning)
+TEST(DemoMission, ChecksFlagTheWheelsAndTheTightTurn)
 {
     auto m = demoMission();
     ASSERT_TRUE(m);
-    EXPECT_FALSE(m->report.hasErrors());
+    // The paper's global spline bends the row ends, so two wheels cut onto the beds
+    // (READING-NOTES §1: "this global spline is a poor path"); the radius is only a warning.
+    EXPECT_TRUE(m->report.hasErrors());
+    bool wheelError = false;
+    for (const PathFinding& f : m->report.findings) {
+        EXPECT_NE(f.kind, PathFinding::Kind::RadiusBelowPhysical);
+        wheelError = wheelError || f.kind == PathFinding::Kind::WheelOnBed;
+    }
+    EXPECT_TRUE(wheelError);
     EXPECT_TRUE(m->report.headlandOk);
     EXPECT_LT(m->report.minRadiusM, m->settings.field.rm);
     EXPECT_GT(m->report.minRadiusM, m->report.vehicleMinRadiusM);

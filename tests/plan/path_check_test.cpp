@@ -123,10 +123,16 @@ TEST(PathCheck, paperNinePointsBulgeAndTurnTooTight)
     // The finding's position is the path point at that time.
     EXPECT_NEAR((row2->position - paperPath().spline.position(row2->tS)).norm(), 0.0, 1e-12);
 
-    // The bulge eats into the 13 cm wheel clearance but does not put a wheel on a bed.
-    EXPECT_LT(r.minLaneMarginM, 0.13);
-    EXPECT_GT(r.minLaneMarginM, 0.0);
-    EXPECT_DOUBLE_EQ(r.wheelOnBedM, 0.0);
+    // The bulge eats into the 13 cm clearance of the +-w/2 tracks but leaves them off the beds.
+    // The wheels themselves sit +-L/2 along a body that turns with the bulge, and two of them
+    // cut onto a bed (by 11.0 cm at worst).
+    EXPECT_LT(r.left.minMarginM, 0.13);
+    EXPECT_GT(r.left.minMarginM, 0.0);
+    EXPECT_GT(r.right.minMarginM, 0.0);
+    EXPECT_DOUBLE_EQ(r.left.onBedM + r.right.onBedM, 0.0);
+    EXPECT_NEAR(r.minLaneMarginM, -0.110, 1e-3);
+    EXPECT_GT(r.wheelOnBedM, 0.0);
+    EXPECT_NE(find(r, Kind::WheelOnBed), nullptr);
     EXPECT_TRUE(r.headlandOk);
     EXPECT_GT(r.headlandWorstM, 0.0);
 
@@ -207,7 +213,18 @@ TEST(PathCheck, demoTurnIsTightButDrivable)
     EXPECT_GT(r.rows[0].maxM, 0.0);
     EXPECT_GT(r.rows[1].maxM, 0.0);
     EXPECT_LE(r.minLaneMarginM, 0.13 + 1e-12);
-    EXPECT_DOUBLE_EQ(r.minLaneMarginM, std::min(r.left.minMarginM, r.right.minMarginM));
+    EXPECT_DOUBLE_EQ(r.minLaneMarginM,
+                     std::min({r.left.minMarginM, r.right.minMarginM, r.frontLeft.minMarginM, r.frontRight.minMarginM,
+                               r.rearLeft.minMarginM, r.rearRight.minMarginM}));
+    // The +-w/2 tracks stay off the beds, but the body turns about 14 deg off the rows near their
+    // ends, so the inner rear wheel leaving row 1 and the inner front wheel entering row 2 cut
+    // 8.1 cm onto the beds: the paper's global spline is not a path to hand the robot.
+    EXPECT_GT(r.left.minMarginM, 0.0);
+    EXPECT_NEAR(r.minLaneMarginM, -0.081, 1e-3);
+    EXPECT_GT(r.rearLeft.onBedM, 1.0);
+    EXPECT_GT(r.frontLeft.onBedM, 1.0);
+    EXPECT_DOUBLE_EQ(r.frontRight.onBedM + r.rearRight.onBedM, 0.0);
+    ASSERT_NE(find(r, Kind::WheelOnBed), nullptr);
 
     // The footprint stays inside, but only just: a front corner passes about 1.4 cm inside the
     // top edge of the headland shortly after the apex. Cross-check with a brute-force scan.
@@ -226,7 +243,7 @@ TEST(PathCheck, demoTurnIsTightButDrivable)
     EXPECT_NEAR(r.headlandWorstM, worst, 1e-6);
     EXPECT_GT(r.headlandWorstM, 0.0);
     EXPECT_LT(r.headlandWorstM, 0.05);
-    EXPECT_FALSE(r.hasErrors());
+    EXPECT_TRUE(r.hasErrors());  // the wheels on the beds, above
 
     // Lane margins against a brute-force scan of the wheel tracks along both rows.
     for (double side : {1.0, -1.0}) {
@@ -246,6 +263,28 @@ TEST(PathCheck, demoTurnIsTightButDrivable)
     // The first row segment starts at rest on the row and ends on it (p2), so its lateral cubic
     // e2 tau^2 + e3 tau^3 has e3 = -e2 / T and its extremum at tau = 2T/3 = 26.67 s.
     EXPECT_NEAR(r.right.minMarginTS, 80.0 / 3.0, 1e-5);
+
+    // The four wheels against a brute-force scan: +-L/2 along the heading, +-w/2 across.
+    const struct {
+        double lx, ly;
+        const WheelTrackReport& w;
+    } wheels[] = {{0.8, 0.53, r.frontLeft}, {0.8, -0.53, r.frontRight}, {-0.8, 0.53, r.rearLeft}, {-0.8, -0.53, r.rearRight}};
+    for (const auto& wh : wheels) {
+        double best = std::numeric_limits<double>::infinity();
+        for (double t = 0.0; t <= 320.0; t += 1e-3) {
+            if (t > 80.0 && t < 240.0)
+                continue;
+            const SplineSample s = path->spline.sample(t);
+            const Eigen::Vector2d u(std::cos(s.heading), std::sin(s.heading)), n(-u.y(), u.x());
+            const Bed& bed = f.beds()[t <= 80.0 ? 0 : 1];
+            const Eigen::Vector2d q = s.position + wh.lx * u + wh.ly * n;
+            if (bed.along(q) < 0.0 || bed.along(q) > bed.length())
+                continue;  // not alongside the bed: no crop beside the wheel
+            best = std::min(best, std::abs(bed.lateralOffset(q)) - 0.4);
+        }
+        EXPECT_LE(wh.w.minMarginM, best + 1e-12) << wh.lx << ", " << wh.ly;
+        EXPECT_NEAR(wh.w.minMarginM, best, 1e-4) << wh.lx << ", " << wh.ly;  // the scan's 1 ms step
+    }
 }
 
 TEST(PathCheck, straightSingleRowIsPerfect)
@@ -288,7 +327,10 @@ TEST(PathCheck, shiftedPathPutsOneWheelOnTheBed)
     EXPECT_NEAR(r.right.minMarginM, 0.23 - 0.4, 1e-12);
     EXPECT_DOUBLE_EQ(r.left.onBedM, 0.0);
     EXPECT_NEAR(r.right.onBedM, 20.0, 1e-8);
-    EXPECT_NEAR(r.wheelOnBedM, 20.0, 1e-8);
+    // Both right wheels run the same 20 m over the bed: 40 wheel-metres.
+    EXPECT_NEAR(r.frontRight.onBedM, 20.0, 1e-8);
+    EXPECT_NEAR(r.rearRight.onBedM, 20.0, 1e-8);
+    EXPECT_NEAR(r.wheelOnBedM, 40.0, 1e-8);
     const PathFinding* onBed = find(r, Kind::WheelOnBed);
     ASSERT_NE(onBed, nullptr);
     EXPECT_EQ(onBed->severity, Severity::Error);
