@@ -44,6 +44,7 @@ TEST(MapView, demoShowsAnchorsGeneratedPointsAndFindings)
     EXPECT_EQ(f.map->itemCount(MapView::Layer::Beds), 2);
     EXPECT_EQ(f.map->itemCount(MapView::Layer::Path), 1);
     EXPECT_EQ(f.map->itemCount(MapView::Layer::WheelTracks), 2);
+    EXPECT_EQ(f.map->itemCount(MapView::Layer::Wheels), 4);
     EXPECT_EQ(f.map->itemCount(MapView::Layer::Boundary), 1);
     EXPECT_EQ(f.map->itemCount(MapView::Layer::Violations), static_cast<int>(f.doc.mission()->report.findings.size()));
     EXPECT_GT(f.map->itemCount(MapView::Layer::Violations), 0);

@@ -107,7 +107,8 @@ QString MapView::layerName(Layer layer)
     case Layer::Furrows: return tr("Furrows");
     case Layer::Boundary: return tr("Headland boundary");
     case Layer::Path: return tr("Planned path");
-    case Layer::WheelTracks: return tr("Planned wheel tracks");
+    case Layer::WheelTracks: return tr("Planned wheel tracks (±w/2)");
+    case Layer::Wheels: return tr("Four wheels (±L/2, ±w/2)");
     case Layer::Generated: return tr("Generated points");
     case Layer::Anchors: return tr("Surveyed anchors");
     case Layer::Violations: return tr("Check errors / warnings");
@@ -216,7 +217,9 @@ void MapView::rebuild()
         // Path and wheel tracks sampled from the spline; wheel tracks at +/- w/2 along the normal.
         const CubicSpline& spline = mission->path.spline;
         const double halfTrack = mission->settings.vehicle.track / 2.0;
+        const double halfBase = mission->settings.vehicle.wheelbase / 2.0;
         QPainterPath path, left, right;
+        std::array<QPainterPath, 4> wheels;  // front-left, front-right, rear-left, rear-right
         const auto& times = spline.knotTimes();
         bool firstPoint = true;
         for (std::size_t s = 0; s + 1 < times.size(); ++s) {
@@ -226,6 +229,17 @@ void MapView::rebuild()
                 const SplineSample sm = spline.sample(t);
                 const Eigen::Vector2d n(-std::sin(sm.heading), std::cos(sm.heading));
                 const QPointF p = qp(sm.position), l = qp(sm.position + n * halfTrack), r = qp(sm.position - n * halfTrack);
+                const Eigen::Vector2d ahead(std::cos(sm.heading), std::sin(sm.heading));
+                const std::array<QPointF, 4> w = {qp(sm.position + ahead * halfBase + n * halfTrack),
+                                                  qp(sm.position + ahead * halfBase - n * halfTrack),
+                                                  qp(sm.position - ahead * halfBase + n * halfTrack),
+                                                  qp(sm.position - ahead * halfBase - n * halfTrack)};
+                for (std::size_t k2 = 0; k2 < 4; ++k2) {
+                    if (firstPoint)
+                        wheels[k2].moveTo(w[k2]);
+                    else
+                        wheels[k2].lineTo(w[k2]);
+                }
                 if (firstPoint) {
                     path.moveTo(p);
                     left.moveTo(l);
@@ -248,6 +262,18 @@ void MapView::rebuild()
             item->setToolTip(track == &left ? tr("Planned left wheel track (%1 m left of the path)").arg(halfTrack, 0, 'f', 3)
                                             : tr("Planned right wheel track (%1 m right of the path)").arg(halfTrack, 0, 'f', 3));
             addToLayer(Layer::WheelTracks, item);
+        }
+        const QString wheelNames[4] = {tr("front-left"), tr("front-right"), tr("rear-left"), tr("rear-right")};
+        for (std::size_t k = 0; k < 4; ++k) {
+            auto* item = new QGraphicsPathItem(wheels[k]);
+            QColor c = mapcolors::wheelTrack();
+            c.setAlpha(150);
+            item->setPen(cosmeticPen(c, 1.0, Qt::DotLine));
+            item->setToolTip(tr("Trace of the %1 wheel: %2 m along the body and %3 m sideways from the path")
+                                 .arg(wheelNames[k])
+                                 .arg(halfBase, 0, 'f', 3)
+                                 .arg(halfTrack, 0, 'f', 3));
+            addToLayer(Layer::Wheels, item);
         }
 
         for (const PathPoint& pt : mission->path.points) {
@@ -658,6 +684,14 @@ void MapView::drawForeground(QPainter* painter, const QRectF&)
                 painter->setPen(QPen(mapcolors::wheelTrack(), 1.5, Qt::DashLine));
                 painter->drawLine(s - QPointF(10, 0), s + QPointF(10, 0));
                 break;
+            case Layer::Wheels: {
+                QColor c = mapcolors::wheelTrack();
+                c.setAlpha(150);
+                painter->setPen(QPen(c, 1.0, Qt::DotLine));
+                painter->drawLine(s - QPointF(10, -3), s + QPointF(10, -3));
+                painter->drawLine(s - QPointF(10, 3), s + QPointF(10, 3));
+                break;
+            }
             case Layer::Generated: {
                 MarkerItem m(MarkerItem::Shape::Diamond, mapcolors::generated(), 5.0);
                 painter->save();

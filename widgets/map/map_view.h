@@ -32,8 +32,10 @@ class MapView : public QGraphicsView {
     Q_OBJECT
 
 public:
-    enum class Layer { Beds, Furrows, Boundary, Path, WheelTracks, Generated, Anchors, Violations };
-    static constexpr int kLayerCount = 8;
+    /// WheelTracks are the path offset by +/- w/2 (the paper's lane margins); Wheels are the
+    /// traces of the four wheels at +/- L/2 along the body, which the checks also follow.
+    enum class Layer { Beds, Furrows, Boundary, Path, WheelTracks, Wheels, Generated, Anchors, Violations };
+    static constexpr int kLayerCount = 9;
 
     explicit MapView(MissionDocument* doc, QWidget* parent = nullptr);
 
