@@ -54,11 +54,18 @@ QString section(const QString& heading, const Mission& mission, const std::vecto
     QTextStream s(&md);
     s << "## " << heading << "\n\n";
     s << "Path duration " << QString::number(mission.path.spline.duration(), 'f', 1) << " s, run "
-      << QString::number(runs.front().metrics.durationS, 'f', 1) << " s (the path plus the settle time).";
-    for (const PathFinding& f : mission.report.findings)
-        if (f.severity == PathFinding::Severity::Error)
-            s << " The planned path fails a check, and is simulated anyway: " << f.message;
-    s << "\n\n";
+      << QString::number(runs.front().metrics.durationS, 'f', 1) << " s (the path plus the settle time).\n\n";
+    bool first = true;
+    for (const PathFinding& f : mission.report.findings) {
+        if (f.severity != PathFinding::Severity::Error)
+            continue;
+        if (first)
+            s << "The planned path fails these checks and is simulated anyway:\n\n";
+        s << "- " << f.message << '\n';
+        first = false;
+    }
+    if (!first)
+        s << '\n';
     s << "| controller | cross-track RMS (cm) | cross-track max (cm) | cross-track p95 (cm) | heading RMS (deg) "
          "| min lane margin (cm) | wheel on bed (m) | outside headland (m) | steering TV (rad/s) "
          "| steering power > 2 Hz (%) | saturated (%) | converged at (s) |\n";
