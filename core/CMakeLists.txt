@@ -77,6 +77,7 @@ add_library(sp_control STATIC
     control/force_inversion.h control/force_inversion.cpp
     control/bsmc_controller.h control/bsmc_controller.cpp
     control/path_projection.h control/path_projection.cpp
+    control/geometric_controller.h control/geometric_controller.cpp
     control/pure_pursuit_controller.h control/pure_pursuit_controller.cpp
     control/stanley_controller.h control/stanley_controller.cpp
 )

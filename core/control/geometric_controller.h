@@ -1,0 +1,49 @@
+#pragma once
+
+#include "control/controller.h"
+#include "control/force_inversion.h"
+#include "control/path_projection.h"
+
+#include <Eigen/Core>
+
+namespace sp {
+
+/// What pure pursuit and Stanley share: a steering law on the closest point of the path to one
+/// point of the robot, counter-phase four-wheel steering (delta_r = -delta_f), the along-track
+/// speed loop of alongTrackAcceleration(), the actuator limits and the non-finite-input guard.
+/// Subclasses give only the tracked point and the law (docs/controllers.md).
+class GeometricController : public Controller {
+public:
+    /// The class is abstract; subclasses inherit this constructor. `path` must outlive it.
+    GeometricController(const ControllerParams& params, const VehicleParams& model, const ActuatorLimits& limits,
+                        const CubicSpline& path);
+    void reset() override;
+    ControlOutput update(const ControlInput& in) final;
+
+protected:
+
+    /// The law's result: the front steering angle it wants (rad, before the limits) and the arc
+    /// length of the robot's centre along the path (m), for the speed loop.
+    struct Steering {
+        double deltaWanted = 0.0;
+        double centreArcLengthM = 0.0;
+    };
+
+    /// The point of the robot the law tracks (local frame, m), given the estimated pose.
+    [[nodiscard]] virtual Eigen::Vector2d trackedPoint(const ControlInput& in) const = 0;
+    /// The law, given the closest point of the path to trackedPoint().
+    [[nodiscard]] virtual Steering steer(const ControlInput& in, const PathProjection::Projection& proj) const = 0;
+
+    ControllerParams gains_;
+    VehicleParams model_;
+    ActuatorLimits limits_;
+    const CubicSpline& path_;
+    PathProjection projection_;
+
+private:
+    SteeringRateLimiter rate_;
+    std::size_t hint_ = 0;
+    bool hintValid_ = false;
+};
+
+}  // namespace sp
