@@ -1,5 +1,7 @@
 #include "cli_common.h"
 
+#include "geo/crs.h"
+
 #include <QJsonDocument>
 #include <QTextStream>
 
@@ -64,6 +66,16 @@ int reportUsage(const QString& command, const QString& message)
           << "Run 'strippilot-cli " << command << " --help' for the options.\n";
     err().flush();
     return kExitUsage;
+}
+
+Expected<std::optional<int>> optionalEpsg(const QCommandLineParser& parser)
+{
+    if (!parser.isSet(QStringLiteral("crs")))
+        return std::optional<int>{};
+    auto parsed = parseEpsg(parser.value(QStringLiteral("crs")));
+    if (!parsed)
+        return std::unexpected(parsed.error());
+    return std::optional<int>{*parsed};
 }
 
 Expected<double> parseNumber(const QString& option, const QString& text, const QString& unit)

@@ -46,6 +46,10 @@ int reportError(const Error& error);
 /// Usage error on stderr with a hint to --help. Returns kExitUsage.
 int reportUsage(const QString& command, const QString& message);
 
+/// The value of a `--crs EPSG:N` option, if given: nullopt when the option is absent, an error
+/// naming the text when it is not an EPSG code.
+Expected<std::optional<int>> optionalEpsg(const QCommandLineParser& parser);
+
 /// "X,Y" -> vector. The message names the option and what was expected.
 Expected<Eigen::Vector2d> parseVec2(const QString& option, const QString& text, const QString& unit);
 /// "1.5,2,3" -> numbers.

@@ -29,13 +29,10 @@ int runImport(const QStringList& args)
     if (files.size() != 1)
         return reportUsage(args[0], QStringLiteral("expected exactly one anchor FILE"));
 
-    std::optional<int> epsg;
-    if (parser.isSet(QStringLiteral("crs"))) {
-        auto parsed = parseEpsg(parser.value(QStringLiteral("crs")));
-        if (!parsed)
-            return reportError(parsed.error());
-        epsg = *parsed;
-    }
+    auto crsOption = optionalEpsg(parser);
+    if (!crsOption)
+        return reportError(crsOption.error());
+    std::optional<int> epsg = *crsOption;
 
     auto set = importAnchors(files[0], AnchorImportOptions{epsg});
     if (!set)

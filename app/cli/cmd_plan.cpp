@@ -156,13 +156,10 @@ int runPlan(const QStringList& args)
     if (hasTime && hasSpeed)
         return reportUsage(args[0], QStringLiteral("give either --segment-time or --row-speed and --turn-speed, not both"));
 
-    std::optional<int> epsg;
-    if (parser.isSet(QStringLiteral("crs"))) {
-        auto parsed = parseEpsg(parser.value(QStringLiteral("crs")));
-        if (!parsed)
-            return reportError(parsed.error());
-        epsg = *parsed;
-    }
+    auto crsOption = optionalEpsg(parser);
+    if (!crsOption)
+        return reportError(crsOption.error());
+    std::optional<int> epsg = *crsOption;
 
     // Settings: demo or defaults, then the settings file, then the flags.
     MissionSettings settings;
