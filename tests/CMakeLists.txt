@@ -48,7 +48,7 @@ strippilot_add_test_binary(sim_tests
     LIBS sp_sim sp_mission)
 
 strippilot_add_test_binary(cli_tests
-    SOURCES cli/cli_test.cpp cli/simulate_test.cpp
+    SOURCES cli/cli_run.h cli/cli_test.cpp cli/simulate_test.cpp
     LIBS Qt6::Core Qt6::Gui)  # Gui only for QImage, to read back the plots
 add_dependencies(cli_tests strippilot-cli)
 target_compile_definitions(cli_tests PRIVATE STRIPPILOT_CLI="$<TARGET_FILE:strippilot-cli>")

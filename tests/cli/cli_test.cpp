@@ -1,5 +1,7 @@
 // End-to-end tests of strippilot-cli: the binary is run as a script would run it.
 
+#include "cli_run.h"
+
 #include <gtest/gtest.h>
 
 #include <QByteArray>
@@ -16,31 +18,8 @@ namespace {
 
 const QString kDataDir = QStringLiteral(STRIPPILOT_TEST_DATA_DIR "/cli");
 
-struct CliRun {
-    int exitCode = -1;
-    QByteArray out;
-    QByteArray err;
-
-    [[nodiscard]] QJsonObject json() const
-    {
-        QJsonParseError e{};
-        const QJsonDocument doc = QJsonDocument::fromJson(out, &e);
-        EXPECT_EQ(e.error, QJsonParseError::NoError) << out.toStdString();
-        return doc.object();
-    }
-};
-
-CliRun cli(const QStringList& args)
-{
-    QProcess p;
-    p.start(QStringLiteral(STRIPPILOT_CLI), args);
-    EXPECT_TRUE(p.waitForFinished(60000)) << "strippilot-cli did not finish";
-    CliRun r;
-    r.exitCode = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1;
-    r.out = p.readAllStandardOutput();
-    r.err = p.readAllStandardError();
-    return r;
-}
+using sp::clitest::CliRun;
+using sp::clitest::cli;
 
 QString data(const char* name) { return kDataDir + u'/' + QLatin1String(name); }
 

@@ -1,6 +1,8 @@
 // End-to-end tests of `strippilot-cli simulate` and `compare`: the binary is run as a script would
 // run it, and its JSON, CSV, PNG and markdown outputs are read back.
 
+#include "cli_run.h"
+
 #include <gtest/gtest.h>
 
 #include <QByteArray>
@@ -20,34 +22,8 @@
 
 namespace {
 
-struct CliRun {
-    int exitCode = -1;
-    QByteArray out;
-    QByteArray err;
-
-    [[nodiscard]] QJsonObject json() const
-    {
-        QJsonParseError e{};
-        const QJsonDocument doc = QJsonDocument::fromJson(out, &e);
-        EXPECT_EQ(e.error, QJsonParseError::NoError) << out.toStdString() << err.toStdString();
-        EXPECT_TRUE(doc.isObject());
-        return doc.object();
-    }
-};
-
-CliRun cli(const QStringList& args, const std::optional<QProcessEnvironment>& env = std::nullopt)
-{
-    QProcess p;
-    if (env)
-        p.setProcessEnvironment(*env);
-    p.start(QStringLiteral(STRIPPILOT_CLI), args);
-    EXPECT_TRUE(p.waitForFinished(180000)) << "strippilot-cli did not finish";
-    CliRun r;
-    r.exitCode = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1;
-    r.out = p.readAllStandardOutput();
-    r.err = p.readAllStandardError();
-    return r;
-}
+using sp::clitest::CliRun;
+using sp::clitest::cli;
 
 CliRun simulate(QStringList args)
 {
