@@ -1,3 +1,4 @@
-# app/: the programs. strippilot-cli is the headless front end; the desktop app comes later.
+# app/: the programs. strippilot-cli is the headless front end; strippilot is the desktop app.
 add_subdirectory(cli)
+add_subdirectory(desktop/files)
 add_subdirectory(desktop)

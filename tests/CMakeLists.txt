@@ -65,3 +65,9 @@ strippilot_add_test_binary(desktop_tests
     LIBS sp_desktop_window sp_document sp_map sp_docks Qt6::Widgets Qt6::Test)
 add_dependencies(desktop_tests strippilot)
 target_compile_definitions(desktop_tests PRIVATE STRIPPILOT_DESKTOP="$<TARGET_FILE:strippilot>")
+
+# What the desktop app writes besides the mission file: trajectory CSV, export dialog, autosave.
+strippilot_add_test_binary(files_tests
+    SOURCES files/files_test_main.cpp files/trajectory_csv_test.cpp files/export_dialog_test.cpp
+        files/autosave_test.cpp
+    LIBS sp_desktop_files Qt6::Widgets Qt6::Test)

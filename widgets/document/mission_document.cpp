@@ -95,6 +95,17 @@ Expected<void> MissionDocument::open(const QString& path)
     return reset(std::move(loaded->anchors), loaded->settings, path);
 }
 
+Expected<void> MissionDocument::recover(const QString& recoveryPath, const QString& originalPath)
+{
+    auto loaded = loadMission(recoveryPath);
+    if (!loaded)
+        return std::unexpected(loaded.error());
+    if (auto ok = reset(std::move(loaded->anchors), loaded->settings, originalPath); !ok)
+        return ok;
+    setForcedDirty(true);
+    return {};
+}
+
 Expected<void> MissionDocument::save()
 {
     if (filePath_.isEmpty())

@@ -51,6 +51,10 @@ public:
     Expected<void> loadDemo();
     /// Opens a mission file (sp::loadMission). On failure the document is unchanged.
     Expected<void> open(const QString& path);
+    /// Opens an autosaved recovery file (sp::Autosave) in place of the document: its anchors and
+    /// settings, with `originalPath` (possibly empty) as the document's file and the document dirty,
+    /// since the recovered edits were never saved there. On failure the document is unchanged.
+    Expected<void> recover(const QString& recoveryPath, const QString& originalPath);
     /// Saves to filePath() (QSaveFile through sp::saveMission). Fails while planning fails, since
     /// a mission file holds the planned path.
     Expected<void> save();

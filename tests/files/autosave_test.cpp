@@ -1,0 +1,123 @@
+#include "autosave.h"
+
+#include "commands.h"
+#include "mission_document.h"
+
+#include <QFile>
+#include <QSignalSpy>
+#include <QTemporaryDir>
+
+#include <gtest/gtest.h>
+
+namespace sp {
+namespace {
+
+// Moves the first anchor of the demo 0.5 m east (about 4.9e-6 degrees of longitude).
+void editDemo(MissionDocument& doc)
+{
+    Geodetic g = doc.anchors().anchors.front().position;
+    g.lonDeg += 4.9e-6;
+    ASSERT_TRUE(commands::moveAnchor(doc, 0, g));
+}
+
+// Pretends the recovery files were left by a process that has died: pid_max on Linux is at most
+// 2^22, so this pid never runs.
+void orphan(const Autosave& a, const QString& dir)
+{
+    ASSERT_TRUE(QFile::rename(a.recoveryFilePath(), dir + QStringLiteral("/recovery-99999999.json")));
+    ASSERT_TRUE(QFile::rename(a.metaFilePath(), dir + QStringLiteral("/recovery-99999999.meta.json")));
+}
+
+TEST(Autosave, writesOnlyUnsavedPlannedChanges)
+{
+    QTemporaryDir dir;
+    MissionDocument doc;
+    ASSERT_TRUE(doc.loadDemo());
+    Autosave autosave(&doc, dir.path());
+    EXPECT_FALSE(autosave.saveNow());  // a clean document has nothing to recover
+    EXPECT_FALSE(QFile::exists(autosave.recoveryFilePath()));
+
+    editDemo(doc);
+    EXPECT_TRUE(autosave.saveNow());
+    EXPECT_TRUE(QFile::exists(autosave.recoveryFilePath()));
+    EXPECT_TRUE(QFile::exists(autosave.metaFilePath()));
+    EXPECT_FALSE(autosave.saveNow());  // nothing new since
+    // The running process's own file is not an orphan.
+    EXPECT_TRUE(Autosave::findOrphans(dir.path()).empty());
+
+    // Undo back to the saved state: nothing to recover any more.
+    doc.undoStack()->undo();
+    EXPECT_FALSE(doc.isDirty());
+    EXPECT_FALSE(QFile::exists(autosave.recoveryFilePath()));
+}
+
+TEST(Autosave, theTimerWritesAndAnOrphanRecoversTheEdits)
+{
+    QTemporaryDir dir;
+    QTemporaryDir work;
+    const QString original = work.filePath(QStringLiteral("field.json"));
+    Geodetic moved;
+    {
+        MissionDocument doc;
+        ASSERT_TRUE(doc.loadDemo());
+        ASSERT_TRUE(doc.saveAs(original));
+        Autosave autosave(&doc, dir.path());
+        autosave.setIntervalMs(20);
+        QSignalSpy spy(&autosave, &Autosave::autosaved);
+        editDemo(doc);
+        moved = doc.anchors().anchors.front().position;
+        ASSERT_TRUE(spy.wait(2000));
+        orphan(autosave, dir.path());  // as if the app had crashed here
+    }
+
+    const auto orphans = Autosave::findOrphans(dir.path());
+    ASSERT_EQ(orphans.size(), 1u);
+    EXPECT_EQ(orphans.front().originalPath, original);
+    EXPECT_TRUE(orphans.front().savedAt.isValid());
+
+    MissionDocument doc;
+    ASSERT_TRUE(doc.recover(orphans.front().recoveryPath, orphans.front().originalPath));
+    EXPECT_TRUE(doc.isDirty());  // the recovered edits were never saved to field.json
+    EXPECT_EQ(doc.filePath(), original);
+    EXPECT_NEAR(doc.anchors().anchors.front().position.lonDeg, moved.lonDeg, 1e-9);
+    EXPECT_NEAR(doc.anchors().anchors.front().position.latDeg, moved.latDeg, 1e-9);
+
+    Autosave::remove(orphans.front());
+    EXPECT_TRUE(Autosave::findOrphans(dir.path()).empty());
+}
+
+TEST(Autosave, savingTheDocumentRemovesTheRecoveryFile)
+{
+    QTemporaryDir dir, work;
+    MissionDocument doc;
+    ASSERT_TRUE(doc.loadDemo());
+    Autosave autosave(&doc, dir.path());
+    editDemo(doc);
+    ASSERT_TRUE(autosave.saveNow());
+    ASSERT_TRUE(doc.saveAs(work.filePath(QStringLiteral("m.json"))));
+    EXPECT_FALSE(QFile::exists(autosave.recoveryFilePath()));
+    EXPECT_FALSE(QFile::exists(autosave.metaFilePath()));
+}
+
+TEST(Autosave, aCorruptRecoveryFileIsReportedNotRecovered)
+{
+    QTemporaryDir dir;
+    {
+        QFile f(dir.filePath(QStringLiteral("recovery-99999998.json")));
+        ASSERT_TRUE(f.open(QIODevice::WriteOnly));
+        f.write("{ not json");
+    }
+    const auto orphans = Autosave::findOrphans(dir.path());
+    ASSERT_EQ(orphans.size(), 1u);
+    EXPECT_TRUE(orphans.front().originalPath.isEmpty());
+    MissionDocument doc;
+    ASSERT_TRUE(doc.loadDemo());
+    const auto before = doc.anchors().anchors.front().position;
+    auto r = doc.recover(orphans.front().recoveryPath, {});
+    ASSERT_FALSE(r);
+    EXPECT_FALSE(r.error().message.isEmpty());
+    EXPECT_EQ(doc.anchors().anchors.front().position, before);  // unchanged
+}
+
+}  // namespace
+}  // namespace sp
