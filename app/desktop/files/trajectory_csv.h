@@ -11,7 +11,7 @@ namespace sp {
 /// The robot's trajectory: the planned spline sampled every `periodS` seconds from t = 0 to its
 /// end (the end always included), one row per sample, as CSV with a header line.
 ///
-/// Columns (docs/mission-format.md, "Trajectory CSV"): t_s, x_m, y_m (local frame), easting_m,
+/// Columns (docs/desktop-app.md, "Trajectory CSV"): t_s, x_m, y_m (local frame), easting_m,
 /// northing_m (mission CRS), lat_deg, lon_deg (WGS-84), heading_rad (counter-clockwise from grid
 /// east), speed_mps, curvature_1pm (left positive), segment (0-based), role (row|turn), row
 /// (0-based row the segment lies on or leaves). Numbers use '.' whatever the locale.
