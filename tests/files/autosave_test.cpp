@@ -1,11 +1,16 @@
 #include "autosave.h"
+#include "recovery_prompt.h"
 
 #include "commands.h"
 #include "mission_document.h"
 
+#include <QAbstractButton>
+#include <QApplication>
 #include <QFile>
+#include <QMessageBox>
 #include <QSignalSpy>
 #include <QTemporaryDir>
+#include <QTimer>
 
 #include <gtest/gtest.h>
 
@@ -117,6 +122,73 @@ TEST(Autosave, aCorruptRecoveryFileIsReportedNotRecovered)
     ASSERT_FALSE(r);
     EXPECT_FALSE(r.error().message.isEmpty());
     EXPECT_EQ(doc.anchors().anchors.front().position, before);  // unchanged
+}
+
+}  // namespace
+}  // namespace sp
+
+namespace sp {
+namespace {
+
+// Clicks the button with `text` of the recovery prompt as soon as it is shown.
+void answerPrompt(const QString& text)
+{
+    QTimer::singleShot(0, [text] {
+        for (QWidget* w : QApplication::topLevelWidgets()) {
+            auto* box = qobject_cast<QMessageBox*>(w);
+            if (!box || !box->isVisible() || box->objectName() != QStringLiteral("recoveryPrompt"))
+                continue;
+            for (QAbstractButton* b : box->buttons())
+                if (b->text() == text) {
+                    b->click();
+                    return;
+                }
+        }
+        answerPrompt(text);  // not shown yet
+    });
+}
+
+void leaveOrphan(const QString& dir, Geodetic* moved)
+{
+    MissionDocument doc;
+    ASSERT_TRUE(doc.loadDemo());
+    Autosave autosave(&doc, dir);
+    editDemo(doc);
+    *moved = doc.anchors().anchors.front().position;
+    ASSERT_TRUE(autosave.saveNow());
+    orphan(autosave, dir);
+}
+
+TEST(RecoveryPrompt, recoverOpensTheEditsAndLaterKeepsTheFile)
+{
+    QTemporaryDir dir;
+    Geodetic moved;
+    leaveOrphan(dir.path(), &moved);
+
+    MissionDocument later;
+    answerPrompt(QStringLiteral("Later"));
+    EXPECT_FALSE(offerRecovery(later, nullptr, dir.path()));
+    EXPECT_EQ(Autosave::findOrphans(dir.path()).size(), 1u);
+
+    MissionDocument doc;
+    answerPrompt(QStringLiteral("Recover"));
+    EXPECT_TRUE(offerRecovery(doc, nullptr, dir.path()));
+    EXPECT_TRUE(doc.isDirty());
+    ASSERT_FALSE(doc.anchors().anchors.empty());
+    EXPECT_NEAR(doc.anchors().anchors.front().position.lonDeg, moved.lonDeg, 1e-9);
+    EXPECT_TRUE(Autosave::findOrphans(dir.path()).empty());
+}
+
+TEST(RecoveryPrompt, discardDeletesTheFile)
+{
+    QTemporaryDir dir;
+    Geodetic moved;
+    leaveOrphan(dir.path(), &moved);
+    MissionDocument doc;
+    answerPrompt(QStringLiteral("Discard"));
+    EXPECT_FALSE(offerRecovery(doc, nullptr, dir.path()));
+    EXPECT_TRUE(Autosave::findOrphans(dir.path()).empty());
+    EXPECT_TRUE(doc.anchors().anchors.empty());
 }
 
 }  // namespace

@@ -4,6 +4,7 @@ add_library(sp_desktop_files STATIC
     trajectory_csv.h trajectory_csv.cpp
     export_dialog.h export_dialog.cpp
     autosave.h autosave.cpp
+    recovery_prompt.h recovery_prompt.cpp
 )
 target_include_directories(sp_desktop_files PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sp_desktop_files
