@@ -35,6 +35,7 @@ add_library(sp_plan STATIC
     plan/uturn.h plan/uturn.cpp
     plan/path_planner.h plan/path_planner.cpp
     plan/path_check.h plan/path_check.cpp
+    plan/plan_text.h plan/turn_geometry.h plan/turn_geometry.cpp plan/straight_rows.h plan/straight_rows.cpp
 )
 target_include_directories(sp_plan PUBLIC ${STRIPPILOT_CORE_INCLUDE})
 target_link_libraries(sp_plan

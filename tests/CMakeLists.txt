@@ -27,6 +27,7 @@ strippilot_add_test_binary(field_tests
 
 strippilot_add_test_binary(plan_tests
     SOURCES plan/cubic_spline_test.cpp plan/uturn_test.cpp plan/path_planner_test.cpp plan/path_check_test.cpp
+            plan/straight_rows_test.cpp
     LIBS sp_plan)
 
 strippilot_add_test_binary(mission_tests

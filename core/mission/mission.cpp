@@ -74,7 +74,10 @@ Expected<Mission> buildMission(AnchorSet anchors, const MissionSettings& setting
     auto field = FieldModel::fromRows(*rows, m.settings.field);
     if (!field)
         return std::unexpected(field.error());
-    auto path = planPath(*rows, m.settings.field, m.settings.timing);
+    PlanOptions options;
+    options.style = m.settings.pathStyle;
+    options.vehicle = m.settings.vehicle;
+    auto path = planPath(*rows, m.settings.field, m.settings.timing, options);
     if (!path)
         return std::unexpected(path.error());
 

@@ -24,6 +24,7 @@ struct MissionSettings {
     FieldParams field;                ///< Table II
     VehicleFootprint vehicle;         ///< Table I (footprint part)
     Timing timing;                    ///< segment times or speeds
+    PathStyle pathStyle = PathStyle::PaperSpline;  ///< the paper's global spline, or straight rows with feasible turns
 
     friend bool operator==(const MissionSettings&, const MissionSettings&) = default;
 };
@@ -44,7 +45,8 @@ struct Mission {
 };
 
 /// The whole planning pipeline: project the anchors (PROJ), form rows in driving order, build the
-/// field model, add the mid-points and Table III U-turn points, fit the spline, run the checks.
+/// field model, plan the path in settings.pathStyle (the paper's mid-points and Table III U-turn
+/// points, or straight rows with curvature-continuous turns), fit the spline, run the checks.
 /// Fails on invalid parameters, an unknown CRS, unusable rows or a U-turn without solution; a path
 /// that fails its checks is not a failure here (see Mission::report).
 [[nodiscard]] Expected<Mission> buildMission(AnchorSet anchors, const MissionSettings& settings);

@@ -260,6 +260,7 @@ QJsonObject settingsToJson(const MissionSettings& s)
         timing = QJsonObject{{QStringLiteral("row_speed_mps"), s.timing.rowSpeedMps},
                              {QStringLiteral("turn_speed_mps"), s.timing.turnSpeedMps}};
     json.insert(QStringLiteral("timing"), timing);
+    json.insert(QStringLiteral("path_style"), toString(s.pathStyle));
     return json;
 }
 
@@ -267,7 +268,7 @@ Expected<MissionSettings> settingsFromJson(const QJsonObject& json, const Missio
 {
     const JsonReader r(source);
     MissionSettings s = base;
-    SP_TRY(r.onlyKeys(json, {}, {"crs", "origin", "field", "vehicle", "timing"}));
+    SP_TRY(r.onlyKeys(json, {}, {"crs", "origin", "field", "vehicle", "timing", "path_style"}));
 
     if (json.contains(QStringLiteral("crs"))) {
         auto crs = r.object(json, {}, "crs");
@@ -344,6 +345,18 @@ Expected<MissionSettings> settingsFromJson(const QJsonObject& json, const Missio
             SP_TRY(r.optionalNumber(*t, p, "turn_speed_mps", QStringLiteral("m/s"), &s.timing.turnSpeedMps));
         }
     }
+    if (json.contains(QStringLiteral("path_style"))) {
+        // Absent: the base's style (the paper's for files written before the key existed).
+        const QJsonValue v = json.value(QStringLiteral("path_style"));
+        const std::optional<PathStyle> style = v.isString() ? pathStyleFromString(v.toString()) : std::nullopt;
+        if (!style)
+            return std::unexpected(r.error(QStringLiteral("path_style"),
+                                           QStringLiteral("expected one of %1, got %2")
+                                               .arg(pathStyleNames(),
+                                                    v.isString() ? QStringLiteral("\"%1\"").arg(v.toString())
+                                                                 : QStringLiteral("a value that is not a string"))));
+        s.pathStyle = *style;
+    }
     return s;
 }
 
@@ -358,7 +371,7 @@ Expected<MissionSettings> loadSettings(const QString& path, const MissionSetting
         return fail(Error::Kind::Parse,
                     QStringLiteral("not valid JSON at byte %1: %2").arg(parseError.offset).arg(parseError.errorString()), path);
     if (!doc.isObject())
-        return fail(Error::Kind::Parse, QStringLiteral("expected a JSON object with crs, origin, field, vehicle or timing"), path);
+        return fail(Error::Kind::Parse, QStringLiteral("expected a JSON object with crs, origin, field, vehicle, timing or path_style"), path);
     return settingsFromJson(doc.object(), base, path);
 }
 
@@ -458,7 +471,7 @@ Expected<Mission> missionFromJson(const QByteArray& bytes, const QString& source
                     source);
 
     QJsonObject settingsJson;
-    for (const char* key : {"crs", "origin", "field", "vehicle", "timing"})
+    for (const char* key : {"crs", "origin", "field", "vehicle", "timing", "path_style"})
         if (json.contains(QLatin1String(key)))
             settingsJson.insert(QLatin1String(key), json.value(QLatin1String(key)));
     auto settings = settingsFromJson(settingsJson, MissionSettings{}, source);

@@ -1,5 +1,7 @@
 #include "plan/path_planner.h"
 
+#include "plan/plan_text.h"
+#include "plan/straight_rows.h"
 #include "plan/uturn.h"
 
 #include <cmath>
@@ -12,30 +14,9 @@ namespace {
 /// row spacing then differs noticeably from w_f + w_p.
 constexpr double kOffCircleWarnM = 0.05;
 
-QString metres(double v)
-{
-    return QString::number(v, 'f', 3) + QStringLiteral(" m");
-}
-
-/// "row 2 (anchors C -> D)" for messages; rows are counted from 1 for people.
-QString describeRow(const std::vector<Row>& rows, std::size_t k)
-{
-    const Row& r = rows[k];
-    if (r.startName.isEmpty() && r.endName.isEmpty())
-        return QStringLiteral("row %1").arg(k + 1);
-    return QStringLiteral("row %1 (anchors %2 -> %3)")
-        .arg(k + 1)
-        .arg(r.startName.isEmpty() ? QStringLiteral("?") : r.startName,
-             r.endName.isEmpty() ? QStringLiteral("?") : r.endName);
-}
-
-/// The first letter in upper case, for a sentence that starts with a row description.
-QString sentence(QString s)
-{
-    if (!s.isEmpty())
-        s[0] = s[0].toUpper();
-    return s;
-}
+using plan_text::describeRow;
+using plan_text::metres;
+using plan_text::sentence;
 
 QString sizeMismatch(std::size_t knots, std::size_t got, const QString& what)
 {
@@ -47,6 +28,65 @@ QString sizeMismatch(std::size_t knots, std::size_t got, const QString& what)
 }
 
 }  // namespace
+
+namespace plan_text {
+
+QString metres(double v)
+{
+    return QString::number(v, 'f', 3) + QStringLiteral(" m");
+}
+
+QString describeRow(const std::vector<Row>& rows, std::size_t k)
+{
+    const Row& r = rows[k];
+    if (r.startName.isEmpty() && r.endName.isEmpty())
+        return QStringLiteral("row %1").arg(k + 1);
+    return QStringLiteral("row %1 (anchors %2 -> %3)")
+        .arg(k + 1)
+        .arg(r.startName.isEmpty() ? QStringLiteral("?") : r.startName,
+             r.endName.isEmpty() ? QStringLiteral("?") : r.endName);
+}
+
+QString sentence(QString s)
+{
+    if (!s.isEmpty())
+        s[0] = s[0].toUpper();
+    return s;
+}
+
+}  // namespace plan_text
+
+QString toString(PathStyle s)
+{
+    switch (s) {
+    case PathStyle::PaperSpline:
+        return QStringLiteral("paper-spline");
+    case PathStyle::StraightRows:
+        return QStringLiteral("straight-rows");
+    }
+    return QStringLiteral("paper-spline");
+}
+
+std::optional<PathStyle> pathStyleFromString(const QString& name)
+{
+    for (PathStyle s : {PathStyle::PaperSpline, PathStyle::StraightRows})
+        if (name == toString(s))
+            return s;
+    return std::nullopt;
+}
+
+QString pathStyleNames()
+{
+    return toString(PathStyle::PaperSpline) + QStringLiteral(", ") + toString(PathStyle::StraightRows);
+}
+
+Expected<PlannedPath> planPath(const std::vector<Row>& rows, const FieldParams& field, const Timing& timing,
+                               const PlanOptions& options)
+{
+    if (options.style == PathStyle::StraightRows)
+        return planStraightRows(rows, field, timing, options.vehicle, options.straightRows);
+    return planPath(rows, field, timing);
+}
 
 QString toString(PointOrigin o)
 {

@@ -43,6 +43,61 @@ struct Timing {
     friend bool operator==(const Timing&, const Timing&) = default;
 };
 
+/// How the planner lays the path out (docs/uturn.md).
+enum class PathStyle {
+    /// The paper's: one global clamped spline through the row ends, the row mid-points and the
+    /// Table III U-turn points (rows bulge, the turn is tighter than r_m; READING-NOTES §1).
+    PaperSpline,
+    /// Every row exactly on its straight centre line; curvature-continuous U or omega turns in the
+    /// headland with the largest radius in [1.15 x the physical minimum, r_m] that fits.
+    StraightRows,
+};
+
+/// "paper-spline", "straight-rows".
+[[nodiscard]] QString toString(PathStyle s);
+/// The style named by `name` ("paper-spline" or "straight-rows", exact), or nullopt.
+[[nodiscard]] std::optional<PathStyle> pathStyleFromString(const QString& name);
+/// "paper-spline, straight-rows": the accepted names, for messages and help texts.
+[[nodiscard]] QString pathStyleNames();
+
+/// The straight-rows style's turn design (docs/uturn.md, "Straight-rows turn"). Metres.
+struct StraightRowsParams {
+    /// The tightest turn radius is never below this factor times the vehicle's physical minimum
+    /// radius L / (2 tan delta_max): room for the controller to correct at full lock.
+    double radiusSafetyFactor = 1.15;
+    /// Length of each clothoid taking the curvature from 0 to 1/r (and back).
+    double clothoidM = 1.0;
+    /// Clearance the footprint keeps from the field boundary during a turn.
+    double headlandMarginM = 0.10;
+    /// Clearance the footprint keeps from every bed while it bends (the bed widened by this).
+    double bedMarginM = 0.10;
+    /// Peak tangential acceleration of a speed change when the timing is by speeds, m/s^2.
+    double speedChangeAccelMps2 = 0.1;
+    /// Largest arc length between the turn's spline knots.
+    double turnKnotSpacingM = 0.1;
+
+    friend bool operator==(const StraightRowsParams&, const StraightRowsParams&) = default;
+};
+
+/// Everything planPath needs besides rows, field and timing.
+struct PlanOptions {
+    PathStyle style = PathStyle::PaperSpline;
+    VehicleFootprint vehicle;       ///< StraightRows: footprint and steering limit for the turns
+    StraightRowsParams straightRows;
+
+    friend bool operator==(const PlanOptions&, const PlanOptions&) = default;
+};
+
+/// One planned headland turn of the straight-rows style.
+struct TurnSummary {
+    int fromRow = 0;               ///< 0-based row being left
+    double radiusM = 0.0;          ///< tightest radius of its bends, m (r_m, or the largest that fits)
+    bool omega = false;            ///< omega (bulb) turn rather than a plain U
+    bool turnsLeft = false;        ///< the next row lies left of the direction of travel
+    double depthM = 0.0;           ///< furthest reach of the footprint beyond the row end along the row, m
+    double boundaryClearanceM = 0.0;  ///< smallest clearance of the footprint to the field boundary, m
+};
+
 /// A planned path: knots with provenance, the role of each segment, segment times and the spline.
 struct PlannedPath {
     std::vector<PathPoint> points;       ///< N+1 knots
@@ -51,6 +106,7 @@ struct PlannedPath {
     std::vector<double> segmentTimes;    ///< N, s
     CubicSpline spline;                  ///< clamped, v0 = vN = 0 (starts and ends at rest)
     QStringList warnings;                ///< planning remarks, e.g. surveyed spacing != w_f + w_p
+    std::vector<TurnSummary> turns;      ///< StraightRows: one per turn; empty for PaperSpline
 };
 
 /// Plans the paper's path through rows in driving order: for each row its start, its mid-point
@@ -60,6 +116,12 @@ struct PlannedPath {
 /// than 5 cm off the U-turn circle (surveyed row spacing differs from w_f + w_p).
 [[nodiscard]] Expected<PlannedPath> planPath(const std::vector<Row>& rows, const FieldParams& field,
                                              const Timing& timing);
+
+/// Plans in the style options.style: PaperSpline is exactly planPath(rows, field, timing);
+/// StraightRows is planStraightRows (plan/straight_rows.h), which fails, naming the rows, the
+/// radius and the headland depth, when no allowed turn fits the headland.
+[[nodiscard]] Expected<PlannedPath> planPath(const std::vector<Row>& rows, const FieldParams& field,
+                                             const Timing& timing, const PlanOptions& options);
 
 /// Builds a PlannedPath from explicit knots (e.g. the paper's nine points of Tables IV/V) with
 /// given roles and segment times, spline clamped with the given end velocities.

@@ -146,6 +146,66 @@ TEST(Settings, RoundTrip)
     EXPECT_EQ(*back, *demo);
 }
 
+TEST(Settings, PathStyleRoundTripsAndDefaultsToThePapers)
+{
+    auto demo = demoSettings();
+    ASSERT_TRUE(demo);
+    EXPECT_EQ(demo->pathStyle, PathStyle::PaperSpline);  // the embedded demo reproduces the paper
+    EXPECT_EQ(settingsToJson(*demo).value(QStringLiteral("path_style")).toString(), QStringLiteral("paper-spline"));
+    MissionSettings straight = *demo;
+    straight.pathStyle = PathStyle::StraightRows;
+    const QJsonObject json = settingsToJson(straight);
+    EXPECT_EQ(json.value(QStringLiteral("path_style")).toString(), QStringLiteral("straight-rows"));
+    auto back = settingsFromJson(json, MissionSettings{}, QStringLiteral("x"));
+    ASSERT_TRUE(back);
+    EXPECT_EQ(*back, straight);
+    // A file without the key (written before it existed) keeps the base's style.
+    QJsonObject old = json;
+    old.remove(QStringLiteral("path_style"));
+    auto oldBack = settingsFromJson(old, MissionSettings{}, QStringLiteral("x"));
+    ASSERT_TRUE(oldBack);
+    EXPECT_EQ(oldBack->pathStyle, PathStyle::PaperSpline);
+}
+
+TEST(Settings, UnknownPathStyleNamesTheKeyAndTheChoices)
+{
+    for (const char* text : {R"({"path_style": "straight"})", R"({"path_style": 3})"}) {
+        auto s = settingsFromJson(QJsonDocument::fromJson(text).object(), MissionSettings{}, QStringLiteral("f.json"));
+        ASSERT_FALSE(s);
+        EXPECT_EQ(s.error().kind, Error::Kind::Parse);
+        EXPECT_EQ(s.error().file, QStringLiteral("f.json"));
+        EXPECT_EQ(s.error().field, QStringLiteral("path_style"));
+        EXPECT_TRUE(s.error().message.contains(QStringLiteral("paper-spline, straight-rows")))
+            << s.error().message.toStdString();
+    }
+}
+
+TEST(MissionFile, StraightRowsMissionRoundTripsAndOldFilesLoadAsThePapers)
+{
+    auto anchors = demoAnchors();
+    auto settings = demoSettings();
+    ASSERT_TRUE(anchors && settings);
+    settings->pathStyle = PathStyle::StraightRows;
+    auto m = buildMission(*anchors, *settings);
+    ASSERT_TRUE(m) << m.error().toString().toStdString();
+    EXPECT_FALSE(m->report.hasErrors());
+    EXPECT_EQ(m->path.turns.size(), 1u);
+    auto back = missionFromJson(missionToJson(*m), QStringLiteral("m.json"));
+    ASSERT_TRUE(back) << back.error().toString().toStdString();
+    EXPECT_EQ(back->settings.pathStyle, PathStyle::StraightRows);
+    EXPECT_EQ(back->path.spline.segmentCount(), m->path.spline.segmentCount());
+    for (const QString& w : back->allWarnings())
+        EXPECT_FALSE(w.contains(QStringLiteral("differs"))) << w.toStdString();
+
+    // The same file without "path_style" is an old file: it loads as the paper's path.
+    QJsonObject json = QJsonDocument::fromJson(missionToJson(*m)).object();
+    json.remove(QStringLiteral("path_style"));
+    auto old = missionFromJson(bytes(json), QStringLiteral("old.json"));
+    ASSERT_TRUE(old) << old.error().toString().toStdString();
+    EXPECT_EQ(old->settings.pathStyle, PathStyle::PaperSpline);
+    EXPECT_EQ(old->path.spline.segmentCount(), 8u);
+}
+
 TEST(MissionFile, SaveIntoMissingDirectoryFails)
 {
     auto m = demoMission();

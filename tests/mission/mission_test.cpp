@@ -96,6 +96,38 @@ TEST(Mission, ImpossibleTurnIsAGeometryError)
     EXPECT_EQ(m.error().kind, Error::Kind::Geometry);
 }
 
+TEST(Mission, StraightRowsDemoPassesItsChecks)
+{
+    auto anchors = demoAnchors();
+    auto s = demoSettings();
+    ASSERT_TRUE(anchors && s);
+    s->pathStyle = PathStyle::StraightRows;
+    for (const Timing& timing : {s->timing, Timing{std::nullopt, 0.5, 0.3}}) {
+        s->timing = timing;
+        auto m = buildMission(*anchors, *s);
+        ASSERT_TRUE(m) << m.error().toString().toStdString();
+        EXPECT_FALSE(m->report.hasErrors());
+        EXPECT_LT(m->report.rowDeviationMaxM, 1e-3);
+        EXPECT_GE(m->report.minRadiusM, m->report.vehicleMinRadiusM);
+        EXPECT_EQ(m->report.wheelOnBedM, 0.0);
+        EXPECT_TRUE(m->report.headlandOk);
+        EXPECT_EQ(m->settings.pathStyle, PathStyle::StraightRows);
+    }
+}
+
+TEST(Mission, StraightRowsInAShallowHeadlandIsAGeometryError)
+{
+    auto anchors = demoAnchors();
+    auto s = demoSettings();
+    ASSERT_TRUE(anchors && s);
+    s->pathStyle = PathStyle::StraightRows;
+    s->field.wb = 3.0;
+    auto m = buildMission(*anchors, *s);
+    ASSERT_FALSE(m);
+    EXPECT_EQ(m.error().kind, Error::Kind::Geometry);
+    EXPECT_TRUE(m.error().message.contains(QStringLiteral("w_b = 3.000 m"))) << m.error().message.toStdString();
+}
+
 TEST(Mission, InvalidParameterIsNamed)
 {
     auto anchors = demoAnchors();

@@ -1,0 +1,22 @@
+#pragma once
+
+// Wording shared by the planners' messages.
+
+#include "field/row.h"
+
+#include <QString>
+
+#include <vector>
+
+namespace sp::plan_text {
+
+/// "row 2 (anchors C -> D)" for messages; rows are counted from 1 for people.
+[[nodiscard]] QString describeRow(const std::vector<Row>& rows, std::size_t k);
+
+/// The first letter in upper case, for a sentence that starts with a row description.
+[[nodiscard]] QString sentence(QString s);
+
+/// "1.234 m".
+[[nodiscard]] QString metres(double v);
+
+}  // namespace sp::plan_text
