@@ -102,6 +102,17 @@ target_link_libraries(sp_sim
     PUBLIC sp_control sp_field sp_plan sp_vehicle Qt6::Core Eigen3::Eigen
     PRIVATE StripPilot::warnings)
 
+# --- link: MAVLink 2 framing, messages, parser, mission and FTP protocols (docs/robot-link.md) ----
+add_library(sp_link STATIC
+    link/mavlink_frame.h link/mavlink_frame.cpp
+    link/mavlink_messages.h link/mavlink_messages.cpp
+    link/mavlink_parser.h link/mavlink_parser.cpp
+)
+target_include_directories(sp_link PUBLIC ${STRIPPILOT_CORE_INCLUDE})
+target_link_libraries(sp_link
+    PUBLIC sp_mission Qt6::Core Eigen3::Eigen
+    PRIVATE StripPilot::warnings)
+
 add_library(strippilot_core INTERFACE)
-target_link_libraries(strippilot_core INTERFACE sp_geo sp_field sp_plan sp_mission sp_vehicle sp_control sp_sim)
+target_link_libraries(strippilot_core INTERFACE sp_geo sp_field sp_plan sp_mission sp_vehicle sp_control sp_sim sp_link)
 add_library(StripPilot::core ALIAS strippilot_core)

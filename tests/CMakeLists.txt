@@ -72,3 +72,12 @@ strippilot_add_test_binary(files_tests
     SOURCES files/files_test_main.cpp files/trajectory_csv_test.cpp files/export_dialog_test.cpp
         files/autosave_test.cpp
     LIBS sp_desktop_files Qt6::Widgets Qt6::Test)
+
+# MAVLink link core; the same tests again with the link sources built under AddressSanitizer and
+# UBSan (a separate executable compiling those sources itself, so nothing else needs ASan).
+set(STRIPPILOT_LINK_TEST_SOURCES
+    link/mavlink_frame_test.cpp link/mavlink_messages_test.cpp link/mavlink_parser_test.cpp)
+strippilot_add_test_binary(link_tests
+    SOURCES ${STRIPPILOT_LINK_TEST_SOURCES}
+    LIBS sp_link)
+include(${CMAKE_CURRENT_SOURCE_DIR}/link/asan.cmake)
