@@ -6,6 +6,7 @@
 #include "sim/pose_estimator.h"
 #include "vehicle/vehicle_model.h"
 
+#include <algorithm>
 #include <array>
 #include <chrono>
 #include <cmath>
@@ -308,9 +309,15 @@ Expected<SimResult> simulate(const PlannedPath& path, const FieldModel& field, c
         if (k == nTicks)
             break;
 
-        for (long long j = 0; j < stepsPerControl; ++j) {
-            plant.step(state, out.cmd, fExt, dt);
-            ++step;
+        // The command is held up to the next update: the plant advances in runs of steps that end
+        // at the next GNSS fix (measured after its step) or at the update.
+        for (long long j = 0; j < stepsPerControl;) {
+            long long run = stepsPerControl - j;
+            if (!exact)
+                run = std::min(run, fixPeriodSteps - step % fixPeriodSteps);
+            plant.advance(state, out.cmd, fExt, dt, static_cast<int>(run));
+            step += run;
+            j += run;
             if (!exact && step % fixPeriodSteps == 0)
                 fixes.push({step, measureFix(state)});
         }

@@ -62,6 +62,15 @@ public:
     void step(PlantState& s, const ActuatorCommand& u, const Eigen::Vector2d& externalForceGlobal, double dt,
               PlantOutputs* out = nullptr) const;
 
+    /// `steps` consecutive step()s of dt with the command and the force held, as the simulator
+    /// runs the plant between controller updates. The same RK4 steps, equal to calling step()
+    /// `steps` times up to rounding (a few 1e-16 relative): the heading's cosine and sine and the
+    /// steering angles' tangents are carried from one step to the next by exact angle-addition
+    /// updates instead of fresh library calls (READING-NOTES §4 model, docs/vehicle.md). steps <= 0
+    /// does nothing. Allocates nothing and never throws.
+    void advance(PlantState& s, const ActuatorCommand& u, const Eigen::Vector2d& externalForceGlobal, double dt,
+                 int steps) const;
+
     /// Tyre forces and slip angles of a state (N, rad), as step() reports them.
     [[nodiscard]] PlantOutputs outputs(const PlantState& s, double axCommand = 0.0) const;
 
@@ -79,7 +88,10 @@ private:
     ActuatorLimits lim_;
     TyreModel tyreF_;
     TyreModel tyreR_;
-    double invMass_, invIz_, invBlendWidth_;  // divisions are the slowest arithmetic of the step
+    // Reciprocals and ratios for step(): divisions are the slowest arithmetic of the step.
+    double invMass_, invIz_, invBlendWidth_;
+    double invL_, lrOverL_, lfOverL_;  // 1/L, l_r/L, l_f/L of the kinematic range
+    double invSteerLag_;               // 1/steerLagS (0 without a lag)
 };
 
 }  // namespace sp

@@ -279,5 +279,77 @@ TEST(VehicleModel, nonPositiveStepLeavesTheStateAlone)
     EXPECT_TRUE(s.pose.isZero(0.0));
 }
 
+// advance() carries the heading's cosine and sine, the steering tangents and the slip-angle
+// arctangents from step to step; it must stay step() to rounding in every speed range, with the
+// steering moving, a side force, any heading, and also at a coarse dt where the series give way to
+// the library calls.
+TEST(VehicleModel, advanceEqualsRepeatedStepsToRounding)
+{
+    const VehicleModel m(VehicleParams{}, ActuatorLimits{});
+    std::mt19937_64 rng(20261213);
+    std::uniform_real_distribution<double> unit(-1.0, 1.0);
+    const double dMax = ActuatorLimits{}.steerMaxRad;
+    for (const double dt : {kDt, 0.02}) {
+        for (const double vx : {0.02, 0.07, 0.5, 2.0}) {  // kinematic, blend, dynamic
+            for (int trial = 0; trial < 20; ++trial) {
+                PlantState a;
+                a.pose = Eigen::Vector3d(10.0 * unit(rng), 10.0 * unit(rng), std::numbers::pi * unit(rng));
+                a.nu = Eigen::Vector3d(vx, 0.01 * vx * unit(rng), 0.2 * vx * unit(rng));
+                a.deltaF = dMax * unit(rng);
+                a.deltaR = dMax * unit(rng);
+                PlantState b = a;
+                const Eigen::Vector2d force(50.0 * unit(rng), 50.0 * unit(rng));
+                for (int hold = 0; hold < 30; ++hold) {
+                    const ActuatorCommand u{dMax * unit(rng), dMax * unit(rng), 0.5 * unit(rng)};
+                    m.advance(a, u, force, dt, 10);
+                    for (int i = 0; i < 10; ++i)
+                        m.step(b, u, force, dt);
+                }
+                const double scale = 1.0 + b.pose.head<2>().norm();
+                EXPECT_NEAR(a.pose.x(), b.pose.x(), 1e-12 * scale) << vx << " " << dt;
+                EXPECT_NEAR(a.pose.y(), b.pose.y(), 1e-12 * scale) << vx << " " << dt;
+                EXPECT_NEAR(a.pose.z(), b.pose.z(), 1e-12) << vx << " " << dt;
+                EXPECT_NEAR(a.nu.x(), b.nu.x(), 1e-12) << vx << " " << dt;
+                EXPECT_NEAR(a.nu.y(), b.nu.y(), 1e-12) << vx << " " << dt;
+                EXPECT_NEAR(a.nu.z(), b.nu.z(), 1e-12) << vx << " " << dt;
+                EXPECT_NEAR(a.deltaF, b.deltaF, 1e-13) << vx << " " << dt;
+                EXPECT_NEAR(a.deltaR, b.deltaR, 1e-13) << vx << " " << dt;
+            }
+        }
+    }
+}
+
+// The kinematic range's no-slip turn through advance(): opposite-phase steering at 0.03 m/s gives
+// r = v / R with R = L / (2 tan delta), which only holds if the carried tangents are right.
+TEST(VehicleModel, advanceKeepsTheKinematicTurnRadius)
+{
+    const VehicleParams p;
+    const VehicleModel m(p, ActuatorLimits{});
+    for (const double delta : {0.1, 0.3, -0.45}) {
+        PlantState s;
+        s.nu.x() = 0.03;
+        s.deltaF = delta;
+        s.deltaR = -delta;
+        for (int k = 0; k < 500; ++k)
+            m.advance(s, holdSpeed(s, 0.03, delta, -delta), Eigen::Vector2d::Zero(), kDt, 10);
+        const double radius = p.wheelbase() / (2.0 * std::tan(delta));
+        EXPECT_NEAR(s.nu.z() * radius, 0.03, 1e-9) << delta;
+        EXPECT_NEAR(s.nu.y(), 0.0, 1e-12) << delta;
+    }
+}
+
+TEST(VehicleModel, advanceOfNoStepsLeavesTheStateAlone)
+{
+    const VehicleModel m(VehicleParams{}, ActuatorLimits{});
+    PlantState s;
+    s.nu.x() = 1.0;
+    m.advance(s, {0.1, 0.1, 1.0}, Eigen::Vector2d::Zero(), kDt, 0);
+    m.advance(s, {0.1, 0.1, 1.0}, Eigen::Vector2d::Zero(), kDt, -3);
+    m.advance(s, {0.1, 0.1, 1.0}, Eigen::Vector2d::Zero(), 0.0, 10);
+    EXPECT_EQ(s.nu.x(), 1.0);
+    EXPECT_EQ(s.deltaF, 0.0);
+    EXPECT_TRUE(s.pose.isZero(0.0));
+}
+
 }  // namespace
 }  // namespace sp
