@@ -107,6 +107,7 @@ add_library(sp_link STATIC
     link/mavlink_frame.h link/mavlink_frame.cpp
     link/mavlink_messages.h link/mavlink_messages.cpp
     link/mavlink_parser.h link/mavlink_parser.cpp
+    link/mission_items.h link/mission_items.cpp
 )
 target_include_directories(sp_link PUBLIC ${STRIPPILOT_CORE_INCLUDE})
 target_link_libraries(sp_link
