@@ -309,3 +309,136 @@ TEST(Claims, estimatorRemovesTheLatencyLagInTheLoop)
     EXPECT_LT(err[2], 0.6 * err[1]);
     EXPECT_LT(track[2], track[0]);
 }
+
+// ---- The same claims on the straight-rows demo (docs/uturn.md, "Straight-rows turn") ----------
+// The demo's anchors and field planned with path_style = straight-rows: the rows exactly straight,
+// an omega turn of the largest radius that fits the 5 m headland (1.79 m, above 1.15 x the
+// physical minimum 1.386 m), curvature continuous. Same plant, same disturbances as above.
+
+namespace {
+
+constexpr int kStraightSeeds = 10;
+
+const PlannedPath& straightRowsPath(const Timing& timing)
+{
+    static std::deque<std::pair<Timing, PlannedPath>> cache;
+    for (const auto& [t, p] : cache)
+        if (t == timing)
+            return p;
+    PlanOptions options;
+    options.style = PathStyle::StraightRows;
+    options.vehicle = demo().settings.vehicle;
+    auto r = planPath(demo().field.rows(), demo().settings.field, timing, options);
+    if (!r)
+        throw std::runtime_error(r.error().toString().toStdString());
+    cache.emplace_back(timing, *r);
+    return cache.back().second;
+}
+
+const char* timingName(const Timing& t) { return t.segmentTimeS ? "T=40" : "0.5/0.3"; }
+
+}  // namespace
+
+// The planned path itself: what checkPath says about it at both timings.
+TEST(ClaimsStraightRows, thePlannedPathPassesEveryCheck)
+{
+    for (const Timing& timing : {paperTiming(), speedTiming()}) {
+        const PlannedPath& path = straightRowsPath(timing);
+        const PathReport rep = checkPath(path, demo().field, demo().settings.vehicle);
+        double maxAccel = 0.0;
+        for (double t = 0.0; t <= path.spline.duration(); t += 0.01)
+            maxAccel = std::max(maxAccel, path.spline.sample(t).acceleration.norm());
+        std::printf("[figures] straight-rows %s path: turn radius %.4f m, min radius %.4f m (physical %.4f m), "
+                    "row deviation %.2e m, lane margin %.4f m, headland clearance %.4f m, max accel %.4f m/s^2, "
+                    "duration %.1f s\n",
+                    timingName(timing), path.turns.front().radiusM, rep.minRadiusM, rep.vehicleMinRadiusM,
+                    rep.rowDeviationMaxM, rep.minLaneMarginM, rep.headlandWorstM, maxAccel, path.spline.duration());
+        EXPECT_FALSE(rep.hasErrors()) << timingName(timing);
+        EXPECT_LT(rep.rowDeviationMaxM, 1e-3);
+        EXPECT_GE(rep.minRadiusM, 1.15 * rep.vehicleMinRadiusM);
+        EXPECT_EQ(rep.wheelOnBedM, 0.0);
+        EXPECT_TRUE(rep.headlandOk);
+    }
+}
+
+// Fig. 5/8 and Fig. 7 on the straight-rows demo: with BSMC every wheel track stays off the beds,
+// for every seed, at both timings. With feed-forward only a wheel runs onto a bed at 0.5/0.3 m/s
+// for every seed. At T = 40 s it does not: at 0.01-0.1 m/s the plant is in its kinematic range,
+// where the 20 % mass and grip mismatch does not act, so the open-loop run stays within a few
+// millimetres of the straight rows (as on the paper's path, above). The claim holds there only
+// for BSMC's half.
+TEST(ClaimsStraightRows, bsmcKeepsEveryWheelOffTheBeds)
+{
+    for (const Timing& timing : {paperTiming(), speedTiming()}) {
+        const PlannedPath& path = straightRowsPath(timing);
+        double worstMargin = 1e9, worstFf = 1e9, ffOnBedMin = 1e9, ffOnBedMax = 0.0;
+        int ffOnBed = 0;
+        for (std::uint64_t seed = 1; seed <= kStraightSeeds; ++seed) {
+            const SimRun r = run(path, seeded(seed));
+            const SimRun ff = run(path, seeded(seed), ControllerKind::FeedForward);
+            report((std::string("straight bsmc ") + timingName(timing) + " seed " + std::to_string(seed)).c_str(),
+                   r.metrics);
+            report((std::string("straight feedforward ") + timingName(timing) + " seed " + std::to_string(seed)).c_str(),
+                   ff.metrics);
+            EXPECT_EQ(r.metrics.wheelOnBedM, 0.0) << timingName(timing) << " seed " << seed;
+            EXPECT_GT(r.metrics.minLaneMarginM, 0.05) << timingName(timing) << " seed " << seed;
+            worstMargin = std::min(worstMargin, r.metrics.minLaneMarginM);
+            worstFf = std::min(worstFf, ff.metrics.minLaneMarginM);
+            ffOnBedMin = std::min(ffOnBedMin, ff.metrics.wheelOnBedM);
+            ffOnBedMax = std::max(ffOnBedMax, ff.metrics.wheelOnBedM);
+            ffOnBed += ff.metrics.wheelOnBedM > 0.0 ? 1 : 0;
+            if (timing.segmentTimeS) {
+                EXPECT_EQ(ff.metrics.wheelOnBedM, 0.0) << "T=40 seed " << seed;
+            } else {
+                EXPECT_GT(ff.metrics.wheelOnBedM, 1.0) << "0.5/0.3 seed " << seed;
+                EXPECT_LT(ff.metrics.minLaneMarginM, 0.0) << "0.5/0.3 seed " << seed;
+            }
+        }
+        std::printf("[figures] straight-rows %s over %d seeds: bsmc worst lane margin %.4f m; feedforward worst "
+                    "margin %.4f m, on a bed in %d seeds (%.3f-%.3f m)\n",
+                    timingName(timing), kStraightSeeds, worstMargin, worstFf, ffOnBed, ffOnBedMin, ffOnBedMax);
+    }
+}
+
+// Issue 3's accuracy target on the straight-rows demo: default disturbances, 0.5/0.3 m/s,
+// BSMC at most 1.0 cm RMS and 3 cm max cross-track, for every seed.
+TEST(ClaimsStraightRows, bsmcMeetsTheAccuracyTargetAtRowSpeed)
+{
+    const PlannedPath& path = straightRowsPath(speedTiming());
+    double rmsSum = 0.0, rmsWorst = 0.0, maxWorst = 0.0, turnMaxWorst = 0.0, rowMaxWorst = 0.0, satWorst = 0.0;
+    for (std::uint64_t seed = 1; seed <= kStraightSeeds; ++seed) {
+        const SimRun r = run(path, seeded(seed));
+        rmsSum += r.metrics.crossTrackRmsM;
+        rmsWorst = std::max(rmsWorst, r.metrics.crossTrackRmsM);
+        maxWorst = std::max(maxWorst, r.metrics.crossTrackMaxM);
+        turnMaxWorst = std::max(turnMaxWorst, r.metrics.crossTrackTurnMaxM);
+        rowMaxWorst = std::max(rowMaxWorst, r.metrics.crossTrackRowMaxM);
+        satWorst = std::max(satWorst, r.metrics.saturatedShare);
+    }
+    const SimRun ideal = run(path, SimConfig::ideal());
+    std::printf("[figures] straight-rows accuracy 0.5/0.3 over %d seeds: RMS mean %.4f worst %.4f m, max worst "
+                "%.4f m (rows %.4f, turn %.4f), saturated worst %.2f %%; ideal: RMS %.4f max %.4f m\n",
+                kStraightSeeds, rmsSum / kStraightSeeds, rmsWorst, maxWorst, rowMaxWorst, turnMaxWorst,
+                100.0 * satWorst, ideal.metrics.crossTrackRmsM, ideal.metrics.crossTrackMaxM);
+    EXPECT_LE(rmsWorst, 0.010);
+    EXPECT_LE(maxWorst, 0.030);
+}
+
+// BSMC tracks closer than pure pursuit and Stanley on the straight-rows demo, at both timings
+// (cross-track RMS, mean over seeds 1-3).
+TEST(ClaimsStraightRows, bsmcTracksCloserThanPurePursuitAndStanley)
+{
+    for (const Timing& timing : {paperTiming(), speedTiming()}) {
+        const PlannedPath& path = straightRowsPath(timing);
+        double rms[3] = {0, 0, 0};
+        const ControllerKind kinds[3] = {ControllerKind::Bsmc, ControllerKind::PurePursuit, ControllerKind::Stanley};
+        for (std::uint64_t seed = 1; seed <= 3; ++seed)
+            for (int k = 0; k < 3; ++k)
+                rms[k] += run(path, seeded(seed), kinds[k]).metrics.crossTrackRmsM / 3.0;
+        std::printf("[figures] straight-rows %s cross-track RMS (mean of seeds 1-3): bsmc %.4f, pure pursuit %.4f, "
+                    "stanley %.4f m\n",
+                    timingName(timing), rms[0], rms[1], rms[2]);
+        EXPECT_LT(rms[0], rms[1]) << timingName(timing);
+        EXPECT_LT(rms[0], rms[2]) << timingName(timing);
+    }
+}
