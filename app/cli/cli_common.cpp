@@ -78,6 +78,22 @@ Expected<std::optional<int>> optionalEpsg(const QCommandLineParser& parser)
     return std::optional<int>{*parsed};
 }
 
+void addPathStyleOption(QCommandLineParser& parser, const QString& help)
+{
+    parser.addOption({QStringLiteral("path-style"), help, QStringLiteral("STYLE")});
+}
+
+Expected<std::optional<PathStyle>> readPathStyle(const QCommandLineParser& parser)
+{
+    if (!parser.isSet(QStringLiteral("path-style")))
+        return std::optional<PathStyle>{};
+    const QString text = parser.value(QStringLiteral("path-style"));
+    if (auto style = pathStyleFromString(text.trimmed()))
+        return std::optional<PathStyle>{*style};
+    return fail(Error::Kind::Parse,
+                QStringLiteral("--path-style expects one of %1, got '%2'").arg(pathStyleNames(), text));
+}
+
 Expected<double> parseNumber(const QString& option, const QString& text, const QString& unit)
 {
     bool ok = false;

@@ -5,6 +5,7 @@
 // process exit code (0 ok, 1 bad input or failed work, 2 bad usage).
 
 #include "common/error.h"
+#include "plan/path_planner.h"
 
 #include <Eigen/Core>
 #include <QCommandLineParser>
@@ -49,6 +50,12 @@ int reportUsage(const QString& command, const QString& message);
 /// The value of a `--crs EPSG:N` option, if given: nullopt when the option is absent, an error
 /// naming the text when it is not an EPSG code.
 Expected<std::optional<int>> optionalEpsg(const QCommandLineParser& parser);
+
+/// --path-style paper-spline|straight-rows (plan, simulate, compare).
+void addPathStyleOption(QCommandLineParser& parser, const QString& help);
+/// The style --path-style names, or nullopt when the option is absent; an unknown name is an error
+/// naming the option, the text and the accepted names.
+Expected<std::optional<PathStyle>> readPathStyle(const QCommandLineParser& parser);
 
 /// "X,Y" -> vector. The message names the option and what was expected.
 Expected<Eigen::Vector2d> parseVec2(const QString& option, const QString& text, const QString& unit);

@@ -96,6 +96,7 @@ int runCompare(const QStringList& args)
     setUpSimulationParser(
         parser,
         QStringLiteral("compare (--mission FILE | --demo) [--segment-time T] [--row-speed V] [--turn-speed V]\n"
+                       "       [--path-style paper-spline|straight-rows]\n"
                        "       [--C1 X --h X --k X --rho X --phi X] [--ideal] [--estimator NAME] [--gnss-noise M ...]\n"
                        "       [--seed N] [--out FILE.md]"),
         QStringLiteral("Simulates all four controllers (bsmc, feedforward, pure-pursuit, stanley) on the mission twice:\n"
@@ -124,6 +125,10 @@ int runCompare(const QStringList& args)
     auto params = readControllerParams(parser);
     if (!params)
         return params.error();
+    auto style = readPathStyleOption(parser);
+    if (!style)
+        return style.error();
+    const PathStyle pathStyle = style->value_or(source->mission.settings.pathStyle);
 
     QString md;
     QTextStream s(&md);
@@ -131,6 +136,7 @@ int runCompare(const QStringList& args)
       << "Generated, not typed: this command wrote the file (`docs/generate-controller-table.sh` builds the CLI and "
          "runs it).\n\n"
       << "```sh\n" << commandLine(args) << "\n```\n\n"
+      << "Path style " << toString(pathStyle) << " (docs/uturn.md). "
       << "Every run: " << disturbanceSummary(parser) << " (docs/simulator.md lists the default disturbance set); "
       << controllerSummary(ControllerKind::Bsmc, *params)
       << " and the documented tuning of the other controllers (docs/controllers.md). "
@@ -141,7 +147,7 @@ int runCompare(const QStringList& args)
          "`saturated_share`, `converge_time_s`).\n\n";
 
     for (const Timing& timing : {timings->first, timings->second}) {
-        auto mission = replan(source->mission, timing);
+        auto mission = replan(source->mission, timing, pathStyle);
         if (!mission)
             return mission.error();
         auto config = readSimConfig(parser, *mission);

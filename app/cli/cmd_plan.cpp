@@ -122,9 +122,11 @@ int runPlan(const QStringList& args)
     QCommandLineParser parser;
     setUpParser(parser,
                 QStringLiteral("plan (--anchors FILE | --demo) [--crs EPSG:N] [--field FILE.json] [--wf M --wp M --rm M --track M ...]\n"
-                               "       [--segment-time T | --row-speed V --turn-speed V] --out mission.json [--json] [--strict]"),
+                               "       [--segment-time T | --row-speed V --turn-speed V] [--path-style paper-spline|straight-rows]\n"
+                               "       --out mission.json [--json] [--strict]"),
                 QStringLiteral("Plans a mission: projects the anchors, forms rows from consecutive pairs in driving order,\n"
-                               "adds the row mid-points and the Table III U-turn points, fits the clamped cubic spline,\n"
+                               "adds the row mid-points and the Table III U-turn points (or, with --path-style straight-rows,\n"
+                               "keeps the rows straight and plans curvature-continuous headland turns), fits the spline,\n"
                                "checks the path (row straightness, turning radius, wheel tracks, headland) and writes the\n"
                                "versioned mission file. Settings come from the demo or Table I/II, then --field, then the\n"
                                "flags. Exit status: 0 planned, 1 bad input, 2 bad usage, 3 checks failed with --strict."));
@@ -138,6 +140,10 @@ int runPlan(const QStringList& args)
     parser.addOption({QStringLiteral("segment-time"), QStringLiteral("The same time for every segment, seconds."), QStringLiteral("T")});
     parser.addOption({QStringLiteral("row-speed"), QStringLiteral("Speed along rows, m/s (T_i = chord / speed)."), QStringLiteral("V")});
     parser.addOption({QStringLiteral("turn-speed"), QStringLiteral("Speed in U-turns, m/s."), QStringLiteral("V")});
+    addPathStyleOption(parser,
+                       QStringLiteral("Path style: paper-spline (the paper's global spline through the Table III points;\n"
+                                      "the default) or straight-rows (rows exactly straight, curvature-continuous turns\n"
+                                      "with the largest radius up to r_m that fits the headland; docs/uturn.md)."));
     parser.addOption({QStringLiteral("out"), QStringLiteral("Mission file to write (JSON)."), QStringLiteral("mission.json")});
     parser.addOption({QStringLiteral("json"), QStringLiteral("Print the path-check report as JSON.")});
     parser.addOption({QStringLiteral("strict"), QStringLiteral("Exit with status 3 if a path check reports an error.")});
@@ -205,6 +211,11 @@ int runPlan(const QStringList& args)
             *target = *v;
         }
     }
+    auto style = readPathStyle(parser);
+    if (!style)
+        return reportError(style.error());
+    if (*style)
+        settings.pathStyle = **style;
     if (epsg && epsg != settings.epsg) {
         settings.epsg = epsg;
         settings.origin.reset();  // an origin is only meaningful in its own CRS

@@ -181,13 +181,14 @@ int runSimulate(const QStringList& args)
         parser,
         QStringLiteral("simulate (--mission FILE | --demo) [--controller bsmc|feedforward|pure-pursuit|stanley]\n"
                        "       [--C1 X --h X --k X --rho X --phi X] [--row-speed V --turn-speed V | --segment-time T]\n"
+                       "       [--path-style paper-spline|straight-rows]\n"
                        "       [--ideal] [--estimator NAME] [--gnss-noise M --heading-noise DEG --latency S --mismatch F\n"
                        "       --slope G --offset M] [--seed N] [--json] [--csv FILE] [--plots DIR [--plot-prefix TEXT]]"),
         QStringLiteral("Simulates the robot tracking the mission's path in closed loop: the planar vehicle model with\n"
                        "the brush tyre (RK4 at 1 kHz), the controller at 100 Hz on a pose estimate, and the default\n"
                        "disturbance set (GNSS noise and latency, odometry errors, a 20 % heavier and less gripping\n"
                        "plant than the controller's model; docs/simulator.md). Prints the run's metrics; writes the time\n"
-                       "series and the plots on request. Timing flags re-plan the mission first.\n"
+                       "series and the plots on request. Timing and path-style flags re-plan the mission first.\n"
                        "Exit status: 0 simulated, 1 bad input or a failed write, 2 bad usage."));
     addMissionOptions(parser);
     addControllerOptions(parser, true);
@@ -228,8 +229,11 @@ int runSimulate(const QStringList& args)
     auto timing = readTiming(parser, command, source->mission.settings.timing);
     if (!timing)
         return timing.error();
-    if (*timing) {
-        auto replanned = replan(source->mission, **timing);
+    auto style = readPathStyleOption(parser);
+    if (!style)
+        return style.error();
+    if (*timing || *style) {
+        auto replanned = replan(source->mission, timing->value_or(source->mission.settings.timing), *style);
         if (!replanned)
             return replanned.error();
         source->mission = std::move(*replanned);

@@ -119,6 +119,10 @@ void addTimingOptions(QCommandLineParser& parser)
                       QStringLiteral("Re-plan with this time for every segment, seconds (the paper: 40)."), QStringLiteral("T")});
     parser.addOption({QStringLiteral("row-speed"), QStringLiteral("Re-plan with this speed along rows, m/s."), QStringLiteral("V")});
     parser.addOption({QStringLiteral("turn-speed"), QStringLiteral("Re-plan with this speed in U-turns, m/s."), QStringLiteral("V")});
+    addPathStyleOption(parser,
+                       QStringLiteral("Re-plan in this path style: paper-spline (the paper's global spline through the\n"
+                                      "Table III points) or straight-rows (rows exactly straight, curvature-continuous\n"
+                                      "turns that keep r_m where the headland allows; docs/uturn.md)."));
 }
 
 void addControllerOptions(QCommandLineParser& parser, bool withController)
@@ -229,10 +233,20 @@ OrExit<std::optional<Timing>> readTiming(const QCommandLineParser& parser, const
     return std::optional<Timing>{timing};
 }
 
-OrExit<Mission> replan(const Mission& mission, const Timing& timing)
+OrExit<std::optional<PathStyle>> readPathStyleOption(const QCommandLineParser& parser)
+{
+    auto style = readPathStyle(parser);
+    if (!style)
+        return failed<std::optional<PathStyle>>(style.error());
+    return *style;
+}
+
+OrExit<Mission> replan(const Mission& mission, const Timing& timing, std::optional<PathStyle> style)
 {
     MissionSettings settings = mission.settings;
     settings.timing = timing;
+    if (style)
+        settings.pathStyle = *style;
     auto m = buildMission(mission.anchors, settings);
     if (!m)
         return failed<Mission>(m.error());

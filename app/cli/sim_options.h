@@ -27,7 +27,7 @@ void setUpSimulationParser(QCommandLineParser& parser, const QString& synopsis, 
 
 /// --mission FILE | --demo.
 void addMissionOptions(QCommandLineParser& parser);
-/// --segment-time T | --row-speed V --turn-speed V.
+/// --segment-time T | --row-speed V --turn-speed V, and --path-style STYLE.
 void addTimingOptions(QCommandLineParser& parser);
 /// --controller NAME (if withController) and --C1, --h, --k, --rho, --phi.
 void addControllerOptions(QCommandLineParser& parser, bool withController);
@@ -52,8 +52,12 @@ OrExit<std::optional<Timing>> readTiming(const QCommandLineParser& parser, const
 /// default 40 s), and by speeds (--row-speed, --turn-speed, default 0.5 and 0.3 m/s).
 OrExit<std::pair<Timing, Timing>> readComparisonTimings(const QCommandLineParser& parser);
 
-/// Plans `mission` again with another timing: its anchors and settings, with `timing`.
-OrExit<Mission> replan(const Mission& mission, const Timing& timing);
+/// Plans `mission` again with another timing (and path style, if given): its anchors and settings,
+/// with `timing` and `style`.
+OrExit<Mission> replan(const Mission& mission, const Timing& timing, std::optional<PathStyle> style = {});
+
+/// --path-style, if given (an unknown name is reported: exit code 1).
+OrExit<std::optional<PathStyle>> readPathStyleOption(const QCommandLineParser& parser);
 
 /// The controller (--controller, default bsmc) and its gains (Table I defaults, then the flags).
 OrExit<ControllerKind> readControllerKind(const QCommandLineParser& parser);
