@@ -31,6 +31,7 @@ add_library(StripPilot::warnings ALIAS strippilot_warnings)
 add_subdirectory(core)
 add_subdirectory(widgets)
 add_subdirectory(app)
+add_subdirectory(translations)  # after app/: links its resource into strippilot
 
 if(STRIPPILOT_BUILD_TESTS)
     enable_testing()

@@ -67,6 +67,11 @@ strippilot_add_test_binary(desktop_tests
 add_dependencies(desktop_tests strippilot)
 target_compile_definitions(desktop_tests PRIVATE STRIPPILOT_DESKTOP="$<TARGET_FILE:strippilot>")
 
+# Translations: the embedded .qm files, the .ts files' completeness and wording, the language menu.
+strippilot_add_test_binary(i18n_tests
+    SOURCES i18n/i18n_test_main.cpp i18n/i18n_test.cpp
+    LIBS sp_desktop_window sp_translations sp_mission Qt6::Widgets)
+
 # What the desktop app writes besides the mission file: trajectory CSV, export dialog, autosave.
 strippilot_add_test_binary(files_tests
     SOURCES files/files_test_main.cpp files/trajectory_csv_test.cpp files/export_dialog_test.cpp

@@ -2,6 +2,7 @@
 # tests/desktop can drive it; the executable is main.cpp alone.
 add_library(sp_desktop_window STATIC
     main_window.h main_window.cpp
+    language.h language.cpp
 )
 target_include_directories(sp_desktop_window PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sp_desktop_window

@@ -1,5 +1,7 @@
 #include "plan/path_check.h"
 
+#include <QCoreApplication>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -346,7 +348,8 @@ private:
             if (dev.maxM > options_.rowDeviationToleranceM) {
                 const Eigen::Vector2d p = path_.spline.segments().empty() ? Eigen::Vector2d::Zero() : position(dev.tS);
                 add(PathFinding::Severity::Warning, PathFinding::Kind::RowDeviation,
-                    QStringLiteral("Row %1 bulges %2 off its straight centre line at %3 %4; the tolerance is %5.")
+                    QCoreApplication::translate(
+                        "sp::PathCheck", "Row %1 bulges %2 off its straight centre line at %3 %4; the tolerance is %5.")
                         .arg(r + 1)
                         .arg(cm(dev.maxM), atTime(dev.tS), where(p), cm(options_.rowDeviationToleranceM)),
                     dev.tS, p);
@@ -449,15 +452,18 @@ private:
         const double r = report_.minRadiusM;
         if (r < report_.vehicleMinRadiusM)
             add(PathFinding::Severity::Error, PathFinding::Kind::RadiusBelowPhysical,
-                QStringLiteral("The path turns with a radius of %1 at %2 %3, tighter than the vehicle can turn: its "
-                               "physical minimum radius is %4 with a steering limit of %5 degrees.")
+                QCoreApplication::translate("sp::PathCheck",
+                                            "The path turns with a radius of %1 at %2 %3, tighter than the vehicle "
+                                            "can turn: its physical minimum radius is %4 with a steering limit of %5 "
+                                            "degrees.")
                     .arg(metres(r), atTime(bestT), where(p), metres(report_.vehicleMinRadiusM))
                     .arg(vehicle_.steerLimitRad * 180.0 / std::numbers::pi, 0, 'f', 1),
                 bestT, p);
         if (r < report_.rmM)
             add(PathFinding::Severity::Warning, PathFinding::Kind::RadiusBelowRm,
-                QStringLiteral("The path turns with a radius of %1 at %2 %3, tighter than the planning turn radius "
-                               "r_m = %4.")
+                QCoreApplication::translate("sp::PathCheck",
+                                            "The path turns with a radius of %1 at %2 %3, tighter than the planning "
+                                            "turn radius r_m = %4.")
                     .arg(metres(r), atTime(bestT), where(p), metres(report_.rmM)),
                 bestT, p);
     }
@@ -473,10 +479,15 @@ private:
         const double tyreHalf = vehicle_.tyreWidth / 2.0;
         wheel(0.0, +half, tyreHalf, report_.left, QStringLiteral("left"), false);
         wheel(0.0, -half, tyreHalf, report_.right, QStringLiteral("right"), false);
-        wheel(+axle, +half, tyreHalf, report_.frontLeft, QStringLiteral("front-left"), true);
-        wheel(+axle, -half, tyreHalf, report_.frontRight, QStringLiteral("front-right"), true);
-        wheel(-axle, +half, tyreHalf, report_.rearLeft, QStringLiteral("rear-left"), true);
-        wheel(-axle, -half, tyreHalf, report_.rearRight, QStringLiteral("rear-right"), true);
+        // The tracks' names never reach a message; the wheels' do, so those are translated.
+        wheel(+axle, +half, tyreHalf, report_.frontLeft, QCoreApplication::translate("sp::PathCheck", "front-left"),
+              true);
+        wheel(+axle, -half, tyreHalf, report_.frontRight, QCoreApplication::translate("sp::PathCheck", "front-right"),
+              true);
+        wheel(-axle, +half, tyreHalf, report_.rearLeft, QCoreApplication::translate("sp::PathCheck", "rear-left"),
+              true);
+        wheel(-axle, -half, tyreHalf, report_.rearRight, QCoreApplication::translate("sp::PathCheck", "rear-right"),
+              true);
         report_.minLaneMarginM = std::min({report_.left.minMarginM, report_.right.minMarginM, report_.frontLeft.minMarginM,
                                            report_.frontRight.minMarginM, report_.rearLeft.minMarginM,
                                            report_.rearRight.minMarginM});
@@ -581,11 +592,13 @@ private:
             const std::size_t i = segmentAtTime(longestT);
             const double tau = std::clamp(longestT - t0_[i], 0.0, cubics_[i].T);
             const Eigen::Vector2d p = cubics_[i].bodyPoint(tau, lx, ly);
-            const QString bedName =
-                longestBed >= 0 ? QStringLiteral("row %1's bed").arg(longestBed + 1) : QStringLiteral("a bed");
+            const QString bedName = longestBed >= 0
+                                        ? QCoreApplication::translate("sp::PathCheck", "row %1's bed").arg(longestBed + 1)
+                                        : QCoreApplication::translate("sp::PathCheck", "a bed");
             add(PathFinding::Severity::Error, PathFinding::Kind::WheelOnBed,
-                QStringLiteral("The %1 wheel runs over beds for %2 in all; the longest stretch, %3, starts on %4 at "
-                               "%5 %6.")
+                QCoreApplication::translate("sp::PathCheck",
+                                            "The %1 wheel runs over beds for %2 in all; the longest stretch, %3, "
+                                            "starts on %4 at %5 %6.")
                     .arg(name, metres(out.onBedM), metres(longest), bedName, atTime(longestT), where(p)),
                 longestT, p);
         }
@@ -627,17 +640,22 @@ private:
         report_.headlandOk = !(report_.headlandWorstM < 0.0);
         if (report_.headlandOk)
             return;
-        static const std::array<QString, 4> names = {QStringLiteral("front left"), QStringLiteral("front right"),
-                                                     QStringLiteral("rear left"), QStringLiteral("rear right")};
+        // Translated here, not once in a static: the translator is installed after start-up.
+        static constexpr std::array<const char*, 4> names = {
+            QT_TRANSLATE_NOOP("sp::PathCheck", "front left"), QT_TRANSLATE_NOOP("sp::PathCheck", "front right"),
+            QT_TRANSLATE_NOOP("sp::PathCheck", "rear left"), QT_TRANSLATE_NOOP("sp::PathCheck", "rear right")};
         const auto cs = corners(cubics_[worstSeg], worstTau);
         std::size_t worstCorner = 0;
         for (std::size_t k = 1; k < cs.size(); ++k)
             if (field_.boundaryClearance(cs[k]) < field_.boundaryClearance(cs[worstCorner]))
                 worstCorner = k;
         add(PathFinding::Severity::Error, PathFinding::Kind::OutsideHeadland,
-            QStringLiteral("During the turn after row %1 the robot's %2 corner leaves the field by %3 at %4 %5.")
+            QCoreApplication::translate("sp::PathCheck",
+                                        "During the turn after row %1 the robot's %2 corner leaves the field by %3 "
+                                        "at %4 %5.")
                 .arg(path_.segmentRow[worstSeg] + 1)
-                .arg(names[worstCorner], metres(-report_.headlandWorstM), atTime(worstT), where(cs[worstCorner])),
+                .arg(QCoreApplication::translate("sp::PathCheck", names[worstCorner]), metres(-report_.headlandWorstM),
+                     atTime(worstT), where(cs[worstCorner])),
             worstT, cs[worstCorner]);
     }
 

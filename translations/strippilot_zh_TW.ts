@@ -1,0 +1,2149 @@
+<?xml version="1.0" encoding="utf-8"?>
+<!DOCTYPE TS>
+<TS version="2.1" language="zh_TW">
+<context>
+    <name>QObject</name>
+    <message>
+        <location filename="../widgets/docks/check_report_dock.cpp" line="+24"/>
+        <location filename="../widgets/map/map_view.cpp" line="+95"/>
+        <source>%1 m</source>
+        <translation>%1 m</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>none</source>
+        <translation>無</translation>
+    </message>
+    <message>
+        <location filename="../widgets/document/mission_document.cpp" line="+28"/>
+        <source>The mission has no anchors and no CRS, so there is no map frame to show it in.</source>
+        <translation>任務沒有測量點也沒有座標參考系統，因此沒有可顯示它的地圖座標框架。</translation>
+    </message>
+    <message>
+        <location filename="../widgets/map/map_view.cpp" line="-2"/>
+        <source>%1 km</source>
+        <translation>%1 km</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>%1 cm</source>
+        <translation>%1 cm</translation>
+    </message>
+</context>
+<context>
+    <name>main</name>
+    <message>
+        <location filename="../app/desktop/main.cpp" line="+55"/>
+        <source>Mission planner for a four-wheel-steered strip-farming robot.</source>
+        <translation>四輪轉向畦作農業機器人的任務規劃程式。</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Render the main window on the demo to the PNG &lt;file&gt; and exit.</source>
+        <translation>以示範田區繪製主視窗，存成 PNG 檔 &lt;file&gt; 後結束。</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>View to show: plan or simulation.</source>
+        <translation>要顯示的畫面：plan（規劃）或 simulation（模擬）。</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Interface language, e.g. zh_TW.</source>
+        <translation>介面語言，例如 zh_TW。</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Screenshot size in pixels, WIDTHxHEIGHT.</source>
+        <translation>截圖尺寸（像素），格式為 寬x高。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Mission or anchor file to open.</source>
+        <translation>要開啟的任務檔或測量點檔。</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>No %1 translation is installed; the interface stays in English.
+</source>
+        <translation>未安裝 %1 的翻譯；介面維持英文。
+</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Unknown view &quot;%1&quot;; use plan or simulation.
+</source>
+        <translation>不明的畫面「%1」；請使用 plan 或 simulation。
+</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>The embedded demo could not be planned: %1
+</source>
+        <translation>內建示範田區無法規劃：%1
+</translation>
+    </message>
+    <message>
+        <location line="+20"/>
+        <source>The screenshot size &quot;%1&quot; is not WIDTHxHEIGHT of at least 200x200 pixels.
+</source>
+        <translation>截圖尺寸「%1」不是至少 200x200 像素的 寬x高 格式。
+</translation>
+    </message>
+    <message>
+        <location line="+21"/>
+        <source>The demo could not be simulated: %1
+</source>
+        <translation>示範田區無法模擬：%1
+</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Demo field: %1 s simulated in %2 ms.</source>
+        <translation>示範田區：已模擬 %1 s，耗時 %2 ms。</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Demo field: %1 anchors, %2 path points.</source>
+        <translation>示範田區：%1 個測量點，%2 個路徑點。</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Could not write the screenshot to %1.
+</source>
+        <translation>無法將截圖寫入 %1。
+</translation>
+    </message>
+</context>
+<context>
+    <name>sp</name>
+    <message>
+        <location filename="../app/desktop/files/recovery_prompt.cpp" line="+22"/>
+        <source>Recover unsaved changes?</source>
+        <translation>要回復未儲存的變更嗎？</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>StripPilot did not close properly. It had autosaved unsaved changes at %1.</source>
+        <translation>StripPilot 上次沒有正常關閉。它在 %1 自動儲存了尚未儲存的變更。</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>The mission had not been saved to a file yet.</source>
+        <translation>這個任務當時還沒有存成檔案。</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The mission belongs to %1.</source>
+        <translation>這個任務屬於 %1。</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Recover</source>
+        <translation>回復</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Discard</source>
+        <translation>捨棄</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Later</source>
+        <translation>稍後</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>Recovery failed</source>
+        <translation>回復失敗</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The recovery file could not be opened and was kept:
+%1</source>
+        <translation>無法開啟回復檔，已保留該檔案：
+%1</translation>
+    </message>
+</context>
+<context>
+    <name>sp::AnchorTableDock</name>
+    <message>
+        <location filename="../widgets/docks/anchor_table_dock.cpp" line="+17"/>
+        <source>Anchors</source>
+        <translation>測量點</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Name</source>
+        <translation>名稱</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Latitude (°)</source>
+        <translation>緯度 (°)</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Longitude (°)</source>
+        <translation>經度 (°)</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>E (m)</source>
+        <translation>E (m)</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>N (m)</source>
+        <translation>N (m)</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Fix</source>
+        <translation>定位品質</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>WGS-84 latitude in degrees, positive north; editable</source>
+        <translation>WGS-84 緯度，單位為度，北緯為正；可編輯</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>WGS-84 longitude in degrees, positive east; editable</source>
+        <translation>WGS-84 經度，單位為度，東經為正；可編輯</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Easting in the mission CRS, metres</source>
+        <translation>任務座標參考系統中的東座標，公尺</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Northing in the mission CRS, metres</source>
+        <translation>任務座標參考系統中的北座標，公尺</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>GNSS solution quality of the survey</source>
+        <translation>測量時的 GNSS 定位解品質</translation>
+    </message>
+    <message>
+        <location line="+45"/>
+        <location line="+1"/>
+        <source>n/a</source>
+        <translation>無資料</translation>
+    </message>
+    <message>
+        <location line="+31"/>
+        <source>“%1” is not a number of degrees.</source>
+        <translation>「%1」不是以度為單位的數字。</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Anchor %1: %2</source>
+        <translation>測量點 %1：%2</translation>
+    </message>
+</context>
+<context>
+    <name>sp::Autosave</name>
+    <message>
+        <location filename="../app/desktop/files/autosave.cpp" line="+86"/>
+        <source>Cannot create the recovery folder %1.</source>
+        <translation>無法建立回復資料夾 %1。</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>Autosave failed: %1 (%2).</source>
+        <translation>自動儲存失敗：%1（%2）。</translation>
+    </message>
+</context>
+<context>
+    <name>sp::CheckReportDock</name>
+    <message>
+        <location filename="../widgets/docks/check_report_dock.cpp" line="+8"/>
+        <source>Path checks</source>
+        <translation>路徑檢查</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>Click a finding to show it on the map</source>
+        <translation>點選一項檢查結果，在地圖上顯示它的位置</translation>
+    </message>
+    <message>
+        <location line="+23"/>
+        <source>&lt;b style=&apos;color:#c00000&apos;&gt;Not planned.&lt;/b&gt; Fix the error below or undo the last edit.</source>
+        <translation>&lt;b style=&apos;color:#c00000&apos;&gt;尚未規劃。&lt;/b&gt;請修正下方的錯誤，或復原上一次的編輯。</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>No mission.</source>
+        <translation>沒有任務。</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>&lt;b style=&apos;color:#c00000&apos;&gt;Checks failed&lt;/b&gt; (errors: %1, warnings: %2).</source>
+        <translation>&lt;b style=&apos;color:#c00000&apos;&gt;檢查未通過&lt;/b&gt;（錯誤：%1，警告：%2）。</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&lt;b&gt;Checks passed&lt;/b&gt; (warnings: %1).</source>
+        <translation>&lt;b&gt;檢查通過&lt;/b&gt;（警告：%1）。</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Path %1 s; row deviation max %2; min radius %3 (vehicle %4, r_m %5); min lane margin %6; wheels on beds %7; headland %8.</source>
+        <translation>路徑 %1 s；行偏差最大 %2；最小半徑 %3（車輛 %4，r_m %5）；最小畦邊餘裕 %6；車輪壓畦 %7；田頭%8。</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>clear</source>
+        <translation>無越界</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>footprint outside by %1</source>
+        <translation>車體超出 %1</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>t = %1 s, local x %2 m, y %3 m; click to show it on the map</source>
+        <translation>t = %1 s，本地 x %2 m、y %3 m；點選即可在地圖上顯示</translation>
+    </message>
+</context>
+<context>
+    <name>sp::Export</name>
+    <message>
+        <location filename="../app/desktop/files/trajectory_csv.cpp" line="+23"/>
+        <source>The trajectory sample period must be a positive number of seconds, not %1.</source>
+        <translation>軌跡取樣週期必須是正的秒數，不能是 %1。</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>The mission has no planned path to export.</source>
+        <translation>這個任務沒有可匯出的規劃路徑。</translation>
+    </message>
+    <message>
+        <location line="+47"/>
+        <source>Cannot write the trajectory: %1.</source>
+        <translation>無法寫入軌跡：%1。</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Writing the trajectory failed: %1.</source>
+        <translation>寫入軌跡失敗：%1。</translation>
+    </message>
+</context>
+<context>
+    <name>sp::ExportDialog</name>
+    <message>
+        <location filename="../app/desktop/files/export_dialog.cpp" line="+62"/>
+        <source>Export robot mission</source>
+        <translation>匯出機器人任務</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>What the path checks found: errors first, then warnings.</source>
+        <translation>路徑檢查的結果：先列錯誤，再列警告。</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Export anyway: I have read the errors above and accept that the robot may drive over the crop or leave the headland.</source>
+        <translation>仍要匯出：我已看過上方的錯誤，並接受機器人可能壓到作物或駛出田頭。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Only needed when a check reports an error. The exported file keeps the check report, so the override can be seen later.</source>
+        <translation>只有在檢查回報錯誤時才需要。匯出的檔案會保留檢查報告，日後仍看得出曾強制匯出。</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Browse…</source>
+        <translation>瀏覽…</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Mission file (JSON):</source>
+        <translation>任務檔（JSON）：</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The mission for the robot: anchors, path points, spline coefficients and check report.</source>
+        <translation>給機器人的任務：測量點、路徑點、雲形曲線係數與檢查報告。</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Also write the trajectory as CSV</source>
+        <translation>同時將軌跡寫成 CSV</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Trajectory (CSV):</source>
+        <translation>軌跡（CSV）：</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The path sampled in time: t, local x/y, easting/northing, lat/lon, heading, speed, curvature.</source>
+        <translation>依時間取樣的路徑：t、本地 x/y、東/北座標、緯度/經度、航向、速度、曲率。</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source> s</source>
+        <translation> s</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Time between trajectory samples, seconds.</source>
+        <translation>軌跡取樣的時間間隔，秒。</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Sample period:</source>
+        <translation>取樣週期：</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Export</source>
+        <translation>匯出</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Write the files. Disabled while a check fails, unless you override.</source>
+        <translation>寫出檔案。檢查未通過時停用，除非您選擇強制匯出。</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>There is no planned path to export: %1</source>
+        <translation>沒有可匯出的規劃路徑：%1</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Error: %1</source>
+        <translation>錯誤：%1</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Warning: %1</source>
+        <translation>警告：%1</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>At t = %1 s, local x = %2 m, y = %3 m</source>
+        <translation>位於 t = %1 s，本地 x = %2 m、y = %3 m</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+12"/>
+        <source>The path checks failed: %n error(s)</source>
+        <translation>
+            <numerusform>路徑檢查未通過：%n 個錯誤</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Fix the errors in the plan (see the check report), or override below.</source>
+        <translation>請修正規劃中的錯誤（見檢查報告），或在下方選擇強制匯出。</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+2"/>
+        <source>The path checks passed with %n warning(s).</source>
+        <translation>
+            <numerusform>路徑檢查通過，有 %n 個警告。</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>The path checks passed.</source>
+        <translation>路徑檢查通過。</translation>
+    </message>
+    <message>
+        <location line="+34"/>
+        <source>Export mission file</source>
+        <translation>匯出任務檔</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Mission files (*.json)</source>
+        <translation>任務檔 (*.json)</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Export trajectory</source>
+        <translation>匯出軌跡</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>CSV files (*.csv)</source>
+        <translation>CSV 檔 (*.csv)</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>The path checks failed; tick the override to export anyway.</source>
+        <translation>路徑檢查未通過；若仍要匯出，請勾選強制匯出。</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Give a file name for the mission.</source>
+        <translation>請輸入任務的檔名。</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>The mission file and the trajectory must be different files.</source>
+        <translation>任務檔與軌跡檔必須是不同的檔案。</translation>
+    </message>
+    <message>
+        <location line="+35"/>
+        <source>Export failed</source>
+        <translation>匯出失敗</translation>
+    </message>
+</context>
+<context>
+    <name>sp::Language</name>
+    <message>
+        <location filename="../app/desktop/language.cpp" line="+91"/>
+        <source>&amp;Language</source>
+        <translation>語言(&amp;L)</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>Use %1 for the interface from the next start</source>
+        <translation>下次啟動時介面改用「%1」</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Language</source>
+        <translation>語言</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The interface will be in %1 from the next start of StripPilot.</source>
+        <translation>下次啟動 StripPilot 時，介面會改為「%1」。</translation>
+    </message>
+</context>
+<context>
+    <name>sp::MainWindow</name>
+    <message>
+        <location filename="../app/desktop/main_window.cpp" line="+66"/>
+        <source>Plan</source>
+        <translation>規劃</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Simulation</source>
+        <translation>模擬</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Edit the anchors and parameters and check the path (Ctrl+1)</source>
+        <translation>編輯測量點與參數，並檢查路徑（Ctrl+1）</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Watch the controlled robot drive the path and tune the controller (Ctrl+2)</source>
+        <translation>觀看受控機器人沿路徑行駛，並調整控制器（Ctrl+2）</translation>
+    </message>
+    <message>
+        <location line="+33"/>
+        <source>&lt;b style=&apos;color:#c00000&apos;&gt;not planned&lt;/b&gt;</source>
+        <translation>&lt;b style=&apos;color:#c00000&apos;&gt;未規劃&lt;/b&gt;</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>&lt;b style=&apos;color:#c00000&apos;&gt;checks failed&lt;/b&gt;</source>
+        <translation>&lt;b style=&apos;color:#c00000&apos;&gt;檢查未通過&lt;/b&gt;</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>checks passed</source>
+        <translation>檢查通過</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Drag an anchor to move it; Ctrl+click adds one; the wheel zooms.</source>
+        <translation>拖曳測量點可移動它；Ctrl+點選可新增；滾輪可縮放。</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>&amp;File</source>
+        <translation>檔案(&amp;F)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Open...</source>
+        <translation>開啟(&amp;O)...</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Open a StripPilot mission file</source>
+        <translation>開啟 StripPilot 任務檔</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Save</source>
+        <translation>儲存(&amp;S)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Save &amp;As...</source>
+        <translation>另存新檔(&amp;A)...</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>&amp;Import anchors...</source>
+        <translation>匯入測量點(&amp;I)...</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Replace the anchors with those of a CSV, GeoJSON, GPX or KML survey file</source>
+        <translation>以 CSV、GeoJSON、GPX 或 KML 測量檔中的點取代目前的測量點</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Open &amp;Recent</source>
+        <translation>最近開啟的檔案(&amp;R)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Open &amp;Demo Field</source>
+        <translation>開啟示範田區(&amp;D)</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Demo</source>
+        <translation>示範</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>The four surveyed anchors of the paper&apos;s experiment field</source>
+        <translation>論文實驗田區的四個測量點</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>&amp;Quit</source>
+        <translation>結束(&amp;Q)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>&amp;Edit</source>
+        <translation>編輯(&amp;E)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Undo</source>
+        <translation>復原(&amp;U)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>&amp;Redo</source>
+        <translation>重做(&amp;R)</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>&amp;Add Anchors by Clicking</source>
+        <translation>點選新增測量點(&amp;A)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Each click on the map adds an anchor (Ctrl+click does so at any time)</source>
+        <translation>每次點選地圖都會新增一個測量點（隨時都可以用 Ctrl+點選新增）</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>&amp;Delete Anchor</source>
+        <translation>刪除測量點(&amp;D)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Select an anchor on the map or in the table first.</source>
+        <translation>請先在地圖或表格中選取一個測量點。</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>&amp;View</source>
+        <translation>檢視(&amp;V)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Fit to Field</source>
+        <translation>縮放至整個田區(&amp;F)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Zoom &amp;In</source>
+        <translation>放大(&amp;I)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Zoom &amp;Out</source>
+        <translation>縮小(&amp;O)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>&amp;Layers</source>
+        <translation>圖層(&amp;L)</translation>
+    </message>
+    <message>
+        <location line="+18"/>
+        <source>Main</source>
+        <translation>主工具列</translation>
+    </message>
+    <message>
+        <location line="+17"/>
+        <source>&amp;Plan View</source>
+        <translation>規劃畫面(&amp;P)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>The map with the anchors, the parameters and the path checks</source>
+        <translation>含測量點、參數與路徑檢查的地圖</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Simulation View</source>
+        <translation>模擬畫面(&amp;S)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>The controlled robot on the path, the plots, the metrics and the tuning</source>
+        <translation>路徑上的受控機器人、圖表、指標與調校</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>&amp;Simulation</source>
+        <translation>模擬(&amp;S)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Run / Pause</source>
+        <translation>執行／暫停(&amp;R)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Play or pause the simulated run</source>
+        <translation>播放或暫停模擬</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>S&amp;tep</source>
+        <translation>單步(&amp;T)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Forward one second of run time</source>
+        <translation>前進一秒的模擬時間</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>R&amp;estart</source>
+        <translation>重新開始(&amp;E)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Back to the start of the run and play</source>
+        <translation>回到模擬開頭並播放</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Follow Robot</source>
+        <translation>跟隨機器人(&amp;F)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Keep the robot in the middle of the simulation map</source>
+        <translation>讓機器人保持在模擬地圖的中央</translation>
+    </message>
+    <message>
+        <location line="+52"/>
+        <source>Untitled mission</source>
+        <translation>未命名任務</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1[*] — StripPilot</source>
+        <translation>%1[*] — StripPilot</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>x %1 m, y %2 m | E %3 m, N %4 m</source>
+        <translation>x %1 m，y %2 m | E %3 m，N %4 m</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source> | lat %1°, lon %2°</source>
+        <translation> | 緯度 %1°，經度 %2°</translation>
+    </message>
+    <message>
+        <location line="+24"/>
+        <source>Cannot open %1</source>
+        <translation>無法開啟 %1</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Opened %1: %2 anchors.</source>
+        <translation>已開啟 %1：%2 個測量點。</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Open Mission</source>
+        <translation>開啟任務</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>StripPilot missions (*.json);;All files (*)</source>
+        <translation>StripPilot 任務 (*.json);;所有檔案 (*)</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <location line="+17"/>
+        <source>Save</source>
+        <translation>儲存</translation>
+    </message>
+    <message>
+        <location line="-13"/>
+        <location line="+17"/>
+        <source>Saved %1.</source>
+        <translation>已儲存 %1。</translation>
+    </message>
+    <message>
+        <location line="-11"/>
+        <source>Save Mission As</source>
+        <translation>任務另存新檔</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>StripPilot missions (*.strippilot.json)</source>
+        <translation>StripPilot 任務 (*.strippilot.json)</translation>
+    </message>
+    <message>
+        <location line="+18"/>
+        <source>Import Anchors</source>
+        <translation>匯入測量點</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Survey files (*.csv *.geojson *.json *.gpx *.kml);;All files (*)</source>
+        <translation>測量檔 (*.csv *.geojson *.json *.gpx *.kml);;所有檔案 (*)</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Import anchors</source>
+        <translation>匯入測量點</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Imported %1 anchors from %2.</source>
+        <translation>已從 %2 匯入 %1 個測量點。</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Unsaved changes</source>
+        <translation>未儲存的變更</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The mission has unsaved changes. Save them first?</source>
+        <translation>任務有尚未儲存的變更。要先儲存嗎？</translation>
+    </message>
+</context>
+<context>
+    <name>sp::MapView</name>
+    <message>
+        <location filename="../widgets/map/map_view.cpp" line="+39"/>
+        <source>Beds</source>
+        <translation>畦</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Furrows</source>
+        <translation>溝</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Headland boundary</source>
+        <translation>田頭邊界</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Planned path</source>
+        <translation>規劃路徑</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Planned wheel tracks (±w/2)</source>
+        <translation>規劃輪跡（±w/2）</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Four wheels (±L/2, ±w/2)</source>
+        <translation>四個車輪（±L/2，±w/2）</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Generated points</source>
+        <translation>產生的點</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Surveyed anchors</source>
+        <translation>測量點</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Check errors / warnings</source>
+        <translation>檢查錯誤／警告</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Simulated path (faded: previous run)</source>
+        <translation>模擬路徑（淡色：上一次模擬）</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Simulated wheel tracks</source>
+        <translation>模擬輪跡</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Robot</source>
+        <translation>機器人</translation>
+    </message>
+    <message>
+        <location line="+58"/>
+        <source>Bed %1: %2 m long, %3 m wide</source>
+        <translation>第 %1 畦：長 %2 m，寬 %3 m</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>Furrow, %1 m wide</source>
+        <translation>溝，寬 %1 m</translation>
+    </message>
+    <message>
+        <location line="+33"/>
+        <source>Field boundary: headland %1 m beyond the bed ends</source>
+        <translation>田區邊界：田頭延伸至畦端外 %1 m</translation>
+    </message>
+    <message>
+        <location line="+44"/>
+        <source>Planned path: %1 s</source>
+        <translation>規劃路徑：%1 s</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Planned left wheel track (%1 m left of the path)</source>
+        <translation>規劃的左輪跡（路徑左側 %1 m）</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Planned right wheel track (%1 m right of the path)</source>
+        <translation>規劃的右輪跡（路徑右側 %1 m）</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <location line="+146"/>
+        <source>front-left</source>
+        <translation>左前</translation>
+    </message>
+    <message>
+        <location line="-146"/>
+        <location line="+146"/>
+        <source>front-right</source>
+        <translation>右前</translation>
+    </message>
+    <message>
+        <location line="-146"/>
+        <location line="+146"/>
+        <source>rear-left</source>
+        <translation>左後</translation>
+    </message>
+    <message>
+        <location line="-146"/>
+        <location line="+146"/>
+        <source>rear-right</source>
+        <translation>右後</translation>
+    </message>
+    <message>
+        <location line="-140"/>
+        <source>Trace of the %1 wheel: %2 m along the body and %3 m sideways from the path</source>
+        <translation>%1車輪的軌跡：沿車身方向 %2 m、距路徑側向 %3 m</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>%1: generated %2 point of row %3
+local x %4 m, y %5 m</source>
+        <translation>%1：第 %3 行產生的%2點
+本地 x %4 m，y %5 m</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>U-turn</source>
+        <translation>迴轉</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>mid-row</source>
+        <translation>行中</translation>
+    </message>
+    <message>
+        <location line="+16"/>
+        <source>%1: %2
+at t = %3 s, local x %4 m, y %5 m (E %6 m, N %7 m)</source>
+        <translation>%1：%2
+位於 t = %3 s，本地 x %4 m、y %5 m（E %6 m，N %7 m）</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Error</source>
+        <translation>錯誤</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Warning</source>
+        <translation>警告</translation>
+    </message>
+    <message>
+        <location line="+26"/>
+        <source>Surveyed anchor %1 (%2)
+lat %3°, lon %4°
+drag to move, Delete to remove</source>
+        <translation>測量點 %1（%2）
+緯度 %3°，經度 %4°
+拖曳可移動，按 Delete 可刪除</translation>
+    </message>
+    <message>
+        <location line="+68"/>
+        <source>Previous run: simulated path of the centre of gravity</source>
+        <translation>上一次模擬：重心的模擬路徑</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Simulated path of the centre of gravity: %1 s</source>
+        <translation>重心的模擬路徑：%1 s</translation>
+    </message>
+    <message>
+        <location line="+20"/>
+        <source>Simulated track of the %1 wheel</source>
+        <translation>%1車輪的模擬輪跡</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>The robot, to scale (body %1 m x %2 m), at the playback time</source>
+        <translation>依比例繪製的機器人（車身 %1 m x %2 m），位於播放時間點</translation>
+    </message>
+    <message>
+        <location line="+126"/>
+        <source>Added anchor %1 at local x %2 m, y %3 m.</source>
+        <translation>已在本地 x %2 m、y %3 m 新增測量點 %1。</translation>
+    </message>
+    <message>
+        <location line="+183"/>
+        <source>N</source>
+        <translation>北</translation>
+    </message>
+    <message>
+        <location line="+122"/>
+        <source>Not planned: %1</source>
+        <translation>未規劃：%1</translation>
+    </message>
+</context>
+<context>
+    <name>sp::MetricsTable</name>
+    <message>
+        <location filename="../widgets/simview/metrics_table.cpp" line="+22"/>
+        <source>Cross-track RMS (cm)</source>
+        <translation>橫向誤差 RMS (cm)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Root mean square of the distance to the closest point of the path, whole run, cm</source>
+        <translation>與路徑最近點距離的均方根，整段模擬，cm</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Cross-track max (cm)</source>
+        <translation>橫向誤差最大值 (cm)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Largest distance to the closest point of the path, whole run, cm</source>
+        <translation>與路徑最近點的最大距離，整段模擬，cm</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Min. lane margin (cm)</source>
+        <translation>最小畦邊餘裕 (cm)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Closest a wheel track came to a bed edge on the rows, cm; below 0 a wheel ran onto the bed</source>
+        <translation>行上輪跡最接近畦邊的距離，cm；小於 0 表示車輪壓上了畦</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Steering TV (rad/s)</source>
+        <translation>轉向總變異 (rad/s)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Chattering: total variation of the commanded steering angles per second, front + rear, rad/s</source>
+        <translation>抖動：每秒轉向角命令的總變異量，前輪加後輪，rad/s</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Steering &gt; 2 Hz (%)</source>
+        <translation>轉向 &gt; 2 Hz (%)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Chattering: share of the commanded steering power above 2 Hz, %</source>
+        <translation>抖動：轉向命令中高於 2 Hz 的功率比例，%</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Current</source>
+        <translation>本次</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Previous</source>
+        <translation>上一次</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Baseline</source>
+        <translation>基準</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>The run with the gains and disturbances set now</source>
+        <translation>以目前設定的增益與擾動所做的模擬</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The run before the last change (drawn faded)</source>
+        <translation>上一次變更前的模擬（以淡色繪製）</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The baseline controller with its default gains, same path and disturbances</source>
+        <translation>使用預設增益的基準控制器，路徑與擾動相同</translation>
+    </message>
+    <message>
+        <location line="+26"/>
+        <source>…</source>
+        <translation>…</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>none</source>
+        <translation>無</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Baseline: %1 with its default gains, same path and disturbances</source>
+        <translation>基準：使用預設增益的 %1，路徑與擾動相同</translation>
+    </message>
+</context>
+<context>
+    <name>sp::MissionDocument</name>
+    <message>
+        <location filename="../widgets/document/mission_document.cpp" line="+84"/>
+        <source>The mission has no file yet; choose one with Save As.</source>
+        <translation>任務還沒有檔案；請用「另存新檔」選擇一個。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>The mission cannot be saved while it cannot be planned: %1</source>
+        <translation>任務無法規劃時不能儲存：%1</translation>
+    </message>
+    <message>
+        <location line="+47"/>
+        <location line="+10"/>
+        <source>The mission has no CRS yet.</source>
+        <translation>任務還沒有座標參考系統。</translation>
+    </message>
+</context>
+<context>
+    <name>sp::ParameterDock</name>
+    <message>
+        <location filename="../widgets/docks/parameter_dock.cpp" line="+27"/>
+        <source>Parameters</source>
+        <translation>參數</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Vehicle (Table I)</source>
+        <translation>車輛（表 I）</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Track w</source>
+        <translation>輪距 w</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <location line="+2"/>
+        <location line="+2"/>
+        <location line="+2"/>
+        <location line="+8"/>
+        <location line="+1"/>
+        <location line="+1"/>
+        <location line="+1"/>
+        <location line="+1"/>
+        <source> m</source>
+        <translation> m</translation>
+    </message>
+    <message>
+        <location line="-17"/>
+        <source>Distance between the left and right wheel centre lines, metres</source>
+        <translation>左右車輪中心線之間的距離，公尺</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Body length l</source>
+        <translation>車身長度 l</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Length of the body, for the headland footprint check, metres</source>
+        <translation>車身長度，用於田頭車體範圍檢查，公尺</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Wheelbase L</source>
+        <translation>軸距 L</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Distance between the front and rear axles, metres</source>
+        <translation>前後輪軸之間的距離，公尺</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Tyre width</source>
+        <translation>輪胎寬度</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Width of a tyre; a wheel is on a bed when its edge crosses the bed edge, metres</source>
+        <translation>輪胎寬度；輪胎邊緣越過畦邊即算壓畦，公尺</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Steering limit δmax</source>
+        <translation>轉向角上限 δmax</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source> °</source>
+        <translation> °</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Largest steering angle of each axle, degrees</source>
+        <translation>每個輪軸的最大轉向角，度</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Field (Table II)</source>
+        <translation>田區（表 II）</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Bed width w_f</source>
+        <translation>畦寬 w_f</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Width of a crop bed (strip), metres</source>
+        <translation>作物畦（帶狀）的寬度，公尺</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Furrow width w_p</source>
+        <translation>溝寬 w_p</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Width of the furrow between two beds, metres</source>
+        <translation>兩畦之間溝的寬度，公尺</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Wheel clearance w_w</source>
+        <translation>車輪間距 w_w</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Design clearance of a wheel centre line to the bed edge, metres</source>
+        <translation>車輪中心線到畦邊的設計間距，公尺</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Headland depth w_b</source>
+        <translation>田頭深度 w_b</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Depth of the headland beyond the bed ends, metres</source>
+        <translation>田頭延伸到畦端外的深度，公尺</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Turn radius r_m</source>
+        <translation>迴轉半徑 r_m</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Planning radius of the U-turn; must be at least (w_f + w_p)/2, metres</source>
+        <translation>規劃迴轉的半徑；至少須為 (w_f + w_p)/2，公尺</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Path and timing</source>
+        <translation>路徑與時間</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Straight rows, smooth turns</source>
+        <translation>直行、平順迴轉</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Paper&apos;s spline (Table III)</source>
+        <translation>論文的雲形曲線（表 III）</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Straight rows: every row exactly on its centre line, turns in the headland as wide as fits (at most r_m). Paper&apos;s spline: one spline through the Table III points, as in the paper; its rows bulge and its turn can be tighter than the robot can steer.</source>
+        <translation>直行：每一行都剛好走在中心線上，在田頭內以放得下的最大半徑迴轉（最多 r_m）。論文的雲形曲線：如論文所述，以一條雲形曲線通過表 III 的各點；行會向外凸出，迴轉也可能比機器人能轉的還急。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Path style</source>
+        <translation>路徑樣式</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Same time for every segment</source>
+        <translation>每個路段時間相同</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>On: every path segment takes the segment time (the paper: 40 s). Off: times from the speeds.</source>
+        <translation>開啟：每個路段都花費路段時間（論文：40 s）。關閉：由速度計算時間。</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Segment time T</source>
+        <translation>路段時間 T</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source> s</source>
+        <translation> s</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Time for each path segment, seconds</source>
+        <translation>每個路段的時間，秒</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Row speed</source>
+        <translation>行進速度</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <location line="+1"/>
+        <source> m/s</source>
+        <translation> m/s</translation>
+    </message>
+    <message>
+        <location line="-1"/>
+        <source>Speed along the rows, metres per second</source>
+        <translation>沿行行駛的速度，公尺/秒</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Turn speed</source>
+        <translation>迴轉速度</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Speed in the U-turns, metres per second</source>
+        <translation>迴轉時的速度，公尺/秒</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Coordinate reference system</source>
+        <translation>座標參考系統</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Plane CRS of the mission as an EPSG code, e.g. EPSG:3826 (TWD97 / TM2 zone 121) or a UTM zone</source>
+        <translation>任務的平面座標參考系統，以 EPSG 代碼表示，例如 EPSG:3826（TWD97 / TM2 121 分帶）或某個 UTM 分帶</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Apply</source>
+        <translation>套用</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>EPSG</source>
+        <translation>EPSG</translation>
+    </message>
+</context>
+<context>
+    <name>sp::PathCheck</name>
+    <message>
+        <location filename="../core/plan/path_check.cpp" line="+351"/>
+        <source>Row %1 bulges %2 off its straight centre line at %3 %4; the tolerance is %5.</source>
+        <translation>第 %1 行在 %3 %4 偏離其直線中心線 %2；容許值為 %5。</translation>
+    </message>
+    <message>
+        <location line="+104"/>
+        <source>The path turns with a radius of %1 at %2 %3, tighter than the vehicle can turn: its physical minimum radius is %4 with a steering limit of %5 degrees.</source>
+        <translation>路徑在 %2 %3 以 %1 的半徑轉彎，比車輛能轉的還急：在轉向角上限 %5 度下，車輛的實際最小半徑為 %4。</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>The path turns with a radius of %1 at %2 %3, tighter than the planning turn radius r_m = %4.</source>
+        <translation>路徑在 %2 %3 以 %1 的半徑轉彎，比規劃迴轉半徑 r_m = %4 還急。</translation>
+    </message>
+    <message>
+        <location line="+19"/>
+        <source>front-left</source>
+        <translation>左前</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>front-right</source>
+        <translation>右前</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>rear-left</source>
+        <translation>左後</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>rear-right</source>
+        <translation>右後</translation>
+    </message>
+    <message>
+        <location line="+107"/>
+        <source>row %1&apos;s bed</source>
+        <translation>第 %1 行的畦</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>a bed</source>
+        <translation>一條畦</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>The %1 wheel runs over beds for %2 in all; the longest stretch, %3, starts on %4 at %5 %6.</source>
+        <translation>%1車輪壓上畦的長度共 %2；最長的一段為 %3，於 %5 %6 從%4開始。</translation>
+    </message>
+    <message>
+        <location line="+46"/>
+        <source>front left</source>
+        <translation>左前</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>front right</source>
+        <translation>右前</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>rear left</source>
+        <translation>左後</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>rear right</source>
+        <translation>右後</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>During the turn after row %1 the robot&apos;s %2 corner leaves the field by %3 at %4 %5.</source>
+        <translation>在第 %1 行之後的迴轉中，機器人的%2角於 %4 %5 超出田區 %3。</translation>
+    </message>
+</context>
+<context>
+    <name>sp::SimPlotWidget</name>
+    <message>
+        <location filename="../widgets/simview/sim_plot_widget.cpp" line="+199"/>
+        <source>target ψ_ref</source>
+        <translation>目標 ψ_ref</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>actual ψ</source>
+        <translation>實際 ψ</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>w_dl (m)</source>
+        <translation>w_dl (m)</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>w_dr (m)</source>
+        <translation>w_dr (m)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>left track w_dl</source>
+        <translation>左輪跡 w_dl</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>right track w_dr</source>
+        <translation>右輪跡 w_dr</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>cross-track error</source>
+        <translation>橫向誤差</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>front δ_f</source>
+        <translation>前輪 δ_f</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>rear δ_r</source>
+        <translation>後輪 δ_r</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Sliding variable S (eq. 25)</source>
+        <translation>滑動變數 S（式 25）</translation>
+    </message>
+    <message>
+        <location line="+147"/>
+        <source>t (s)</source>
+        <translation>t (s)</translation>
+    </message>
+    <message>
+        <location line="-33"/>
+        <source>Export</source>
+        <translation>匯出</translation>
+    </message>
+    <message>
+        <location line="-144"/>
+        <source>Heading (deg)</source>
+        <translation>航向 (deg)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>ψ (deg)</source>
+        <translation>ψ (deg)</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Lane margins (m)</source>
+        <translation>畦邊餘裕 (m)</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Cross-track error (cm, + left)</source>
+        <translation>橫向誤差（cm，左為 +）</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>e (cm)</source>
+        <translation>e (cm)</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Steering angles (deg)</source>
+        <translation>轉向角 (deg)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>δ (deg)</source>
+        <translation>δ (deg)</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>S</source>
+        <translation>S</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>S_x (m/s)</source>
+        <translation>S_x (m/s)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>S_y (m/s)</source>
+        <translation>S_y (m/s)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>S_ψ (rad/s)</source>
+        <translation>S_ψ (rad/s)</translation>
+    </message>
+    <message>
+        <location line="+109"/>
+        <source>Save this plot as PNG or PDF, or its data as CSV (also on the right-click menu)</source>
+        <translation>將此圖存成 PNG 或 PDF，或將資料存成 CSV（右鍵選單也有）</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Save as PNG...</source>
+        <translation>存成 PNG...</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Save as PDF...</source>
+        <translation>存成 PDF...</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Save data as CSV...</source>
+        <translation>資料存成 CSV...</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Reset zoom</source>
+        <translation>重設縮放</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Time t in s. Wheel: zoom; drag: pan; click: go to that time; double-click: whole run</source>
+        <translation>時間 t，單位 s。滾輪：縮放；拖曳：平移；點選：跳到該時間；按兩下：顯示整段模擬</translation>
+    </message>
+    <message>
+        <location line="+62"/>
+        <source>&lt;span style=&apos;color:%1&apos;&gt;- -&lt;/span&gt; bed edge ±%2</source>
+        <translation>&lt;span style=&apos;color:%1&apos;&gt;- -&lt;/span&gt; 畦邊 ±%2</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&lt;span style=&apos;color:#808080&apos;&gt;···&lt;/span&gt; ±w/2 = %1</source>
+        <translation>&lt;span style=&apos;color:#808080&apos;&gt;···&lt;/span&gt; ±w/2 = %1</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>&lt;span style=&apos;color:%1&apos;&gt;- -&lt;/span&gt; limit ±%2°</source>
+        <translation>&lt;span style=&apos;color:%1&apos;&gt;- -&lt;/span&gt; 上限 ±%2°</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>&lt;span style=&apos;color:%1&apos;&gt;- -&lt;/span&gt; ±Φ = %2</source>
+        <translation>&lt;span style=&apos;color:%1&apos;&gt;- -&lt;/span&gt; ±Φ = %2</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>(S is 0: not a sliding-mode controller)</source>
+        <translation>（S 為 0：不是滑動模式控制器）</translation>
+    </message>
+    <message>
+        <location line="+46"/>
+        <source>&lt;span style=&apos;color:#a8c8e0&apos;&gt;━━&lt;/span&gt; faded: previous run</source>
+        <translation>&lt;span style=&apos;color:#a8c8e0&apos;&gt;━━&lt;/span&gt; 淡色：上一次模擬</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>&lt;span style=&apos;background:#e4e4e4&apos;&gt;&amp;nbsp;&amp;nbsp;&amp;nbsp;&lt;/span&gt; U-turn</source>
+        <translation>&lt;span style=&apos;background:#e4e4e4&apos;&gt;&amp;nbsp;&amp;nbsp;&amp;nbsp;&lt;/span&gt; 迴轉</translation>
+    </message>
+    <message>
+        <location line="+90"/>
+        <location line="+13"/>
+        <location line="+14"/>
+        <location line="+40"/>
+        <source>Cannot write %1: %2.</source>
+        <translation>無法寫入 %1：%2。</translation>
+    </message>
+    <message>
+        <location line="-51"/>
+        <source>Cannot encode the plot as PNG (%1 x %2 pixels).</source>
+        <translation>無法將圖表編碼為 PNG（%1 x %2 像素）。</translation>
+    </message>
+    <message>
+        <location line="+21"/>
+        <source>Cannot start a PDF page for the plot.</source>
+        <translation>無法為圖表建立 PDF 頁面。</translation>
+    </message>
+    <message>
+        <location line="+15"/>
+        <source>There is no simulated run to export yet.</source>
+        <translation>目前還沒有可匯出的模擬結果。</translation>
+    </message>
+    <message>
+        <location line="+22"/>
+        <source>PNG images (*.png)</source>
+        <translation>PNG 圖片 (*.png)</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>PDF documents (*.pdf)</source>
+        <translation>PDF 文件 (*.pdf)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>CSV tables (*.csv)</source>
+        <translation>CSV 表格 (*.csv)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <location line="+8"/>
+        <source>Export plot</source>
+        <translation>匯出圖表</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Saved %1.</source>
+        <translation>已儲存 %1。</translation>
+    </message>
+</context>
+<context>
+    <name>sp::SimulationView</name>
+    <message>
+        <location filename="../widgets/simview/sim_settings.cpp" line="+30"/>
+        <source>BSMC</source>
+        <translation>BSMC</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Feed-forward only</source>
+        <translation>僅前饋</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Pure pursuit</source>
+        <translation>純追蹤（Pure pursuit）</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Stanley</source>
+        <translation>Stanley</translation>
+    </message>
+    <message>
+        <location filename="../widgets/simview/simulation_view.cpp" line="+61"/>
+        <source>Follow robot</source>
+        <translation>跟隨機器人</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Simulating...</source>
+        <translation>模擬中...</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Metrics</source>
+        <translation>指標</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Baseline:</source>
+        <translation>基準：</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>A controller with its default gains to compare with, on the same path and disturbances</source>
+        <translation>用來比較的控制器，使用預設增益，路徑與擾動相同</translation>
+    </message>
+    <message>
+        <location line="+54"/>
+        <source>Run</source>
+        <translation>執行</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Play the run (Space)</source>
+        <translation>播放模擬（空白鍵）</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Pause</source>
+        <translation>暫停</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Pause the playback (Space)</source>
+        <translation>暫停播放（空白鍵）</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Step</source>
+        <translation>單步</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Forward %1 s of run time, paused</source>
+        <translation>前進 %1 s 的模擬時間並暫停</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Restart</source>
+        <translation>重新開始</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Back to t = 0 s and play</source>
+        <translation>回到 t = 0 s 並播放</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>%1×</source>
+        <translation>%1×</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Playback speed: seconds of run time per second</source>
+        <translation>播放速度：每秒播放的模擬秒數</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Keep the robot in the middle of the map</source>
+        <translation>讓機器人保持在地圖中央</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Time in the run: drag to scrub</source>
+        <translation>模擬時間：拖曳可快速瀏覽</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>t = 0000.0 s / 0000.0 s</source>
+        <translation>t = 0000.0 s / 0000.0 s</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>Speed</source>
+        <translation>速度</translation>
+    </message>
+    <message>
+        <location line="+50"/>
+        <source>The simulation failed: %1</source>
+        <translation>模擬失敗：%1</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The simulation failed.</source>
+        <translation>模擬失敗。</translation>
+    </message>
+    <message>
+        <location line="+18"/>
+        <source>The baseline run failed: %1</source>
+        <translation>基準模擬失敗：%1</translation>
+    </message>
+    <message>
+        <location line="+67"/>
+        <source>Nothing to simulate: the path could not be planned. %1 Fix it in the Plan view.</source>
+        <translation>沒有可模擬的內容：路徑無法規劃。%1 請在規劃畫面中修正。</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Nothing to simulate: there is no planned path yet. Import or add anchors in the Plan view.</source>
+        <translation>沒有可模擬的內容：還沒有規劃路徑。請在規劃畫面中匯入或新增測量點。</translation>
+    </message>
+    <message>
+        <location line="+17"/>
+        <source>The disturbances are not valid: %1</source>
+        <translation>擾動設定無效：%1</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>The controller gains are not valid: %1</source>
+        <translation>控制器增益無效：%1</translation>
+    </message>
+    <message>
+        <location line="+77"/>
+        <source>t = %1 s / %2 s</source>
+        <translation>t = %1 s / %2 s</translation>
+    </message>
+</context>
+<context>
+    <name>sp::TuningPanel</name>
+    <message>
+        <location filename="../widgets/simview/tuning_panel.cpp" line="+45"/>
+        <source>Ideal (no disturbances)</source>
+        <translation>理想（無擾動）</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Controller</source>
+        <translation>控制器</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>The path-tracking controller to simulate</source>
+        <translation>要模擬的路徑追蹤控制器</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>C1</source>
+        <translation>C1</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <location line="+2"/>
+        <location line="+2"/>
+        <source> 1/s</source>
+        <translation> 1/s</translation>
+    </message>
+    <message>
+        <location line="-3"/>
+        <source>C1 (1/s): how fast the position error is asked to decay, e2 = e1&apos; + C1 e1 (eq. 21); default %1</source>
+        <translation>C1 (1/s)：要求位置誤差衰減的快慢，e2 = e1&apos; + C1 e1（式 21）；預設 %1</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>h</source>
+        <translation>h</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>h (1/s): reaching gain of S&apos; = -h S - rho sat(S/Phi); default %1</source>
+        <translation>h (1/s)：S&apos; = -h S - rho sat(S/Phi) 的趨近增益；預設 %1</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>k</source>
+        <translation>k</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>k (1/s): weight of e1 in S = k e1 + e2 (eq. 25); default %1</source>
+        <translation>k (1/s)：e1 在 S = k e1 + e2 中的權重（式 25）；預設 %1</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>ρ̄</source>
+        <translation>ρ̄</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source> m/s²</source>
+        <translation> m/s²</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>rho_bar (m/s², rad/s² for heading): switching gain, above the disturbance it must reject (a 2 % cross slope gives 0.196 m/s²); default %1</source>
+        <translation>rho_bar（m/s²，航向為 rad/s²）：切換增益，須大於要抑制的擾動（2 % 橫坡約為 0.196 m/s²）；預設 %1</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Φ</source>
+        <translation>Φ</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source> m/s</source>
+        <translation> m/s</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Phi (m/s, rad/s for heading): boundary layer of sat(S/Phi); wider is smoother, narrower tracks closer; default %1</source>
+        <translation>Phi（m/s，航向為 rad/s）：sat(S/Phi) 的邊界層；越寬越平順，越窄追蹤越貼近；預設 %1</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>The gains apply to BSMC only.</source>
+        <translation>這些增益只適用於 BSMC。</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Disturbances</source>
+        <translation>擾動</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Exact state for the controller, no model mismatch, noise, latency, slope or offset</source>
+        <translation>控制器取得精確狀態，沒有模型誤差、雜訊、延遲、坡度或偏移</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <location line="+13"/>
+        <source> m</source>
+        <translation> m</translation>
+    </message>
+    <message>
+        <location line="-13"/>
+        <source>1-sigma GNSS position noise per axis, m (RTK: 0.01 m); the heading noise scales with it</source>
+        <translation>每軸 1 個標準差的 GNSS 位置雜訊，m（RTK：0.01 m）；航向雜訊隨之等比例變化</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>GNSS noise</source>
+        <translation>GNSS 雜訊</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source> s</source>
+        <translation> s</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Delay from a GNSS fix to the controller, s</source>
+        <translation>從 GNSS 定位到控制器收到的延遲，s</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Latency</source>
+        <translation>延遲</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <location line="+4"/>
+        <source> %</source>
+        <translation> %</translation>
+    </message>
+    <message>
+        <location line="-3"/>
+        <source>Plant-model mismatch, %: the plant is this much heavier and grips this much less than the controller believes</source>
+        <translation>受控體模型誤差，%：實際車輛比控制器所認定的重這麼多、抓地力也低這麼多</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Mismatch</source>
+        <translation>模型誤差</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Cross slope, % (rise over run); positive pushes the robot east (+x)</source>
+        <translation>橫坡，%（高差比水平距）；正值把機器人往東（+x）推</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Slope</source>
+        <translation>橫坡</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Initial lateral offset from the path&apos;s start, m, positive to the left</source>
+        <translation>相對路徑起點的初始側向偏移，m，向左為正</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Start offset</source>
+        <translation>起始偏移</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Seed of the sensor noise: the same seed gives the same run</source>
+        <translation>感測雜訊的亂數種子：相同的種子得到相同的模擬</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Seed</source>
+        <translation>亂數種子</translation>
+    </message>
+</context>
+<context>
+    <name>sp::commands</name>
+    <message>
+        <location filename="../widgets/document/commands.cpp" line="+68"/>
+        <source>There is no anchor number %1; the mission has %2 anchors.</source>
+        <translation>沒有第 %1 個測量點；任務共有 %2 個測量點。</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Latitude %1° is outside [-90°, 90°].</source>
+        <translation>緯度 %1° 超出 [-90°, 90°]。</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Longitude %1° is outside [-180°, 180°].</source>
+        <translation>經度 %1° 超出 [-180°, 180°]。</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>The anchor height is not a number of metres.</source>
+        <translation>測量點的高度不是以公尺為單位的數字。</translation>
+    </message>
+    <message>
+        <location line="+32"/>
+        <source>Move anchor %1</source>
+        <translation>移動測量點 %1</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>An anchor cannot be inserted at position %1; the mission has %2 anchors.</source>
+        <translation>無法在第 %1 個位置插入測量點；任務共有 %2 個測量點。</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <location line="+32"/>
+        <source>An anchor named %1 already exists.</source>
+        <translation>已經有名為 %1 的測量點。</translation>
+    </message>
+    <message>
+        <location line="-29"/>
+        <source>added on the map</source>
+        <translation>在地圖上新增</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Add anchor %1</source>
+        <translation>新增測量點 %1</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>Delete anchor %1</source>
+        <translation>刪除測量點 %1</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>An anchor needs a name.</source>
+        <translation>測量點必須有名稱。</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>Rename anchor %1 to %2</source>
+        <translation>將測量點 %1 重新命名為 %2</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>Change field parameters</source>
+        <translation>變更田區參數</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>Change vehicle parameters</source>
+        <translation>變更車輛參數</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>The segment time must be a positive number of seconds, not %1 s.</source>
+        <translation>路段時間必須是正的秒數，不能是 %1 s。</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>The row speed must be a positive number of m/s, not %1 m/s.</source>
+        <translation>行進速度必須是正的 m/s 數值，不能是 %1 m/s。</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>The turn speed must be a positive number of m/s, not %1 m/s.</source>
+        <translation>迴轉速度必須是正的 m/s 數值，不能是 %1 m/s。</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Change timing</source>
+        <translation>變更時間設定</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Change path style</source>
+        <translation>變更路徑樣式</translation>
+    </message>
+    <message>
+        <location line="+23"/>
+        <source>The mission has no map frame to change the CRS of.</source>
+        <translation>任務沒有地圖座標框架，無法變更其座標參考系統。</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Change CRS to %1</source>
+        <translation>將座標參考系統變更為 %1</translation>
+    </message>
+</context>
+</TS>
