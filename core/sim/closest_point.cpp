@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace sp {
 
@@ -20,18 +21,33 @@ struct Eval {
     Eigen::Vector2d p, v, a;
 };
 
-Eval evaluate(const CubicSpline& s, double t)
-{
-    const std::size_t i = s.segmentAt(t);
-    const SplineSegment& g = s.segments()[i];
-    const double tau = std::clamp(t - s.knotTimes()[i], 0.0, g.T);
-    auto at = [&](const Eigen::Vector4d& c) {
-        return Eigen::Vector3d(c[0] + tau * (c[1] + tau * (c[2] + tau * c[3])),
-                               c[1] + tau * (2.0 * c[2] + 3.0 * tau * c[3]), 2.0 * c[2] + 6.0 * tau * c[3]);
-    };
-    const Eigen::Vector3d x = at(g.x), y = at(g.y);
-    return {{x[0], y[0]}, {x[1], y[1]}, {x[2], y[2]}};
-}
+// Evaluates the spline, remembering the segment of the last call: successive evaluations of one
+// search lie close together, mostly in one segment, and the check is cheaper than segmentAt()'s
+// binary search. Picks the same segment as segmentAt() (the last one whose start is <= t).
+class Evaluator {
+public:
+    explicit Evaluator(const CubicSpline& s) : s_(s) {}
+
+    Eval operator()(double t)
+    {
+        const std::vector<double>& knots = s_.knotTimes();
+        const std::size_t n = s_.segmentCount();
+        if (!((seg_ == 0 || knots[seg_] <= t) && (seg_ + 1 == n || t < knots[seg_ + 1])))
+            seg_ = s_.segmentAt(t);
+        const SplineSegment& g = s_.segments()[seg_];
+        const double tau = std::clamp(t - knots[seg_], 0.0, g.T);
+        auto at = [&](const Eigen::Vector4d& c) {
+            return Eigen::Vector3d(c[0] + tau * (c[1] + tau * (c[2] + tau * c[3])),
+                                   c[1] + tau * (2.0 * c[2] + 3.0 * tau * c[3]), 2.0 * c[2] + 6.0 * tau * c[3]);
+        };
+        const Eigen::Vector3d x = at(g.x), y = at(g.y);
+        return {{x[0], y[0]}, {x[1], y[1]}, {x[2], y[2]}};
+    }
+
+private:
+    const CubicSpline& s_;
+    std::size_t seg_ = 0;
+};
 
 // d/dt of half the squared distance, (p - q) . p'.
 double slope(const Eval& e, const Eigen::Vector2d& q) { return (e.p - q).dot(e.v); }
@@ -49,18 +65,19 @@ ClosestPoint ClosestPointSearch::project(const Eigen::Vector2d& q, double tGuess
     const double T = spline_.duration();
     const double t0 = std::isfinite(tGuess) ? std::clamp(tGuess, 0.0, T) : 0.0;
 
-    auto distance = [&](double t) { return (evaluate(spline_, t).p - q).norm(); };
+    Evaluator evaluate(spline_);
+    auto distance = [&](double t) { return (evaluate(t).p - q).norm(); };
     // Which way is downhill? At a point of rest (the clamped ends) the slope is 0 whatever q is, up
     // to the rounding of the end velocity; step off it a little if that brings the path closer,
     // and decide from there.
     double tFrom = t0;
-    double g0 = slope(evaluate(spline_, tFrom), q);
+    double g0 = slope(evaluate(tFrom), q);
     if (g0 == 0.0 || t0 == 0.0 || t0 == T) {
         const double d0 = distance(tFrom);
         for (const double cand : {std::min(T, t0 + kFirstStepS), std::max(0.0, t0 - kFirstStepS)})
             if (cand != t0 && distance(cand) < d0) {
                 tFrom = cand;
-                g0 = slope(evaluate(spline_, tFrom), q);
+                g0 = slope(evaluate(tFrom), q);
                 break;
             }
     }
@@ -69,9 +86,9 @@ ClosestPoint ClosestPointSearch::project(const Eigen::Vector2d& q, double tGuess
     double tStar = tFrom;
     if (dir != 0) {
         // Walk downhill with doubling steps until the slope changes sign (or the path ends).
-        double from = tFrom, h = kFirstStepS;
+        double from = tFrom, h = kFirstStepS, gFrom = g0;
         bool bracketed = false;
-        double lo = 0.0, hi = 0.0;
+        double lo = 0.0, hi = 0.0, gLo = 0.0, gHi = 0.0;
         for (int n = 0; n < kMaxIterations; ++n) {
             double to = std::clamp(from + dir * h, 0.0, T);
             const bool atEnd = to == 0.0 || to == T;
@@ -85,10 +102,12 @@ ClosestPoint ClosestPointSearch::project(const Eigen::Vector2d& q, double tGuess
                     break;
                 }
             }
-            const double g = slope(evaluate(spline_, to), q);
+            const double g = slope(evaluate(to), q);
             if ((dir > 0 && g > 0.0) || (dir < 0 && g < 0.0)) {
                 lo = dir > 0 ? from : to;
                 hi = dir > 0 ? to : from;
+                gLo = dir > 0 ? gFrom : g;
+                gHi = dir > 0 ? g : gFrom;
                 bracketed = true;
                 break;
             }
@@ -101,13 +120,18 @@ ClosestPoint ClosestPointSearch::project(const Eigen::Vector2d& q, double tGuess
                 break;
             }
             from = to;
+            gFrom = g;
             h *= 2.0;
         }
         if (bracketed) {
-            // Safeguarded Newton on the slope: slope(lo) < 0 <= slope(hi).
-            double t = 0.5 * (lo + hi);
+            // Safeguarded Newton on the slope: slope(lo) < 0 <= slope(hi). It starts at the secant
+            // point of the bracket, not its middle: over one bracket the slope is nearly linear in
+            // t, so that point is already close and Newton needs two or three steps, not five.
+            double t = lo - gLo * (hi - lo) / (gHi - gLo);
+            if (!(t > lo && t < hi))
+                t = 0.5 * (lo + hi);
             for (int n = 0; n < kMaxIterations && hi - lo > kTimeToleranceS; ++n) {
-                const Eval e = evaluate(spline_, t);
+                const Eval e = evaluate(t);
                 const double g = slope(e, q);
                 if (g == 0.0)
                     break;

@@ -79,6 +79,15 @@ struct AtanNear {
             return std::atan(u);
         return a0 + h * (c1 + h * (c2 + h * (c3 + h * c4)));
     }
+    // The first stage of a step that advance() continues: the expansion of an earlier step is kept
+    // while u stays within 3e-4 of its centre (remainder below 5e-19), else it is made afresh here.
+    double carried(double u)
+    {
+        const double h = u - u0;
+        if (!valid || std::abs(h) > 3e-4)
+            return first(u);
+        return a0 + h * (c1 + h * (c2 + h * (c3 + h * c4)));
+    }
 };
 
 // exp(-x) for x >= 0: a Taylor polynomial for the small x of a 1 ms step against a lag of tens of
@@ -162,13 +171,15 @@ inline double tanAdd(double t0, double delta0, double e)
     return (t0 + te) / (1.0 - t0 * te);
 }
 
-// The heading's cosine and sine and the steering angles' tangents at the start of a step. advance()
-// hands each step's end values to the next step (angle-addition updates, a rounding or two each)
-// instead of calling the library again; step() and the first step of advance() start fresh.
+// The heading's cosine and sine, the steering angles' tangents and the slip arctangents' expansions
+// at the start of a step. advance() hands each step's end values to the next step (angle-addition
+// updates, a rounding or two each; series within 3e-4 of the expansion point) instead of calling the
+// library again; step() and the first step of advance() start fresh.
 struct Carried {
     double cosPsi = 0.0, sinPsi = 0.0;
     bool tangents = false;      // tF, tR valid
     double tF = 0.0, tR = 0.0;  // tan(delta_f), tan(delta_r)
+    AtanNear atanF, atanR;      // the slip geometry's arctangents, expanded at an earlier stage
 };
 
 // The three stage steerings of one step, with tangents on first demand: a step that stays in the
@@ -259,8 +270,8 @@ inline Rates derivative(const ModelConstants& k, double psi, double vx, double v
         const double invVx = 1.0 / vx;
         const double uF = (vy + k.lf * r) * invVx, uR = (vy - k.lr * r) * invVx;
         // eqs. (18)-(19), corrected: alpha = slipGeometryFront/Rear() - delta.
-        const double alphaF = (FirstStage ? atanF.first(uF) : atanF(uF)) - st.dF;
-        const double alphaR = (FirstStage ? atanR.first(uR) : atanR(uR)) - st.dR;
+        const double alphaF = (FirstStage ? atanF.carried(uF) : atanF(uF)) - st.dF;
+        const double alphaR = (FirstStage ? atanR.carried(uR) : atanR(uR)) - st.dR;
         const double fyf = k.tyreF.force(alphaF);
         const double fyr = k.tyreR.force(alphaR);
         vyDyn = (fyf + fyr + fBodyY) * k.invMass - r * vx;
@@ -321,7 +332,8 @@ void rk4Step(const ModelConstants& k, const ActuatorLimits& lim, const HeldInput
     // dt/2, dt/2, dt: steering times 0, 1, 1, 2.
     const double psi = s.pose.z(), vx = s.nu.x(), vy = s.nu.y(), r = s.nu.z();
     const double h = 0.5 * dt;
-    AtanNear atanF, atanR;
+    AtanNear& atanF = start.atanF;
+    AtanNear& atanR = start.atanR;
     const Rates k1 = derivative<true>(k, psi, vx, vy, r, steer, 0, dt, in, start, atanF, atanR);
     const Rates k2 = derivative<false>(k, psi + h * k1.psi, vx + h * k1.vx, vy + h * k1.vy, r + h * k1.r, steer, 1,
                                        dt, in, start, atanF, atanR);
