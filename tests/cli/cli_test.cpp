@@ -284,4 +284,57 @@ TEST(Cli, PlanStrictFailsOnCheckErrors)
     EXPECT_FALSE(r.json()[QStringLiteral("errors")].toArray().isEmpty());
 }
 
+TEST(Cli, PlanStraightRowsPassesItsChecksAndIsSaved)
+{
+    QTemporaryDir dir;
+    const QString out = dir.filePath(QStringLiteral("m.json"));
+    const CliRun r = cli({QStringLiteral("plan"), QStringLiteral("--demo"), QStringLiteral("--path-style"),
+                          QStringLiteral("straight-rows"), QStringLiteral("--out"), out, QStringLiteral("--json"),
+                          QStringLiteral("--strict")});
+    ASSERT_EQ(r.exitCode, 0) << r.err.toStdString();
+    const QJsonObject j = r.json();
+    EXPECT_TRUE(j[QStringLiteral("errors")].toArray().isEmpty()) << r.out.toStdString();
+    EXPECT_LT(j[QStringLiteral("row_deviation_max_m")].toDouble(), 1e-3);
+    EXPECT_GT(j[QStringLiteral("min_radius_m")].toDouble(), 1.15 * 1.3856);
+    EXPECT_EQ(j[QStringLiteral("wheel_on_bed_m")].toDouble(), 0.0);
+    EXPECT_TRUE(j[QStringLiteral("headland_ok")].toBool());
+    QFile f(out);
+    ASSERT_TRUE(f.open(QIODevice::ReadOnly));
+    const QJsonObject mission = QJsonDocument::fromJson(f.readAll()).object();
+    EXPECT_EQ(mission[QStringLiteral("path_style")].toString(), QStringLiteral("straight-rows"));
+    EXPECT_GT(mission[QStringLiteral("segments")].toArray().size(), 8);
+    // The paper's style stays the default, and says so in the file.
+    const QString paper = dir.filePath(QStringLiteral("p.json"));
+    ASSERT_EQ(cli({QStringLiteral("plan"), QStringLiteral("--demo"), QStringLiteral("--out"), paper}).exitCode, 0);
+    QFile g(paper);
+    ASSERT_TRUE(g.open(QIODevice::ReadOnly));
+    EXPECT_EQ(QJsonDocument::fromJson(g.readAll()).object()[QStringLiteral("path_style")].toString(),
+              QStringLiteral("paper-spline"));
+}
+
+TEST(Cli, PlanStraightRowsInAShallowHeadlandSaysWhatIsMissing)
+{
+    QTemporaryDir dir;
+    const QString out = dir.filePath(QStringLiteral("m.json"));
+    const CliRun r = cli({QStringLiteral("plan"), QStringLiteral("--demo"), QStringLiteral("--path-style"),
+                          QStringLiteral("straight-rows"), QStringLiteral("--wb"), QStringLiteral("3"),
+                          QStringLiteral("--out"), out});
+    EXPECT_EQ(r.exitCode, 1);
+    EXPECT_TRUE(r.err.contains("w_b = 3.000 m")) << r.err.toStdString();
+    EXPECT_TRUE(r.err.contains("1.593 m")) << r.err.toStdString();
+    EXPECT_FALSE(QFile::exists(out));
+}
+
+TEST(Cli, PlanUnknownPathStyleNamesTheChoices)
+{
+    QTemporaryDir dir;
+    const CliRun r = cli({QStringLiteral("plan"), QStringLiteral("--demo"), QStringLiteral("--path-style"),
+                          QStringLiteral("straight"), QStringLiteral("--out"), dir.filePath(QStringLiteral("m.json"))});
+    EXPECT_EQ(r.exitCode, 1);
+    EXPECT_TRUE(r.err.contains("--path-style expects one of paper-spline, straight-rows, got 'straight'"))
+        << r.err.toStdString();
+    const CliRun help = cli({QStringLiteral("plan"), QStringLiteral("--help")});
+    EXPECT_TRUE(help.out.contains("--path-style")) << help.out.toStdString();
+}
+
 }  // namespace

@@ -374,4 +374,47 @@ TEST(Compare, WritesTheTableOfAllControllersAtBothTimings)
     EXPECT_TRUE(text.contains("cross-track RMS (cm)"));
 }
 
+TEST(Simulate, PathStyleReplansWithStraightRows)
+{
+    const CliRun paper = simulate({QStringLiteral("--demo"), QStringLiteral("--row-speed"), QStringLiteral("0.5"),
+                                   QStringLiteral("--turn-speed"), QStringLiteral("0.3"), QStringLiteral("--json")});
+    const CliRun straight = simulate({QStringLiteral("--demo"), QStringLiteral("--row-speed"), QStringLiteral("0.5"),
+                                      QStringLiteral("--turn-speed"), QStringLiteral("0.3"), QStringLiteral("--path-style"),
+                                      QStringLiteral("straight-rows"), QStringLiteral("--json")});
+    ASSERT_EQ(paper.exitCode, 0) << paper.err.toStdString();
+    ASSERT_EQ(straight.exitCode, 0) << straight.err.toStdString();
+    const QJsonObject p = paper.json(), s = straight.json();
+    EXPECT_NE(number(p, "path_duration_s"), number(s, "path_duration_s"));
+    // The straight-rows path is feasible: no path-check error is simulated, the wheels stay off.
+    EXPECT_FALSE(straight.err.contains("fails a check")) << straight.err.toStdString();
+    EXPECT_TRUE(paper.err.contains("fails a check")) << paper.err.toStdString();
+    EXPECT_EQ(number(s, "wheel_on_bed_m"), 0.0);
+    EXPECT_LT(number(s, "cross_track_max_m"), 0.03);
+    // Only the style, at the demo's own timing.
+    const CliRun alone = simulate({QStringLiteral("--demo"), QStringLiteral("--path-style"),
+                                   QStringLiteral("straight-rows"), QStringLiteral("--json")});
+    ASSERT_EQ(alone.exitCode, 0) << alone.err.toStdString();
+    EXPECT_DOUBLE_EQ(number(alone.json(), "path_duration_s"), 320.0);
+    const CliRun bad = simulate({QStringLiteral("--demo"), QStringLiteral("--path-style"), QStringLiteral("x")});
+    EXPECT_EQ(bad.exitCode, 1);
+    EXPECT_TRUE(bad.err.contains("paper-spline, straight-rows")) << bad.err.toStdString();
+}
+
+TEST(Compare, PathStyleIsStatedAndUsedAtBothTimings)
+{
+    QTemporaryDir dir;
+    const QString md = dir.filePath(QStringLiteral("table.md"));
+    const CliRun r = cli({QStringLiteral("compare"), QStringLiteral("--demo"), QStringLiteral("--path-style"),
+                          QStringLiteral("straight-rows"), QStringLiteral("--out"), md});
+    ASSERT_EQ(r.exitCode, 0) << r.err.toStdString();
+    QFile f(md);
+    ASSERT_TRUE(f.open(QIODevice::ReadOnly));
+    const QByteArray text = f.readAll();
+    EXPECT_TRUE(text.contains("Path style straight-rows")) << text.toStdString();
+    EXPECT_FALSE(text.contains("fails these checks")) << text.toStdString();
+    EXPECT_TRUE(text.contains("Path duration 320.0 s"));
+    for (const char* kind : {"| bsmc |", "| feedforward |", "| pure-pursuit |", "| stanley |"})
+        EXPECT_EQ(text.count(kind), 2) << kind;
+}
+
 }  // namespace
