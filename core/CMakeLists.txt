@@ -108,6 +108,8 @@ add_library(sp_link STATIC
     link/mavlink_messages.h link/mavlink_messages.cpp
     link/mavlink_parser.h link/mavlink_parser.cpp
     link/mission_items.h link/mission_items.cpp
+    link/mission_transfer.h link/mission_transfer.cpp
+    link/mission_server.h link/mission_server.cpp
 )
 target_include_directories(sp_link PUBLIC ${STRIPPILOT_CORE_INCLUDE})
 target_link_libraries(sp_link

@@ -1,0 +1,129 @@
+#pragma once
+
+#include "link/mavlink_messages.h"
+
+#include <QString>
+
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <vector>
+
+namespace sp::mavlink {
+
+/// Milliseconds on a monotonic clock the caller provides: a fake clock in tests, a steady clock
+/// (e.g. QElapsedTimer) on a serial link.
+using NowFn = std::function<std::int64_t()>;
+/// Hands a message to the link, which frames it with its FrameEncoder and writes it.
+using SendFn = std::function<void(const Message&)>;
+
+/// Timeouts and targets of the mission protocol (mavlink.io/en/services/mission.html).
+struct TransferConfig {
+    std::int64_t ackTimeoutMs = 1500;  ///< waiting for the first request, the final ACK, or a COUNT
+    std::int64_t itemRetryMs = 250;    ///< waiting for the next request (upload) or item (read-back)
+    int maxRetries = 5;                ///< resends of one message before the transfer fails
+    std::uint8_t targetSystem = 1;     ///< the robot
+    std::uint8_t targetComponent = 1;  ///< its autopilot (MAV_COMP_ID_AUTOPILOT1)
+};
+
+/// How a transfer ended. `reason` is one sentence either way.
+struct TransferResult {
+    bool verified = false;  ///< uploaded, acknowledged, read back and identical, item by item
+    QString reason;
+    int items = 0;      ///< items in the mission
+    int retries = 0;    ///< resends after a timeout, both phases
+    int crcErrors = 0;  ///< frames dropped for a bad checksum during the transfer (from the link)
+    double seconds = 0.0;
+    std::optional<MavMissionResult> rejection;  ///< the error ACK's result, if the robot sent one
+
+    /// "verified" or "failed", as the CLI's JSON prints it.
+    [[nodiscard]] QString resultName() const
+    {
+        return verified ? QStringLiteral("verified") : QStringLiteral("failed");
+    }
+};
+
+enum class TransferPhase { NotStarted, Uploading, ReadingBack, Finished };
+
+struct TransferProgress {
+    TransferPhase phase = TransferPhase::NotStarted;
+    int done = 0;   ///< items sent (upload) or read back and matching (read-back)
+    int total = 0;
+};
+
+/// Equal as the read-back compares them: every integer field exactly (target ids excepted: the
+/// robot addresses its copy to us), floats bitwise or within 1e-6.
+[[nodiscard]] bool sameMissionItem(const MissionItemInt& a, const MissionItemInt& b);
+
+/// The ground side of the MAVLink mission upload, then a read-back that must match.
+///
+/// Upload: MISSION_COUNT; for each MISSION_REQUEST_INT the MISSION_ITEM_INT; the robot's
+/// MISSION_ACK ends it. Read-back: MISSION_REQUEST_LIST; the robot's MISSION_COUNT; a
+/// MISSION_REQUEST_INT per item and its MISSION_ITEM_INT, compared as it arrives; then our
+/// MISSION_ACK. Timeouts: ackTimeoutMs waiting for the first request, for the ACK after the last
+/// item and for the read-back COUNT (resending COUNT, the last item, REQUEST_LIST); itemRetryMs
+/// waiting for the next request or item (resending the last item or request). At most maxRetries
+/// resends of one message, then the transfer fails. An error ACK fails it at once, naming its
+/// MAV_MISSION_RESULT. Nothing here blocks or sleeps: the link calls handle() for each message
+/// and poll() every few milliseconds; the uploader sends through SendFn and reads time from NowFn.
+class MissionUploader {
+public:
+    /// `items` must not be empty and must have seq 0..n-1 (missionToItems' output).
+    MissionUploader(std::vector<MissionItemInt> items, TransferConfig config, SendFn send, NowFn now);
+
+    /// Sends MISSION_COUNT and starts the clock.
+    void start();
+    /// A message from the link; messages from other systems, and those that do not fit the
+    /// current step (duplicates, stale answers), are ignored.
+    void handle(const Message& message, std::uint8_t sysid, std::uint8_t compid);
+    /// Resends or fails on timeouts, and fails once the whole budget has passed.
+    void poll();
+    /// Ends the transfer as failed with "The upload was cancelled." and tells the robot
+    /// (MISSION_ACK MAV_MISSION_OPERATION_CANCELLED).
+    void cancel();
+    /// Ends the transfer as failed with `reason` (e.g. the serial port disappeared).
+    void abort(const QString& reason);
+    /// The link's count of frames dropped for a bad checksum since start().
+    void setCrcErrors(int count) { crcErrors_ = count; }
+
+    [[nodiscard]] bool finished() const { return result_.has_value(); }
+    [[nodiscard]] const std::optional<TransferResult>& result() const { return result_; }
+    [[nodiscard]] TransferProgress progress() const;
+
+    /// Longest a transfer of `items` items can take before it ends either way, seconds: every
+    /// step failing only after all its retries. poll() fails the transfer when it is exceeded.
+    [[nodiscard]] static double budgetSeconds(int items, const TransferConfig& config);
+
+private:
+    enum class Step { Idle, WaitFirstRequest, WaitNextRequest, WaitAck, WaitCount, WaitItem, Done };
+
+    void finish(bool verified, QString reason, std::optional<MavMissionResult> rejection = std::nullopt);
+    void sendCount();
+    void sendItem(int seq);
+    void sendRequestList();
+    void requestItem(int seq);
+    void arm(std::int64_t timeoutMs);
+    void startReadBack();
+    void onRequest(int seq);
+    void onAck(const MissionAck& ack);
+    void onCount(const MissionCount& count);
+    void onItem(const MissionItemInt& item);
+    void onTimeout();
+
+    std::vector<MissionItemInt> items_;
+    TransferConfig config_;
+    SendFn send_;
+    NowFn now_;
+
+    Step step_ = Step::Idle;
+    std::int64_t startMs_ = 0;
+    std::int64_t deadlineMs_ = 0;
+    int tries_ = 0;          // resends of the message of the current step
+    int highest_ = -1;       // highest item requested (upload) / next item expected (read-back)
+    std::vector<std::int64_t> lastSentMs_;  // per item, for rate-limiting answers to duplicate requests
+    int retries_ = 0;
+    int crcErrors_ = 0;
+    std::optional<TransferResult> result_;
+};
+
+}  // namespace sp::mavlink
