@@ -5,6 +5,7 @@
 #include "mission_document.h"
 
 #include <QCheckBox>
+#include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFormLayout>
 #include <QGroupBox>
@@ -53,8 +54,22 @@ ParameterDock::ParameterDock(MissionDocument* doc, QWidget* parent)
     ff->addRow(tr("Turn radius r_m"), addSpin(QStringLiteral("r_m"), 0.1, 100, 0.05, 3, tr(" m"), tr("Planning radius of the U-turn; must be at least (w_f + w_p)/2, metres")));
     layout->addWidget(field);
 
-    auto* timing = new QGroupBox(tr("Timing"));
+    auto* timing = new QGroupBox(tr("Path and timing"));
     auto* tf = new QFormLayout(timing);
+    pathStyle_ = new QComboBox;
+    pathStyle_->addItem(tr("Straight rows, smooth turns"), static_cast<int>(PathStyle::StraightRows));
+    pathStyle_->addItem(tr("Paper's spline (Table III)"), static_cast<int>(PathStyle::PaperSpline));
+    pathStyle_->setToolTip(tr("Straight rows: every row exactly on its centre line, turns in the headland as wide as "
+                              "fits (at most r_m). Paper's spline: one spline through the Table III points, as in "
+                              "the paper; its rows bulge and its turn can be tighter than the robot can steer."));
+    tf->addRow(tr("Path style"), pathStyle_);
+    connect(pathStyle_, &QComboBox::currentIndexChanged, this, [this] {
+        if (refreshing_)
+            return;
+        const auto style = static_cast<PathStyle>(pathStyle_->currentData().toInt());
+        if (auto ok = commands::setPathStyle(*doc_, style); !ok)
+            emit message(ok.error().message);
+    });
     fixedTime_ = new QCheckBox(tr("Same time for every segment"));
     fixedTime_->setToolTip(tr("On: every path segment takes the segment time (the paper: 40 s). Off: times from the speeds."));
     tf->addRow(fixedTime_);
@@ -138,6 +153,7 @@ void ParameterDock::refresh()
     spinBox(QStringLiteral("w_w"))->setValue(s.field.ww);
     spinBox(QStringLiteral("w_b"))->setValue(s.field.wb);
     spinBox(QStringLiteral("r_m"))->setValue(s.field.rm);
+    pathStyle_->setCurrentIndex(pathStyle_->findData(static_cast<int>(s.pathStyle)));
     fixedTime_->setChecked(s.timing.segmentTimeS.has_value());
     spinBox(QStringLiteral("segment_time"))->setValue(s.timing.segmentTimeS.value_or(40.0));
     spinBox(QStringLiteral("segment_time"))->setEnabled(s.timing.segmentTimeS.has_value());

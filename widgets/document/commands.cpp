@@ -219,6 +219,16 @@ Expected<void> setTiming(MissionDocument& doc, const Timing& timing)
     return {};
 }
 
+Expected<void> setPathStyle(MissionDocument& doc, PathStyle style)
+{
+    if (style == doc.settings().pathStyle)
+        return {};
+    MissionSettings s = doc.settings();
+    s.pathStyle = style;
+    push(doc, new StateCommand(doc, tr("Change path style"), doc.anchors(), std::move(s)));
+    return {};
+}
+
 Expected<void> setCrs(MissionDocument& doc, int epsg)
 {
     auto crs = CrsTransformer::forEpsg(epsg);

@@ -39,6 +39,8 @@ Expected<void> setFieldParams(MissionDocument& doc, const FieldParams& params);
 Expected<void> setVehicleFootprint(MissionDocument& doc, const VehicleFootprint& vehicle);
 /// Segment time (s) or row/turn speeds (m/s); each must be finite and positive.
 Expected<void> setTiming(MissionDocument& doc, const Timing& timing);
+/// The path style: the paper's global spline, or straight rows with feasible turns (docs/uturn.md).
+Expected<void> setPathStyle(MissionDocument& doc, PathStyle style);
 /// Changes the mission CRS to EPSG:`epsg`. The local origin moves with it (the old origin's
 /// position in the new CRS, rounded to 1 m), so the field stays where it was on the map.
 Expected<void> setCrs(MissionDocument& doc, int epsg);
