@@ -351,11 +351,21 @@ Expected<PlannedPath> planStraightRows(const std::vector<Row>& rows, const Field
             radius = lo;
             best = std::move(good);
             if (radius < field.rm) {
-                QString reason = atRm.turn ? QStringLiteral("with r_m its footprint would reach %1 beyond the row end "
-                                                            "and come within %2 of the field boundary (w_b = %3)")
-                                                 .arg(metres(atRm.fit.depth), metres(atRm.fit.boundaryMin),
-                                                      metres(field.wb))
-                                           : atRm.turn.error().message;
+                QString reason;
+                if (!atRm.turn)
+                    reason = atRm.turn.error().message;
+                else if (atRm.fit.boundaryMin < 0.0)
+                    reason = QStringLiteral("with r_m its footprint would reach %1 beyond the row end and leave the "
+                                            "field by %2 (w_b = %3)")
+                                 .arg(metres(atRm.fit.depth), metres(-atRm.fit.boundaryMin), metres(field.wb));
+                else if (atRm.fit.boundaryMin < params.headlandMarginM)
+                    reason = QStringLiteral("with r_m its footprint would reach %1 beyond the row end and come within "
+                                            "%2 of the field boundary, less than the %3 margin (w_b = %4)")
+                                 .arg(metres(atRm.fit.depth), metres(atRm.fit.boundaryMin),
+                                      cmText(params.headlandMarginM), metres(field.wb));
+                else
+                    reason = QStringLiteral("with r_m its footprint would cross the bed of row %1 while it bends")
+                                 .arg(atRm.fit.bedHit + 1);
                 path.warnings << sentence(QStringLiteral("%1 bends with a radius of %2, less than r_m = %3, because "
                                                          "%4; %2 is the largest radius that fits.")
                                               .arg(turnName(), metres(radius), metres(field.rm), reason));
