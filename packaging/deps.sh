@@ -12,6 +12,8 @@ STRIPPILOT_DEBIAN_PACKAGES=(
     libgtest-dev libgmock-dev libbenchmark-dev
     # headless display for UI tests and screenshots
     xvfb xauth
+    # the zh_TW interface: a CJK font (else Chinese renders as empty boxes) and Qt's own zh_TW strings
+    fonts-noto-cjk qt6-translations-l10n
 )
 
 strippilot_missing_packages() {
