@@ -244,8 +244,10 @@ inline void kinematicRates(const KinematicGeometry& g, double vx, double vy, dou
 // Right-hand side of the blended model at one stage (READING-NOTES §4). The first stage takes the
 // heading's cosine and sine from `start` and evaluates the slip arctangents exactly; the others
 // expand both around the first stage's values.
+// Always inlined: as a call, the four stages' spills and reloads of the state cost more than their
+// arithmetic (measured with BM_PlantStep).
 template <bool FirstStage>
-inline Rates derivative(const ModelConstants& k, double psi, double vx, double vy, double r,
+[[gnu::always_inline]] inline Rates derivative(const ModelConstants& k, double psi, double vx, double vy, double r,
                         StepSteering& steer, int stageTime, double dt, const StepInputs& in, const Carried& start,
                         AtanNear& atanF, AtanNear& atanR)
 {
@@ -309,8 +311,9 @@ struct HeldInputs {
     double invRelaxS;
 };
 
-// One RK4 step of `s` from `start` (cos/sin of s.pose.z(), maybe the steering tangents); leaves the
-// end-of-step values in `start` for the next step.
+// One RK4 step of `s` from `start` (cos/sin of s.pose.z(), maybe the steering tangents); with Carry,
+// leaves the end-of-step values in `start` for the next step (a single step() has no use for them).
+template <bool Carry>
 void rk4Step(const ModelConstants& k, const ActuatorLimits& lim, const HeldInputs& held, PlantState& s,
              const ActuatorCommand& u, Carried& start)
 {
@@ -351,12 +354,29 @@ void rk4Step(const ModelConstants& k, const ActuatorLimits& lim, const HeldInput
     s.deltaF = steer.at[2].dF;
     s.deltaR = steer.at[2].dR;
 
-    // The next step's starting trigonometry: psi moved by |r| dt ~ 1e-4 rad, the series of rotate()
-    // is exact there; the tangents at tau = dt are those of the new angles.
-    rotate(in, s.pose.z(), start.cosPsi, start.sinPsi);
-    start.tangents = steer.tangents;
-    start.tF = steer.at[2].tF;
-    start.tR = steer.at[2].tR;
+    if constexpr (Carry) {
+        // The next step's starting trigonometry: psi moved by |r| dt ~ 1e-4 rad, the series of
+        // rotate() is exact there; the tangents at tau = dt are those of the new angles.
+        rotate(in, s.pose.z(), start.cosPsi, start.sinPsi);
+        start.tangents = steer.tangents;
+        start.tF = steer.at[2].tF;
+        start.tR = steer.at[2].tR;
+    }
+}
+
+// The inputs held over the steps of one command, from the model's limits and the command.
+inline HeldInputs holdInputs(const ActuatorLimits& lim, double invSteerLag, const ActuatorCommand& u,
+                      const Eigen::Vector2d& externalForceGlobal, double dt)
+{
+    HeldInputs held;
+    held.dt = dt;
+    held.invDt = 1.0 / dt;
+    held.decay = lim.steerLagS > 0.0 ? expNeg(dt * invSteerLag) : 0.0;  // exact lag over dt
+    held.ax = std::clamp(finiteOr(u.ax, 0.0), -lim.accelMaxMps2, lim.accelMaxMps2);
+    held.fExt = externalForceGlobal.allFinite() ? externalForceGlobal : Eigen::Vector2d::Zero();
+    // 1 / max(20 ms, 4 dt), the kinematic relaxation rate.
+    held.invRelaxS = dt <= 0.25 * kKinematicRelaxS ? 1.0 / kKinematicRelaxS : 0.25 * held.invDt;
+    return held;
 }
 
 }  // namespace
@@ -364,9 +384,17 @@ void rk4Step(const ModelConstants& k, const ActuatorLimits& lim, const HeldInput
 void VehicleModel::step(PlantState& s, const ActuatorCommand& u, const Eigen::Vector2d& externalForceGlobal, double dt,
                         PlantOutputs* out) const
 {
-    advance(s, u, externalForceGlobal, dt, 1);
-    if (out && std::isfinite(dt) && dt > 0.0)
-        *out = outputs(s, u.ax);
+    if (!std::isfinite(dt) || dt <= 0.0)
+        return;
+    const HeldInputs held = holdInputs(lim_, invSteerLag_, u, externalForceGlobal, dt);
+    const ModelConstants k{p_.lf,          p_.lr, invMass_, invIz_, p_.lowSpeedBlendStartMps, invBlendWidth_,
+                           {lrOverL_, lfOverL_, invL_}, tyreF_, tyreR_};
+    Carried start;
+    start.cosPsi = std::cos(s.pose.z());  // with the sine, one sincos call
+    start.sinPsi = std::sin(s.pose.z());
+    rk4Step<false>(k, lim_, held, s, u, start);
+    if (out)
+        *out = outputs(s, held.ax);
 }
 
 void VehicleModel::advance(PlantState& s, const ActuatorCommand& u, const Eigen::Vector2d& externalForceGlobal,
@@ -374,22 +402,14 @@ void VehicleModel::advance(PlantState& s, const ActuatorCommand& u, const Eigen:
 {
     if (!std::isfinite(dt) || dt <= 0.0)
         return;
-    HeldInputs held;
-    held.dt = dt;
-    held.invDt = 1.0 / dt;
-    held.decay = lim_.steerLagS > 0.0 ? expNeg(dt * invSteerLag_) : 0.0;  // exact lag over dt
-    held.ax = std::clamp(finiteOr(u.ax, 0.0), -lim_.accelMaxMps2, lim_.accelMaxMps2);
-    held.fExt = externalForceGlobal.allFinite() ? externalForceGlobal : Eigen::Vector2d::Zero();
-    // 1 / max(20 ms, 4 dt), the kinematic relaxation rate.
-    held.invRelaxS = dt <= 0.25 * kKinematicRelaxS ? 1.0 / kKinematicRelaxS : 0.25 * held.invDt;
+    const HeldInputs held = holdInputs(lim_, invSteerLag_, u, externalForceGlobal, dt);
     const ModelConstants k{p_.lf,          p_.lr, invMass_, invIz_, p_.lowSpeedBlendStartMps, invBlendWidth_,
                            {lrOverL_, lfOverL_, invL_}, tyreF_, tyreR_};
-
     Carried start;
     start.cosPsi = std::cos(s.pose.z());  // with the sine, one sincos call per advance()
     start.sinPsi = std::sin(s.pose.z());
     for (int i = 0; i < steps; ++i)
-        rk4Step(k, lim_, held, s, u, start);
+        rk4Step<true>(k, lim_, held, s, u, start);
 }
 
 PlantOutputs VehicleModel::outputs(const PlantState& s, double axCommand) const
