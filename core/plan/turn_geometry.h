@@ -64,19 +64,20 @@ struct HeadlandTurnShape {
 /// A turn from the end of one row to the start of the next, curvature continuous.
 struct HeadlandTurn {
     PieceCurve curve;
-    bool omega = false;         ///< bulb turn (spacing < 2 x the bend's offset); otherwise a plain U
+    bool omega = false;         ///< bulb turn (rows closer than a half-turn bend reaches); otherwise a U
     bool turnsLeft = false;     ///< the next row lies left of the direction of travel
     double straightOutM = 0.0;  ///< straight run beyond the row end, m
     double straightInM = 0.0;   ///< straight run into the next row's start, m
-    double acrossM = 0.0;       ///< U only: straight piece across the headland between the two quarter bends, m
+    double acrossM = 0.0;       ///< U only: straight piece across the headland between the two quarter bends, m (0 for a dipped U)
     double bulbRad = 0.0;       ///< omega only: angle turned away from the next row at either side, rad
 };
 
 /// Plans the turn from `from` (the row end, heading along the row) to `to` (the next row's start,
-/// heading along the next row): straight - bend - [straight across] - bend - straight for a U, or
-/// straight - bend away - big bend - bend away - straight for an omega when the rows are too
-/// close for a U. Solves the straights (and the bulb angle) so that the curve ends exactly at
-/// `to`. Fails with Error::Kind::Geometry when the next row is not roughly antiparallel (within
+/// heading along the next row), in the first shape that joins them (docs/uturn.md): a U,
+/// straight - quarter bend - straight across - quarter bend - straight; for closer rows a U whose
+/// two quarter bends merge, the curvature dipping between their arcs; for rows closer still an
+/// omega, straight - bend away - big bend - bend away - straight. Solves the straights (and the
+/// dip or the bulb angle) so that the curve ends exactly at `to`. Fails with Error::Kind::Geometry when the next row is not roughly antiparallel (within
 /// 45 degrees) or lies on the row's own line, or the shape has no solution.
 [[nodiscard]] Expected<HeadlandTurn> planHeadlandTurn(const Pose2& from, const Pose2& to, const HeadlandTurnShape& shape);
 
