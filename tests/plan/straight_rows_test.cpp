@@ -392,6 +392,36 @@ TEST(StraightRows, randomFieldsKeepTheirRowsStraightAndTheirTurnsInside)
     }
 }
 
+TEST(StraightRows, singleRowRunsFromRestToRestOnItsLine)
+{
+    const std::vector<Row> rows{makeRow({1.0, 2.0}, {5.0, 5.0}, "A", "B")};  // 5 m long, 36.9 deg
+    for (const Timing& timing : {fixed(40.0), speeds()}) {
+        auto p = planStraightRows(rows, FieldParams{}, timing, VehicleFootprint{});
+        ASSERT_TRUE(p.has_value()) << p.error().message.toStdString();
+        EXPECT_TRUE(p->turns.empty());
+        EXPECT_LT(rowDeviation(*p, rows), 1e-12);
+        for (SegmentRole r : p->roles)
+            EXPECT_EQ(r, SegmentRole::Row);
+        EXPECT_EQ(p->spline.sample(0.0).speed, 0.0);
+        EXPECT_LT(p->spline.sample(p->spline.duration()).speed, 1e-12);
+        EXPECT_LT((p->spline.position(p->spline.duration()) - rows[0].end).norm(), 1e-12);
+        // Never backwards: the distance along the row grows monotonically.
+        const Eigen::Vector2d u = (rows[0].end - rows[0].start).normalized();
+        double prev = -1.0;
+        for (int k = 0; k <= 2000; ++k) {
+            const double along = u.dot(p->spline.position(p->spline.duration() * k / 2000.0) - rows[0].start);
+            EXPECT_GE(along, prev - 1e-12);
+            prev = along;
+        }
+        if (timing.segmentTimeS) {
+            EXPECT_NEAR(p->spline.duration(), 80.0, 1e-9);  // one row: 2 T
+        } else {
+            // 0 -> 0.5 m/s over 7.5 s (1.875 m), 1.25 m of cruise, back to rest over 7.5 s.
+            EXPECT_NEAR(p->spline.duration(), 7.5 + 1.25 / 0.5 + 7.5, 1e-9);
+        }
+    }
+}
+
 TEST(StraightRowsErrors, shallowHeadlandNamesTheRowsTheRadiusAndTheDepth)
 {
     FieldParams field;
