@@ -110,6 +110,7 @@ add_library(sp_link STATIC
     link/mission_items.h link/mission_items.cpp
     link/mission_transfer.h link/mission_transfer.cpp
     link/mission_server.h link/mission_server.cpp
+    link/mavlink_ftp.h link/mavlink_ftp.cpp
 )
 target_include_directories(sp_link PUBLIC ${STRIPPILOT_CORE_INCLUDE})
 target_link_libraries(sp_link

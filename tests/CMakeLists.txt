@@ -82,7 +82,8 @@ strippilot_add_test_binary(files_tests
 # UBSan (a separate executable compiling those sources itself, so nothing else needs ASan).
 set(STRIPPILOT_LINK_TEST_SOURCES
     link/mavlink_frame_test.cpp link/mavlink_messages_test.cpp link/mavlink_parser_test.cpp
-    link/mission_items_test.cpp link/link_harness.h link/mission_transfer_test.cpp)
+    link/mission_items_test.cpp link/link_harness.h link/mission_transfer_test.cpp
+    link/mavlink_ftp_test.cpp)
 strippilot_add_test_binary(link_tests
     SOURCES ${STRIPPILOT_LINK_TEST_SOURCES}
     LIBS sp_link)
