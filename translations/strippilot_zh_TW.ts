@@ -116,7 +116,7 @@
     </message>
 </context>
 <context>
-    <name>sp</name>
+    <name>sp::Recovery</name>
     <message>
         <location filename="../app/desktop/files/recovery_prompt.cpp" line="+22"/>
         <source>Recover unsaved changes?</source>
