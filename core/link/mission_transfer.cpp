@@ -167,8 +167,8 @@ void MissionUploader::start()
     startMs_ = now_();
     step_ = Step::WaitFirstRequest;
     tries_ = 0;
-    sendCount();
     arm(config_.ackTimeoutMs);
+    sendCount();
 }
 
 void MissionUploader::cancel()
@@ -218,11 +218,12 @@ void MissionUploader::onRequest(int seq)
         return;
     if (seq > highest_) {
         // Progress: the robot has the items before seq.
+        // State first, then send: a synchronous link may answer before send_ returns.
         highest_ = seq;
         tries_ = 0;
-        sendItem(seq);
         step_ = seq == n - 1 ? Step::WaitAck : Step::WaitNextRequest;
         arm(seq == n - 1 ? config_.ackTimeoutMs : config_.itemRetryMs);
+        sendItem(seq);
         return;
     }
     // A repeated request (the robot missed our item, or a late duplicate): answer it, but no more
@@ -265,8 +266,8 @@ void MissionUploader::startReadBack()
     step_ = Step::WaitCount;
     tries_ = 0;
     highest_ = 0;
-    sendRequestList();
     arm(config_.ackTimeoutMs);
+    sendRequestList();
 }
 
 void MissionUploader::onCount(const MissionCount& count)
@@ -281,8 +282,8 @@ void MissionUploader::onCount(const MissionCount& count)
     step_ = Step::WaitItem;
     tries_ = 0;
     highest_ = 0;
-    requestItem(0);
     arm(config_.itemRetryMs);
+    requestItem(0);
 }
 
 void MissionUploader::onItem(const MissionItemInt& item)
@@ -314,8 +315,8 @@ void MissionUploader::onItem(const MissionItemInt& item)
         finish(true, QStringLiteral("The robot holds the %1 items sent: read back and identical, item by item.").arg(n));
         return;
     }
-    requestItem(highest_);
     arm(config_.itemRetryMs);
+    requestItem(highest_);
 }
 
 void MissionUploader::poll()
@@ -380,24 +381,24 @@ void MissionUploader::onTimeout()
     ++retries_;
     switch (step_) {
     case Step::WaitFirstRequest:
-        sendCount();
         arm(config_.ackTimeoutMs);
+        sendCount();
         break;
     case Step::WaitNextRequest:
-        sendItem(highest_);
         arm(config_.itemRetryMs);
+        sendItem(highest_);
         break;
     case Step::WaitAck:
-        sendItem(highest_);
         arm(config_.ackTimeoutMs);
+        sendItem(highest_);
         break;
     case Step::WaitCount:
-        sendRequestList();
         arm(config_.ackTimeoutMs);
+        sendRequestList();
         break;
     case Step::WaitItem:
-        requestItem(highest_);
         arm(config_.itemRetryMs);
+        requestItem(highest_);
         break;
     case Step::Idle:
     case Step::Done: break;

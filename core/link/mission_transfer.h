@@ -66,6 +66,7 @@ struct TransferProgress {
 /// resends of one message, then the transfer fails. An error ACK fails it at once, naming its
 /// MAV_MISSION_RESULT. Nothing here blocks or sleeps: the link calls handle() for each message
 /// and poll() every few milliseconds; the uploader sends through SendFn and reads time from NowFn.
+/// It updates its state before each send, so a link that answers inside SendFn (in memory) works too.
 class MissionUploader {
 public:
     /// `items` must not be empty and must have seq 0..n-1 (missionToItems' output).

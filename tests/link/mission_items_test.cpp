@@ -1,4 +1,7 @@
+#include "link/mavlink_parser.h"
 #include "link/mission_items.h"
+#include "link/mission_server.h"
+#include "link/mission_transfer.h"
 
 #include "geo/crs.h"
 #include "mission/demo.h"
@@ -6,6 +9,8 @@
 #include <gtest/gtest.h>
 
 #include <QRegularExpression>
+
+#include <memory>
 
 #include <cmath>
 #include <random>
@@ -238,6 +243,49 @@ TEST(MissionItems, InvalidOptionsAndEmptyPathAreErrors)
     auto empty = itemsFromSpline(CubicSpline{}, kDemoFrame, kEpsgTwd97Tm2);
     ASSERT_FALSE(empty);
     EXPECT_TRUE(empty.error().message.contains(QStringLiteral("no path")));
+}
+
+}  // namespace
+}  // namespace sp::mavlink
+
+namespace sp::mavlink {
+namespace {
+
+TEST(MissionItems, DemoMissionUploadsToTheServerAndVerifies)
+{
+    // The whole chain in memory: mission -> items -> frames -> parser -> server -> read-back.
+    auto m = demoMission();
+    ASSERT_TRUE(m);
+    auto items = missionToItems(*m);
+    ASSERT_TRUE(items);
+    FrameEncoder groundEnc(255, 190);
+    FrameEncoder robotEnc(1, 1);
+    MavlinkParser groundParser;
+    MavlinkParser robotParser;
+    std::int64_t now = 0;
+    std::unique_ptr<MissionUploader> up;
+    MissionServer server({}, [&](const Message& msg) {
+        groundParser.feed(encodeMessage(robotEnc, msg), [&](const Frame& f) {
+            if (auto d = decodeMessage(f))
+                up->handle(*d, f.sysid, f.compid);
+        });
+    });
+    up = std::make_unique<MissionUploader>(items->items, TransferConfig{}, [&](const Message& msg) {
+        robotParser.feed(encodeMessage(groundEnc, msg), [&](const Frame& f) {
+            if (auto d = decodeMessage(f))
+                server.handle(*d, f.sysid, f.compid);
+        });
+    }, [&] { return now; });
+    up->start();
+    while (!up->finished() && now < 100000) {
+        now += 10;
+        up->poll();
+    }
+    ASSERT_TRUE(up->result());
+    EXPECT_TRUE(up->result()->verified) << up->result()->reason.toStdString();
+    ASSERT_EQ(server.mission().size(), items->items.size());
+    for (std::size_t i = 0; i < items->items.size(); ++i)
+        EXPECT_TRUE(sameMissionItem(server.mission()[i], items->items[i])) << "item " << i;
 }
 
 }  // namespace

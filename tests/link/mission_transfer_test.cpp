@@ -370,3 +370,23 @@ TEST(MissionTransfer, FaultMatrixInMemory)
 
 }  // namespace
 }  // namespace sp::mavlink
+
+namespace sp::mavlink {
+namespace {
+
+TEST(MissionTransfer, SixHundredItemsVerifyOnACleanAndALossyLink)
+{
+    const auto items = makeItems(600, 31);
+    const UploadRun clean = runUpload(items, {}, 31);
+    EXPECT_TRUE(clean.result.verified) << clean.result.reason.toStdString();
+    EXPECT_TRUE(sameMission(clean.robotMission, items));
+    Scenario lossy;
+    lossy.up.dropFrame = lossy.down.dropFrame = 0.05;
+    const UploadRun run = runUpload(items, lossy, 32);
+    EXPECT_TRUE(run.result.verified) << run.result.reason.toStdString();
+    EXPECT_GT(run.result.retries, 0);
+    EXPECT_LE(run.result.seconds, run.budget);
+}
+
+}  // namespace
+}  // namespace sp::mavlink
