@@ -29,9 +29,9 @@ inline constexpr QRgb kReddishPurple = 0xCC79A7;
 [[nodiscard]] inline QColor planned() { return QColor::fromRgb(kBlack); }
 /// The robot's actual path and every actual (measured) signal: blue.
 [[nodiscard]] inline QColor actual() { return QColor::fromRgb(kBlue); }
-/// The left wheel track and w_dl: orange.
+/// The left wheel track and w_dl: orange, on the map as in every plot (widgets/map/map_palette.h).
 [[nodiscard]] inline QColor leftWheel() { return QColor::fromRgb(kOrange); }
-/// The right wheel track and w_dr: vermillion.
+/// The right wheel track and w_dr: vermillion, on the map as in every plot.
 [[nodiscard]] inline QColor rightWheel() { return QColor::fromRgb(kVermillion); }
 /// Limits (bed edges +/- w_f/2, steering limits, boundary layer): red, drawn dashed.
 [[nodiscard]] inline QColor limit() { return QColor(0xC0, 0x00, 0x00); }
@@ -44,5 +44,11 @@ inline constexpr QRgb kReddishPurple = 0xCC79A7;
 [[nodiscard]] inline QColor componentX() { return QColor::fromRgb(kSkyBlue); }
 [[nodiscard]] inline QColor componentY() { return QColor::fromRgb(kBluishGreen); }
 [[nodiscard]] inline QColor componentHeading() { return QColor::fromRgb(kReddishPurple); }
+/// The previous run, drawn behind the current one for comparison: the same colour, faded.
+[[nodiscard]] inline QColor ghost(QColor c)
+{
+    c.setAlpha(70);
+    return c;
+}
 
 }  // namespace sp::palette

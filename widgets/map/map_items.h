@@ -34,6 +34,36 @@ private:
     bool highlighted_ = false;
 };
 
+/// The robot drawn to scale in the local frame (metres): the body (l x w), the four wheels turned
+/// by their steering angles, and the heading. Item coordinates: x forward, y left, origin at the
+/// centre of gravity; the item's position and rotation give the pose.
+class RobotItem : public QGraphicsItem {
+public:
+    struct Geometry {
+        double lf = 0.8;          ///< centre of gravity to front axle, m
+        double wheelbase = 1.6;   ///< L, m
+        double track = 1.06;      ///< w, m
+        double bodyLength = 2.4;  ///< l, m
+        double tyreWidth = 0.0;   ///< m; drawn at least 0.12 m wide so that the wheels show
+    };
+
+    explicit RobotItem(QGraphicsItem* parent = nullptr);
+
+    void setGeometry(const Geometry& g);
+    /// Pose X, Y (m, local frame), psi (rad counter-clockwise from +X), steering angles (rad, left positive).
+    void setState(double x, double y, double psi, double deltaF, double deltaR);
+    [[nodiscard]] double deltaF() const { return deltaF_; }
+    [[nodiscard]] double deltaR() const { return deltaR_; }
+
+    [[nodiscard]] QRectF boundingRect() const override;
+    void paint(QPainter* painter, const QStyleOptionGraphicsItem* option, QWidget* widget) override;
+
+private:
+    Geometry g_;
+    double deltaF_ = 0.0;
+    double deltaR_ = 0.0;
+};
+
 /// The data keys the map stores on its items.
 enum DataKey { kKindKey = 0, kIndexKey = 1 };
 enum ItemKind { kAnchorKind = 1, kGeneratedKind = 2, kFindingKind = 3 };

@@ -4,6 +4,7 @@
 #include "map_items.h"
 #include "map_palette.h"
 #include "mission_document.h"
+#include "sim/sim_result.h"
 
 #include <QGestureEvent>
 #include <QGraphicsPathItem>
@@ -19,6 +20,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 namespace sp {
 
@@ -61,6 +63,30 @@ QPolygonF quad(const std::pair<Eigen::Vector2d, Eigen::Vector2d>& a, const std::
     return QPolygonF({qp(a.first), qp(a.second), qp(b1), qp(b2)});
 }
 
+/// A polyline through the points, skipping those closer than minStepM (m) to the last one kept:
+/// a run has tens of thousands of samples, far more than the map's pixels resolve, and the map
+/// repaints at every playback frame.
+template <typename PointOf>
+QPainterPath thinnedPath(std::size_t n, PointOf pointOf, double minStepM)
+{
+    QPainterPath path;
+    if (n == 0)
+        return path;
+    QPointF last = pointOf(0);
+    path.moveTo(last);
+    for (std::size_t i = 1; i < n; ++i) {
+        const QPointF p = pointOf(i);
+        const QPointF d = p - last;
+        if (d.x() * d.x() + d.y() * d.y() >= minStepM * minStepM || i + 1 == n) {
+            path.lineTo(p);
+            last = p;
+        }
+    }
+    return path;
+}
+
+constexpr double kSimStepM = 0.03;
+
 QString niceLength(double m)
 {
     if (m >= 1000.0)
@@ -81,6 +107,9 @@ MapView::MapView(MissionDocument* doc, QWidget* parent)
     for (int i = 0; i < kLayerCount; ++i) {
         auto* layer = new map::LayerItem;
         layer->setZValue(i);
+        if (static_cast<Layer>(i) == Layer::SimPath || static_cast<Layer>(i) == Layer::SimWheelTracks)
+            layer->setZValue(static_cast<int>(Layer::Wheels) + 0.5);  // over the plan, under the markers
+
         scene_->addItem(layer);
         layers_[static_cast<std::size_t>(i)] = layer;
         visible_[static_cast<std::size_t>(i)] = true;
@@ -112,6 +141,9 @@ QString MapView::layerName(Layer layer)
     case Layer::Generated: return tr("Generated points");
     case Layer::Anchors: return tr("Surveyed anchors");
     case Layer::Violations: return tr("Check errors / warnings");
+    case Layer::SimPath: return tr("Simulated path (faded: previous run)");
+    case Layer::SimWheelTracks: return tr("Simulated wheel tracks");
+    case Layer::Robot: return tr("Robot");
     }
     return {};
 }
@@ -154,8 +186,11 @@ void MapView::addToLayer(Layer layer, QGraphicsItem* item)
 
 void MapView::rebuild()
 {
-    for (int i = 0; i < kLayerCount; ++i)
-        clearLayer(static_cast<Layer>(i));
+    for (int i = 0; i < kLayerCount; ++i) {
+        const auto layer = static_cast<Layer>(i);
+        if (layer != Layer::SimPath && layer != Layer::SimWheelTracks && layer != Layer::Robot)
+            clearLayer(layer);
+    }
     const Mission* mission = doc_->mission();
     QRectF bounds;
 
@@ -258,7 +293,7 @@ void MapView::rebuild()
         addToLayer(Layer::Path, pathItem);
         for (const QPainterPath* track : {&left, &right}) {
             auto* item = new QGraphicsPathItem(*track);
-            item->setPen(cosmeticPen(mapcolors::wheelTrack(), 1.5, Qt::DashLine));
+            item->setPen(cosmeticPen(track == &left ? mapcolors::leftWheel() : mapcolors::rightWheel(), 1.5, Qt::DashLine));
             item->setToolTip(track == &left ? tr("Planned left wheel track (%1 m left of the path)").arg(halfTrack, 0, 'f', 3)
                                             : tr("Planned right wheel track (%1 m right of the path)").arg(halfTrack, 0, 'f', 3));
             addToLayer(Layer::WheelTracks, item);
@@ -266,7 +301,7 @@ void MapView::rebuild()
         const QString wheelNames[4] = {tr("front-left"), tr("front-right"), tr("rear-left"), tr("rear-right")};
         for (std::size_t k = 0; k < 4; ++k) {
             auto* item = new QGraphicsPathItem(wheels[k]);
-            QColor c = mapcolors::wheelTrack();
+            QColor c = k % 2 == 0 ? mapcolors::leftWheel() : mapcolors::rightWheel();
             c.setAlpha(150);
             item->setPen(cosmeticPen(c, 1.0, Qt::DotLine));
             item->setToolTip(tr("Trace of the %1 wheel: %2 m along the body and %3 m sideways from the path")
@@ -375,6 +410,114 @@ void MapView::fitToField()
 void MapView::centreOn(const QPointF& local)
 {
     centerOn(local);
+}
+
+void MapView::setSimulatedRun(std::shared_ptr<const SimResult> run, std::shared_ptr<const SimResult> ghost)
+{
+    run_ = std::move(run);
+    ghost_ = std::move(ghost);
+    rebuildSimulation();
+}
+
+void MapView::rebuildSimulation()
+{
+    clearLayer(Layer::SimPath);
+    clearLayer(Layer::SimWheelTracks);
+    clearLayer(Layer::Robot);
+    robot_ = nullptr;
+    if (ghost_ && !ghost_->samples.empty()) {
+        const auto& g = ghost_->samples;
+        auto* item = new QGraphicsPathItem(thinnedPath(g.size(), [&](std::size_t i) { return QPointF(g[i].pose.x(), g[i].pose.y()); }, kSimStepM));
+        item->setPen(cosmeticPen(mapcolors::ghost(), 3.0));
+        item->setZValue(-1);
+        item->setToolTip(tr("Previous run: simulated path of the centre of gravity"));
+        addToLayer(Layer::SimPath, item);
+    }
+    if (run_ && !run_->samples.empty()) {
+        const auto& smp = run_->samples;
+        auto* item = new QGraphicsPathItem(thinnedPath(smp.size(), [&](std::size_t i) { return QPointF(smp[i].pose.x(), smp[i].pose.y()); }, kSimStepM));
+        item->setPen(cosmeticPen(mapcolors::simulated(), 2.0));
+        item->setToolTip(tr("Simulated path of the centre of gravity: %1 s").arg(smp.back().t, 0, 'f', 1));
+        addToLayer(Layer::SimPath, item);
+
+        // The wheels' contact points sit lf ahead of and L - lf behind the centre of gravity,
+        // w/2 to either side, as simulate() annotates the lane margins.
+        const VehicleParams& v = run_->config.vehicle;
+        const double offsets[2] = {v.lf, -v.lr};
+        const QString names[4] = {tr("front-left"), tr("front-right"), tr("rear-left"), tr("rear-right")};
+        for (int axle = 0; axle < 2; ++axle) {
+            for (int side = 0; side < 2; ++side) {
+                const double lateral = side == 0 ? 0.5 * v.track : -0.5 * v.track;
+                const double ahead = offsets[axle];
+                auto* track = new QGraphicsPathItem(thinnedPath(
+                    smp.size(),
+                    [&](std::size_t i) {
+                        const double c = std::cos(smp[i].pose.z()), sn = std::sin(smp[i].pose.z());
+                        return QPointF(smp[i].pose.x() + c * ahead - sn * lateral, smp[i].pose.y() + sn * ahead + c * lateral);
+                    },
+                    kSimStepM));
+                track->setPen(cosmeticPen(side == 0 ? mapcolors::leftWheel() : mapcolors::rightWheel(), 1.2));
+                track->setToolTip(tr("Simulated track of the %1 wheel").arg(names[2 * axle + side]));
+                addToLayer(Layer::SimWheelTracks, track);
+            }
+        }
+
+        robot_ = new map::RobotItem;
+        map::RobotItem::Geometry geo;
+        geo.lf = v.lf;
+        geo.wheelbase = v.wheelbase();
+        geo.track = v.track;
+        geo.bodyLength = v.bodyLength;
+        if (const Mission* m = doc_->mission())
+            geo.tyreWidth = m->settings.vehicle.tyreWidth;
+        robot_->setGeometry(geo);
+        robot_->setToolTip(tr("The robot, to scale (body %1 m x %2 m), at the playback time")
+                               .arg(v.bodyLength, 0, 'f', 2)
+                               .arg(v.track, 0, 'f', 2));
+        addToLayer(Layer::Robot, robot_);
+        setRobotTime(robotT_);
+    }
+    viewport()->update();
+}
+
+void MapView::setRobotTime(double tS)
+{
+    robotT_ = tS;
+    if (!robot_ || !run_ || run_->samples.empty())
+        return;
+    const auto& smp = run_->samples;
+    const double t = std::clamp(tS, smp.front().t, smp.back().t);
+    // Samples come at a constant period: find the pair around t directly, then interpolate.
+    const double period = smp.size() > 1 ? (smp.back().t - smp.front().t) / static_cast<double>(smp.size() - 1) : 1.0;
+    std::size_t i = period > 0 ? static_cast<std::size_t>(std::floor((t - smp.front().t) / period)) : 0;
+    i = std::min(i, smp.size() - 1);
+    const std::size_t j = std::min(i + 1, smp.size() - 1);
+    const double span = smp[j].t - smp[i].t;
+    const double a = span > 0 ? std::clamp((t - smp[i].t) / span, 0.0, 1.0) : 0.0;
+    auto lerp = [a](double x, double y) { return x + a * (y - x); };
+    // psi is continuous along the run (SimSample), so it interpolates without wrapping.
+    robot_->setState(lerp(smp[i].pose.x(), smp[j].pose.x()), lerp(smp[i].pose.y(), smp[j].pose.y()),
+                     lerp(smp[i].pose.z(), smp[j].pose.z()), lerp(smp[i].deltaF, smp[j].deltaF),
+                     lerp(smp[i].deltaR, smp[j].deltaR));
+    if (follow_)
+        centerOn(robot_->pos());
+    viewport()->update();
+}
+
+std::optional<std::array<double, 3>> MapView::robotPose() const
+{
+    if (!robot_)
+        return std::nullopt;
+    return std::array<double, 3>{robot_->pos().x(), robot_->pos().y(), robot_->rotation() * std::numbers::pi / 180.0};
+}
+
+void MapView::setFollowRobot(bool on)
+{
+    follow_ = on;
+    if (on && robot_) {
+        userAdjusted_ = true;  // a resize keeps following instead of fitting the field
+        centerOn(robot_->pos());
+    }
 }
 
 double MapView::pixelsPerMetre() const
@@ -642,13 +785,12 @@ void MapView::drawForeground(QPainter* painter, const QRectF&)
         painter->setFont(font);
     }
 
-    // Legend: one line per visible layer, with the symbol the map uses.
-    {
-        struct Entry { Layer layer; };
-        std::vector<Layer> shown;
-        for (int i = 0; i < kLayerCount; ++i)
-            if (visible_[static_cast<std::size_t>(i)])
-                shown.push_back(static_cast<Layer>(i));
+    // Legend: one line per visible layer that has something to show, with the symbol the map uses.
+    std::vector<Layer> shown;
+    for (int i = 0; i < kLayerCount; ++i)
+        if (visible_[static_cast<std::size_t>(i)] && itemCount(static_cast<Layer>(i)) > 0)
+            shown.push_back(static_cast<Layer>(i));
+    if (!shown.empty()) {
         int w = 0;
         for (Layer l : shown)
             w = std::max(w, fm.horizontalAdvance(layerName(l)));
@@ -681,15 +823,40 @@ void MapView::drawForeground(QPainter* painter, const QRectF&)
                 painter->drawLine(s - QPointF(10, 0), s + QPointF(10, 0));
                 break;
             case Layer::WheelTracks:
-                painter->setPen(QPen(mapcolors::wheelTrack(), 1.5, Qt::DashLine));
-                painter->drawLine(s - QPointF(10, 0), s + QPointF(10, 0));
+                // Left above right, as they lie when driving north.
+                painter->setPen(QPen(mapcolors::leftWheel(), 1.5, Qt::DashLine));
+                painter->drawLine(s - QPointF(10, 3), s + QPointF(10, -3));
+                painter->setPen(QPen(mapcolors::rightWheel(), 1.5, Qt::DashLine));
+                painter->drawLine(s - QPointF(10, -3), s + QPointF(10, 3));
                 break;
             case Layer::Wheels: {
-                QColor c = mapcolors::wheelTrack();
-                c.setAlpha(150);
-                painter->setPen(QPen(c, 1.0, Qt::DotLine));
-                painter->drawLine(s - QPointF(10, -3), s + QPointF(10, -3));
+                QColor l = mapcolors::leftWheel(), r = mapcolors::rightWheel();
+                l.setAlpha(150);
+                r.setAlpha(150);
+                painter->setPen(QPen(l, 1.0, Qt::DotLine));
+                painter->drawLine(s - QPointF(10, 3), s + QPointF(10, -3));
+                painter->setPen(QPen(r, 1.0, Qt::DotLine));
+                painter->drawLine(s - QPointF(10, -3), s + QPointF(10, 3));
+                break;
+            }
+            case Layer::SimPath:
+                painter->setPen(QPen(mapcolors::ghost(), 3.0));
+                painter->drawLine(s - QPointF(10, 4), s + QPointF(10, 4));
+                painter->setPen(QPen(mapcolors::simulated(), 2.0));
+                painter->drawLine(s - QPointF(10, -2), s + QPointF(10, -2));
+                break;
+            case Layer::SimWheelTracks:
+                painter->setPen(QPen(mapcolors::leftWheel(), 1.5));
                 painter->drawLine(s - QPointF(10, 3), s + QPointF(10, 3));
+                painter->setPen(QPen(mapcolors::rightWheel(), 1.5));
+                painter->drawLine(s - QPointF(10, -3), s + QPointF(10, -3));
+                break;
+            case Layer::Robot: {
+                QColor fill = mapcolors::simulated();
+                fill.setAlpha(90);
+                painter->setPen(QPen(mapcolors::simulated().darker(150), 1.0));
+                painter->setBrush(fill);
+                painter->drawRect(QRectF(s.x() - 11, s.y() - 5, 22, 10));
                 break;
             }
             case Layer::Generated: {

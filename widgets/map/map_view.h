@@ -7,13 +7,19 @@
 #include <QString>
 
 #include <array>
+#include <memory>
 #include <optional>
 
 class QGraphicsItem;
+class QGraphicsPathItem;
 
 namespace sp {
 
 class MissionDocument;
+struct SimResult;
+namespace map {
+class RobotItem;
+}
 
 /// Where the cursor is, in every frame the user may think in.
 struct CursorPosition {
@@ -23,7 +29,9 @@ struct CursorPosition {
 };
 
 /// The plan map: the field, the anchors, the planned path and its check findings, in the local
-/// frame (metres, x east, y north: the view is flipped so that north is up).
+/// frame (metres, x east, y north: the view is flipped so that north is up). In the simulation
+/// view it also draws a simulated run (its path, its wheel tracks, the previous run faded) and
+/// the robot at the playback time.
 ///
 /// Reads the document; every edit (drag, add, delete) goes through sp::commands. Markers and
 /// lines keep their size on screen (cosmetic pens, markers that ignore the view transform), so
@@ -34,8 +42,12 @@ class MapView : public QGraphicsView {
 public:
     /// WheelTracks are the path offset by +/- w/2 (the paper's lane margins); Wheels are the
     /// traces of the four wheels at +/- L/2 along the body, which the checks also follow.
-    enum class Layer { Beds, Furrows, Boundary, Path, WheelTracks, Wheels, Generated, Anchors, Violations };
-    static constexpr int kLayerCount = 9;
+    /// SimPath, SimWheelTracks and Robot come from setSimulatedRun() and are empty without one.
+    enum class Layer {
+        Beds, Furrows, Boundary, Path, WheelTracks, Wheels, Generated, Anchors, Violations,
+        SimPath, SimWheelTracks, Robot
+    };
+    static constexpr int kLayerCount = 12;
 
     explicit MapView(MissionDocument* doc, QWidget* parent = nullptr);
 
@@ -67,6 +79,19 @@ public:
     /// Centres the view on a local position (m), e.g. a finding from the report.
     void centreOn(const QPointF& local);
 
+    /// Draws `run` (its centre-of-gravity path on SimPath, its four wheels' tracks on
+    /// SimWheelTracks, the robot on Robot) and `ghost`, the previous run, faded on SimPath.
+    /// Either may be null; both null clears the simulation layers. The runs are kept (shared).
+    void setSimulatedRun(std::shared_ptr<const SimResult> run, std::shared_ptr<const SimResult> ghost = {});
+    /// Puts the robot where the run has it at time tS (s, clamped to the run), interpolating
+    /// between samples; with follow on, the view keeps it centred.
+    void setRobotTime(double tS);
+    [[nodiscard]] double robotTime() const { return robotT_; }
+    /// The robot's drawn pose: X, Y (m, local frame) and heading (rad); nullopt without a run.
+    [[nodiscard]] std::optional<std::array<double, 3>> robotPose() const;
+    void setFollowRobot(bool on);
+    [[nodiscard]] bool followRobot() const { return follow_; }
+
 signals:
     void cursorMoved(const sp::CursorPosition& position);
     void anchorSelected(int index);
@@ -87,6 +112,7 @@ protected:
 
 private:
     void rebuild();
+    void rebuildSimulation();
     void clearLayer(Layer layer);
     void addToLayer(Layer layer, QGraphicsItem* item);
     [[nodiscard]] int anchorAt(const QPoint& viewportPos) const;
@@ -107,6 +133,11 @@ private:
     int gesture_ = 0;  // numbers the drags, one undo step each
     bool panning_ = false;
     QPoint panStart_;
+    std::shared_ptr<const SimResult> run_;
+    std::shared_ptr<const SimResult> ghost_;
+    map::RobotItem* robot_ = nullptr;  // owned by the Robot layer
+    double robotT_ = 0.0;
+    bool follow_ = false;
 };
 
 }  // namespace sp
