@@ -11,7 +11,8 @@ target_link_libraries(sp_plots
     PUBLIC sp_sim sp_plan sp_field Qt6::Gui
     PRIVATE Qt6::Widgets QCustomPlotQt6::QCustomPlotQt6 StripPilot::warnings)
 
-# --- the desktop app's document, map canvas and docks ---------------------------------------------
+# --- the desktop app's document, map canvas, docks and simulation view -----------------------------
 add_subdirectory(document)
 add_subdirectory(map)
 add_subdirectory(docks)
+add_subdirectory(simview)

@@ -1,0 +1,34 @@
+#pragma once
+
+#include "common/error.h"
+#include "control/controller.h"
+#include "field/field_params.h"
+#include "sim/sim_config.h"
+
+#include <QString>
+
+#include <cstdint>
+
+namespace sp {
+
+/// The disturbances the simulation panel offers, as the CLI's flags do (docs/simulate-cli.md):
+/// either the ideal set (everything off) or the default set with these values changed.
+struct DisturbanceSettings {
+    bool ideal = false;          ///< all disturbances off: exact state, no mismatch, noise, slope or offset
+    double gnssNoiseM = 0.01;    ///< 1-sigma GNSS position noise per axis, m; heading noise scales with it
+    double latencyS = 0.05;      ///< GNSS latency, s
+    double mismatch = 0.2;       ///< plant-model mismatch fraction (MismatchConfig::uniform)
+    double slopeGrade = 0.0;     ///< cross slope, rise over run (pushes the robot towards +X)
+    double offsetM = 0.0;        ///< initial lateral offset from the path's start, m, positive left
+    std::uint64_t seed = 1;      ///< seeds the noise
+
+    friend bool operator==(const DisturbanceSettings&, const DisturbanceSettings&) = default;
+};
+
+/// The SimConfig for `d` on a robot with `footprint` (SimConfig::applyFootprint), validated.
+[[nodiscard]] Expected<SimConfig> toSimConfig(const DisturbanceSettings& d, const VehicleFootprint& footprint);
+
+/// The controller's name for people: "BSMC", "Feed-forward only", "Pure pursuit", "Stanley".
+[[nodiscard]] QString controllerDisplayName(ControllerKind kind);
+
+}  // namespace sp

@@ -1,0 +1,69 @@
+#pragma once
+
+#include "control/controller.h"
+#include "sim_settings.h"
+
+#include <QWidget>
+
+#include <vector>
+
+class QCheckBox;
+class QComboBox;
+class QDoubleSpinBox;
+class QGridLayout;
+class QLabel;
+class QSlider;
+class QSpinBox;
+
+namespace sp {
+
+/// The controller and its gains (C1, h, k, rho_bar, Phi) and the disturbance set, each with its
+/// unit and a tooltip. Gains have a spin box and a slider (logarithmic over the gain's range);
+/// every change is signalled at once, so the view re-simulates while a slider moves.
+class TuningPanel : public QWidget {
+    Q_OBJECT
+
+public:
+    explicit TuningPanel(QWidget* parent = nullptr);
+
+    [[nodiscard]] ControllerKind controllerKind() const;
+    [[nodiscard]] ControllerParams controllerParams() const;
+    [[nodiscard]] DisturbanceSettings disturbances() const;
+    void setControllerKind(ControllerKind kind);
+
+    /// The spin box of a gain by its key ("C1", "h", "k", "rho_bar", "Phi"), for tests and tools.
+    [[nodiscard]] QDoubleSpinBox* gainSpinBox(const QString& key) const;
+    [[nodiscard]] QSlider* gainSlider(const QString& key) const;
+
+signals:
+    /// The controller or a gain changed.
+    void controllerChanged();
+    /// A disturbance changed.
+    void disturbancesChanged();
+
+private:
+    struct Gain {
+        QString key;
+        double ControllerParams::*member;
+        double min, max;
+        bool logarithmic;
+        QDoubleSpinBox* spin;
+        QSlider* slider;
+    };
+    void addGain(QGridLayout* grid, const QString& key, const QString& label, double ControllerParams::*member,
+                 double min, double max, int decimals, const QString& unit, const QString& tip);
+    void updateEnabled();
+
+    QComboBox* controller_;
+    QLabel* gainNote_;
+    std::vector<Gain> gains_;
+    QCheckBox* ideal_;
+    QDoubleSpinBox* gnssNoise_;
+    QDoubleSpinBox* latency_;
+    QDoubleSpinBox* mismatch_;
+    QDoubleSpinBox* slope_;
+    QDoubleSpinBox* offset_;
+    QSpinBox* seed_;
+};
+
+}  // namespace sp
