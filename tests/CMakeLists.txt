@@ -62,8 +62,8 @@ endif()
 # QApplication.
 strippilot_add_test_binary(desktop_tests
     SOURCES desktop/desktop_test_main.cpp desktop/mission_document_test.cpp desktop/map_view_test.cpp
-        desktop/main_window_test.cpp
-    LIBS sp_desktop_window sp_document sp_map sp_docks Qt6::Widgets Qt6::Test)
+        desktop/main_window_test.cpp desktop/simulation_view_test.cpp
+    LIBS sp_desktop_window sp_document sp_map sp_docks sp_simview Qt6::Widgets Qt6::Test)
 add_dependencies(desktop_tests strippilot)
 target_compile_definitions(desktop_tests PRIVATE STRIPPILOT_DESKTOP="$<TARGET_FILE:strippilot>")
 

@@ -1,4 +1,4 @@
-# strippilot: the desktop mission planner (plan view). The main window is a small library so that
+# strippilot: the desktop mission planner (plan and simulation views). The main window is a small library so that
 # tests/desktop can drive it; the executable is main.cpp alone.
 add_library(sp_desktop_window STATIC
     main_window.h main_window.cpp
@@ -6,7 +6,7 @@ add_library(sp_desktop_window STATIC
 )
 target_include_directories(sp_desktop_window PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sp_desktop_window
-    PUBLIC sp_map sp_docks sp_document Qt6::Widgets
+    PUBLIC sp_map sp_docks sp_document sp_simview Qt6::Widgets
     PRIVATE StripPilot::warnings)
 
 qt_add_executable(strippilot

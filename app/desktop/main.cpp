@@ -6,10 +6,12 @@
 #include "main_window.h"
 #include "map_view.h"
 #include "mission_document.h"
+#include "simulation_view.h"
 
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QDir>
+#include <QElapsedTimer>
 #include <QLibraryInfo>
 #include <QLocale>
 #include <QStatusBar>
@@ -107,16 +109,35 @@ int main(int argc, char** argv)
         return 2;
     }
     window.resize(w, h);
+    const bool simulation = viewName == QLatin1String("simulation");
+    if (simulation)
+        window.showView(sp::MainWindow::View::Simulation);
     window.show();
     for (int i = 0; i < 5; ++i)
         QCoreApplication::processEvents();
     window.map()->fitToField();
-    if (viewName == QLatin1String("simulation"))
-        window.statusBar()->showMessage(QCoreApplication::translate("main", "The simulation view is not available yet; this is the plan view."));
-    else
+    if (simulation) {
+        // A finished run: wait for the current and the baseline runs and their metrics, then put
+        // the robot mid-run.
+        sp::SimulationView* sim = window.simulation();
+        QElapsedTimer waited;
+        waited.start();
+        while ((sim->isBusy() || !sim->currentRun()) && waited.elapsed() < 120000 && sim->bannerText().isEmpty())
+            QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
+        if (!sim->currentRun()) {
+            err << QCoreApplication::translate("main", "The demo could not be simulated: %1\n").arg(sim->bannerText());
+            return 1;
+        }
+        sim->map()->fitToField();
+        sim->setTime(120.0);
+        window.statusBar()->showMessage(QCoreApplication::translate("main", "Demo field: %1 s simulated in %2 ms.")
+                                            .arg(sim->currentRun()->result->samples.back().t, 0, 'f', 1)
+                                            .arg(sim->currentRun()->result->wallTimeS * 1000.0, 0, 'f', 0));
+    } else {
         window.statusBar()->showMessage(QCoreApplication::translate("main", "Demo field: %1 anchors, %2 path points.")
                                             .arg(doc.anchors().anchors.size())
                                             .arg(doc.mission() ? doc.mission()->path.points.size() : 0));
+    }
     for (int i = 0; i < 5; ++i)
         QCoreApplication::processEvents();
     const QString out = parser.value(screenshot);

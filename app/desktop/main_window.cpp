@@ -6,6 +6,7 @@
 #include "map_view.h"
 #include "mission_document.h"
 #include "parameter_dock.h"
+#include "simulation_view.h"
 
 #include <QAction>
 #include <QActionGroup>
@@ -21,9 +22,11 @@
 #include <QMimeData>
 #include <QSettings>
 #include <QStatusBar>
+#include <QTabWidget>
 #include <QStyle>
 #include <QToolBar>
 #include <QScreen>
+#include <QSignalBlocker>
 #include <QUndoStack>
 
 #include <algorithm>
@@ -51,6 +54,8 @@ MainWindow::MainWindow(MissionDocument* doc, QWidget* parent)
     : QMainWindow(parent)
     , doc_(doc)
     , map_(new MapView(doc, this))
+    , simulation_(new SimulationView(doc, this))
+    , views_(new QTabWidget(this))
     , anchorDock_(new AnchorTableDock(doc, this))
     , parameterDock_(new ParameterDock(doc, this))
     , checkDock_(new CheckReportDock(doc, this))
@@ -58,7 +63,13 @@ MainWindow::MainWindow(MissionDocument* doc, QWidget* parent)
     , crsLabel_(new QLabel)
     , planLabel_(new QLabel)
 {
-    setCentralWidget(map_);
+    views_->setObjectName(QStringLiteral("views"));
+    views_->addTab(map_, tr("Plan"));
+    views_->addTab(simulation_, tr("Simulation"));
+    views_->setTabToolTip(0, tr("Edit the anchors and parameters and check the path (Ctrl+1)"));
+    views_->setTabToolTip(1, tr("Watch the controlled robot drive the path and tune the controller (Ctrl+2)"));
+    views_->setDocumentMode(true);
+    setCentralWidget(views_);
     setAcceptDrops(true);
     setDockOptions(AnimatedDocks | AllowTabbedDocks | AllowNestedDocks);
     for (QDockWidget* d : {static_cast<QDockWidget*>(anchorDock_), static_cast<QDockWidget*>(parameterDock_),
@@ -79,6 +90,9 @@ MainWindow::MainWindow(MissionDocument* doc, QWidget* parent)
     connect(map_, &MapView::anchorSelected, anchorDock_, &AnchorTableDock::selectAnchor);
     connect(anchorDock_, &AnchorTableDock::anchorSelected, map_, &MapView::selectAnchor);
     connect(checkDock_, &CheckReportDock::findingActivated, map_, &MapView::centreOn);
+    connect(simulation_, &SimulationView::message, this, [this](const QString& text) { statusBar()->showMessage(text, 6000); });
+    connect(simulation_->map(), &MapView::cursorMoved, this, &MainWindow::showCursor);
+    connect(views_, &QTabWidget::currentChanged, this, &MainWindow::viewChanged);
     for (auto* source : {static_cast<QObject*>(map_), static_cast<QObject*>(anchorDock_), static_cast<QObject*>(parameterDock_)})
         connect(source, SIGNAL(message(QString)), statusBar(), SLOT(showMessage(QString)));
     connect(doc_, &MissionDocument::dirtyChanged, this, &MainWindow::updateTitle);
@@ -169,12 +183,17 @@ void MainWindow::createActions()
         QAction* a = layers->addAction(MapView::layerName(layer));
         a->setCheckable(true);
         a->setChecked(map_->isLayerVisible(layer));
-        connect(a, &QAction::toggled, map_, [this, layer](bool on) { map_->setLayerVisible(layer, on); });
+        // Each view's map keeps its own layers; the menu shows and switches the current one's.
+        connect(a, &QAction::toggled, this, [this, layer](bool on) {
+            (currentView() == View::Simulation ? simulation_->map() : map_)->setLayerVisible(layer, on);
+        });
+        layerActions_.push_back(a);
     }
     view->addSeparator();
     view->addAction(anchorDock_->toggleViewAction());
     view->addAction(parameterDock_->toggleViewAction());
     view->addAction(checkDock_->toggleViewAction());
+    createSimulationActions(view);
 
     QToolBar* tools = addToolBar(tr("Main"));
     tools->setObjectName(QStringLiteral("mainToolBar"));
@@ -187,6 +206,84 @@ void MainWindow::createActions()
     tools->addSeparator();
     tools->addAction(addMode);
     tools->addAction(fit);
+}
+
+void MainWindow::createSimulationActions(QMenu* view)
+{
+    view->addSeparator();
+    auto* group = new QActionGroup(this);
+    QAction* planView = view->addAction(tr("&Plan View"), this, [this] { showView(View::Plan); });
+    planView->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_1));
+    planView->setStatusTip(tr("The map with the anchors, the parameters and the path checks"));
+    QAction* simView = view->addAction(tr("&Simulation View"), this, [this] { showView(View::Simulation); });
+    simView->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_2));
+    simView->setStatusTip(tr("The controlled robot on the path, the plots, the metrics and the tuning"));
+    for (QAction* a : {planView, simView}) {
+        a->setCheckable(true);
+        group->addAction(a);
+    }
+    planView->setChecked(true);
+    connect(views_, &QTabWidget::currentChanged, this, [planView, simView](int i) {
+        (i == 0 ? planView : simView)->setChecked(true);
+    });
+
+    QMenu* sim = menuBar()->addMenu(tr("&Simulation"));
+    QAction* play = sim->addAction(style()->standardIcon(QStyle::SP_MediaPlay), tr("&Run / Pause"), simulation_, &SimulationView::togglePlay);
+    play->setShortcut(QKeySequence(Qt::Key_Space));
+    play->setStatusTip(tr("Play or pause the simulated run"));
+    QAction* step = sim->addAction(style()->standardIcon(QStyle::SP_MediaSeekForward), tr("S&tep"), simulation_, &SimulationView::step);
+    step->setShortcut(QKeySequence(Qt::Key_Period));
+    step->setStatusTip(tr("Forward one second of run time"));
+    QAction* restart = sim->addAction(style()->standardIcon(QStyle::SP_MediaSkipBackward), tr("R&estart"), simulation_,
+                                      &SimulationView::restart);
+    restart->setShortcut(QKeySequence(Qt::Key_Home));
+    restart->setStatusTip(tr("Back to the start of the run and play"));
+    QAction* follow = sim->addAction(tr("&Follow Robot"));
+    follow->setCheckable(true);
+    follow->setShortcut(QKeySequence(Qt::Key_F));
+    follow->setStatusTip(tr("Keep the robot in the middle of the simulation map"));
+    connect(follow, &QAction::toggled, simulation_, &SimulationView::setFollowRobot);
+    connect(simulation_, &SimulationView::followRobotChanged, follow, &QAction::setChecked);
+    simulationActions_ = {play, step, restart, follow};
+    for (QAction* a : simulationActions_) {
+        // Only in the simulation view, so that Space and the letters keep their meaning elsewhere.
+        a->setEnabled(false);
+    }
+}
+
+MainWindow::View MainWindow::currentView() const
+{
+    return views_->currentIndex() == 1 ? View::Simulation : View::Plan;
+}
+
+void MainWindow::showView(View view)
+{
+    views_->setCurrentIndex(static_cast<int>(view));
+}
+
+void MainWindow::viewChanged(int index)
+{
+    const bool sim = index == static_cast<int>(View::Simulation);
+    QDockWidget* docks[] = {anchorDock_, parameterDock_, checkDock_};
+    if (sim) {
+        // The simulation view has its own panels; the plan docks come back as they were.
+        planDockState_ = saveState();
+        for (QDockWidget* d : docks)
+            d->hide();
+        simulation_->setFocus();
+    } else {
+        simulation_->pause();
+        if (!planDockState_.isEmpty())
+            restoreState(planDockState_);
+        map_->setFocus();
+    }
+    for (QAction* a : simulationActions_)
+        a->setEnabled(sim);
+    const MapView* shown = sim ? simulation_->map() : map_;
+    for (int i = 0; i < layerActions_.size(); ++i) {
+        const QSignalBlocker block(layerActions_[i]);
+        layerActions_[i]->setChecked(shown->isLayerVisible(static_cast<MapView::Layer>(i)));
+    }
 }
 
 void MainWindow::restoreLayout()
@@ -349,7 +446,8 @@ void MainWindow::closeEvent(QCloseEvent* event)
     }
     QSettings s;
     s.setValue(QStringLiteral("window/geometry"), saveGeometry());
-    s.setValue(QStringLiteral("window/state"), saveState());
+    // The plan docks are hidden in the simulation view: keep their plan layout.
+    s.setValue(QStringLiteral("window/state"), currentView() == View::Simulation && !planDockState_.isEmpty() ? planDockState_ : saveState());
     event->accept();
 }
 

@@ -6,6 +6,7 @@
 class QAction;
 class QLabel;
 class QMenu;
+class QTabWidget;
 
 namespace sp {
 
@@ -14,14 +15,19 @@ class CheckReportDock;
 class MapView;
 class MissionDocument;
 class ParameterDock;
+class SimulationView;
 struct CursorPosition;
 
-/// The plan view: the map in the middle, the anchor table and parameters on the left, the check
-/// report on the right. Owns nothing but widgets; the document is the model.
+/// Two views on one document, as tabs: the plan view (the map in the middle, the anchor table
+/// and parameters on the left, the check report on the right) and the simulation view (tuning,
+/// the robot on the map, plots, playback). The plan docks are hidden in the simulation view and
+/// come back as they were. Owns nothing but widgets; the document is the model.
 class MainWindow : public QMainWindow {
     Q_OBJECT
 
 public:
+    enum class View { Plan = 0, Simulation = 1 };
+
     explicit MainWindow(MissionDocument* doc, QWidget* parent = nullptr);
 
     /// Opens a mission file (.json) or imports an anchor file (anything else); reports failures
@@ -30,6 +36,9 @@ public:
     /// Restores the dock layout and geometry from QSettings.
     void restoreLayout();
     [[nodiscard]] MapView* map() const { return map_; }
+    [[nodiscard]] SimulationView* simulation() const { return simulation_; }
+    [[nodiscard]] View currentView() const;
+    void showView(View view);
 
 protected:
     void closeEvent(QCloseEvent* event) override;
@@ -38,6 +47,8 @@ protected:
 
 private:
     void createActions();
+    void createSimulationActions(QMenu* view);
+    void viewChanged(int index);
     void open();
     bool save();
     bool saveAs();
@@ -51,6 +62,11 @@ private:
 
     MissionDocument* doc_;
     MapView* map_;
+    SimulationView* simulation_;
+    QTabWidget* views_;
+    QList<QAction*> simulationActions_;  // enabled in the simulation view only
+    QList<QAction*> layerActions_;       // View > Layers, in MapView::Layer order
+    QByteArray planDockState_;           // the plan docks' layout while the simulation view is shown
     AnchorTableDock* anchorDock_;
     ParameterDock* parameterDock_;
     CheckReportDock* checkDock_;

@@ -1,9 +1,11 @@
 #include "main_window.h"
 #include "map_view.h"
 #include "mission_document.h"
+#include "simulation_view.h"
 
 #include <QAction>
 #include <QApplication>
+#include <QDockWidget>
 #include <QDropEvent>
 #include <QImage>
 #include <QMenuBar>
@@ -11,6 +13,7 @@
 #include <QProcess>
 #include <QSettings>
 #include <QStandardPaths>
+#include <QTest>
 #include <QTemporaryDir>
 #include <QUrl>
 
@@ -116,6 +119,71 @@ TEST(Strippilot, screenshotRendersTheDemoAtTheRequestedSize)
     ASSERT_TRUE(bad.waitForFinished(60000));
     EXPECT_EQ(bad.exitCode(), 2);
     EXPECT_TRUE(QString::fromUtf8(bad.readAllStandardError()).contains(QStringLiteral("orbit")));
+}
+
+TEST(MainWindow, ctrl1AndCtrl2SwitchViewsAndThePlanDocksComeBack)
+{
+    QStandardPaths::setTestModeEnabled(true);
+    MissionDocument doc;
+    ASSERT_TRUE(doc.loadDemo().has_value());
+    MainWindow w(&doc);
+    w.resize(1280, 800);
+    w.show();
+    QAction* plan = nullptr;
+    QAction* sim = nullptr;
+    QAction* play = nullptr;
+    for (QAction* a : w.findChildren<QAction*>()) {
+        if (a->shortcut() == QKeySequence(Qt::CTRL | Qt::Key_1))
+            plan = a;
+        if (a->shortcut() == QKeySequence(Qt::CTRL | Qt::Key_2))
+            sim = a;
+        if (a->shortcut() == QKeySequence(Qt::Key_Space))
+            play = a;
+    }
+    ASSERT_NE(plan, nullptr);
+    ASSERT_NE(sim, nullptr);
+    ASSERT_NE(play, nullptr);
+    EXPECT_EQ(w.currentView(), MainWindow::View::Plan);
+    EXPECT_FALSE(play->isEnabled());  // Space stays free in the plan view
+    const auto docks = w.findChildren<QDockWidget*>();
+    ASSERT_FALSE(docks.isEmpty());
+    for (QDockWidget* d : docks)
+        EXPECT_TRUE(d->isVisible());
+
+    sim->trigger();
+    EXPECT_EQ(w.currentView(), MainWindow::View::Simulation);
+    EXPECT_TRUE(w.simulation()->isVisible());
+    EXPECT_TRUE(play->isEnabled());
+    for (QDockWidget* d : docks)
+        EXPECT_FALSE(d->isVisible()) << d->windowTitle().toStdString();
+    ASSERT_TRUE(QTest::qWaitFor([&] { return w.simulation()->currentRun() != nullptr; }, 120000));
+    play->trigger();
+    EXPECT_TRUE(w.simulation()->isPlaying());
+    play->trigger();
+    EXPECT_FALSE(w.simulation()->isPlaying());
+
+    plan->trigger();
+    EXPECT_EQ(w.currentView(), MainWindow::View::Plan);
+    for (QDockWidget* d : docks)
+        EXPECT_TRUE(d->isVisible()) << d->windowTitle().toStdString();
+    EXPECT_FALSE(play->isEnabled());
+}
+
+TEST(Strippilot, screenshotOfTheSimulationViewHasTheRequestedSize)
+{
+    QTemporaryDir dir;
+    const QString png = dir.filePath(QStringLiteral("simulation.png"));
+    QProcess p;
+    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+    env.insert(QStringLiteral("QT_QPA_PLATFORM"), QStringLiteral("offscreen"));
+    env.insert(QStringLiteral("HOME"), dir.path());
+    p.setProcessEnvironment(env);
+    p.start(QStringLiteral(STRIPPILOT_DESKTOP), {QStringLiteral("--screenshot"), png, QStringLiteral("--view"), QStringLiteral("simulation"),
+                                                 QStringLiteral("--size"), QStringLiteral("1280x800")});
+    ASSERT_TRUE(p.waitForFinished(180000));
+    EXPECT_EQ(p.exitCode(), 0) << p.readAllStandardError().toStdString();
+    const QImage image(png);
+    EXPECT_EQ(image.size(), QSize(1280, 800));
 }
 
 }  // namespace
