@@ -216,6 +216,7 @@ TEST(MissionItems, TooManyItemsNamesTheCountAndAToleranceThatFits)
     auto items = missionToItems(*m, o);
     ASSERT_FALSE(items);
     const QString msg = items.error().message;
+    std::printf("%s\n", qPrintable(msg));  // quoted in docs/robot-link.md
     EXPECT_TRUE(msg.contains(QStringLiteral("limit of 12 items"))) << msg.toStdString();
     EXPECT_TRUE(msg.contains(QStringLiteral("0.020 m"))) << msg.toStdString();
     const auto match = QRegularExpression(QStringLiteral("a tolerance of ([0-9.]+) m would fit \\(([0-9]+) items\\)")).match(msg);
