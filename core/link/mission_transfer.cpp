@@ -1,7 +1,6 @@
 #include "link/mission_transfer.h"
 
 #include <bit>
-#include <cassert>
 #include <cmath>
 
 namespace sp::mavlink {
@@ -60,7 +59,6 @@ bool sameMissionItem(const MissionItemInt& a, const MissionItemInt& b)
 MissionUploader::MissionUploader(std::vector<MissionItemInt> items, TransferConfig config, SendFn send, NowFn now)
     : items_(std::move(items)), config_(config), send_(std::move(send)), now_(std::move(now))
 {
-    assert(!items_.empty());
     for (std::size_t i = 0; i < items_.size(); ++i) {
         items_[i].seq = static_cast<std::uint16_t>(i);
         items_[i].targetSystem = config_.targetSystem;
@@ -165,6 +163,10 @@ void MissionUploader::start()
     if (step_ != Step::Idle)
         return;
     startMs_ = now_();
+    if (items_.empty()) {
+        finish(false, QStringLiteral("There are no mission items to upload."));
+        return;
+    }
     step_ = Step::WaitFirstRequest;
     tries_ = 0;
     arm(config_.ackTimeoutMs);

@@ -69,7 +69,8 @@ struct TransferProgress {
 /// It updates its state before each send, so a link that answers inside SendFn (in memory) works too.
 class MissionUploader {
 public:
-    /// `items` must not be empty and must have seq 0..n-1 (missionToItems' output).
+    /// `items` as missionToItems makes them; their seq and target ids are set here. An empty list
+    /// fails at start() with a reason.
     MissionUploader(std::vector<MissionItemInt> items, TransferConfig config, SendFn send, NowFn now);
 
     /// Sends MISSION_COUNT and starts the clock.

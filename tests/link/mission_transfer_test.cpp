@@ -374,6 +374,18 @@ TEST(MissionTransfer, FaultMatrixInMemory)
 namespace sp::mavlink {
 namespace {
 
+TEST(MissionTransfer, NoItemsFailsAtStart)
+{
+    std::int64_t now = 0;
+    int sent = 0;
+    MissionUploader up({}, {}, [&](const Message&) { ++sent; }, [&] { return now; });
+    up.start();
+    ASSERT_TRUE(up.result());
+    EXPECT_FALSE(up.result()->verified);
+    EXPECT_EQ(up.result()->reason, QStringLiteral("There are no mission items to upload."));
+    EXPECT_EQ(sent, 0);
+}
+
 TEST(MissionTransfer, SixHundredItemsVerifyOnACleanAndALossyLink)
 {
     const auto items = makeItems(600, 31);
