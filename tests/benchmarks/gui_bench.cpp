@@ -59,6 +59,7 @@ void BM_GainChangeToPlots(benchmark::State& state)
     Demo demo;
     QDoubleSpinBox* c1 = demo.view->tuning()->gainSpinBox(QStringLiteral("C1"));
     double value = c1->value();
+    double simulateS = 0.0;  // simulate()'s own wall time, to tell it from the GUI's share
     for (auto _ : state) {
         const int generation = demo.view->currentRun()->generation;
         value = value == 2.0 ? 2.5 : 2.0;
@@ -68,9 +69,11 @@ void BM_GainChangeToPlots(benchmark::State& state)
             break;
         }
         state.PauseTiming();
+        simulateS += demo.view->currentRun()->result->wallTimeS;
         waitFor([&] { return !demo.view->isBusy(); });
         state.ResumeTiming();
     }
+    state.counters["simulate_ms"] = benchmark::Counter(simulateS * 1000.0, benchmark::Counter::kAvgIterations);
 }
 BENCHMARK(BM_GainChangeToPlots)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3.0);
 
@@ -79,10 +82,16 @@ BENCHMARK(BM_GainChangeToPlots)->Unit(benchmark::kMillisecond)->UseRealTime()->M
 void BM_ShowRunOnPlots(benchmark::State& state)
 {
     Demo demo;
-    const auto run = demo.view->currentRun();
+    // Two runs shown in turn, each with the other as its ghost, as after each change.
+    const std::shared_ptr<const SimRun> a = demo.view->currentRun();
+    auto b = std::make_shared<SimRun>(*a);
+    bool flip = false;
     for (auto _ : state) {
+        const std::shared_ptr<const SimRun> now = flip ? a : b;
+        const std::shared_ptr<const SimRun> before = flip ? std::shared_ptr<const SimRun>(b) : a;
         for (SimPlotKind k : kAllSimPlotKinds)
-            demo.view->plot(k)->setRuns(run, run);
+            demo.view->plot(k)->setRuns(now, before);
+        flip = !flip;
     }
 }
 BENCHMARK(BM_ShowRunOnPlots)->Unit(benchmark::kMillisecond)->UseRealTime();

@@ -745,7 +745,18 @@ void MapView::drawForeground(QPainter* painter, const QRectF&)
     const QFontMetrics fm(font);
     const int lineH = fm.height();
 
-    // Scale bar: 1, 2 or 5 times a power of ten, close to 150 px.
+    // Legend: one line per visible layer that has something to show, with the symbol the map uses.
+    std::vector<Layer> shown;
+    for (int i = 0; i < kLayerCount; ++i)
+        if (visible_[static_cast<std::size_t>(i)] && itemCount(static_cast<Layer>(i)) > 0)
+            shown.push_back(static_cast<Layer>(i));
+    int legendTextW = 0;
+    for (Layer l : shown)
+        legendTextW = std::max(legendTextW, fm.horizontalAdvance(layerName(l)));
+    const double legendLeft = shown.empty() ? vp.width() : vp.width() - legendTextW - 70;
+
+    // Scale bar: 1, 2 or 5 times a power of ten, close to 150 px. Bottom left, or top left when
+    // the legend would cover it (a narrow map, as in the simulation view).
     const double ppm = pixelsPerMetre();
     if (ppm > 0) {
         const double target = 150.0 / ppm;
@@ -755,7 +766,8 @@ void MapView::drawForeground(QPainter* painter, const QRectF&)
             if (k * p10 <= target)
                 len = k * p10;
         const double px = len * ppm;
-        const QPointF o(20, vp.height() - 24);
+        const bool onTop = legendLeft < 20 + px + 30 + fm.horizontalAdvance(QStringLiteral("0000 m"));
+        const QPointF o(20, onTop ? lineH + 34 : vp.height() - 24);
         painter->setPen(Qt::NoPen);
         painter->setBrush(QColor(255, 255, 255, 210));
         painter->drawRoundedRect(QRectF(o.x() - 10, o.y() - lineH - 14, px + 20 + fm.horizontalAdvance(QStringLiteral("0000 m")), lineH + 26), 4, 4);
@@ -785,15 +797,8 @@ void MapView::drawForeground(QPainter* painter, const QRectF&)
         painter->setFont(font);
     }
 
-    // Legend: one line per visible layer that has something to show, with the symbol the map uses.
-    std::vector<Layer> shown;
-    for (int i = 0; i < kLayerCount; ++i)
-        if (visible_[static_cast<std::size_t>(i)] && itemCount(static_cast<Layer>(i)) > 0)
-            shown.push_back(static_cast<Layer>(i));
     if (!shown.empty()) {
-        int w = 0;
-        for (Layer l : shown)
-            w = std::max(w, fm.horizontalAdvance(layerName(l)));
+        const int w = legendTextW;
         const int rowH = std::max(lineH, 18) + 4;
         const QRectF box(vp.width() - w - 70, vp.height() - rowH * static_cast<int>(shown.size()) - 24, w + 56,
                          rowH * static_cast<int>(shown.size()) + 12);

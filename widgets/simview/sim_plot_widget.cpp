@@ -381,6 +381,12 @@ void SimPlotWidget::setTimeAxisLabelVisible(bool visible)
 void SimPlotWidget::setRuns(std::shared_ptr<const SimRun> current, std::shared_ptr<const SimRun> ghost)
 {
     auto& d = *d_;
+    // After a change the ghost is the run shown until now: its columns are taken over, not copied again.
+    const bool ghostWasCurrent = ghost && ghost == d.current && ghost != current;
+    if (ghostWasCurrent) {
+        std::swap(d.t, d.ghostT);
+        std::swap(d.values, d.ghostValues);
+    }
     d.current = std::move(current);
     d.ghost = std::move(ghost);
     auto fill = [&d](const std::shared_ptr<const SimRun>& run, QVector<double>& t, std::vector<QVector<double>>& values) {
@@ -400,7 +406,8 @@ void SimPlotWidget::setRuns(std::shared_ptr<const SimRun> current, std::shared_p
         }
     };
     fill(d.current, d.t, d.values);
-    fill(d.ghost, d.ghostT, d.ghostValues);
+    if (!ghostWasCurrent)
+        fill(d.ghost, d.ghostT, d.ghostValues);
 
     // Reference lines and the headland shading, from the current run.
     for (QCPAbstractItem* item : d.runItems)

@@ -176,6 +176,9 @@ SimulationView::SimulationView(MissionDocument* doc, QWidget* parent)
     bar->addWidget(progress_);
 
     auto* layout = new QVBoxLayout(this);
+    // An explicit minimum, below what the panels add up to: as a tab next to the plan view, the
+    // view's minimum would otherwise squeeze the plan docks even while it is hidden.
+    setMinimumSize(480, 320);
     layout->setContentsMargins(0, 0, 0, 0);
     layout->setSpacing(2);
     layout->addWidget(banner_);
