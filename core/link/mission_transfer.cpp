@@ -293,7 +293,12 @@ void MissionUploader::onItem(const MissionItemInt& item)
     if (step_ != Step::WaitItem || item.seq != highest_)
         return;
     const int n = static_cast<int>(items_.size());
-    const MissionItemInt& sent = items_[static_cast<std::size_t>(highest_)];
+    MissionItemInt sent = items_[static_cast<std::size_t>(highest_)];
+    if (highest_ == 0 && !config_.compareHomePosition) {
+        sent.x = item.x;
+        sent.y = item.y;
+        sent.z = item.z;
+    }
     if (!sameMissionItem(sent, item)) {
         MissionAck a;
         a.targetSystem = config_.targetSystem;

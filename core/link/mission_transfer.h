@@ -24,6 +24,10 @@ struct TransferConfig {
     int maxRetries = 5;                ///< resends of one message before the transfer fails
     std::uint8_t targetSystem = 1;     ///< the robot
     std::uint8_t targetComponent = 1;  ///< its autopilot (MAV_COMP_ID_AUTOPILOT1)
+    /// Compare item 0's position on read-back. ArduPilot answers item 0 with its own home, not the
+    /// uploaded one, so against ArduPilot set this false: item 0's x, y and z are then not compared
+    /// (its other fields still are).
+    bool compareHomePosition = true;
 };
 
 /// How a transfer ended. `reason` is one sentence either way.

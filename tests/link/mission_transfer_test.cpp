@@ -374,6 +374,38 @@ TEST(MissionTransfer, FaultMatrixInMemory)
 namespace sp::mavlink {
 namespace {
 
+TEST(MissionTransfer, HomeReplacedByTheRobotIsAcceptedOnlyWhenAskedFor)
+{
+    // ArduPilot answers item 0 with its own home position.
+    Scenario s;
+    s.tamperDown = [](Message& m) {
+        if (auto* it = std::get_if<MissionItemInt>(&m); it && it->seq == 0)
+            it->x += 250;
+    };
+    const auto items = makeItems(6, 40);
+    const UploadRun strict = runUpload(items, s, 40);
+    EXPECT_FALSE(strict.result.verified);
+    EXPECT_TRUE(strict.result.reason.contains(QStringLiteral("Item 0 of 6"))) << strict.result.reason.toStdString();
+
+    Link link({}, {}, 41);
+    MissionServer server({}, [&](const Message& m) {
+        Message copy = m;
+        s.tamperDown(copy);
+        link.sendFromRobot(copy);
+    });
+    TransferConfig cfg;
+    cfg.compareHomePosition = false;
+    MissionUploader up(items, cfg, [&](const Message& m) { link.sendFromGround(m); }, [&] { return link.now; });
+    link.onRobot = [&](const Message& m, std::uint8_t a, std::uint8_t b) { server.handle(m, a, b); };
+    link.onGround = [&](const Message& m, std::uint8_t a, std::uint8_t b) { up.handle(m, a, b); };
+    up.start();
+    while (!up.finished()) {
+        link.advance(5);
+        up.poll();
+    }
+    EXPECT_TRUE(up.result()->verified) << up.result()->reason.toStdString();
+}
+
 TEST(MissionTransfer, NoItemsFailsAtStart)
 {
     std::int64_t now = 0;
