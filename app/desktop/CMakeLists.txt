@@ -6,7 +6,7 @@ add_library(sp_desktop_window STATIC
 )
 target_include_directories(sp_desktop_window PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sp_desktop_window
-    PUBLIC sp_map sp_docks sp_document sp_simview Qt6::Widgets
+    PUBLIC sp_map sp_docks sp_document sp_simview sp_desktop_files Qt6::Widgets
     PRIVATE StripPilot::warnings)
 
 qt_add_executable(strippilot

@@ -3,45 +3,22 @@
 //   strippilot --screenshot FILE [--view plan|simulation] [--lang zh_TW]
 //                                           render the main window on the demo to a PNG and exit
 
+#include "commands.h"
+#include "language.h"
 #include "main_window.h"
 #include "map_view.h"
 #include "mission_document.h"
+#include "recovery_prompt.h"
 #include "simulation_view.h"
 
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QDir>
 #include <QElapsedTimer>
-#include <QLibraryInfo>
 #include <QLocale>
 #include <QStatusBar>
 #include <QTextStream>
 #include <QTimer>
-#include <QTranslator>
-
-namespace {
-
-// Looks for strippilot_<lang>.qm next to the executable, in its translations/ folder and in the
-// resources; missing translations are not an error (the English source strings remain).
-bool installTranslation(QApplication& app, const QString& lang)
-{
-    auto* translator = new QTranslator(&app);
-    const QString exeDir = QCoreApplication::applicationDirPath();
-    for (const QString& dir : {QStringLiteral(":/i18n"), exeDir, exeDir + QStringLiteral("/translations"),
-                               exeDir + QStringLiteral("/../share/strippilot/translations")}) {
-        if (translator->load(QStringLiteral("strippilot_") + lang, dir)) {
-            app.installTranslator(translator);
-            auto* qt = new QTranslator(&app);
-            if (qt->load(QStringLiteral("qtbase_") + lang, QLibraryInfo::path(QLibraryInfo::TranslationsPath)))
-                app.installTranslator(qt);
-            return true;
-        }
-    }
-    delete translator;
-    return false;
-}
-
-}  // namespace
 
 int main(int argc, char** argv)
 {
@@ -64,13 +41,16 @@ int main(int argc, char** argv)
                                   QStringLiteral("lang"));
     const QCommandLineOption size(QStringLiteral("size"), QCoreApplication::translate("main", "Screenshot size in pixels, WIDTHxHEIGHT."),
                                   QStringLiteral("size"), QStringLiteral("1600x1000"));
-    parser.addOptions({screenshot, view, lang, size});
+    const QCommandLineOption style(QStringLiteral("path-style"),
+                                   QCoreApplication::translate("main", "Path style of the demo: paper-spline or straight-rows."),
+                                   QStringLiteral("style"));
+    parser.addOptions({screenshot, view, lang, size, style});
     parser.addPositionalArgument(QStringLiteral("file"), QCoreApplication::translate("main", "Mission or anchor file to open."));
     parser.process(app);
 
     QTextStream err(stderr);
-    const QString language = parser.isSet(lang) ? parser.value(lang) : QLocale::system().name();
-    if (!installTranslation(app, language) && parser.isSet(lang))
+    const QString language = sp::startupLanguage(parser.value(lang));
+    if (!sp::installTranslation(app, language) && parser.isSet(lang))
         err << QCoreApplication::translate("main", "No %1 translation is installed; the interface stays in English.\n").arg(language);
 
     const QString viewName = parser.value(view);
@@ -89,6 +69,16 @@ int main(int argc, char** argv)
         }
     }
 
+    if (parser.isSet(style)) {
+        const auto chosen = sp::pathStyleFromString(parser.value(style));
+        if (!chosen) {
+            err << QCoreApplication::translate("main", "Unknown path style \"%1\"; use %2.\n")
+                       .arg(parser.value(style), sp::pathStyleNames());
+            return 2;
+        }
+        (void)sp::commands::setPathStyle(doc, *chosen);
+    }
+
     sp::MainWindow window(&doc);
     if (!shot) {
         window.restoreLayout();
@@ -97,6 +87,12 @@ int main(int argc, char** argv)
             // Nothing to show: fall back to the demo so the window is not empty.
             (void)doc.loadDemo();
         }
+        window.enableAutosave();
+        // Once the window is up: changes a crashed session had autosaved, if any.
+        QTimer::singleShot(0, &window, [&window, &doc] {
+            if (sp::offerRecovery(doc, &window))
+                window.map()->fitToField();
+        });
         return app.exec();
     }
 

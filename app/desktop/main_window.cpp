@@ -1,8 +1,11 @@
 #include "main_window.h"
 
 #include "anchor_table_dock.h"
+#include "autosave.h"
 #include "check_report_dock.h"
 #include "commands.h"
+#include "export_dialog.h"
+#include "language.h"
 #include "map_view.h"
 #include "mission_document.h"
 #include "parameter_dock.h"
@@ -17,6 +20,7 @@
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QLabel>
+#include <QLocale>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QMimeData>
@@ -24,6 +28,7 @@
 #include <QStatusBar>
 #include <QTabWidget>
 #include <QStyle>
+#include <QTime>
 #include <QToolBar>
 #include <QScreen>
 #include <QSignalBlocker>
@@ -123,6 +128,10 @@ void MainWindow::createActions()
     saveAct->setShortcut(QKeySequence::Save);
     QAction* saveAsAct = file->addAction(themeIcon("document-save-as", QStyle::SP_DialogSaveButton), tr("Save &As..."), this, &MainWindow::saveAs);
     saveAsAct->setShortcut(QKeySequence::SaveAs);
+    QAction* exportAct = file->addAction(themeIcon("document-send", QStyle::SP_DriveNetIcon), tr("&Export Robot Mission..."),
+                                         this, &MainWindow::exportMission);
+    exportAct->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_E));
+    exportAct->setStatusTip(tr("Write the mission JSON and the trajectory CSV for the robot, after the path checks"));
     file->addSeparator();
     QAction* importAct = file->addAction(themeIcon("document-import", QStyle::SP_FileDialogNewFolder), tr("&Import anchors..."), this,
                                          &MainWindow::importAnchors);
@@ -138,6 +147,8 @@ void MainWindow::createActions()
         map_->fitToField();
     });
     demoAct->setStatusTip(tr("The four surveyed anchors of the paper's experiment field"));
+    file->addSeparator();
+    file->addMenu(createLanguageMenu(this));
     file->addSeparator();
     QAction* quitAct = file->addAction(themeIcon("application-exit", QStyle::SP_DialogCloseButton), tr("&Quit"), this, &QWidget::close);
     quitAct->setShortcut(QKeySequence::Quit);
@@ -438,12 +449,34 @@ void MainWindow::updateRecentMenu()
     recentMenu_->setEnabled(!recent.isEmpty());
 }
 
+void MainWindow::enableAutosave(const QString& dir)
+{
+    if (autosave_)
+        return;
+    autosave_ = new Autosave(doc_, dir, this);
+    connect(autosave_, &Autosave::autosaved, this, [this] {
+        statusBar()->showMessage(tr("Autosaved unsaved changes for recovery at %1.")
+                                     .arg(QLocale().toString(QTime::currentTime(), QLocale::ShortFormat)),
+                                 4000);
+    });
+    connect(autosave_, &Autosave::failed, this, [this](const QString& text) { statusBar()->showMessage(text, 10000); });
+}
+
+void MainWindow::exportMission()
+{
+    ExportDialog dialog(doc_, this);
+    if (dialog.exec() == QDialog::Accepted)
+        statusBar()->showMessage(tr("Exported the robot mission."), 6000);
+}
+
 void MainWindow::closeEvent(QCloseEvent* event)
 {
     if (!maybeSave()) {
         event->ignore();
         return;
     }
+    if (autosave_)
+        autosave_->discard();  // closed on purpose: nothing to recover
     QSettings s;
     s.setValue(QStringLiteral("window/geometry"), saveGeometry());
     // The plan docks are hidden in the simulation view: keep their plan layout.

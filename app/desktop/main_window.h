@@ -11,6 +11,7 @@ class QTabWidget;
 namespace sp {
 
 class AnchorTableDock;
+class Autosave;
 class CheckReportDock;
 class MapView;
 class MissionDocument;
@@ -39,6 +40,13 @@ public:
     [[nodiscard]] SimulationView* simulation() const { return simulation_; }
     [[nodiscard]] View currentView() const;
     void showView(View view);
+    /// Starts the autosave to `dir` (Autosave::defaultDirectory() if empty); the app does this at
+    /// start-up, tests that want it pass a temporary folder.
+    void enableAutosave(const QString& dir = {});
+    [[nodiscard]] Autosave* autosave() const { return autosave_; }
+    /// File > Export robot mission: the export dialog (modal), which refuses failed checks unless
+    /// the user overrides.
+    void exportMission();
 
 protected:
     void closeEvent(QCloseEvent* event) override;
@@ -71,6 +79,7 @@ private:
     ParameterDock* parameterDock_;
     CheckReportDock* checkDock_;
     QMenu* recentMenu_ = nullptr;
+    Autosave* autosave_ = nullptr;
     QLabel* cursorLabel_;
     QLabel* crsLabel_;
     QLabel* planLabel_;

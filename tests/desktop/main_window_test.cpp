@@ -1,3 +1,5 @@
+#include "autosave.h"
+#include "export_dialog.h"
 #include "main_window.h"
 #include "map_view.h"
 #include "mission_document.h"
@@ -5,10 +7,15 @@
 
 #include <QAction>
 #include <QApplication>
+#include <QDialogButtonBox>
 #include <QDockWidget>
+#include <QFile>
+#include <QPushButton>
+#include <QTimer>
 #include <QDropEvent>
 #include <QImage>
 #include <QMenuBar>
+#include <QMessageBox>
 #include <QMimeData>
 #include <QProcess>
 #include <QSettings>
@@ -184,6 +191,62 @@ TEST(Strippilot, screenshotOfTheSimulationViewHasTheRequestedSize)
     EXPECT_EQ(p.exitCode(), 0) << p.readAllStandardError().toStdString();
     const QImage image(png);
     EXPECT_EQ(image.size(), QSize(1280, 800));
+}
+
+// File > Export (Ctrl+E) opens the export dialog; on the paper's demo its checks fail, so its
+// Export button is disabled until the override is ticked.
+TEST(MainWindow, exportActionOpensTheDialogWithExportDisabledOnFailedChecks)
+{
+    QStandardPaths::setTestModeEnabled(true);
+    MissionDocument doc;
+    ASSERT_TRUE(doc.loadDemo().has_value());
+    MainWindow w(&doc);
+    QAction* exportAct = findAction(&w, QStringLiteral("Export Robot Mission..."));
+    ASSERT_NE(exportAct, nullptr);
+    EXPECT_EQ(exportAct->shortcut(), QKeySequence(Qt::CTRL | Qt::Key_E));
+
+    bool seen = false, exportEnabled = true;
+    QTimer::singleShot(0, [&] {
+        auto* dialog = qobject_cast<ExportDialog*>(QApplication::activeModalWidget());
+        if (!dialog)
+            return;
+        seen = true;
+        exportEnabled = dialog->exportEnabled();
+        for (QPushButton* b : dialog->findChildren<QPushButton*>())
+            if (b->text() == QStringLiteral("Export"))
+                exportEnabled = exportEnabled || b->isEnabled();
+        dialog->reject();
+    });
+    exportAct->trigger();
+    EXPECT_TRUE(seen);
+    EXPECT_FALSE(exportEnabled);
+}
+
+// Autosave writes unsaved edits for recovery, and closing the window on purpose removes them.
+TEST(MainWindow, autosaveWritesEditsAndAPurposefulCloseRemovesThem)
+{
+    QStandardPaths::setTestModeEnabled(true);
+    QTemporaryDir dir;
+    MissionDocument doc;
+    ASSERT_TRUE(doc.loadDemo().has_value());
+    MainWindow w(&doc);
+    w.enableAutosave(dir.path());
+    ASSERT_NE(w.autosave(), nullptr);
+    w.map()->dragAnchorTo(0, QPointF(0.5, 0.0));
+    ASSERT_TRUE(w.autosave()->saveNow());
+    EXPECT_TRUE(QFile::exists(w.autosave()->recoveryFilePath()));
+    // Close, and answer "Discard" to the unsaved-changes question: a purposeful close.
+    bool asked = false;
+    QTimer::singleShot(0, [&] {
+        auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget());
+        if (!box)
+            return;
+        asked = true;
+        box->button(QMessageBox::Discard)->click();
+    });
+    EXPECT_TRUE(w.close());
+    EXPECT_TRUE(asked);
+    EXPECT_FALSE(QFile::exists(w.autosave()->recoveryFilePath()));
 }
 
 }  // namespace

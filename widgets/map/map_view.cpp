@@ -311,11 +311,16 @@ void MapView::rebuild()
             addToLayer(Layer::Wheels, item);
         }
 
+        // The paper's style has a handful of generated points (p2, p4-p6, p8), each worth a label.
+        // The straight-rows style puts a spline knot every 0.1 m along its turns: those are drawn
+        // as small unlabelled markers (their tooltips stay), or the labels would bury the turn.
+        const bool denseKnots = mission->settings.pathStyle == PathStyle::StraightRows;
         for (const PathPoint& pt : mission->path.points) {
             if (pt.origin == PointOrigin::Anchor)
                 continue;
             const bool uturn = pt.origin == PointOrigin::UTurn;
-            auto* m = new MarkerItem(uturn ? MarkerItem::Shape::Diamond : MarkerItem::Shape::Square, mapcolors::generated(), 5.0);
+            auto* m = new MarkerItem(uturn ? MarkerItem::Shape::Diamond : MarkerItem::Shape::Square, mapcolors::generated(),
+                                     denseKnots ? 2.5 : 5.0);
             m->setPos(qp(pt.position));
             m->setData(map::kKindKey, map::kGeneratedKind);
             m->setToolTip(tr("%1: generated %2 point of row %3\nlocal x %4 m, y %5 m")
@@ -323,9 +328,11 @@ void MapView::rebuild()
                               .arg(pt.row + 1)
                               .arg(pt.position.x(), 0, 'f', 3)
                               .arg(pt.position.y(), 0, 'f', 3));
-            auto* label = new QGraphicsSimpleTextItem(pt.label, m);
-            label->setBrush(mapcolors::generated().darker(170));
-            label->setPos(11, -2);  // clear of a finding marker drawn on the same knot
+            if (!denseKnots) {
+                auto* label = new QGraphicsSimpleTextItem(pt.label, m);
+                label->setBrush(mapcolors::generated().darker(170));
+                label->setPos(11, -2);  // clear of a finding marker drawn on the same knot
+            }
             addToLayer(Layer::Generated, m);
         }
 
