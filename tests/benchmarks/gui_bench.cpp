@@ -30,7 +30,9 @@ bool waitFor(Done done)
     while (!done()) {
         if (timer.elapsed() > kWaitMs)
             return false;
-        QCoreApplication::processEvents(QEventLoop::AllEvents, 1);
+        // Sleep until the next event (the worker's queued result, a timer): a busy loop here
+        // would take a core from the simulation it is waiting for.
+        QCoreApplication::processEvents(QEventLoop::AllEvents | QEventLoop::WaitForMoreEvents, 5);
     }
     return true;
 }
