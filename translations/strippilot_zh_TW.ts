@@ -33,7 +33,7 @@
 <context>
     <name>main</name>
     <message>
-        <location filename="../app/desktop/main.cpp" line="+55"/>
+        <location filename="../app/desktop/main.cpp" line="+32"/>
         <source>Mission planner for a four-wheel-steered strip-farming robot.</source>
         <translation>四輪轉向畦作農業機器人的任務規劃程式。</translation>
     </message>
@@ -56,6 +56,11 @@
         <location line="+2"/>
         <source>Screenshot size in pixels, WIDTHxHEIGHT.</source>
         <translation>截圖尺寸（像素），格式為 寬x高。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Path style of the demo: paper-spline or straight-rows.</source>
+        <translation>示範田區的路徑樣式：paper-spline 或 straight-rows。</translation>
     </message>
     <message>
         <location line="+3"/>
@@ -84,7 +89,14 @@
 </translation>
     </message>
     <message>
-        <location line="+20"/>
+        <location line="+8"/>
+        <source>Unknown path style &quot;%1&quot;; use %2.
+</source>
+        <translation>未知的路徑樣式「%1」；請使用 %2。
+</translation>
+    </message>
+    <message>
+        <location line="+28"/>
         <source>The screenshot size &quot;%1&quot; is not WIDTHxHEIGHT of at least 200x200 pixels.
 </source>
         <translation>截圖尺寸「%1」不是至少 200x200 像素的 寬x高 格式。
@@ -113,56 +125,6 @@
 </source>
         <translation>無法將截圖寫入 %1。
 </translation>
-    </message>
-</context>
-<context>
-    <name>sp::Recovery</name>
-    <message>
-        <location filename="../app/desktop/files/recovery_prompt.cpp" line="+22"/>
-        <source>Recover unsaved changes?</source>
-        <translation>要回復未儲存的變更嗎？</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>StripPilot did not close properly. It had autosaved unsaved changes at %1.</source>
-        <translation>StripPilot 上次沒有正常關閉。它在 %1 自動儲存了尚未儲存的變更。</translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source>The mission had not been saved to a file yet.</source>
-        <translation>這個任務當時還沒有存成檔案。</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>The mission belongs to %1.</source>
-        <translation>這個任務屬於 %1。</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Recover</source>
-        <translation>回復</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Discard</source>
-        <translation>捨棄</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Later</source>
-        <translation>稍後</translation>
-    </message>
-    <message>
-        <location line="+11"/>
-        <source>Recovery failed</source>
-        <translation>回復失敗</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>The recovery file could not be opened and was kept:
-%1</source>
-        <translation>無法開啟回復檔，已保留該檔案：
-%1</translation>
     </message>
 </context>
 <context>
@@ -521,7 +483,7 @@
 <context>
     <name>sp::MainWindow</name>
     <message>
-        <location filename="../app/desktop/main_window.cpp" line="+66"/>
+        <location filename="../app/desktop/main_window.cpp" line="+72"/>
         <source>Plan</source>
         <translation>規劃</translation>
     </message>
@@ -586,7 +548,17 @@
         <translation>另存新檔(&amp;A)...</translation>
     </message>
     <message>
+        <location line="+2"/>
+        <source>&amp;Export Robot Mission...</source>
+        <translation>匯出機器人任務(&amp;E)...</translation>
+    </message>
+    <message>
         <location line="+3"/>
+        <source>Write the mission JSON and the trajectory CSV for the robot, after the path checks</source>
+        <translation>檢查路徑後，為機器人寫出任務 JSON 與軌跡 CSV</translation>
+    </message>
+    <message>
+        <location line="+2"/>
         <source>&amp;Import anchors...</source>
         <translation>匯入測量點(&amp;I)...</translation>
     </message>
@@ -616,7 +588,7 @@
         <translation>論文實驗田區的四個測量點</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+4"/>
         <source>&amp;Quit</source>
         <translation>結束(&amp;Q)</translation>
     </message>
@@ -751,7 +723,7 @@
         <translation>讓機器人保持在模擬地圖的中央</translation>
     </message>
     <message>
-        <location line="+52"/>
+        <location line="+57"/>
         <source>Untitled mission</source>
         <translation>未命名任務</translation>
     </message>
@@ -841,6 +813,16 @@
         <location line="+1"/>
         <source>The mission has unsaved changes. Save them first?</source>
         <translation>任務有尚未儲存的變更。要先儲存嗎？</translation>
+    </message>
+    <message>
+        <location line="+38"/>
+        <source>Autosaved unsaved changes for recovery at %1.</source>
+        <translation>已於 %1 自動儲存未儲存的變更，以備回復。</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>Exported the robot mission.</source>
+        <translation>已匯出機器人任務。</translation>
     </message>
 </context>
 <context>
@@ -937,35 +919,35 @@
     </message>
     <message>
         <location line="+3"/>
-        <location line="+146"/>
+        <location line="+153"/>
         <source>front-left</source>
         <translation>左前</translation>
     </message>
     <message>
-        <location line="-146"/>
-        <location line="+146"/>
+        <location line="-153"/>
+        <location line="+153"/>
         <source>front-right</source>
         <translation>右前</translation>
     </message>
     <message>
-        <location line="-146"/>
-        <location line="+146"/>
+        <location line="-153"/>
+        <location line="+153"/>
         <source>rear-left</source>
         <translation>左後</translation>
     </message>
     <message>
-        <location line="-146"/>
-        <location line="+146"/>
+        <location line="-153"/>
+        <location line="+153"/>
         <source>rear-right</source>
         <translation>右後</translation>
     </message>
     <message>
-        <location line="-140"/>
+        <location line="-147"/>
         <source>Trace of the %1 wheel: %2 m along the body and %3 m sideways from the path</source>
         <translation>%1車輪的軌跡：沿車身方向 %2 m、距路徑側向 %3 m</translation>
     </message>
     <message>
-        <location line="+14"/>
+        <location line="+19"/>
         <source>%1: generated %2 point of row %3
 local x %4 m, y %5 m</source>
         <translation>%1：第 %3 行產生的%2點
@@ -982,7 +964,7 @@ local x %4 m, y %5 m</source>
         <translation>行中</translation>
     </message>
     <message>
-        <location line="+16"/>
+        <location line="+18"/>
         <source>%1: %2
 at t = %3 s, local x %4 m, y %5 m (E %6 m, N %7 m)</source>
         <translation>%1：%2
@@ -1033,12 +1015,12 @@ drag to move, Delete to remove</source>
         <translation>已在本地 x %2 m、y %3 m 新增測量點 %1。</translation>
     </message>
     <message>
-        <location line="+183"/>
+        <location line="+195"/>
         <source>N</source>
         <translation>北</translation>
     </message>
     <message>
-        <location line="+122"/>
+        <location line="+115"/>
         <source>Not planned: %1</source>
         <translation>未規劃：%1</translation>
     </message>
@@ -1471,6 +1453,56 @@ drag to move, Delete to remove</source>
     </message>
 </context>
 <context>
+    <name>sp::Recovery</name>
+    <message>
+        <location filename="../app/desktop/files/recovery_prompt.cpp" line="+16"/>
+        <source>Recover unsaved changes?</source>
+        <translation>要回復未儲存的變更嗎？</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>StripPilot did not close properly. It had autosaved unsaved changes at %1.</source>
+        <translation>StripPilot 上次沒有正常關閉。它在 %1 自動儲存了尚未儲存的變更。</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>The mission had not been saved to a file yet.</source>
+        <translation>這個任務當時還沒有存成檔案。</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The mission belongs to %1.</source>
+        <translation>這個任務屬於 %1。</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Recover</source>
+        <translation>回復</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Discard</source>
+        <translation>捨棄</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Later</source>
+        <translation>稍後</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>Recovery failed</source>
+        <translation>回復失敗</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The recovery file could not be opened and was kept:
+%1</source>
+        <translation>無法開啟回復檔，已保留該檔案：
+%1</translation>
+    </message>
+</context>
+<context>
     <name>sp::SimPlotWidget</name>
     <message>
         <location filename="../widgets/simview/sim_plot_widget.cpp" line="+199"/>
@@ -1523,7 +1555,7 @@ drag to move, Delete to remove</source>
         <translation>滑動變數 S（式 25）</translation>
     </message>
     <message>
-        <location line="+147"/>
+        <location line="+150"/>
         <source>t (s)</source>
         <translation>t (s)</translation>
     </message>
@@ -1533,7 +1565,7 @@ drag to move, Delete to remove</source>
         <translation>匯出</translation>
     </message>
     <message>
-        <location line="-144"/>
+        <location line="-147"/>
         <source>Heading (deg)</source>
         <translation>航向 (deg)</translation>
     </message>
@@ -1588,7 +1620,7 @@ drag to move, Delete to remove</source>
         <translation>S_ψ (rad/s)</translation>
     </message>
     <message>
-        <location line="+109"/>
+        <location line="+112"/>
         <source>Save this plot as PNG or PDF, or its data as CSV (also on the right-click menu)</source>
         <translation>將此圖存成 PNG 或 PDF，或將資料存成 CSV（右鍵選單也有）</translation>
     </message>
@@ -1618,7 +1650,7 @@ drag to move, Delete to remove</source>
         <translation>時間 t，單位 s。滾輪：縮放；拖曳：平移；點選：跳到該時間；按兩下：顯示整段模擬</translation>
     </message>
     <message>
-        <location line="+62"/>
+        <location line="+69"/>
         <source>&lt;span style=&apos;color:%1&apos;&gt;- -&lt;/span&gt; bed edge ±%2</source>
         <translation>&lt;span style=&apos;color:%1&apos;&gt;- -&lt;/span&gt; 畦邊 ±%2</translation>
     </message>
@@ -1648,9 +1680,9 @@ drag to move, Delete to remove</source>
         <translation>&lt;span style=&apos;color:#a8c8e0&apos;&gt;━━&lt;/span&gt; 淡色：上一次模擬</translation>
     </message>
     <message>
-        <location line="+2"/>
-        <source>&lt;span style=&apos;background:#e4e4e4&apos;&gt;&amp;nbsp;&amp;nbsp;&amp;nbsp;&lt;/span&gt; U-turn</source>
-        <translation>&lt;span style=&apos;background:#e4e4e4&apos;&gt;&amp;nbsp;&amp;nbsp;&amp;nbsp;&lt;/span&gt; 迴轉</translation>
+        <location line="+3"/>
+        <source>&lt;span style=&apos;background:#e4e4e4&apos;&gt;&amp;nbsp;&amp;nbsp;&amp;nbsp;&lt;/span&gt; U-turn (headland)</source>
+        <translation>&lt;span style=&apos;background:#e4e4e4&apos;&gt;&amp;nbsp;&amp;nbsp;&amp;nbsp;&lt;/span&gt; 迴轉（田頭）</translation>
     </message>
     <message>
         <location line="+90"/>
@@ -1750,7 +1782,7 @@ drag to move, Delete to remove</source>
         <translation>用來比較的控制器，使用預設增益，路徑與擾動相同</translation>
     </message>
     <message>
-        <location line="+54"/>
+        <location line="+58"/>
         <source>Run</source>
         <translation>執行</translation>
     </message>
@@ -1820,7 +1852,7 @@ drag to move, Delete to remove</source>
         <translation>速度</translation>
     </message>
     <message>
-        <location line="+50"/>
+        <location line="+55"/>
         <source>The simulation failed: %1</source>
         <translation>模擬失敗：%1</translation>
     </message>
