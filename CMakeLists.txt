@@ -14,7 +14,7 @@ option(STRIPPILOT_WERROR "Treat compiler warnings as errors (CI)" OFF)
 option(STRIPPILOT_BUILD_TESTS "Build the test suite" ON)
 option(STRIPPILOT_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 
-find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets PrintSupport Test)
+find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets PrintSupport Test SerialPort)
 qt_standard_project_setup()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)

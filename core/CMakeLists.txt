@@ -117,6 +117,16 @@ target_link_libraries(sp_link
     PUBLIC sp_mission Qt6::Core Eigen3::Eigen
     PRIVATE StripPilot::warnings)
 
+# --- serial: the MAVLink link over a QSerialPort, upload sessions (docs/robot-link.md) --------------
+add_library(sp_serial STATIC
+    serial/mavlink_link.h serial/mavlink_link.cpp
+    serial/upload_session.h serial/upload_session.cpp
+)
+target_include_directories(sp_serial PUBLIC ${STRIPPILOT_CORE_INCLUDE})
+target_link_libraries(sp_serial
+    PUBLIC sp_link Qt6::Core Qt6::SerialPort
+    PRIVATE StripPilot::warnings)
+
 add_library(strippilot_core INTERFACE)
 target_link_libraries(strippilot_core INTERFACE sp_geo sp_field sp_plan sp_mission sp_vehicle sp_control sp_sim sp_link)
 add_library(StripPilot::core ALIAS strippilot_core)
