@@ -7,6 +7,11 @@
 
 #include <cstdio>
 
+namespace sp::cli {
+int runRobotSim(const QStringList& args);  // cmd_robot_sim.cpp
+int runUpload(const QStringList& args);    // cmd_upload.cpp
+}  // namespace sp::cli
+
 namespace {
 
 struct Command {
@@ -22,6 +27,8 @@ constexpr Command kCommands[] = {
     {"plan", sp::cli::runPlan, "plan a mission from anchors, check it and write the mission file"},
     {"simulate", sp::cli::runSimulate, "simulate a controller on a mission: metrics, time series, plots"},
     {"compare", sp::cli::runCompare, "all four controllers on a mission at two timings, as a markdown table"},
+    {"upload", sp::cli::runUpload, "send a mission to a robot over a serial port (MAVLink), read back, verify"},
+    {"robot-sim", sp::cli::runRobotSim, "a MAVLink rover emulator on a serial port, with seeded faults"},
 };
 
 void printUsage(QTextStream& s)
