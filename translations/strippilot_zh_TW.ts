@@ -1737,7 +1737,7 @@ drag to move, Delete to remove</source>
 <context>
     <name>sp::SimulationView</name>
     <message>
-        <location filename="../widgets/simview/sim_settings.cpp" line="+30"/>
+        <location filename="../widgets/simview/sim_settings.cpp" line="+35"/>
         <source>BSMC</source>
         <translation>BSMC</translation>
     </message>
@@ -1983,6 +1983,82 @@ drag to move, Delete to remove</source>
     </message>
     <message>
         <location line="+4"/>
+        <source>Vehicle model (Table I)</source>
+        <translation>車輛模型（表 I）</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The nominal model the controller is built with; the plant differs from it by the mismatch. Track, wheelbase, body length and steering limit come from the plan&apos;s parameters.</source>
+        <translation>控制器所用的標稱模型；實際車輛與它相差「模型誤差」的比例。輪距、軸距、車身長度與轉向角上限取自規劃參數。</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source> kg</source>
+        <translation> kg</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Mass m of the robot, kilograms</source>
+        <translation>機器人的質量 m，公斤</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Mass m</source>
+        <translation>質量 m</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source> kg·m²</source>
+        <translation> kg·m²</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Yaw moment of inertia I_z about the centre of gravity, kilogram square metres</source>
+        <translation>繞重心的偏航轉動慣量 I_z，公斤·平方公尺</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Yaw inertia I_z</source>
+        <translation>偏航慣量 I_z</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <location line="+3"/>
+        <source> N/rad</source>
+        <translation> N/rad</translation>
+    </message>
+    <message>
+        <location line="-3"/>
+        <source>Cornering stiffness C_α of the front axle, newtons per radian</source>
+        <translation>前軸的轉彎剛性 C_α，牛頓／弳</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>C_α front</source>
+        <translation>前軸 C_α</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Cornering stiffness C_α of the rear axle, newtons per radian</source>
+        <translation>後軸的轉彎剛性 C_α，牛頓／弳</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>C_α rear</source>
+        <translation>後軸 C_α</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Tyre-ground friction coefficient μ (dimensionless)</source>
+        <translation>輪胎與地面的摩擦係數 μ（無因次）</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Friction μ</source>
+        <translation>摩擦係數 μ</translation>
+    </message>
+    <message>
+        <location line="+3"/>
         <source>Disturbances</source>
         <translation>擾動</translation>
     </message>

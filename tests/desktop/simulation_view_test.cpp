@@ -17,6 +17,8 @@
 
 #include <gtest/gtest.h>
 
+#include "vehicle/vehicle_params.h"
+
 #include <cmath>
 #include <memory>
 
@@ -75,6 +77,24 @@ TEST(SimulationView, changingC1ResimulatesAndThePlotsDataChange)
     slider->setValue(slider->value() / 2);
     ASSERT_TRUE(f.newRunAfter(g2));
     EXPECT_LT(f.view->currentRun()->result->controllerParams.C1, 8.0);
+}
+
+// The vehicle model (Table I) is the controller's nominal model: a change re-simulates with it, and
+// the plant keeps the mismatch on top (20 % heavier by default).
+TEST(SimulationView, changingTheVehicleMassResimulatesWithTheNewModel)
+{
+    SimFixture f;
+    ASSERT_TRUE(f.settle());
+    EXPECT_DOUBLE_EQ(f.view->currentRun()->result->config.vehicle.massKg, VehicleParams{}.massKg);
+    const int generation = f.view->currentRun()->generation;
+    QDoubleSpinBox* mass = f.view->tuning()->vehicleSpinBox(QStringLiteral("mass"));
+    ASSERT_NE(mass, nullptr);
+    mass->setValue(600.0);
+    ASSERT_TRUE(f.newRunAfter(generation));
+    EXPECT_DOUBLE_EQ(f.view->currentRun()->result->config.vehicle.massKg, 600.0);
+    EXPECT_NEAR(f.view->currentRun()->result->plant.massKg, 720.0, 1e-9);
+    ASSERT_NE(f.view->tuning()->vehicleSpinBox(QStringLiteral("mu")), nullptr);
+    EXPECT_EQ(f.view->tuning()->vehicleSpinBox(QStringLiteral("nonsense")), nullptr);
 }
 
 TEST(SimulationView, aNewerChangeSupersedesARunningOne)

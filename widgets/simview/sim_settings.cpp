@@ -18,6 +18,11 @@ Expected<SimConfig> toSimConfig(const DisturbanceSettings& d, const VehicleFootp
         c.initialOffsetM = d.offsetM;
         c.seed = d.seed;
     }
+    c.vehicle.massKg = d.vehicle.massKg;
+    c.vehicle.izKgM2 = d.vehicle.izKgM2;
+    c.vehicle.cAlphaF = d.vehicle.cAlphaF;
+    c.vehicle.cAlphaR = d.vehicle.cAlphaR;
+    c.vehicle.mu = d.vehicle.mu;
     c.applyFootprint(footprint);
     if (auto ok = validate(c); !ok)
         return std::unexpected(ok.error());

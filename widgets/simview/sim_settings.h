@@ -4,12 +4,26 @@
 #include "control/controller.h"
 #include "field/field_params.h"
 #include "sim/sim_config.h"
+#include "vehicle/vehicle_params.h"
 
 #include <QString>
 
 #include <cstdint>
 
 namespace sp {
+
+/// The nominal vehicle model the controller is built with (Table I; docs/vehicle.md). The
+/// geometry (track, wheelbase, body length, steering limit) comes from the mission's footprint;
+/// the plant differs from this by the mismatch.
+struct VehicleDynamics {
+    double massKg = VehicleParams{}.massKg;     ///< m, kg
+    double izKgM2 = VehicleParams{}.izKgM2;     ///< I_z, kg m^2
+    double cAlphaF = VehicleParams{}.cAlphaF;   ///< C_alpha of the front axle, N/rad
+    double cAlphaR = VehicleParams{}.cAlphaR;   ///< C_alpha of the rear axle, N/rad
+    double mu = VehicleParams{}.mu;             ///< tyre-ground friction coefficient
+
+    friend bool operator==(const VehicleDynamics&, const VehicleDynamics&) = default;
+};
 
 /// The disturbances the simulation panel offers, as the CLI's flags do (docs/simulate-cli.md):
 /// either the ideal set (everything off) or the default set with these values changed.
@@ -21,6 +35,7 @@ struct DisturbanceSettings {
     double slopeGrade = 0.0;     ///< cross slope, rise over run (pushes the robot towards +X)
     double offsetM = 0.0;        ///< initial lateral offset from the path's start, m, positive left
     std::uint64_t seed = 1;      ///< seeds the noise
+    VehicleDynamics vehicle;     ///< the nominal model (not a disturbance, but re-runs the baseline alike)
 
     friend bool operator==(const DisturbanceSettings&, const DisturbanceSettings&) = default;
 };

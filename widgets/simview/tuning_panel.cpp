@@ -72,6 +72,29 @@ TuningPanel::TuningPanel(QWidget* parent)
     grid->addWidget(gainNote_, grid->rowCount(), 0, 1, 3);
     layout->addWidget(control);
 
+    auto* model = new QGroupBox(tr("Vehicle model (Table I)"));
+    model->setToolTip(tr("The nominal model the controller is built with; the plant differs from it by the mismatch. "
+                         "Track, wheelbase, body length and steering limit come from the plan's parameters."));
+    auto* mf = new QFormLayout(model);
+    mf->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
+    const VehicleDynamics vd;
+    mass_ = spinBox(10.0, 10000.0, 10.0, 1, tr(" kg"), tr("Mass m of the robot, kilograms"));
+    mass_->setValue(vd.massKg);
+    mf->addRow(tr("Mass m"), mass_);
+    iz_ = spinBox(1.0, 20000.0, 5.0, 1, tr(" kg·m²"), tr("Yaw moment of inertia I_z about the centre of gravity, kilogram square metres"));
+    iz_->setValue(vd.izKgM2);
+    mf->addRow(tr("Yaw inertia I_z"), iz_);
+    cAlphaF_ = spinBox(10.0, 1.0e6, 10.0, 2, tr(" N/rad"), tr("Cornering stiffness C_α of the front axle, newtons per radian"));
+    cAlphaF_->setValue(vd.cAlphaF);
+    mf->addRow(tr("C_α front"), cAlphaF_);
+    cAlphaR_ = spinBox(10.0, 1.0e6, 10.0, 2, tr(" N/rad"), tr("Cornering stiffness C_α of the rear axle, newtons per radian"));
+    cAlphaR_->setValue(vd.cAlphaR);
+    mf->addRow(tr("C_α rear"), cAlphaR_);
+    mu_ = spinBox(0.05, 2.0, 0.05, 2, QString(), tr("Tyre-ground friction coefficient μ (dimensionless)"));
+    mu_->setValue(vd.mu);
+    mf->addRow(tr("Friction μ"), mu_);
+    layout->addWidget(model);
+
     auto* dist = new QGroupBox(tr("Disturbances"));
     auto* form = new QFormLayout(dist);
     form->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
@@ -111,7 +134,7 @@ TuningPanel::TuningPanel(QWidget* parent)
         updateEnabled();
         emit disturbancesChanged();
     });
-    for (QDoubleSpinBox* s : {gnssNoise_, latency_, mismatch_, slope_, offset_})
+    for (QDoubleSpinBox* s : {gnssNoise_, latency_, mismatch_, slope_, offset_, mass_, iz_, cAlphaF_, cAlphaR_, mu_})
         connect(s, &QDoubleSpinBox::valueChanged, this, &TuningPanel::disturbancesChanged);
     connect(seed_, &QSpinBox::valueChanged, this, &TuningPanel::disturbancesChanged);
     updateEnabled();
@@ -194,7 +217,23 @@ DisturbanceSettings TuningPanel::disturbances() const
     d.slopeGrade = slope_->value() / 100.0;
     d.offsetM = offset_->value();
     d.seed = static_cast<std::uint64_t>(seed_->value());
+    d.vehicle = VehicleDynamics{mass_->value(), iz_->value(), cAlphaF_->value(), cAlphaR_->value(), mu_->value()};
     return d;
+}
+
+QDoubleSpinBox* TuningPanel::vehicleSpinBox(const QString& key) const
+{
+    if (key == QLatin1String("mass"))
+        return mass_;
+    if (key == QLatin1String("iz"))
+        return iz_;
+    if (key == QLatin1String("c_alpha_f"))
+        return cAlphaF_;
+    if (key == QLatin1String("c_alpha_r"))
+        return cAlphaR_;
+    if (key == QLatin1String("mu"))
+        return mu_;
+    return nullptr;
 }
 
 QDoubleSpinBox* TuningPanel::gainSpinBox(const QString& key) const

@@ -17,7 +17,8 @@ class QSpinBox;
 
 namespace sp {
 
-/// The controller and its gains (C1, h, k, rho_bar, Phi) and the disturbance set, each with its
+/// The controller and its gains (C1, h, k, rho_bar, Phi), the nominal vehicle model (Table I) and
+/// the disturbance set, each with its
 /// unit and a tooltip. Gains have a spin box and a slider (logarithmic over the gain's range);
 /// every change is signalled at once, so the view re-simulates while a slider moves.
 class TuningPanel : public QWidget {
@@ -31,6 +32,9 @@ public:
     [[nodiscard]] DisturbanceSettings disturbances() const;
     void setControllerKind(ControllerKind kind);
 
+    /// The spin box of a vehicle-model parameter by its key ("mass", "iz", "c_alpha_f",
+    /// "c_alpha_r", "mu"), for tests and tools.
+    [[nodiscard]] QDoubleSpinBox* vehicleSpinBox(const QString& key) const;
     /// The spin box of a gain by its key ("C1", "h", "k", "rho_bar", "Phi"), for tests and tools.
     [[nodiscard]] QDoubleSpinBox* gainSpinBox(const QString& key) const;
     [[nodiscard]] QSlider* gainSlider(const QString& key) const;
@@ -64,6 +68,11 @@ private:
     QDoubleSpinBox* slope_;
     QDoubleSpinBox* offset_;
     QSpinBox* seed_;
+    QDoubleSpinBox* mass_;
+    QDoubleSpinBox* iz_;
+    QDoubleSpinBox* cAlphaF_;
+    QDoubleSpinBox* cAlphaR_;
+    QDoubleSpinBox* mu_;
 };
 
 }  // namespace sp
