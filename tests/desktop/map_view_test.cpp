@@ -160,6 +160,10 @@ TEST(MapView, cursorReadoutGivesLocalProjectedAndGeodetic)
     QSignalSpy spy(f.map.get(), &MapView::cursorMoved);
     const QPoint at = f.map->anchorViewportPos(0);
     QTest::mouseMove(f.map->viewport(), at);
+    // Offscreen delivers the move at once; on a real X server (xcb) QTest moves the pointer and the
+    // event arrives through the event loop.
+    if (spy.count() == 0)
+        spy.wait(2000);
     ASSERT_GE(spy.count(), 1);
     const auto c = spy.last().at(0).value<CursorPosition>();
     const Anchor& p1 = f.doc.anchors().anchors[0];
