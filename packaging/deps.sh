@@ -10,6 +10,8 @@ STRIPPILOT_DEBIAN_PACKAGES=(
     libeigen3-dev libproj-dev proj-data libgdal-dev libqcustomplot-dev
     # tests and benchmarks
     libgtest-dev libgmock-dev libbenchmark-dev
+    # pty pairs for the serial link tests (tests/serial)
+    socat
     # headless display for UI tests and screenshots
     xvfb xauth
     # the zh_TW interface: a CJK font (else Chinese renders as empty boxes) and Qt's own zh_TW strings

@@ -88,3 +88,13 @@ strippilot_add_test_binary(link_tests
     SOURCES ${STRIPPILOT_LINK_TEST_SOURCES}
     LIBS sp_link)
 include(${CMAKE_CURRENT_SOURCE_DIR}/link/asan.cmake)
+
+# The link over real serial ports: socat pty pairs, strippilot-cli robot-sim on one end, uploads on
+# the other (demo, 600 items, MISSION_START telemetry, the fault matrix). Its own main makes the
+# QCoreApplication.
+strippilot_add_test_binary(serial_tests
+    SOURCES serial/serial_test_main.cpp serial/serial_harness.h serial/serial_link_test.cpp
+        serial/fault_matrix_test.cpp
+    LIBS sp_serial sp_link sp_mission)
+add_dependencies(serial_tests strippilot-cli)
+target_compile_definitions(serial_tests PRIVATE STRIPPILOT_CLI="$<TARGET_FILE:strippilot-cli>")

@@ -100,6 +100,8 @@ int runUpload(const QStringList& args)
     parser.addOption({QStringLiteral("ftp"),
                       QStringLiteral("Also write the mission file to the robot by MAVLink FTP (%1) and check its CRC32.")
                           .arg(QLatin1String(kRemoteMissionPath))});
+    parser.addOption({QStringLiteral("ignore-home"),
+                      QStringLiteral("Do not compare item 0's position on read-back (ArduPilot returns its own home there).")});
     parser.addOption({QStringLiteral("json"), QStringLiteral("Print the result as one JSON object on stdout.")});
     if (const auto exit = parseOrExit(parser, args))
         return *exit;
@@ -159,6 +161,7 @@ int runUpload(const QStringList& args)
     mavlink::TransferConfig config;
     config.targetSystem = static_cast<std::uint8_t>(*target);
     config.targetComponent = static_cast<std::uint8_t>(*targetComp);
+    config.compareHomePosition = !parser.isSet(QStringLiteral("ignore-home"));
     mavlink::UploadSession session(link, std::move(items->items), config, std::move(ftp));
     printWarning(QStringLiteral("Uploading %1 items (%2 waypoints, %3 speed changes, tolerance %4 m) to %5 at %6 baud; "
                                 "at most %7 s.")
