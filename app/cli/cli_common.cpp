@@ -150,4 +150,10 @@ void printWarning(const QString& line)
     err().flush();
 }
 
+void printProgress(const QString& line)
+{
+    err() << "strippilot-cli: " << line << '\n';
+    err().flush();
+}
+
 }  // namespace sp::cli

@@ -68,7 +68,9 @@ Expected<double> parseNumber(const QString& option, const QString& text, const Q
 void printJson(const QJsonObject& json);
 /// Writes a line to stdout.
 void printLine(const QString& line);
-/// Writes a line to stderr (progress and warnings).
+/// Writes a warning to stderr: "strippilot-cli: warning: <line>".
 void printWarning(const QString& line);
+/// Writes progress or status to stderr: "strippilot-cli: <line>" (not a warning).
+void printProgress(const QString& line);
 
 }  // namespace sp::cli

@@ -287,7 +287,7 @@ private:
             st.severity = MavSeverity::Error;
             st.setText(problem);
             send(st);
-            printWarning(QStringLiteral("robot-sim: MISSION_START denied: %1").arg(problem));
+            printProgress(QStringLiteral("robot-sim: MISSION_START denied: %1").arg(problem));
         }
     }
 
@@ -321,7 +321,7 @@ private:
         driving_ = true;
         clock_.start();
         drive_.start();
-        printWarning(QStringLiteral("robot-sim: driving %1 waypoints, %2 s: %3.")
+        printProgress(QStringLiteral("robot-sim: driving %1 waypoints, %2 s: %3.")
                          .arg(waypoints_.size())
                          .arg(points_.back().t, 0, 'f', 1)
                          .arg(how));
@@ -386,7 +386,7 @@ private:
         if (last) {
             finished_ = true;
             stopDrive();
-            printWarning(QStringLiteral("robot-sim: mission complete."));
+            printProgress(QStringLiteral("robot-sim: mission complete."));
         }
         if (changed || last)
             sendMissionCurrent();
@@ -566,7 +566,7 @@ int runRobotSim(const QStringList& args)
             QCoreApplication::quit();
     });
     stopCheck.start(50);
-    printWarning(QStringLiteral("robot-sim: system %1 component %2 on %3 at %4 baud.")
+    printProgress(QStringLiteral("robot-sim: system %1 component %2 on %3 at %4 baud.")
                      .arg(o.sysid)
                      .arg(o.compid)
                      .arg(o.port)

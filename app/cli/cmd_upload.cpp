@@ -52,7 +52,7 @@ int failBefore(const Error& e, bool json, int items = 0)
     mavlink::TransferResult r;
     r.reason = e.toString();
     r.items = items;
-    printWarning(QStringLiteral("strippilot-cli: error: %1").arg(r.reason));
+    printProgress(QStringLiteral("error: %1").arg(r.reason));
     return printResult(r, true);
 }
 
@@ -163,7 +163,7 @@ int runUpload(const QStringList& args)
     config.targetComponent = static_cast<std::uint8_t>(*targetComp);
     config.compareHomePosition = !parser.isSet(QStringLiteral("ignore-home"));
     mavlink::UploadSession session(link, std::move(items->items), config, std::move(ftp));
-    printWarning(QStringLiteral("Uploading %1 items (%2 waypoints, %3 speed changes, tolerance %4 m) to %5 at %6 baud; "
+    printProgress(QStringLiteral("Uploading %1 items (%2 waypoints, %3 speed changes, tolerance %4 m) to %5 at %6 baud; "
                                 "at most %7 s.")
                      .arg(count)
                      .arg(items->waypoints)
@@ -185,7 +185,7 @@ int runUpload(const QStringList& args)
             return;
         lastPhase = p.phase;
         lastShown = p.done;
-        printWarning(QStringLiteral("  %1: %2/%3 items")
+        printProgress(QStringLiteral("  %1: %2/%3 items")
                          .arg(p.phase == mavlink::TransferPhase::Uploading ? QStringLiteral("uploading")
                                                                           : QStringLiteral("reading back"))
                          .arg(p.done)
@@ -196,7 +196,7 @@ int runUpload(const QStringList& args)
         if (lastBytes >= 0 && done - lastBytes < std::max(1, total / 10) && done != total)
             return;
         lastBytes = done;
-        printWarning(QStringLiteral("  mission file by FTP: %1/%2 bytes").arg(done).arg(total));
+        printProgress(QStringLiteral("  mission file by FTP: %1/%2 bytes").arg(done).arg(total));
     });
     QEventLoop loop;
     QObject::connect(&session, &mavlink::UploadSession::finished, &loop, &QEventLoop::quit);
