@@ -132,6 +132,19 @@ Expected<Eigen::Vector2d> parseVec2(const QString& option, const QString& text, 
     return Eigen::Vector2d((*values)[0], (*values)[1]);
 }
 
+Expected<long long> parseWholeNumber(const QCommandLineParser& parser, const QString& name, long long lo, long long hi)
+{
+    bool ok = false;
+    const long long v = parser.value(name).toLongLong(&ok);
+    if (!ok || v < lo || v > hi)
+        return fail(Error::Kind::Invalid, QStringLiteral("--%1 must be a whole number from %2 to %3, not '%4'.")
+                                              .arg(name)
+                                              .arg(lo)
+                                              .arg(hi)
+                                              .arg(parser.value(name)));
+    return v;
+}
+
 void printJson(const QJsonObject& json)
 {
     out() << QJsonDocument(json).toJson(QJsonDocument::Indented);

@@ -61,6 +61,9 @@ Expected<std::optional<PathStyle>> readPathStyle(const QCommandLineParser& parse
 Expected<Eigen::Vector2d> parseVec2(const QString& option, const QString& text, const QString& unit);
 /// "1.5,2,3" -> numbers.
 Expected<std::vector<double>> parseNumberList(const QString& option, const QString& text, const QString& unit);
+/// The value of option --`name` as a whole number in [lo, hi]; the message names the option, the
+/// range and the text given.
+Expected<long long> parseWholeNumber(const QCommandLineParser& parser, const QString& name, long long lo, long long hi);
 /// One finite number.
 Expected<double> parseNumber(const QString& option, const QString& text, const QString& unit);
 

@@ -461,19 +461,6 @@ Expected<double> probability(const QCommandLineParser& parser, const QString& na
     return p;
 }
 
-Expected<long long> wholeNumber(const QCommandLineParser& parser, const QString& name, long long lo, long long hi)
-{
-    bool ok = false;
-    const long long v = parser.value(name).toLongLong(&ok);
-    if (!ok || v < lo || v > hi)
-        return fail(Error::Kind::Invalid, QStringLiteral("--%1 must be a whole number from %2 to %3, not '%4'.")
-                                              .arg(name)
-                                              .arg(lo)
-                                              .arg(hi)
-                                              .arg(parser.value(name)));
-    return v;
-}
-
 }  // namespace
 
 int runRobotSim(const QStringList& args)
@@ -520,11 +507,11 @@ int runRobotSim(const QStringList& args)
     RobotSim::Options o;
     o.port = parser.value(QStringLiteral("port"));
     o.dumpPath = parser.value(QStringLiteral("dump"));
-    const auto baud = wholeNumber(parser, QStringLiteral("baud"), 1, 100000000);
-    const auto sysid = wholeNumber(parser, QStringLiteral("sysid"), 1, 255);
-    const auto compid = wholeNumber(parser, QStringLiteral("compid"), 1, 255);
-    const auto delay = wholeNumber(parser, QStringLiteral("delay-ms"), 0, 60000);
-    const auto seed = wholeNumber(parser, QStringLiteral("seed"), 0, std::numeric_limits<long long>::max());
+    const auto baud = parseWholeNumber(parser, QStringLiteral("baud"), 1, 100000000);
+    const auto sysid = parseWholeNumber(parser, QStringLiteral("sysid"), 1, 255);
+    const auto compid = parseWholeNumber(parser, QStringLiteral("compid"), 1, 255);
+    const auto delay = parseWholeNumber(parser, QStringLiteral("delay-ms"), 0, 60000);
+    const auto seed = parseWholeNumber(parser, QStringLiteral("seed"), 0, std::numeric_limits<long long>::max());
     for (const auto* e : {&baud, &sysid, &compid, &delay, &seed})
         if (!*e)
             return reportUsage(command, e->error().message);
@@ -541,7 +528,7 @@ int runRobotSim(const QStringList& args)
     o.drop = *drop;
     o.corrupt = *corrupt;
     if (parser.isSet(QStringLiteral("reboot-after-items"))) {
-        const auto n = wholeNumber(parser, QStringLiteral("reboot-after-items"), 1, 65535);
+        const auto n = parseWholeNumber(parser, QStringLiteral("reboot-after-items"), 1, 65535);
         if (!n)
             return reportUsage(command, n.error().message);
         o.rebootAfterItems = static_cast<int>(*n);

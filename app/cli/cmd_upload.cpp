@@ -56,19 +56,6 @@ int failBefore(const Error& e, bool json, int items = 0)
     return printResult(r, true);
 }
 
-Expected<int> parseId(const QCommandLineParser& parser, const QString& name, int lo, int hi)
-{
-    bool ok = false;
-    const int v = parser.value(name).toInt(&ok);
-    if (!ok || v < lo || v > hi)
-        return fail(Error::Kind::Invalid, QStringLiteral("--%1 must be a whole number from %2 to %3, not '%4'.")
-                                              .arg(name)
-                                              .arg(lo)
-                                              .arg(hi)
-                                              .arg(parser.value(name)));
-    return v;
-}
-
 }  // namespace
 
 int runUpload(const QStringList& args)
@@ -120,10 +107,10 @@ int runUpload(const QStringList& args)
     const auto tolerance = parseNumber(QStringLiteral("--tolerance"), parser.value(QStringLiteral("tolerance")), QStringLiteral("m"));
     if (!tolerance)
         return reportUsage(command, tolerance.error().message);
-    const auto limit = parseId(parser, QStringLiteral("item-limit"), 2, 65535);
-    const auto sysid = parseId(parser, QStringLiteral("sysid"), 1, 255);
-    const auto target = parseId(parser, QStringLiteral("target-system"), 1, 255);
-    const auto targetComp = parseId(parser, QStringLiteral("target-component"), 0, 255);
+    const auto limit = parseWholeNumber(parser, QStringLiteral("item-limit"), 2, 65535);
+    const auto sysid = parseWholeNumber(parser, QStringLiteral("sysid"), 1, 255);
+    const auto target = parseWholeNumber(parser, QStringLiteral("target-system"), 1, 255);
+    const auto targetComp = parseWholeNumber(parser, QStringLiteral("target-component"), 0, 255);
     for (const auto* e : {&limit, &sysid, &target, &targetComp})
         if (!*e)
             return reportUsage(command, e->error().message);
@@ -134,7 +121,7 @@ int runUpload(const QStringList& args)
         return failBefore(mission.error(), json);
     mavlink::MissionItemsOptions itemOptions;
     itemOptions.chordToleranceM = *tolerance;
-    itemOptions.itemLimit = *limit;
+    itemOptions.itemLimit = static_cast<int>(*limit);
     auto items = mavlink::missionToItems(*mission, itemOptions);
     if (!items)
         return failBefore(items.error(), json);
