@@ -9,14 +9,13 @@ find_package(Qt6 6.4 REQUIRED COMPONENTS LinguistTools)
 set(STRIPPILOT_ZH_TW_TS ${CMAKE_CURRENT_SOURCE_DIR}/strippilot_zh_TW.ts)
 set(STRIPPILOT_EN_TS ${CMAKE_CURRENT_SOURCE_DIR}/strippilot_en.ts)
 
-# Every source with user-visible text: the app, every widgets/ library (new files are picked up at
-# the next configure) and the core messages the app shows (path-check findings, anchor import).
+# Every source with user-visible text: the app, every widgets/ library and the core, whose error
+# messages and path-check findings the app shows (core marks them with QCoreApplication::translate;
+# new files are picked up at the next configure). The CLI installs no translator and stays English.
 file(GLOB_RECURSE STRIPPILOT_TR_SOURCES CONFIGURE_DEPENDS
     ${PROJECT_SOURCE_DIR}/app/desktop/*.cpp ${PROJECT_SOURCE_DIR}/app/desktop/*.h
-    ${PROJECT_SOURCE_DIR}/widgets/*.cpp ${PROJECT_SOURCE_DIR}/widgets/*.h)
-list(APPEND STRIPPILOT_TR_SOURCES
-    ${PROJECT_SOURCE_DIR}/core/plan/path_check.cpp
-    ${PROJECT_SOURCE_DIR}/core/geo/anchor_import.cpp)
+    ${PROJECT_SOURCE_DIR}/widgets/*.cpp ${PROJECT_SOURCE_DIR}/widgets/*.h
+    ${PROJECT_SOURCE_DIR}/core/*.cpp)
 
 # An object library, so that the resource's objects (and their static initialiser) are linked into
 # each program that uses it: the app and tests/i18n carry the same :/i18n resource.

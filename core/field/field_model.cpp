@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include <QCoreApplication>
+
 namespace sp {
 
 namespace {
@@ -97,12 +99,14 @@ Expected<FieldModel> FieldModel::fromRows(std::vector<Row> rows, const FieldPara
     if (auto ok = validate(params); !ok)
         return std::unexpected(ok.error());
     if (rows.empty())
-        return fail(Error::Kind::Invalid, QStringLiteral("The field has no rows: give at least one row (two anchors)."));
+        return fail(
+            Error::Kind::Invalid,
+            QCoreApplication::translate("sp::Field", "The field has no rows: give at least one row (two anchors)."));
     for (std::size_t i = 0; i < rows.size(); ++i) {
         const Row& r = rows[i];
         if (!r.start.allFinite() || !r.end.allFinite() || !(r.length() > 0.0))
             return fail(Error::Kind::Invalid,
-                        QStringLiteral("Row %1 (%2 to %3) has no finite, non-zero length.")
+                        QCoreApplication::translate("sp::Field", "Row %1 (%2 to %3) has no finite, non-zero length.")
                             .arg(i + 1)
                             .arg(r.startName, r.endName),
                         {}, -1, r.startName);

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include <QCoreApplication>
+
 namespace sp {
 
 namespace {
@@ -18,8 +20,9 @@ QString metres(double v) { return QString::number(v, 'g', 6) + QStringLiteral(" 
 Expected<void> requirePositive(double value, const QString& name, const QString& display)
 {
     if (!std::isfinite(value) || value <= 0.0)
-        return badParameter(name, QStringLiteral("The %1 must be a finite length greater than 0 m; it is %2.")
-                                      .arg(display, metres(value)));
+        return badParameter(
+            name, QCoreApplication::translate("sp::Field", "The %1 must be a finite length greater than 0 m; it is %2.")
+                      .arg(display, metres(value)));
     return {};
 }
 
@@ -35,37 +38,57 @@ double VehicleFootprint::physicalMinRadius() const
 
 Expected<void> validate(const FieldParams& p)
 {
-    if (auto r = requirePositive(p.wf, QStringLiteral("w_f"), QStringLiteral("bed width w_f")); !r)
+    if (auto r =
+            requirePositive(p.wf, QStringLiteral("w_f"), QCoreApplication::translate("sp::Field", "bed width w_f"));
+        !r)
         return r;
-    if (auto r = requirePositive(p.wp, QStringLiteral("w_p"), QStringLiteral("furrow width w_p")); !r)
+    if (auto r =
+            requirePositive(p.wp, QStringLiteral("w_p"), QCoreApplication::translate("sp::Field", "furrow width w_p"));
+        !r)
         return r;
     if (!std::isfinite(p.ww) || p.ww < 0.0)
-        return badParameter(QStringLiteral("w_w"),
-                            QStringLiteral("The wheel clearance w_w must be a finite length of at least 0 m; it is %1.")
-                                .arg(metres(p.ww)));
-    if (auto r = requirePositive(p.wb, QStringLiteral("w_b"), QStringLiteral("headland depth w_b")); !r)
+        return badParameter(
+            QStringLiteral("w_w"),
+            QCoreApplication::translate("sp::Field",
+                                        "The wheel clearance w_w must be a finite length of at least 0 m; it is %1.")
+                .arg(metres(p.ww)));
+    if (auto r = requirePositive(p.wb, QStringLiteral("w_b"),
+                                 QCoreApplication::translate("sp::Field", "headland depth w_b"));
+        !r)
         return r;
-    if (auto r = requirePositive(p.rm, QStringLiteral("r_m"), QStringLiteral("planning turn radius r_m")); !r)
+    if (auto r = requirePositive(p.rm, QStringLiteral("r_m"),
+                                 QCoreApplication::translate("sp::Field", "planning turn radius r_m"));
+        !r)
         return r;
     return {};
 }
 
 Expected<void> validate(const VehicleFootprint& v)
 {
-    if (auto r = requirePositive(v.track, QStringLiteral("track"), QStringLiteral("vehicle track w")); !r)
+    if (auto r = requirePositive(v.track, QStringLiteral("track"),
+                                 QCoreApplication::translate("sp::Field", "vehicle track w"));
+        !r)
         return r;
-    if (auto r = requirePositive(v.bodyLength, QStringLiteral("bodyLength"), QStringLiteral("body length l")); !r)
+    if (auto r = requirePositive(v.bodyLength, QStringLiteral("bodyLength"),
+                                 QCoreApplication::translate("sp::Field", "body length l"));
+        !r)
         return r;
-    if (auto r = requirePositive(v.wheelbase, QStringLiteral("wheelbase"), QStringLiteral("wheelbase L")); !r)
+    if (auto r = requirePositive(v.wheelbase, QStringLiteral("wheelbase"),
+                                 QCoreApplication::translate("sp::Field", "wheelbase L"));
+        !r)
         return r;
     if (!std::isfinite(v.tyreWidth) || v.tyreWidth < 0.0 || v.tyreWidth >= v.track)
-        return badParameter(QStringLiteral("tyreWidth"),
-                            QStringLiteral("The tyre width must be at least 0 m and less than the track (%1); it is %2.")
-                                .arg(metres(v.track), metres(v.tyreWidth)));
+        return badParameter(
+            QStringLiteral("tyreWidth"),
+            QCoreApplication::translate("sp::Field",
+                                        "The tyre width must be at least 0 m and less than the track (%1); it is %2.")
+                .arg(metres(v.track), metres(v.tyreWidth)));
     if (!std::isfinite(v.steerLimitRad) || v.steerLimitRad <= 0.0 || v.steerLimitRad >= std::numbers::pi / 2.0)
-        return badParameter(QStringLiteral("steerLimit"),
-                            QStringLiteral("The steering limit must lie strictly between 0 and 90 degrees; it is %1 degrees.")
-                                .arg(v.steerLimitRad * 180.0 / std::numbers::pi, 0, 'g', 6));
+        return badParameter(
+            QStringLiteral("steerLimit"),
+            QCoreApplication::translate(
+                "sp::Field", "The steering limit must lie strictly between 0 and 90 degrees; it is %1 degrees.")
+                .arg(v.steerLimitRad * 180.0 / std::numbers::pi, 0, 'g', 6));
     return {};
 }
 
@@ -80,9 +103,11 @@ std::optional<QString> wheelClearanceWarning(const FieldParams& field, const Veh
     const double actual = wheelClearance(field, vehicle);
     if (std::abs(actual - field.ww) <= toleranceM)
         return std::nullopt;
-    return QStringLiteral("The wheel clearance w_w = %1 m does not match the vehicle: with track w = %2 m and bed width "
-                          "w_f = %3 m the wheel centre lines clear the bed edges by w/2 - w_f/2 = %4 m. "
-                          "The path checks use the vehicle's value.")
+    return QCoreApplication::translate(
+               "sp::Field",
+               "The wheel clearance w_w = %1 m does not match the vehicle: with track w = %2 m and bed width "
+               "w_f = %3 m the wheel centre lines clear the bed edges by w/2 - w_f/2 = %4 m. "
+               "The path checks use the vehicle's value.")
         .arg(field.ww, 0, 'f', 3)
         .arg(vehicle.track, 0, 'f', 3)
         .arg(field.wf, 0, 'f', 3)

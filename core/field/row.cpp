@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include <QCoreApplication>
+
 namespace sp {
 
 namespace {
@@ -48,21 +50,26 @@ Expected<std::vector<Row>> rowsFromAnchors(std::span<const LocalAnchor> anchors)
 {
     if (anchors.size() < 2)
         return fail(Error::Kind::Invalid,
-                    QStringLiteral("A field needs at least one row, that is two anchors (its start and end point in "
-                                   "driving order); %1 given.")
+                    QCoreApplication::translate(
+                        "sp::Field",
+                        "A field needs at least one row, that is two anchors (its start and end point in "
+                        "driving order); %1 given.")
                         .arg(anchors.size()));
 
     for (const LocalAnchor& a : anchors)
         if (!a.position.allFinite())
-            return anchorError(a, QStringLiteral("Anchor %1 has no finite local position.").arg(display(a)));
+            return anchorError(
+                a, QCoreApplication::translate("sp::Field", "Anchor %1 has no finite local position.").arg(display(a)));
 
     if (anchors.size() % 2 != 0) {
         const LocalAnchor& lone = anchors.back();
-        return anchorError(lone, QStringLiteral("Anchor %1 starts row %2 but no anchor ends it: rows need pairs of "
-                                                "start and end points in driving order, and %3 anchors were given.")
-                                     .arg(display(lone))
-                                     .arg(anchors.size() / 2 + 1)
-                                     .arg(anchors.size()));
+        return anchorError(
+            lone, QCoreApplication::translate("sp::Field",
+                                              "Anchor %1 starts row %2 but no anchor ends it: rows need pairs of "
+                                              "start and end points in driving order, and %3 anchors were given.")
+                      .arg(display(lone))
+                      .arg(anchors.size() / 2 + 1)
+                      .arg(anchors.size()));
     }
 
     std::vector<Row> rows;
@@ -72,12 +79,14 @@ Expected<std::vector<Row>> rowsFromAnchors(std::span<const LocalAnchor> anchors)
         const LocalAnchor& e = anchors[i + 1];
         Row row{s.position, e.position, s.name, e.name, s.source, e.source};
         if (row.length() < kMinRowLengthM)
-            return anchorError(e, QStringLiteral("Row %1 has zero length: its end point %2 lies %3 mm from its start "
-                                                 "point %4.")
-                                      .arg(rows.size() + 1)
-                                      .arg(display(e))
-                                      .arg(row.length() * 1e3, 0, 'f', 1)
-                                      .arg(display(s)));
+            return anchorError(
+                e, QCoreApplication::translate("sp::Field",
+                                               "Row %1 has zero length: its end point %2 lies %3 mm from its start "
+                                               "point %4.")
+                       .arg(rows.size() + 1)
+                       .arg(display(e))
+                       .arg(row.length() * 1e3, 0, 'f', 1)
+                       .arg(display(s)));
         rows.push_back(std::move(row));
     }
     return rows;

@@ -8,6 +8,7 @@
 #include <ogr_api.h>
 #include <ogr_srs_api.h>
 
+#include <QCoreApplication>
 #include <QFile>
 #include <QFileInfo>
 #include <QHash>
@@ -288,7 +289,8 @@ Expected<FieldMap> mapFields(OGRFeatureDefnH defn, const ImportContext& ctx, int
                         ref = candidate;
                 } else {
                     return failAt(Error::Kind::Format, ctx,
-                                  QStringLiteral("columns \"%1\" and \"%2\" both give the %3; keep only one")
+                                  QCoreApplication::translate(
+                                      "sp::AnchorImport", "columns \"%1\" and \"%2\" both give the %3; keep only one")
                                       .arg(ref.column, column, QLatin1String(spec.label)),
                                   headerLine, {}, column);
                 }
@@ -312,15 +314,17 @@ Expected<double> parseNumber(const QString& text, const QString& what, const QSt
     const QString t = text.trimmed();
     if (t.isEmpty())
         return failAt(Error::Kind::Parse, ctx,
-                      QStringLiteral("%1 in column \"%2\" is empty; expected %3").arg(what, column, expected), line,
-                      feature, column);
+                      QCoreApplication::translate("sp::AnchorImport", "%1 in column \"%2\" is empty; expected %3")
+                          .arg(what, column, expected),
+                      line, feature, column);
     bool ok = false;
     const double v = t.toDouble(&ok);
     if (!ok || !std::isfinite(v))
-        return failAt(Error::Kind::Parse, ctx,
-                      QStringLiteral("%1 \"%2\" in column \"%3\" is not a number; expected %4")
-                          .arg(what, t, column, expected),
-                      line, feature, column);
+        return failAt(
+            Error::Kind::Parse, ctx,
+            QCoreApplication::translate("sp::AnchorImport", "%1 \"%2\" in column \"%3\" is not a number; expected %4")
+                .arg(what, t, column, expected),
+            line, feature, column);
     return v;
 }
 
@@ -330,11 +334,13 @@ Expected<void> checkRange(const Geodetic& g, const ImportContext& ctx, int line,
 {
     if (g.latDeg < -90.0 || g.latDeg > 90.0)
         return failAt(Error::Kind::Parse, ctx,
-                      QStringLiteral("latitude %1%2 is outside [-90, 90] degrees").arg(number(g.latDeg), latSuffix),
+                      QCoreApplication::translate("sp::AnchorImport", "latitude %1%2 is outside [-90, 90] degrees")
+                          .arg(number(g.latDeg), latSuffix),
                       line, feature, latField);
     if (g.lonDeg < -180.0 || g.lonDeg > 180.0)
         return failAt(Error::Kind::Parse, ctx,
-                      QStringLiteral("longitude %1%2 is outside [-180, 180] degrees").arg(number(g.lonDeg), lonSuffix),
+                      QCoreApplication::translate("sp::AnchorImport", "longitude %1%2 is outside [-180, 180] degrees")
+                          .arg(number(g.lonDeg), lonSuffix),
                       line, feature, lonField);
     return {};
 }
@@ -345,8 +351,10 @@ Expected<FixQuality> parseFixCell(const QString& text, const QString& field, con
     if (const auto q = parseFixQuality(text))
         return *q;
     return failAt(Error::Kind::Parse, ctx,
-                  QStringLiteral("fix quality \"%1\" in column \"%2\" is not recognised; expected rtk-fixed, rtk-float, "
-                                 "dgps or single (or the NMEA GGA numbers 4, 5, 2, 1)")
+                  QCoreApplication::translate(
+                      "sp::AnchorImport",
+                      "fix quality \"%1\" in column \"%2\" is not recognised; expected rtk-fixed, rtk-float, "
+                      "dgps or single (or the NMEA GGA numbers 4, 5, 2, 1)")
                       .arg(text.trimmed(), field),
                   line, feature, field);
 }
@@ -382,7 +390,8 @@ Expected<std::vector<Candidate>> readCsv(GDALDatasetH ds, const QByteArray& data
 {
     OGRLayerH layer = GDALDatasetGetLayer(ds, 0);
     if (layer == nullptr)
-        return failAt(Error::Kind::Format, ctx, QStringLiteral("could not be read as CSV; it has no table"));
+        return failAt(Error::Kind::Format, ctx,
+                      QCoreApplication::translate("sp::AnchorImport", "could not be read as CSV; it has no table"));
     auto mapped = mapFields(OGR_L_GetLayerDefn(layer), ctx, 1);
     if (!mapped)
         return std::unexpected(mapped.error());
@@ -391,40 +400,49 @@ Expected<std::vector<Candidate>> readCsv(GDALDatasetH ds, const QByteArray& data
     const bool geodetic = map.lat.found() || map.lon.found() || !(map.east.found() || map.north.found());
     if (geodetic) {
         if (!map.lat.found())
-            return failAt(Error::Kind::Format, ctx,
-                          QStringLiteral("has no latitude column; expected a column named %1 (any case)%2")
-                              .arg(acceptedNames(Role::Latitude),
-                                   map.lon.found() ? QString()
-                                                   : QStringLiteral(", or easting (%1) and northing (%2) columns "
-                                                                    "with --crs EPSG:N")
-                                                         .arg(acceptedNames(Role::Easting),
-                                                              acceptedNames(Role::Northing))),
-                          1, {}, QStringLiteral("latitude"));
+            return failAt(
+                Error::Kind::Format, ctx,
+                QCoreApplication::translate("sp::AnchorImport",
+                                            "has no latitude column; expected a column named %1 (any case)%2")
+                    .arg(acceptedNames(Role::Latitude),
+                         map.lon.found() ? QString()
+                                         : QCoreApplication::translate("sp::AnchorImport",
+                                                                       ", or easting (%1) and northing (%2) columns "
+                                                                       "with --crs EPSG:N")
+                                               .arg(acceptedNames(Role::Easting), acceptedNames(Role::Northing))),
+                1, {}, QStringLiteral("latitude"));
         if (!map.lon.found())
             return failAt(Error::Kind::Format, ctx,
-                          QStringLiteral("has no longitude column; expected a column named %1 (any case)")
+                          QCoreApplication::translate("sp::AnchorImport",
+                                                      "has no longitude column; expected a column named %1 (any case)")
                               .arg(acceptedNames(Role::Longitude)),
                           1, {}, QStringLiteral("longitude"));
     } else {
         if (!map.east.found())
-            return failAt(Error::Kind::Format, ctx,
-                          QStringLiteral("has a northing column \"%1\" but no easting column; expected a column "
-                                         "named %2 (any case)")
-                              .arg(map.north.column, acceptedNames(Role::Easting)),
-                          1, {}, QStringLiteral("easting"));
+            return failAt(
+                Error::Kind::Format, ctx,
+                QCoreApplication::translate("sp::AnchorImport",
+                                            "has a northing column \"%1\" but no easting column; expected a column "
+                                            "named %2 (any case)")
+                    .arg(map.north.column, acceptedNames(Role::Easting)),
+                1, {}, QStringLiteral("easting"));
         if (!map.north.found())
-            return failAt(Error::Kind::Format, ctx,
-                          QStringLiteral("has an easting column \"%1\" but no northing column; expected a column "
-                                         "named %2 (any case)")
-                              .arg(map.east.column, acceptedNames(Role::Northing)),
-                          1, {}, QStringLiteral("northing"));
+            return failAt(
+                Error::Kind::Format, ctx,
+                QCoreApplication::translate("sp::AnchorImport",
+                                            "has an easting column \"%1\" but no northing column; expected a column "
+                                            "named %2 (any case)")
+                    .arg(map.east.column, acceptedNames(Role::Northing)),
+                1, {}, QStringLiteral("northing"));
         if (!options.csvEpsg)
-            return failAt(Error::Kind::Invalid, ctx,
-                          QStringLiteral("holds easting and northing (columns \"%1\", \"%2\") but no CRS was given; "
-                                         "pass --crs EPSG:N with the EPSG code of the projected CRS they are in "
-                                         "(e.g. --crs EPSG:3826)")
-                              .arg(map.east.column, map.north.column),
-                          1, {}, map.east.column);
+            return failAt(
+                Error::Kind::Invalid, ctx,
+                QCoreApplication::translate("sp::AnchorImport",
+                                            "holds easting and northing (columns \"%1\", \"%2\") but no CRS was given; "
+                                            "pass --crs EPSG:N with the EPSG code of the projected CRS they are in "
+                                            "(e.g. --crs EPSG:3826)")
+                    .arg(map.east.column, map.north.column),
+                1, {}, map.east.column);
     }
 
     std::optional<CrsTransformer> crs;
@@ -446,10 +464,10 @@ Expected<std::vector<Candidate>> readCsv(GDALDatasetH ds, const QByteArray& data
     std::vector<Candidate> out;
     OGR_L_ResetReading(layer);
     long long record = 0;
-    const QString latExpect = QStringLiteral("decimal degrees between -90 and 90");
-    const QString lonExpect = QStringLiteral("decimal degrees between -180 and 180");
-    const QString altExpect = QStringLiteral("a height in metres");
-    const QString planeExpect = QStringLiteral("metres in %1").arg(crsCode);
+    const QString latExpect = QCoreApplication::translate("sp::AnchorImport", "decimal degrees between -90 and 90");
+    const QString lonExpect = QCoreApplication::translate("sp::AnchorImport", "decimal degrees between -180 and 180");
+    const QString altExpect = QCoreApplication::translate("sp::AnchorImport", "a height in metres");
+    const QString planeExpect = QCoreApplication::translate("sp::AnchorImport", "metres in %1").arg(crsCode);
     while (FeaturePtr f{OGR_L_GetNextFeature(layer)}) {
         ++record;
         const int line = linesKnown ? lines[static_cast<std::size_t>(record)] : -1;
@@ -465,40 +483,49 @@ Expected<std::vector<Candidate>> readCsv(GDALDatasetH ds, const QByteArray& data
         c.line = line;
         c.anchor.name = fieldText(f.get(), map.name).trimmed();
         c.named = !c.anchor.name.isEmpty();
-        const QString feature = linesKnown ? c.anchor.name : QStringLiteral("record %1").arg(record);
-        c.anchor.source = linesKnown ? QStringLiteral("%1:%2").arg(ctx.shortName).arg(line)
-                                     : QStringLiteral("%1: record %2").arg(ctx.shortName).arg(record);
+        const QString feature =
+            linesKnown ? c.anchor.name : QCoreApplication::translate("sp::AnchorImport", "record %1").arg(record);
+        c.anchor.source =
+            linesKnown
+                ? QStringLiteral("%1:%2").arg(ctx.shortName).arg(line)
+                : QCoreApplication::translate("sp::AnchorImport", "%1: record %2").arg(ctx.shortName).arg(record);
 
         if (geodetic) {
-            auto lat = parseNumber(fieldText(f.get(), map.lat), QStringLiteral("latitude"), map.lat.column,
-                                   latExpect, ctx, line, feature);
+            auto lat =
+                parseNumber(fieldText(f.get(), map.lat), QCoreApplication::translate("sp::AnchorImport", "latitude"),
+                            map.lat.column, latExpect, ctx, line, feature);
             if (!lat)
                 return std::unexpected(lat.error());
-            auto lon = parseNumber(fieldText(f.get(), map.lon), QStringLiteral("longitude"), map.lon.column,
-                                   lonExpect, ctx, line, feature);
+            auto lon =
+                parseNumber(fieldText(f.get(), map.lon), QCoreApplication::translate("sp::AnchorImport", "longitude"),
+                            map.lon.column, lonExpect, ctx, line, feature);
             if (!lon)
                 return std::unexpected(lon.error());
             c.anchor.position.latDeg = *lat;
             c.anchor.position.lonDeg = *lon;
-            if (auto r = checkRange(c.anchor.position, ctx, line, feature, map.lat.column, map.lon.column,
-                                    QStringLiteral(" in column \"%1\"").arg(map.lat.column),
-                                    QStringLiteral(" in column \"%1\"").arg(map.lon.column));
+            if (auto r = checkRange(
+                    c.anchor.position, ctx, line, feature, map.lat.column, map.lon.column,
+                    QCoreApplication::translate("sp::AnchorImport", " in column \"%1\"").arg(map.lat.column),
+                    QCoreApplication::translate("sp::AnchorImport", " in column \"%1\"").arg(map.lon.column));
                 !r)
                 return std::unexpected(r.error());
         } else {
-            auto e = parseNumber(fieldText(f.get(), map.east), QStringLiteral("easting"), map.east.column,
-                                 planeExpect, ctx, line, feature);
+            auto e =
+                parseNumber(fieldText(f.get(), map.east), QCoreApplication::translate("sp::AnchorImport", "easting"),
+                            map.east.column, planeExpect, ctx, line, feature);
             if (!e)
                 return std::unexpected(e.error());
-            auto n = parseNumber(fieldText(f.get(), map.north), QStringLiteral("northing"), map.north.column,
-                                 planeExpect, ctx, line, feature);
+            auto n =
+                parseNumber(fieldText(f.get(), map.north), QCoreApplication::translate("sp::AnchorImport", "northing"),
+                            map.north.column, planeExpect, ctx, line, feature);
             if (!n)
                 return std::unexpected(n.error());
             c.planar = {*e, *n};
         }
         if (map.alt.found()) {
-            auto h = parseNumber(fieldText(f.get(), map.alt), QStringLiteral("altitude"), map.alt.column, altExpect,
-                                 ctx, line, feature);
+            auto h =
+                parseNumber(fieldText(f.get(), map.alt), QCoreApplication::translate("sp::AnchorImport", "altitude"),
+                            map.alt.column, altExpect, ctx, line, feature);
             if (!h)
                 return std::unexpected(h.error());
             c.anchor.position.heightM = *h;
@@ -521,7 +548,8 @@ Expected<std::vector<Candidate>> readCsv(GDALDatasetH ds, const QByteArray& data
             if (!g)
                 return failAt(Error::Kind::Crs, ctx, g.error().message, c.line, feature, map.east.column);
             c.anchor.position = *g;
-            const QString converted = QStringLiteral(" (converted from %1)").arg(crsCode);
+            const QString converted =
+                QCoreApplication::translate("sp::AnchorImport", " (converted from %1)").arg(crsCode);
             if (auto r = checkRange(*g, ctx, c.line, feature, map.north.column, map.east.column, converted,
                                     converted);
                 !r)
@@ -569,9 +597,9 @@ std::optional<FixQuality> gpxFix(const QString& text, bool& none)
 
 Expected<std::vector<Candidate>> readFeatures(GDALDatasetH ds, const ImportContext& ctx)
 {
-    const QString noun = ctx.format == Format::Gpx       ? QStringLiteral("waypoint")
-                         : ctx.format == Format::Kml     ? QStringLiteral("placemark")
-                                                         : QStringLiteral("feature");
+    const QString noun = ctx.format == Format::Gpx   ? QCoreApplication::translate("sp::AnchorImport", "waypoint")
+                         : ctx.format == Format::Kml ? QCoreApplication::translate("sp::AnchorImport", "placemark")
+                                                     : QCoreApplication::translate("sp::AnchorImport", "feature");
     std::vector<OGRLayerH> layers;
     if (ctx.format == Format::Gpx) {
         // GPX anchors are waypoints; route and track points are paths, not surveyed marks.
@@ -587,8 +615,9 @@ Expected<std::vector<Candidate>> readFeatures(GDALDatasetH ds, const ImportConte
     for (OGRLayerH layer : layers) {
         if (OGRSpatialReferenceH srs = OGR_L_GetSpatialRef(layer); srs != nullptr && OSRIsProjected(srs) != 0)
             return failAt(Error::Kind::Format, ctx,
-                          QStringLiteral("layer \"%1\" holds projected coordinates (%2); expected WGS-84 "
-                                         "longitude and latitude in degrees")
+                          QCoreApplication::translate("sp::AnchorImport",
+                                                      "layer \"%1\" holds projected coordinates (%2); expected WGS-84 "
+                                                      "longitude and latitude in degrees")
                               .arg(QString::fromUtf8(OGR_L_GetName(layer)), QString::fromUtf8(OSRGetName(srs))));
         auto mapped = mapFields(OGR_L_GetLayerDefn(layer), ctx, -1);
         if (!mapped)
@@ -606,22 +635,28 @@ Expected<std::vector<Candidate>> readFeatures(GDALDatasetH ds, const ImportConte
 
             OGRGeometryH g = OGR_F_GetGeometryRef(f.get());
             if (g == nullptr)
-                return failAt(Error::Kind::Invalid, ctx, QStringLiteral("has no geometry; expected a Point"), -1,
+                return failAt(Error::Kind::Invalid, ctx,
+                              QCoreApplication::translate("sp::AnchorImport", "has no geometry; expected a Point"), -1,
                               c.feature, QStringLiteral("geometry"));
             if (wkbFlatten(OGR_G_GetGeometryType(g)) != wkbPoint)
-                return failAt(Error::Kind::Invalid, ctx,
-                              QStringLiteral("is a %1, not a Point; each anchor must be a single surveyed point")
-                                  .arg(geometryName(g)),
-                              -1, c.feature, QStringLiteral("geometry"));
+                return failAt(
+                    Error::Kind::Invalid, ctx,
+                    QCoreApplication::translate("sp::AnchorImport",
+                                                "is a %1, not a Point; each anchor must be a single surveyed point")
+                        .arg(geometryName(g)),
+                    -1, c.feature, QStringLiteral("geometry"));
             if (OGR_G_IsEmpty(g) != 0)
-                return failAt(Error::Kind::Invalid, ctx, QStringLiteral("has an empty Point; expected coordinates"),
-                              -1, c.feature, QStringLiteral("geometry"));
+                return failAt(
+                    Error::Kind::Invalid, ctx,
+                    QCoreApplication::translate("sp::AnchorImport", "has an empty Point; expected coordinates"), -1,
+                    c.feature, QStringLiteral("geometry"));
             // OGR keeps these formats' coordinates in file order: x is longitude, y latitude.
             c.anchor.position.lonDeg = OGR_G_GetX(g, 0);
             c.anchor.position.latDeg = OGR_G_GetY(g, 0);
             if (!std::isfinite(c.anchor.position.latDeg) || !std::isfinite(c.anchor.position.lonDeg))
-                return failAt(Error::Kind::Parse, ctx, QStringLiteral("has coordinates that are not numbers"), -1,
-                              c.feature, QStringLiteral("geometry"));
+                return failAt(Error::Kind::Parse, ctx,
+                              QCoreApplication::translate("sp::AnchorImport", "has coordinates that are not numbers"),
+                              -1, c.feature, QStringLiteral("geometry"));
             if (auto r = checkRange(c.anchor.position, ctx, -1, c.feature, QStringLiteral("latitude"),
                                     QStringLiteral("longitude"));
                 !r)
@@ -635,16 +670,19 @@ Expected<std::vector<Candidate>> readFeatures(GDALDatasetH ds, const ImportConte
                 if (type == OFTReal || type == OFTInteger || type == OFTInteger64) {
                     c.anchor.position.heightM = OGR_F_GetFieldAsDouble(f.get(), map.alt.index);
                 } else {
-                    auto h = parseNumber(fieldText(f.get(), map.alt), QStringLiteral("altitude"), map.alt.column,
-                                         QStringLiteral("a height in metres"), ctx, -1, c.feature);
+                    auto h = parseNumber(fieldText(f.get(), map.alt),
+                                         QCoreApplication::translate("sp::AnchorImport", "altitude"), map.alt.column,
+                                         QCoreApplication::translate("sp::AnchorImport", "a height in metres"), ctx, -1,
+                                         c.feature);
                     if (!h)
                         return std::unexpected(h.error());
                     c.anchor.position.heightM = *h;
                 }
             }
             if (!std::isfinite(c.anchor.position.heightM))
-                return failAt(Error::Kind::Parse, ctx, QStringLiteral("has an altitude that is not a number"), -1,
-                              c.feature, map.alt.found() ? map.alt.column : QStringLiteral("geometry"));
+                return failAt(Error::Kind::Parse, ctx,
+                              QCoreApplication::translate("sp::AnchorImport", "has an altitude that is not a number"),
+                              -1, c.feature, map.alt.found() ? map.alt.column : QStringLiteral("geometry"));
 
             const QString fixText = fieldText(f.get(), map.fix).trimmed();
             if (!fixText.isEmpty()) {
@@ -654,16 +692,20 @@ Expected<std::vector<Candidate>> readFeatures(GDALDatasetH ds, const ImportConte
                 else
                     q = parseFixQuality(fixText);
                 if (!q)
-                    return failAt(Error::Kind::Parse, ctx,
-                                  QStringLiteral("fix quality \"%1\" in %2 is not recognised; expected %3")
-                                      .arg(fixText,
-                                           ctx.format == Format::Gpx
-                                               ? QStringLiteral("<%1>").arg(map.fix.column)
-                                               : QStringLiteral("property \"%1\"").arg(map.fix.column),
-                                           ctx.format == Format::Gpx
-                                               ? QStringLiteral("none, 2d, 3d, dgps or pps")
-                                               : QStringLiteral("rtk-fixed, rtk-float, dgps or single")),
-                                  -1, c.feature, map.fix.column);
+                    return failAt(
+                        Error::Kind::Parse, ctx,
+                        QCoreApplication::translate("sp::AnchorImport",
+                                                    "fix quality \"%1\" in %2 is not recognised; expected %3")
+                            .arg(fixText,
+                                 ctx.format == Format::Gpx
+                                     ? QStringLiteral("<%1>").arg(map.fix.column)
+                                     : QCoreApplication::translate("sp::AnchorImport", "property \"%1\"")
+                                           .arg(map.fix.column),
+                                 ctx.format == Format::Gpx
+                                     ? QCoreApplication::translate("sp::AnchorImport", "none, 2d, 3d, dgps or pps")
+                                     : QCoreApplication::translate("sp::AnchorImport",
+                                                                   "rtk-fixed, rtk-float, dgps or single")),
+                        -1, c.feature, map.fix.column);
                 c.anchor.fix = *q;
                 c.hasFix = true;
             }
@@ -736,40 +778,51 @@ Expected<AnchorSet> finish(std::vector<Candidate> candidates, const ImportContex
         const Candidate& c = candidates[i];
         const std::size_t first = byName.value(c.anchor.name);
         if (first != i)
-            return failAt(Error::Kind::Invalid, ctx,
-                          QStringLiteral("anchor name \"%1\" is used twice, here and at %2; anchor names must be "
-                                         "unique")
-                              .arg(c.anchor.name, candidates[first].anchor.source),
-                          c.line, errorFeature(c, ctx), QStringLiteral("name"));
+            return failAt(
+                Error::Kind::Invalid, ctx,
+                QCoreApplication::translate("sp::AnchorImport",
+                                            "anchor name \"%1\" is used twice, here and at %2; anchor names must be "
+                                            "unique")
+                    .arg(c.anchor.name, candidates[first].anchor.source),
+                c.line, errorFeature(c, ctx), QStringLiteral("name"));
         for (std::size_t j = 0; j < i; ++j) {
             const double d = nearbyDistanceM(candidates[j].anchor.position, c.anchor.position);
             if (d <= 1e-3)
-                return failAt(Error::Kind::Invalid, ctx,
-                              QStringLiteral("%1 lies %2 mm from %3, the same point; each anchor must be a "
-                                             "separate surveyed point more than 1 mm from the others")
-                                  .arg(c.anchor.name, QString::number(d * 1e3, 'f', 2), nameAndPlace(candidates[j])),
-                              c.line, errorFeature(c, ctx), QStringLiteral("position"));
+                return failAt(
+                    Error::Kind::Invalid, ctx,
+                    QCoreApplication::translate("sp::AnchorImport",
+                                                "%1 lies %2 mm from %3, the same point; each anchor must be a "
+                                                "separate surveyed point more than 1 mm from the others")
+                        .arg(c.anchor.name, QString::number(d * 1e3, 'f', 2), nameAndPlace(candidates[j])),
+                    c.line, errorFeature(c, ctx), QStringLiteral("position"));
         }
     }
 
-    const QString hint = ctx.format == Format::Gpx
-                             ? QStringLiteral(" (GPX anchors are read from waypoints, <wpt>; routes and tracks are "
-                                              "ignored)")
-                             : QString();
+    const QString hint =
+        ctx.format == Format::Gpx
+            ? QCoreApplication::translate("sp::AnchorImport",
+                                          " (GPX anchors are read from waypoints, <wpt>; routes and tracks are "
+                                          "ignored)")
+            : QString();
     if (candidates.size() < 2)
-        return failAt(Error::Kind::Invalid, ctx,
-                      QStringLiteral("holds %1; a field needs at least 2 anchors, the two surveyed end points of a "
-                                     "row%2")
-                          .arg(candidates.empty() ? QStringLiteral("no anchors") : QStringLiteral("only 1 anchor"),
-                               hint));
+        return failAt(
+            Error::Kind::Invalid, ctx,
+            QCoreApplication::translate("sp::AnchorImport",
+                                        "holds %1; a field needs at least 2 anchors, the two surveyed end points of a "
+                                        "row%2")
+                .arg(candidates.empty() ? QCoreApplication::translate("sp::AnchorImport", "no anchors")
+                                        : QCoreApplication::translate("sp::AnchorImport", "only 1 anchor"),
+                     hint));
     if (candidates.size() % 2 != 0) {
         const Candidate& last = candidates.back();
-        return failAt(Error::Kind::Invalid, ctx,
-                      QStringLiteral("%1 is the last of %2 anchors, an odd number, so it has no partner; each "
-                                     "row needs its two surveyed end points")
-                          .arg(last.anchor.name)
-                          .arg(candidates.size()),
-                      last.line, errorFeature(last, ctx));
+        return failAt(
+            Error::Kind::Invalid, ctx,
+            QCoreApplication::translate("sp::AnchorImport",
+                                        "%1 is the last of %2 anchors, an odd number, so it has no partner; each "
+                                        "row needs its two surveyed end points")
+                .arg(last.anchor.name)
+                .arg(candidates.size()),
+            last.line, errorFeature(last, ctx));
     }
 
     AnchorSet set;
@@ -779,19 +832,26 @@ Expected<AnchorSet> finish(std::vector<Candidate> candidates, const ImportContex
     for (const Candidate& c : candidates)
         anyFix = anyFix || c.hasFix || c.gpxFixNone;
     if (!anyFix) {
-        set.warnings << QStringLiteral("%1: no anchor carries a fix quality (a fix or quality column or property, "
-                                       "or GPX <fix>), so it could not be checked that they are rtk-fixed")
+        set.warnings << QCoreApplication::translate(
+                            "sp::AnchorImport",
+                            "%1: no anchor carries a fix quality (a fix or quality column or property, "
+                            "or GPX <fix>), so it could not be checked that they are rtk-fixed")
                             .arg(ctx.shortName);
     } else {
         for (const Candidate& c : candidates) {
             if (c.gpxFixNone)
-                set.warnings << QStringLiteral("%1 has GPX fix \"none\" (the receiver had no fix), not rtk-fixed")
+                set.warnings << QCoreApplication::translate(
+                                    "sp::AnchorImport",
+                                    "%1 has GPX fix \"none\" (the receiver had no fix), not rtk-fixed")
                                     .arg(who(c, ctx));
             else if (!c.hasFix)
-                set.warnings << QStringLiteral("%1 has no fix quality, so it could not be checked to be rtk-fixed")
+                set.warnings << QCoreApplication::translate(
+                                    "sp::AnchorImport",
+                                    "%1 has no fix quality, so it could not be checked to be rtk-fixed")
                                     .arg(who(c, ctx));
             else if (c.anchor.fix != FixQuality::RtkFixed)
-                set.warnings << QStringLiteral("%1 is %2, not rtk-fixed").arg(who(c, ctx), toString(c.anchor.fix));
+                set.warnings << QCoreApplication::translate("sp::AnchorImport", "%1 is %2, not rtk-fixed")
+                                    .arg(who(c, ctx), toString(c.anchor.fix));
         }
     }
     set.anchors.reserve(candidates.size());
@@ -810,24 +870,31 @@ Expected<AnchorSet> importImpl(const QByteArray& data, const QString& errorFile,
         ctx.shortName = errorFile;
 
     if (data.trimmed().isEmpty())
-        return failAt(Error::Kind::Format, ctx,
-                      QStringLiteral("is empty; expected anchors as CSV, GeoJSON, GPX or KML"));
+        return failAt(
+            Error::Kind::Format, ctx,
+            QCoreApplication::translate("sp::AnchorImport", "is empty; expected anchors as CSV, GeoJSON, GPX or KML"));
     const QString suffix = QFileInfo(errorFile).suffix();
     std::optional<Format> format = formatFromExtension(suffix);
     if (!format)
         format = formatFromContent(data);
     if (!format)
-        return failAt(Error::Kind::Format, ctx,
-                      QStringLiteral("has an unknown format%1; expected CSV (.csv), GeoJSON (.geojson, .json), "
-                                     "GPX (.gpx) or KML (.kml)")
-                          .arg(suffix.isEmpty() ? QString() : QStringLiteral(" (extension \".%1\")").arg(suffix)));
+        return failAt(
+            Error::Kind::Format, ctx,
+            QCoreApplication::translate("sp::AnchorImport",
+                                        "has an unknown format%1; expected CSV (.csv), GeoJSON (.geojson, .json), "
+                                        "GPX (.gpx) or KML (.kml)")
+                .arg(suffix.isEmpty()
+                         ? QString()
+                         : QCoreApplication::translate("sp::AnchorImport", " (extension \".%1\")").arg(suffix)));
     ctx.format = *format;
 
     registerGdalOnce();
     const GdalMessages messages;
     const MemFile file(data, QStringLiteral("anchors.") + canonicalExtension(ctx.format));
     if (!file.ok())
-        return failAt(Error::Kind::Io, ctx, QStringLiteral("could not be placed in GDAL's memory file system"));
+        return failAt(
+            Error::Kind::Io, ctx,
+            QCoreApplication::translate("sp::AnchorImport", "could not be placed in GDAL's memory file system"));
 
     std::vector<const char*> drivers;
     std::vector<const char*> openOptions;
@@ -855,7 +922,7 @@ Expected<AnchorSet> importImpl(const QByteArray& data, const QString& errorFile,
     const auto unreadable = [&] {
         const QString detail = messages.firstFailure();
         return failAt(Error::Kind::Format, ctx,
-                      QStringLiteral("could not be read as %1%2")
+                      QCoreApplication::translate("sp::AnchorImport", "could not be read as %1%2")
                           .arg(formatName(ctx.format), detail.isEmpty() ? QString() : QStringLiteral(": ") + detail));
     };
     if (!ds)
@@ -877,17 +944,24 @@ Expected<AnchorSet> importAnchors(const QString& path, const AnchorImportOptions
 {
     const QFileInfo info(path);
     if (!info.exists())
-        return fail(Error::Kind::Io, QStringLiteral("does not exist; expected an anchor file (CSV, GeoJSON, GPX or "
-                                                    "KML)"),
+        return fail(Error::Kind::Io,
+                    QCoreApplication::translate("sp::AnchorImport",
+                                                "does not exist; expected an anchor file (CSV, GeoJSON, GPX or "
+                                                "KML)"),
                     path);
     if (info.isDir())
-        return fail(Error::Kind::Io, QStringLiteral("is a directory; expected an anchor file"), path);
+        return fail(Error::Kind::Io,
+                    QCoreApplication::translate("sp::AnchorImport", "is a directory; expected an anchor file"), path);
     QFile file(path);
     if (!file.open(QIODevice::ReadOnly))
-        return fail(Error::Kind::Io, QStringLiteral("could not be opened: %1").arg(file.errorString()), path);
+        return fail(Error::Kind::Io,
+                    QCoreApplication::translate("sp::AnchorImport", "could not be opened: %1").arg(file.errorString()),
+                    path);
     const QByteArray data = file.readAll();
     if (file.error() != QFileDevice::NoError)
-        return fail(Error::Kind::Io, QStringLiteral("could not be read: %1").arg(file.errorString()), path);
+        return fail(Error::Kind::Io,
+                    QCoreApplication::translate("sp::AnchorImport", "could not be read: %1").arg(file.errorString()),
+                    path);
     return importImpl(data, path, path, options);
 }
 

@@ -2,6 +2,7 @@
 
 #include <proj.h>
 
+#include <QCoreApplication>
 #include <QStringList>
 
 #include <algorithm>
@@ -64,41 +65,42 @@ QString epsgText(int epsg)
 QString projErrorText(PJ_CONTEXT* context, int errnoValue)
 {
     const char* text = proj_context_errno_string(context, errnoValue);
-    return text != nullptr ? QString::fromUtf8(text) : QStringLiteral("unknown PROJ error %1").arg(errnoValue);
+    return text != nullptr ? QString::fromUtf8(text)
+                           : QCoreApplication::translate("sp::Crs", "unknown PROJ error %1").arg(errnoValue);
 }
 
 QString typeName(PJ_TYPE type)
 {
     switch (type) {
     case PJ_TYPE_GEOGRAPHIC_2D_CRS:
-        return QStringLiteral("a geographic 2D CRS (latitude and longitude in degrees)");
+        return QCoreApplication::translate("sp::Crs", "a geographic 2D CRS (latitude and longitude in degrees)");
     case PJ_TYPE_GEOGRAPHIC_3D_CRS:
-        return QStringLiteral("a geographic 3D CRS (latitude, longitude and height)");
+        return QCoreApplication::translate("sp::Crs", "a geographic 3D CRS (latitude, longitude and height)");
     case PJ_TYPE_GEOCENTRIC_CRS:
-        return QStringLiteral("a geocentric CRS");
+        return QCoreApplication::translate("sp::Crs", "a geocentric CRS");
     case PJ_TYPE_VERTICAL_CRS:
-        return QStringLiteral("a vertical CRS");
+        return QCoreApplication::translate("sp::Crs", "a vertical CRS");
     case PJ_TYPE_COMPOUND_CRS:
-        return QStringLiteral("a compound CRS");
+        return QCoreApplication::translate("sp::Crs", "a compound CRS");
     case PJ_TYPE_ENGINEERING_CRS:
-        return QStringLiteral("an engineering CRS");
+        return QCoreApplication::translate("sp::Crs", "an engineering CRS");
     case PJ_TYPE_BOUND_CRS:
-        return QStringLiteral("a bound CRS");
+        return QCoreApplication::translate("sp::Crs", "a bound CRS");
     case PJ_TYPE_ELLIPSOID:
-        return QStringLiteral("an ellipsoid");
+        return QCoreApplication::translate("sp::Crs", "an ellipsoid");
     case PJ_TYPE_GEODETIC_REFERENCE_FRAME:
     case PJ_TYPE_DYNAMIC_GEODETIC_REFERENCE_FRAME:
     case PJ_TYPE_VERTICAL_REFERENCE_FRAME:
     case PJ_TYPE_DYNAMIC_VERTICAL_REFERENCE_FRAME:
     case PJ_TYPE_DATUM_ENSEMBLE:
-        return QStringLiteral("a datum");
+        return QCoreApplication::translate("sp::Crs", "a datum");
     case PJ_TYPE_CONVERSION:
     case PJ_TYPE_TRANSFORMATION:
     case PJ_TYPE_CONCATENATED_OPERATION:
     case PJ_TYPE_OTHER_COORDINATE_OPERATION:
-        return QStringLiteral("a coordinate operation");
+        return QCoreApplication::translate("sp::Crs", "a coordinate operation");
     default:
-        return QStringLiteral("not a projected CRS");
+        return QCoreApplication::translate("sp::Crs", "not a projected CRS");
     }
 }
 
@@ -245,52 +247,66 @@ Expected<CrsTransformer> CrsTransformer::forEpsg(int epsg)
 
     const QString code = epsgText(epsg);
     if (epsg <= 0)
-        return fail(Error::Kind::Crs, QStringLiteral("%1 is not a valid EPSG code; expected a positive number such "
-                                                     "as EPSG:3826").arg(code));
+        return fail(Error::Kind::Crs,
+                    QCoreApplication::translate("sp::Crs",
+                                                "%1 is not a valid EPSG code; expected a positive number such "
+                                                "as EPSG:3826")
+                        .arg(code));
 
     auto impl = std::make_shared<Impl>();
     impl->epsg = epsg;
     impl->context = makeQuietContext();
     PJ_CONTEXT* ctx = impl->context.get();
     if (!ctx)
-        return fail(Error::Kind::Crs, QStringLiteral("PROJ could not create a context for %1.").arg(code));
+        return fail(Error::Kind::Crs,
+                    QCoreApplication::translate("sp::Crs", "PROJ could not create a context for %1.").arg(code));
 
     const PjPtr source{proj_create(ctx, "EPSG:4326")};
     if (!source)
-        return fail(Error::Kind::Crs, QStringLiteral("PROJ does not know EPSG:4326 (WGS 84); its database "
-                                                     "proj.db may be missing: %1")
+        return fail(Error::Kind::Crs, QCoreApplication::translate("sp::Crs",
+                                                                  "PROJ does not know EPSG:4326 (WGS 84); its database "
+                                                                  "proj.db may be missing: %1")
                                           .arg(projErrorText(ctx, proj_context_errno(ctx))));
     const PjPtr target{proj_create(ctx, code.toUtf8().constData())};
     if (!target)
-        return fail(Error::Kind::Crs, QStringLiteral("%1 is not a CRS that PROJ knows (%2); expected the EPSG code "
-                                                     "of a projected CRS such as EPSG:3826 or a UTM zone")
-                                          .arg(code, projErrorText(ctx, proj_context_errno(ctx))));
+        return fail(Error::Kind::Crs,
+                    QCoreApplication::translate("sp::Crs",
+                                                "%1 is not a CRS that PROJ knows (%2); expected the EPSG code "
+                                                "of a projected CRS such as EPSG:3826 or a UTM zone")
+                        .arg(code, projErrorText(ctx, proj_context_errno(ctx))));
     const PJ_TYPE type = proj_get_type(target.get());
     const QString targetName = QString::fromUtf8(proj_get_name(target.get()));
     if (type != PJ_TYPE_PROJECTED_CRS)
-        return fail(Error::Kind::Crs, QStringLiteral("%1 (%2) is %3, not a projected CRS; StripPilot plans in "
-                                                     "easting and northing in metres, e.g. EPSG:3826 or a UTM zone")
-                                          .arg(code, targetName, typeName(type)));
+        return fail(Error::Kind::Crs,
+                    QCoreApplication::translate("sp::Crs",
+                                                "%1 (%2) is %3, not a projected CRS; StripPilot plans in "
+                                                "easting and northing in metres, e.g. EPSG:3826 or a UTM zone")
+                        .arg(code, targetName, typeName(type)));
 
     // Axis order, explicitly: EPSG:4326 declares latitude first and PROJ honours declared
     // orders, so the operation takes (lat, lon) and yields whatever order the target declares.
     const std::vector<AxisInfo> sourceAxes = axesOf(ctx, source.get());
     impl->latAxis = indexOfAxisPair(sourceAxes, u"north", u"east");
     if (impl->latAxis < 0)
-        return fail(Error::Kind::Crs, QStringLiteral("EPSG:4326 has unexpected axes (%1) in this PROJ database.")
-                                          .arg(describeAxes(sourceAxes)));
+        return fail(Error::Kind::Crs,
+                    QCoreApplication::translate("sp::Crs", "EPSG:4326 has unexpected axes (%1) in this PROJ database.")
+                        .arg(describeAxes(sourceAxes)));
     const std::vector<AxisInfo> targetAxes = axesOf(ctx, target.get());
     const int northAxis = indexOfAxisPair(targetAxes, u"north", u"east");
     if (northAxis < 0 || targetAxes.size() != 2)
-        return fail(Error::Kind::Crs, QStringLiteral("%1 (%2) has axes %3; StripPilot needs a projected CRS with an "
-                                                     "east and a north axis")
-                                          .arg(code, targetName, describeAxes(targetAxes)));
+        return fail(Error::Kind::Crs,
+                    QCoreApplication::translate("sp::Crs",
+                                                "%1 (%2) has axes %3; StripPilot needs a projected CRS with an "
+                                                "east and a north axis")
+                        .arg(code, targetName, describeAxes(targetAxes)));
     impl->eastAxis = 1 - northAxis;
     for (const AxisInfo& a : targetAxes)
         if (std::abs(a.toSi - 1.0) > 1e-12)
-            return fail(Error::Kind::Crs, QStringLiteral("%1 (%2) measures in %3; StripPilot needs a projected CRS "
-                                                         "in metres")
-                                              .arg(code, targetName, a.unit));
+            return fail(Error::Kind::Crs,
+                        QCoreApplication::translate("sp::Crs",
+                                                    "%1 (%2) measures in %3; StripPilot needs a projected CRS "
+                                                    "in metres")
+                            .arg(code, targetName, a.unit));
 
     // Operation choice: proj_create_crs_to_crs would hand back every candidate and pick one per
     // point at run time. Instead ask for the operations valid over the target CRS's area of use,
@@ -298,7 +314,8 @@ Expected<CrsTransformer> CrsTransformer::forEpsg(int epsg)
     // instantiable one: one operation for every point, the same on every run. docs/geodesy.md.
     const FactoryContextPtr factory{proj_create_operation_factory_context(ctx, nullptr)};
     if (!factory)
-        return fail(Error::Kind::Crs, QStringLiteral("PROJ could not search operations to %1.").arg(code));
+        return fail(Error::Kind::Crs,
+                    QCoreApplication::translate("sp::Crs", "PROJ could not search operations to %1.").arg(code));
     double west = 0.0, south = 0.0, east = 0.0, north = 0.0;
     if (proj_get_area_of_use(ctx, target.get(), &west, &south, &east, &north, nullptr) != 0 && west > -1000.0)
         proj_operation_factory_context_set_area_of_interest(ctx, factory.get(), west, south, east, north);
@@ -314,9 +331,11 @@ Expected<CrsTransformer> CrsTransformer::forEpsg(int epsg)
             impl->operation = std::move(op);
     }
     if (!impl->operation)
-        return fail(Error::Kind::Crs, QStringLiteral("PROJ has no usable operation from WGS 84 to %1 (%2); a "
-                                                     "transformation grid may be missing")
-                                          .arg(code, targetName));
+        return fail(Error::Kind::Crs,
+                    QCoreApplication::translate("sp::Crs",
+                                                "PROJ has no usable operation from WGS 84 to %1 (%2); a "
+                                                "transformation grid may be missing")
+                        .arg(code, targetName));
 
     impl->name = targetName;
     cache.emplace(epsg, impl);
@@ -340,11 +359,11 @@ QString CrsTransformer::name() const
 
 Expected<Projected> CrsTransformer::forward(const Geodetic& g) const
 {
-    const QString where = QStringLiteral("WGS-84 position (latitude %1 deg, longitude %2 deg)")
+    const QString where = QCoreApplication::translate("sp::Crs", "WGS-84 position (latitude %1 deg, longitude %2 deg)")
                               .arg(g.latDeg, 0, 'g', 12)
                               .arg(g.lonDeg, 0, 'g', 12);
     if (!allFinite(g.latDeg, g.lonDeg))
-        return fail(Error::Kind::Crs, where + QStringLiteral(" is not a finite number."));
+        return fail(Error::Kind::Crs, where + QCoreApplication::translate("sp::Crs", " is not a finite number."));
     PJ_COORD c = proj_coord(0.0, 0.0, 0.0, HUGE_VAL);
     c.v[impl_->latAxis] = g.latDeg;
     c.v[1 - impl_->latAxis] = g.lonDeg;
@@ -352,21 +371,21 @@ Expected<Projected> CrsTransformer::forward(const Geodetic& g) const
     const PJ_COORD r = proj_trans(impl_->operation.get(), PJ_FWD, c);
     const Projected p{r.v[impl_->eastAxis], r.v[1 - impl_->eastAxis]};
     if (!allFinite(p.easting, p.northing))
-        return fail(Error::Kind::Crs, QStringLiteral("%1 does not transform to %2: %3")
-                                          .arg(where, authorityCode(),
-                                               projErrorText(impl_->context.get(),
-                                                             proj_errno(impl_->operation.get()))));
+        return fail(
+            Error::Kind::Crs,
+            QCoreApplication::translate("sp::Crs", "%1 does not transform to %2: %3")
+                .arg(where, authorityCode(), projErrorText(impl_->context.get(), proj_errno(impl_->operation.get()))));
     return p;
 }
 
 Expected<Geodetic> CrsTransformer::inverse(const Projected& p, double heightM) const
 {
-    const QString where = QStringLiteral("%1 position (easting %2 m, northing %3 m)")
+    const QString where = QCoreApplication::translate("sp::Crs", "%1 position (easting %2 m, northing %3 m)")
                               .arg(authorityCode())
                               .arg(p.easting, 0, 'f', 3)
                               .arg(p.northing, 0, 'f', 3);
     if (!allFinite(p.easting, p.northing))
-        return fail(Error::Kind::Crs, where + QStringLiteral(" is not a finite number."));
+        return fail(Error::Kind::Crs, where + QCoreApplication::translate("sp::Crs", " is not a finite number."));
     PJ_COORD c = proj_coord(0.0, 0.0, 0.0, HUGE_VAL);
     c.v[impl_->eastAxis] = p.easting;
     c.v[1 - impl_->eastAxis] = p.northing;
@@ -374,9 +393,9 @@ Expected<Geodetic> CrsTransformer::inverse(const Projected& p, double heightM) c
     const PJ_COORD r = proj_trans(impl_->operation.get(), PJ_INV, c);
     const Geodetic g{r.v[impl_->latAxis], r.v[1 - impl_->latAxis], heightM};
     if (!allFinite(g.latDeg, g.lonDeg))
-        return fail(Error::Kind::Crs, QStringLiteral("%1 does not transform to WGS 84: %2")
-                                          .arg(where, projErrorText(impl_->context.get(),
-                                                                    proj_errno(impl_->operation.get()))));
+        return fail(Error::Kind::Crs,
+                    QCoreApplication::translate("sp::Crs", "%1 does not transform to WGS 84: %2")
+                        .arg(where, projErrorText(impl_->context.get(), proj_errno(impl_->operation.get()))));
     return g;
 }
 
@@ -401,8 +420,10 @@ Expected<void> CrsTransformer::forward(std::span<const Geodetic> in, std::span<P
     if (bad >= 0) {
         const auto index = static_cast<std::size_t>(bad);
         const Expected<Projected> single = forward(in[index]);  // for PROJ's reason
-        const QString reason = single ? QStringLiteral("PROJ returned a non-finite result") : single.error().message;
-        return fail(Error::Kind::Crs, QStringLiteral("Point %1 of %2: %3").arg(index).arg(in.size()).arg(reason));
+        const QString reason = single ? QCoreApplication::translate("sp::Crs", "PROJ returned a non-finite result")
+                                      : single.error().message;
+        return fail(Error::Kind::Crs,
+                    QCoreApplication::translate("sp::Crs", "Point %1 of %2: %3").arg(index).arg(in.size()).arg(reason));
     }
     return {};
 }
@@ -430,8 +451,10 @@ Expected<void> CrsTransformer::inverse(std::span<const Projected> in, std::span<
     if (bad >= 0) {
         const auto index = static_cast<std::size_t>(bad);
         const Expected<Geodetic> single = inverse(in[index]);
-        const QString reason = single ? QStringLiteral("PROJ returned a non-finite result") : single.error().message;
-        return fail(Error::Kind::Crs, QStringLiteral("Point %1 of %2: %3").arg(index).arg(in.size()).arg(reason));
+        const QString reason = single ? QCoreApplication::translate("sp::Crs", "PROJ returned a non-finite result")
+                                      : single.error().message;
+        return fail(Error::Kind::Crs,
+                    QCoreApplication::translate("sp::Crs", "Point %1 of %2: %3").arg(index).arg(in.size()).arg(reason));
     }
     return {};
 }
@@ -498,9 +521,11 @@ Expected<int> parseEpsg(const QString& text)
         return c >= QLatin1Char('0') && c <= QLatin1Char('9');
     });
     if (!ok || !allDigits || code <= 0)
-        return fail(Error::Kind::Parse, QStringLiteral("\"%1\" is not an EPSG code; expected \"EPSG:3826\" or "
-                                                       "\"3826\"")
-                                            .arg(text));
+        return fail(Error::Kind::Parse,
+                    QCoreApplication::translate("sp::Crs",
+                                                "\"%1\" is not an EPSG code; expected \"EPSG:3826\" or "
+                                                "\"3826\"")
+                        .arg(text));
     return code;
 }
 

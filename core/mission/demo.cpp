@@ -3,6 +3,7 @@
 #include "geo/anchor_import.h"
 #include "mission/mission_file.h"
 
+#include <QCoreApplication>
 #include <QFile>
 #include <QJsonDocument>
 #include <QJsonParseError>
@@ -18,7 +19,10 @@ Expected<QByteArray> readResource(const QString& path)
 {
     QFile f(path);
     if (!f.open(QIODevice::ReadOnly))
-        return fail(Error::Kind::Io, QStringLiteral("The embedded demo resource is missing from this build."), path);
+        return fail(
+            Error::Kind::Io,
+            QCoreApplication::translate("sp::MissionFile", "The embedded demo resource is missing from this build."),
+            path);
     return f.readAll();
 }
 
@@ -40,7 +44,8 @@ Expected<MissionSettings> demoSettings()
     QJsonParseError parseError{};
     const QJsonDocument doc = QJsonDocument::fromJson(*bytes, &parseError);
     if (parseError.error != QJsonParseError::NoError || !doc.isObject())
-        return fail(Error::Kind::Parse, QStringLiteral("The embedded demo settings are not a JSON object."),
+        return fail(Error::Kind::Parse,
+                    QCoreApplication::translate("sp::MissionFile", "The embedded demo settings are not a JSON object."),
                     kSettingsResource);
     return settingsFromJson(doc.object(), MissionSettings{}, kSettingsResource);
 }

@@ -4,6 +4,8 @@
 
 #include <cmath>
 
+#include <QCoreApplication>
+
 namespace sp {
 
 QStringList Mission::allWarnings() const
@@ -35,7 +37,8 @@ Projected centroidRounded(const std::vector<Projected>& points)
 Expected<Mission> buildMission(AnchorSet anchors, const MissionSettings& settings)
 {
     if (anchors.anchors.empty())
-        return fail(Error::Kind::Invalid, QStringLiteral("No anchors to plan with."), anchors.sourceFile);
+        return fail(Error::Kind::Invalid, QCoreApplication::translate("sp::MissionFile", "No anchors to plan with."),
+                    anchors.sourceFile);
     if (auto ok = validate(settings.field); !ok)
         return std::unexpected(ok.error());
     if (auto ok = validate(settings.vehicle); !ok)

@@ -44,8 +44,10 @@ public:
                 QStringList names;
                 for (const char* a : allowed)
                     names << QString::fromLatin1(a);
-                return std::unexpected(error(join(path, it.key()),
-                                             QStringLiteral("unknown key (expected one of %1)").arg(names.join(u", "))));
+                return std::unexpected(
+                    error(join(path, it.key()),
+                          QCoreApplication::translate("sp::MissionFile", "unknown key (expected one of %1)")
+                              .arg(names.join(u", "))));
             }
         }
         return {};
@@ -56,9 +58,10 @@ public:
     {
         const QJsonValue v = obj.value(QLatin1String(key));
         if (!v.isDouble() || !std::isfinite(v.toDouble()))
-            return std::unexpected(error(join(path, QLatin1String(key)),
-                                         unit.isEmpty() ? QStringLiteral("expected a number")
-                                                        : QStringLiteral("expected a number of %1").arg(unit)));
+            return std::unexpected(error(
+                join(path, QLatin1String(key)),
+                unit.isEmpty() ? QCoreApplication::translate("sp::MissionFile", "expected a number")
+                               : QCoreApplication::translate("sp::MissionFile", "expected a number of %1").arg(unit)));
         return v.toDouble();
     }
 
@@ -79,7 +82,8 @@ public:
     {
         const QJsonValue v = obj.value(QLatin1String(key));
         if (!v.isObject())
-            return std::unexpected(error(join(path, QLatin1String(key)), QStringLiteral("expected an object")));
+            return std::unexpected(error(join(path, QLatin1String(key)),
+                                         QCoreApplication::translate("sp::MissionFile", "expected an object")));
         return v.toObject();
     }
 
@@ -87,7 +91,8 @@ public:
     {
         const QJsonValue v = obj.value(QLatin1String(key));
         if (!v.isArray())
-            return std::unexpected(error(join(path, QLatin1String(key)), QStringLiteral("expected an array")));
+            return std::unexpected(error(join(path, QLatin1String(key)),
+                                         QCoreApplication::translate("sp::MissionFile", "expected an array")));
         return v.toArray();
     }
 
@@ -95,7 +100,8 @@ public:
     {
         const QJsonValue v = obj.value(QLatin1String(key));
         if (!v.isString())
-            return std::unexpected(error(join(path, QLatin1String(key)), QStringLiteral("expected a string")));
+            return std::unexpected(error(join(path, QLatin1String(key)),
+                                         QCoreApplication::translate("sp::MissionFile", "expected a string")));
         return v.toString();
     }
 
@@ -171,9 +177,13 @@ Expected<Anchor> anchorFromJson(const JsonReader& r, const QJsonObject& obj, con
     if (!lon)
         return std::unexpected(lon.error());
     if (std::abs(*lat) > 90.0)
-        return std::unexpected(r.error(path + QStringLiteral(".lat"), QStringLiteral("latitude must lie in [-90, 90] degrees")));
+        return std::unexpected(
+            r.error(path + QStringLiteral(".lat"),
+                    QCoreApplication::translate("sp::MissionFile", "latitude must lie in [-90, 90] degrees")));
     if (std::abs(*lon) > 180.0)
-        return std::unexpected(r.error(path + QStringLiteral(".lon"), QStringLiteral("longitude must lie in [-180, 180] degrees")));
+        return std::unexpected(
+            r.error(path + QStringLiteral(".lon"),
+                    QCoreApplication::translate("sp::MissionFile", "longitude must lie in [-180, 180] degrees")));
     a.position = {*lat, *lon, 0.0};
     SP_TRY(r.optionalNumber(obj, path, "alt", QStringLiteral("metres"), &a.position.heightM));
     if (obj.contains(QStringLiteral("fix"))) {
@@ -182,8 +192,12 @@ Expected<Anchor> anchorFromJson(const JsonReader& r, const QJsonObject& obj, con
             return std::unexpected(fixText.error());
         auto fix = parseFixQuality(*fixText);
         if (!fix)
-            return std::unexpected(r.error(path + QStringLiteral(".fix"),
-                                           QStringLiteral("'%1' is not a fix quality (expected rtk-fixed, rtk-float, dgps, single or unknown)").arg(*fixText)));
+            return std::unexpected(
+                r.error(path + QStringLiteral(".fix"),
+                        QCoreApplication::translate(
+                            "sp::MissionFile",
+                            "'%1' is not a fix quality (expected rtk-fixed, rtk-float, dgps, single or unknown)")
+                            .arg(*fixText)));
         a.fix = *fix;
     }
     a.source = obj.value(QStringLiteral("source")).toString(QStringLiteral("%1: %2").arg(r.source(), path));
@@ -279,7 +293,9 @@ Expected<MissionSettings> settingsFromJson(const QJsonObject& json, const Missio
         if (!epsg)
             return std::unexpected(epsg.error());
         if (*epsg != std::floor(*epsg) || *epsg <= 0)
-            return std::unexpected(r.error(QStringLiteral("crs.epsg"), QStringLiteral("expected a positive whole EPSG code")));
+            return std::unexpected(
+                r.error(QStringLiteral("crs.epsg"),
+                        QCoreApplication::translate("sp::MissionFile", "expected a positive whole EPSG code")));
         s.epsg = static_cast<int>(*epsg);
     }
     if (json.contains(QStringLiteral("origin"))) {
@@ -332,7 +348,9 @@ Expected<MissionSettings> settingsFromJson(const QJsonObject& json, const Missio
         const bool hasTime = t->contains(QStringLiteral("segment_time_s"));
         const bool hasSpeed = t->contains(QStringLiteral("row_speed_mps")) || t->contains(QStringLiteral("turn_speed_mps"));
         if (hasTime && hasSpeed)
-            return std::unexpected(r.error(p, QStringLiteral("give either segment_time_s or row_speed_mps and turn_speed_mps, not both")));
+            return std::unexpected(r.error(
+                p, QCoreApplication::translate(
+                       "sp::MissionFile", "give either segment_time_s or row_speed_mps and turn_speed_mps, not both")));
         if (hasTime) {
             auto T = r.number(*t, p, "segment_time_s", QStringLiteral("seconds"));
             if (!T)
@@ -350,11 +368,12 @@ Expected<MissionSettings> settingsFromJson(const QJsonObject& json, const Missio
         const QJsonValue v = json.value(QStringLiteral("path_style"));
         const std::optional<PathStyle> style = v.isString() ? pathStyleFromString(v.toString()) : std::nullopt;
         if (!style)
-            return std::unexpected(r.error(QStringLiteral("path_style"),
-                                           QStringLiteral("expected one of %1, got %2")
-                                               .arg(pathStyleNames(),
-                                                    v.isString() ? QStringLiteral("\"%1\"").arg(v.toString())
-                                                                 : QStringLiteral("a value that is not a string"))));
+            return std::unexpected(r.error(
+                QStringLiteral("path_style"),
+                QCoreApplication::translate("sp::MissionFile", "expected one of %1, got %2")
+                    .arg(pathStyleNames(), v.isString() ? QStringLiteral("\"%1\"").arg(v.toString())
+                                                        : QCoreApplication::translate(
+                                                              "sp::MissionFile", "a value that is not a string"))));
         s.pathStyle = *style;
     }
     return s;
@@ -364,14 +383,24 @@ Expected<MissionSettings> loadSettings(const QString& path, const MissionSetting
 {
     QFile f(path);
     if (!f.open(QIODevice::ReadOnly))
-        return fail(Error::Kind::Io, QStringLiteral("cannot open the settings file: %1").arg(f.errorString()), path);
+        return fail(
+            Error::Kind::Io,
+            QCoreApplication::translate("sp::MissionFile", "cannot open the settings file: %1").arg(f.errorString()),
+            path);
     QJsonParseError parseError{};
     const QJsonDocument doc = QJsonDocument::fromJson(f.readAll(), &parseError);
     if (parseError.error != QJsonParseError::NoError)
         return fail(Error::Kind::Parse,
-                    QStringLiteral("not valid JSON at byte %1: %2").arg(parseError.offset).arg(parseError.errorString()), path);
+                    QCoreApplication::translate("sp::MissionFile", "not valid JSON at byte %1: %2")
+                        .arg(parseError.offset)
+                        .arg(parseError.errorString()),
+                    path);
     if (!doc.isObject())
-        return fail(Error::Kind::Parse, QStringLiteral("expected a JSON object with crs, origin, field, vehicle, timing or path_style"), path);
+        return fail(
+            Error::Kind::Parse,
+            QCoreApplication::translate(
+                "sp::MissionFile", "expected a JSON object with crs, origin, field, vehicle, timing or path_style"),
+            path);
     return settingsFromJson(doc.object(), base, path);
 }
 
@@ -432,14 +461,23 @@ Expected<void> saveMission(const Mission& mission, const QString& path)
 {
     QSaveFile f(path);
     if (!f.open(QIODevice::WriteOnly))
-        return fail(Error::Kind::Io, QStringLiteral("cannot write the mission file: %1").arg(f.errorString()), path);
+        return fail(
+            Error::Kind::Io,
+            QCoreApplication::translate("sp::MissionFile", "cannot write the mission file: %1").arg(f.errorString()),
+            path);
     const QByteArray bytes = missionToJson(mission);
     if (f.write(bytes) != bytes.size()) {
         f.cancelWriting();
-        return fail(Error::Kind::Io, QStringLiteral("writing the mission file failed: %1").arg(f.errorString()), path);
+        return fail(
+            Error::Kind::Io,
+            QCoreApplication::translate("sp::MissionFile", "writing the mission file failed: %1").arg(f.errorString()),
+            path);
     }
     if (!f.commit())
-        return fail(Error::Kind::Io, QStringLiteral("saving the mission file failed: %1").arg(f.errorString()), path);
+        return fail(
+            Error::Kind::Io,
+            QCoreApplication::translate("sp::MissionFile", "saving the mission file failed: %1").arg(f.errorString()),
+            path);
     return {};
 }
 
@@ -449,23 +487,34 @@ Expected<Mission> missionFromJson(const QByteArray& bytes, const QString& source
     const QJsonDocument doc = QJsonDocument::fromJson(bytes, &parseError);
     if (parseError.error != QJsonParseError::NoError)
         return fail(Error::Kind::Parse,
-                    QStringLiteral("not valid JSON at byte %1: %2").arg(parseError.offset).arg(parseError.errorString()),
+                    QCoreApplication::translate("sp::MissionFile", "not valid JSON at byte %1: %2")
+                        .arg(parseError.offset)
+                        .arg(parseError.errorString()),
                     source);
     if (!doc.isObject())
-        return fail(Error::Kind::Format, QStringLiteral("not a StripPilot mission file (expected a JSON object)"), source);
+        return fail(
+            Error::Kind::Format,
+            QCoreApplication::translate("sp::MissionFile", "not a StripPilot mission file (expected a JSON object)"),
+            source);
     const QJsonObject json = doc.object();
     const JsonReader r(source);
 
     if (json.value(QStringLiteral("format")).toString() != QLatin1String(kMissionFormatName))
-        return fail(Error::Kind::Format,
-                    QStringLiteral("not a StripPilot mission file (\"format\" is not \"%1\")").arg(QLatin1String(kMissionFormatName)),
-                    source);
+        return fail(
+            Error::Kind::Format,
+            QCoreApplication::translate("sp::MissionFile", "not a StripPilot mission file (\"format\" is not \"%1\")")
+                .arg(QLatin1String(kMissionFormatName)),
+            source);
     const QJsonValue version = json.value(QStringLiteral("version"));
     if (!version.isDouble())
-        return std::unexpected(r.error(QStringLiteral("version"), QStringLiteral("expected the format version number")));
+        return std::unexpected(
+            r.error(QStringLiteral("version"),
+                    QCoreApplication::translate("sp::MissionFile", "expected the format version number")));
     if (version.toInt() > kMissionFormatVersion || version.toInt() < 1)
         return fail(Error::Kind::Format,
-                    QStringLiteral("mission format version %1 is not supported by this StripPilot (it reads versions 1 to %2)")
+                    QCoreApplication::translate(
+                        "sp::MissionFile",
+                        "mission format version %1 is not supported by this StripPilot (it reads versions 1 to %2)")
                         .arg(version.toInt())
                         .arg(kMissionFormatVersion),
                     source);
@@ -486,7 +535,7 @@ Expected<Mission> missionFromJson(const QByteArray& bytes, const QString& source
     for (qsizetype i = 0; i < anchorArray->size(); ++i) {
         const QString path = QStringLiteral("anchors[%1]").arg(i);
         if (!anchorArray->at(i).isObject())
-            return std::unexpected(r.error(path, QStringLiteral("expected an object")));
+            return std::unexpected(r.error(path, QCoreApplication::translate("sp::MissionFile", "expected an object")));
         auto a = anchorFromJson(r, anchorArray->at(i).toObject(), path);
         if (!a)
             return std::unexpected(a.error());
@@ -518,8 +567,10 @@ Expected<Mission> missionFromJson(const QByteArray& bytes, const QString& source
     }
     if (worst > 1e-6)
         mission->path.warnings.append(
-            QStringLiteral("%1: the stored path differs from the one planned from its anchors and settings; "
-                           "the re-planned path is used.")
+            QCoreApplication::translate(
+                "sp::MissionFile",
+                "%1: the stored path differs from the one planned from its anchors and settings; "
+                "the re-planned path is used.")
                 .arg(source));
     return mission;
 }
@@ -528,7 +579,10 @@ Expected<Mission> loadMission(const QString& path)
 {
     QFile f(path);
     if (!f.open(QIODevice::ReadOnly))
-        return fail(Error::Kind::Io, QStringLiteral("cannot open the mission file: %1").arg(f.errorString()), path);
+        return fail(
+            Error::Kind::Io,
+            QCoreApplication::translate("sp::MissionFile", "cannot open the mission file: %1").arg(f.errorString()),
+            path);
     return missionFromJson(f.readAll(), path);
 }
 

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include <QCoreApplication>
+
 namespace sp {
 
 namespace {
@@ -33,37 +35,43 @@ Expected<void> CubicSpline::refitClamped(std::span<const Eigen::Vector2d> knots,
 {
     if (knots.size() < 2)
         return fail(Error::Kind::Invalid,
-                    QStringLiteral("A spline needs at least 2 knots, but %1 were given.").arg(knots.size()));
+                    QCoreApplication::translate("sp::Planner", "A spline needs at least 2 knots, but %1 were given.")
+                        .arg(knots.size()));
     if (times.size() != knots.size() - 1)
         return fail(Error::Kind::Invalid,
-                    QStringLiteral("A spline through %1 knots needs %2 segment times, but %3 were given.")
+                    QCoreApplication::translate("sp::Planner",
+                                                "A spline through %1 knots needs %2 segment times, but %3 were given.")
                         .arg(knots.size())
                         .arg(knots.size() - 1)
                         .arg(times.size()));
     for (std::size_t k = 0; k < knots.size(); ++k) {
         if (!knots[k].allFinite())
-            return fail(Error::Kind::Invalid,
-                        QStringLiteral("Knot %1 is not a finite position (x = %2 m, y = %3 m).")
-                            .arg(k)
-                            .arg(num(knots[k].x()), num(knots[k].y())),
-                        {}, -1, QStringLiteral("knot %1").arg(k));
+            return fail(
+                Error::Kind::Invalid,
+                QCoreApplication::translate("sp::Planner", "Knot %1 is not a finite position (x = %2 m, y = %3 m).")
+                    .arg(k)
+                    .arg(num(knots[k].x()), num(knots[k].y())),
+                {}, -1, QCoreApplication::translate("sp::Planner", "knot %1").arg(k));
     }
     for (std::size_t i = 0; i < times.size(); ++i) {
         if (!std::isfinite(times[i]) || times[i] <= 0.0)
             return fail(Error::Kind::Invalid,
-                        QStringLiteral("Segment %1 has time T = %2 s; a segment time must be finite and positive.")
+                        QCoreApplication::translate(
+                            "sp::Planner", "Segment %1 has time T = %2 s; a segment time must be finite and positive.")
                             .arg(i)
                             .arg(num(times[i])),
-                        {}, -1, QStringLiteral("segment %1").arg(i));
+                        {}, -1, QCoreApplication::translate("sp::Planner", "segment %1").arg(i));
     }
     if (!v0.allFinite())
         return fail(Error::Kind::Invalid,
-                    QStringLiteral("The start velocity (%1 m/s, %2 m/s) is not finite.").arg(num(v0.x()), num(v0.y())),
-                    {}, -1, QStringLiteral("knot 0"));
+                    QCoreApplication::translate("sp::Planner", "The start velocity (%1 m/s, %2 m/s) is not finite.")
+                        .arg(num(v0.x()), num(v0.y())),
+                    {}, -1, QCoreApplication::translate("sp::Planner", "knot 0"));
     if (!vN.allFinite())
         return fail(Error::Kind::Invalid,
-                    QStringLiteral("The end velocity (%1 m/s, %2 m/s) is not finite.").arg(num(vN.x()), num(vN.y())),
-                    {}, -1, QStringLiteral("knot %1").arg(knots.size() - 1));
+                    QCoreApplication::translate("sp::Planner", "The end velocity (%1 m/s, %2 m/s) is not finite.")
+                        .arg(num(vN.x()), num(vN.y())),
+                    {}, -1, QCoreApplication::translate("sp::Planner", "knot %1").arg(knots.size() - 1));
 
     const std::size_t n = times.size();  // segments; knots p_0..p_n, velocities v_0..v_n
     // Two allocations and two passes for the whole fit. The segments double as the solver's
@@ -144,7 +152,9 @@ Expected<void> CubicSpline::refitClamped(std::span<const Eigen::Vector2d> knots,
 Expected<CubicSpline> CubicSpline::fromSegments(std::vector<SplineSegment> segments)
 {
     if (segments.empty())
-        return fail(Error::Kind::Invalid, QStringLiteral("A spline needs at least one segment, but none were given."));
+        return fail(
+            Error::Kind::Invalid,
+            QCoreApplication::translate("sp::Planner", "A spline needs at least one segment, but none were given."));
     CubicSpline s;
     s.knotTimes_.resize(segments.size() + 1);
     s.knotTimes_[0] = 0.0;
@@ -152,14 +162,17 @@ Expected<CubicSpline> CubicSpline::fromSegments(std::vector<SplineSegment> segme
         const SplineSegment& g = segments[i];
         if (!std::isfinite(g.T) || g.T <= 0.0)
             return fail(Error::Kind::Invalid,
-                        QStringLiteral("Segment %1 has time T = %2 s; a segment time must be finite and positive.")
+                        QCoreApplication::translate(
+                            "sp::Planner", "Segment %1 has time T = %2 s; a segment time must be finite and positive.")
                             .arg(i)
                             .arg(num(g.T)),
-                        {}, -1, QStringLiteral("segment %1").arg(i));
+                        {}, -1, QCoreApplication::translate("sp::Planner", "segment %1").arg(i));
         if (!g.x.allFinite() || !g.y.allFinite())
-            return fail(Error::Kind::Invalid,
-                        QStringLiteral("Segment %1 has a coefficient that is not a finite number.").arg(i), {}, -1,
-                        QStringLiteral("segment %1").arg(i));
+            return fail(
+                Error::Kind::Invalid,
+                QCoreApplication::translate("sp::Planner", "Segment %1 has a coefficient that is not a finite number.")
+                    .arg(i),
+                {}, -1, QCoreApplication::translate("sp::Planner", "segment %1").arg(i));
         s.knotTimes_[i + 1] = s.knotTimes_[i] + g.T;
     }
     s.segments_ = std::move(segments);

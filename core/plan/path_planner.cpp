@@ -6,6 +6,8 @@
 
 #include <cmath>
 
+#include <QCoreApplication>
+
 namespace sp {
 
 namespace {
@@ -20,7 +22,7 @@ using plan_text::sentence;
 
 QString sizeMismatch(std::size_t knots, std::size_t got, const QString& what)
 {
-    return QStringLiteral("%1 knots make %2 segments, but %3 %4 were given.")
+    return QCoreApplication::translate("sp::Planner", "%1 knots make %2 segments, but %3 %4 were given.")
         .arg(knots)
         .arg(knots == 0 ? 0 : knots - 1)
         .arg(got)
@@ -40,8 +42,8 @@ QString describeRow(const std::vector<Row>& rows, std::size_t k)
 {
     const Row& r = rows[k];
     if (r.startName.isEmpty() && r.endName.isEmpty())
-        return QStringLiteral("row %1").arg(k + 1);
-    return QStringLiteral("row %1 (anchors %2 -> %3)")
+        return QCoreApplication::translate("sp::Planner", "row %1").arg(k + 1);
+    return QCoreApplication::translate("sp::Planner", "row %1 (anchors %2 -> %3)")
         .arg(k + 1)
         .arg(r.startName.isEmpty() ? QStringLiteral("?") : r.startName,
              r.endName.isEmpty() ? QStringLiteral("?") : r.endName);
@@ -52,6 +54,26 @@ QString sentence(QString s)
     if (!s.isEmpty())
         s[0] = s[0].toUpper();
     return s;
+}
+
+Expected<void> checkRowEnds(const std::vector<Row>& rows) {
+    for (std::size_t k = 0; k < rows.size(); ++k) {
+        const Row& r = rows[k];
+        const QString feature = QCoreApplication::translate("sp::Planner", "row %1").arg(k + 1);
+        if (!r.start.allFinite() || !r.end.allFinite())
+            return fail(Error::Kind::Invalid,
+                        QCoreApplication::translate("sp::Planner", "The end points of %1 are not finite positions.")
+                            .arg(describeRow(rows, k)),
+                        {}, -1, feature);
+        if ((r.end - r.start).norm() <= 1e-9)
+            return fail(
+                Error::Kind::Invalid,
+                sentence(QCoreApplication::translate(
+                             "sp::Planner", "%1 has zero length: its start and end coincide, so it has no direction.")
+                             .arg(describeRow(rows, k))),
+                {}, -1, feature);
+    }
+    return {};
 }
 
 }  // namespace plan_text
@@ -107,15 +129,18 @@ Expected<PlannedPath> pathFromKnots(std::vector<PathPoint> points, std::vector<S
 {
     if (points.size() < 2)
         return fail(Error::Kind::Invalid,
-                    QStringLiteral("A path needs at least 2 knots, but %1 were given.").arg(points.size()));
+                    QCoreApplication::translate("sp::Planner", "A path needs at least 2 knots, but %1 were given.")
+                        .arg(points.size()));
     const std::size_t n = points.size() - 1;
     if (roles.size() != n)
-        return fail(Error::Kind::Invalid, sizeMismatch(points.size(), roles.size(), QStringLiteral("segment roles")));
+        return fail(Error::Kind::Invalid, sizeMismatch(points.size(), roles.size(),
+                                                       QCoreApplication::translate("sp::Planner", "segment roles")));
     if (segmentRow.size() != n)
-        return fail(Error::Kind::Invalid, sizeMismatch(points.size(), segmentRow.size(), QStringLiteral("segment rows")));
+        return fail(Error::Kind::Invalid, sizeMismatch(points.size(), segmentRow.size(),
+                                                       QCoreApplication::translate("sp::Planner", "segment rows")));
     if (segmentTimes.size() != n)
-        return fail(Error::Kind::Invalid,
-                    sizeMismatch(points.size(), segmentTimes.size(), QStringLiteral("segment times")));
+        return fail(Error::Kind::Invalid, sizeMismatch(points.size(), segmentTimes.size(),
+                                                       QCoreApplication::translate("sp::Planner", "segment times")));
 
     std::vector<Eigen::Vector2d> knots;
     knots.reserve(points.size());
@@ -137,26 +162,18 @@ Expected<PlannedPath> pathFromKnots(std::vector<PathPoint> points, std::vector<S
 Expected<PlannedPath> planPath(const std::vector<Row>& rows, const FieldParams& field, const Timing& timing)
 {
     if (rows.empty())
-        return fail(Error::Kind::Invalid, QStringLiteral("There are no rows to plan a path through."));
+        return fail(Error::Kind::Invalid,
+                    QCoreApplication::translate("sp::Planner", "There are no rows to plan a path through."));
     if (auto ok = validate(field); !ok)
         return std::unexpected(ok.error());
     if (timing.segmentTimeS && (!std::isfinite(*timing.segmentTimeS) || *timing.segmentTimeS <= 0.0))
-        return fail(Error::Kind::Invalid,
-                    QStringLiteral("The segment time is %1 s; it must be finite and positive.")
-                        .arg(*timing.segmentTimeS, 0, 'g', 6),
-                    {}, -1, {}, QStringLiteral("segmentTime"));
-    for (std::size_t k = 0; k < rows.size(); ++k) {
-        const Row& r = rows[k];
-        if (!r.start.allFinite() || !r.end.allFinite())
-            return fail(Error::Kind::Invalid,
-                        QStringLiteral("The end points of %1 are not finite positions.").arg(describeRow(rows, k)), {},
-                        -1, QStringLiteral("row %1").arg(k + 1));
-        if ((r.end - r.start).norm() <= 1e-9)
-            return fail(Error::Kind::Invalid,
-                        sentence(QStringLiteral("%1 has zero length: its start and end coincide, so it has no direction.")
-                                     .arg(describeRow(rows, k))),
-                        {}, -1, QStringLiteral("row %1").arg(k + 1));
-    }
+        return fail(
+            Error::Kind::Invalid,
+            QCoreApplication::translate("sp::Planner", "The segment time is %1 s; it must be finite and positive.")
+                .arg(*timing.segmentTimeS, 0, 'g', 6),
+            {}, -1, {}, QStringLiteral("segmentTime"));
+    if (auto ok = plan_text::checkRowEnds(rows); !ok)
+        return std::unexpected(ok.error());
 
     // Per row 3 knots; per turn 3 more (p4, p5, p6). The paper's two rows give p1..p9.
     const std::size_t knotCount = 3 * rows.size() + 3 * (rows.size() - 1);
@@ -195,9 +212,9 @@ Expected<PlannedPath> planPath(const std::vector<Row>& rows, const FieldParams& 
         auto turn = tableIIIUTurn(r.end, next.start, heading, field.rowSpacing(), field.rm);
         if (!turn) {
             Error e = turn.error();
-            e.message = QStringLiteral("Cannot plan the U-turn from %1 to %2: %3")
+            e.message = QCoreApplication::translate("sp::Planner", "Cannot plan the U-turn from %1 to %2: %3")
                             .arg(describeRow(rows, k), describeRow(rows, k + 1), e.message);
-            e.feature = QStringLiteral("row %1 -> row %2").arg(k + 1).arg(k + 2);
+            e.feature = QCoreApplication::translate("sp::Planner", "row %1 -> row %2").arg(k + 1).arg(k + 2);
             return std::unexpected(std::move(e));
         }
         const double offCircle = (next.start - turn->pc).norm() - field.rm;
@@ -206,15 +223,17 @@ Expected<PlannedPath> planPath(const std::vector<Row>& rows, const FieldParams& 
             const Eigen::Vector2d rel = next.start - r.end;
             const double surveyed = std::abs(rel.x() * forward.y() - rel.y() * forward.x());
             const double along = rel.dot(forward);
-            warnings << QStringLiteral("The start of %1 lies %2 %3 the U-turn circle (radius r_m = %4) from %5: "
-                                       "the surveyed row spacing is %6 and the start is %7 %8 the end of the row, "
-                                       "but the turn is planned for w_f + w_p = %9, so the turn does not end "
-                                       "on the circle.")
+            warnings << QCoreApplication::translate(
+                            "sp::Planner",
+                            "The start of %1 lies %2 %3 the U-turn circle (radius r_m = %4) from %5: "
+                            "the surveyed row spacing is %6 and the start is %7 %8 the end of the row, "
+                            "but the turn is planned for w_f + w_p = %9, so the turn does not end "
+                            "on the circle.")
                             .arg(describeRow(rows, k + 1), metres(std::abs(offCircle)),
                                  offCircle > 0.0 ? QStringLiteral("outside") : QStringLiteral("inside"),
-                                 metres(field.rm), describeRow(rows, k), metres(surveyed),
-                                 metres(std::abs(along)),
-                                 along >= 0.0 ? QStringLiteral("beyond") : QStringLiteral("short of"),
+                                 metres(field.rm), describeRow(rows, k), metres(surveyed), metres(std::abs(along)),
+                                 along >= 0.0 ? QStringLiteral("beyond")
+                                              : QCoreApplication::translate("sp::Planner", "short of"),
                                  metres(field.rowSpacing()));
         }
         addSegment(SegmentRole::Turn, row);  // end -> p4

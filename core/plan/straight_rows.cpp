@@ -10,6 +10,8 @@
 #include <limits>
 #include <numbers>
 
+#include <QCoreApplication>
+
 namespace sp {
 
 namespace {
@@ -213,22 +215,25 @@ Expected<PlannedPath> planStraightRows(const std::vector<Row>& rows, const Field
                                        const VehicleFootprint& vehicle, const StraightRowsParams& params)
 {
     if (rows.empty())
-        return fail(Error::Kind::Invalid, QStringLiteral("There are no rows to plan a path through."));
+        return fail(Error::Kind::Invalid,
+                    QCoreApplication::translate("sp::Planner", "There are no rows to plan a path through."));
     if (auto ok = validate(field); !ok)
         return std::unexpected(ok.error());
     if (auto ok = validate(vehicle); !ok)
         return std::unexpected(ok.error());
     if (timing.segmentTimeS && (!std::isfinite(*timing.segmentTimeS) || *timing.segmentTimeS <= 0.0))
-        return fail(Error::Kind::Invalid,
-                    QStringLiteral("The segment time is %1 s; it must be finite and positive.")
-                        .arg(*timing.segmentTimeS, 0, 'g', 6),
-                    {}, -1, {}, QStringLiteral("segmentTime"));
+        return fail(
+            Error::Kind::Invalid,
+            QCoreApplication::translate("sp::Planner", "The segment time is %1 s; it must be finite and positive.")
+                .arg(*timing.segmentTimeS, 0, 'g', 6),
+            {}, -1, {}, QStringLiteral("segmentTime"));
     if (!timing.segmentTimeS) {
         for (const auto& [v, name, key] : {std::tuple{timing.rowSpeedMps, "row", "rowSpeed"},
                                            std::tuple{timing.turnSpeedMps, "turn", "turnSpeed"}})
             if (!std::isfinite(v) || v <= 0.0)
                 return fail(Error::Kind::Invalid,
-                            QStringLiteral("The %1 speed is %2 m/s; it must be finite and positive.")
+                            QCoreApplication::translate("sp::Planner",
+                                                        "The %1 speed is %2 m/s; it must be finite and positive.")
                                 .arg(QLatin1String(name))
                                 .arg(v, 0, 'g', 6),
                             {}, -1, {}, QLatin1String(key));
@@ -239,28 +244,21 @@ Expected<PlannedPath> planStraightRows(const std::vector<Row>& rows, const Field
                                   std::pair{params.turnKnotSpacingM, "turn knot spacing (m)"}})
         if (!std::isfinite(v) || v <= 0.0)
             return fail(Error::Kind::Invalid,
-                        QStringLiteral("The straight-rows %1 is %2; it must be finite and positive.")
+                        QCoreApplication::translate("sp::Planner",
+                                                    "The straight-rows %1 is %2; it must be finite and positive.")
                             .arg(QLatin1String(name))
                             .arg(v, 0, 'g', 6));
     if (!std::isfinite(params.headlandMarginM) || !std::isfinite(params.bedMarginM) || params.headlandMarginM < 0.0 ||
         params.bedMarginM < 0.0)
         return fail(Error::Kind::Invalid,
-                    QStringLiteral("The straight-rows headland margin (%1 m) and bed margin (%2 m) must be finite and "
-                                   "not negative.")
+                    QCoreApplication::translate(
+                        "sp::Planner",
+                        "The straight-rows headland margin (%1 m) and bed margin (%2 m) must be finite and "
+                        "not negative.")
                         .arg(params.headlandMarginM)
                         .arg(params.bedMarginM));
-    for (std::size_t k = 0; k < rows.size(); ++k) {
-        const Row& r = rows[k];
-        if (!r.start.allFinite() || !r.end.allFinite())
-            return fail(Error::Kind::Invalid,
-                        QStringLiteral("The end points of %1 are not finite positions.").arg(describeRow(rows, k)), {},
-                        -1, QStringLiteral("row %1").arg(k + 1));
-        if ((r.end - r.start).norm() <= 1e-9)
-            return fail(Error::Kind::Invalid,
-                        sentence(QStringLiteral("%1 has zero length: its start and end coincide, so it has no direction.")
-                                     .arg(describeRow(rows, k))),
-                        {}, -1, QStringLiteral("row %1").arg(k + 1));
-    }
+    if (auto ok = plan_text::checkRowEnds(rows); !ok)
+        return std::unexpected(ok.error());
     auto model = FieldModel::fromRows(rows, field);
     if (!model)
         return std::unexpected(model.error());
@@ -278,7 +276,8 @@ Expected<PlannedPath> planStraightRows(const std::vector<Row>& rows, const Field
         const Pose2 from{r.end, r.heading()};
         const Pose2 to{next.start, next.heading()};
         const auto turnName = [&] {
-            return QStringLiteral("the turn from %1 to %2").arg(describeRow(rows, k), describeRow(rows, k + 1));
+            return QCoreApplication::translate("sp::Planner", "the turn from %1 to %2")
+                .arg(describeRow(rows, k), describeRow(rows, k + 1));
         };
         const auto shapeFor = [&](double radius) {
             return HeadlandTurnShape{radius * kSplineRadiusAllowance, params.clothoidM,
@@ -302,8 +301,9 @@ Expected<PlannedPath> planStraightRows(const std::vector<Row>& rows, const Field
             Candidate low = candidate(rMin);
             if (!low.turn) {
                 Error e = low.turn.error();
-                e.message = sentence(QStringLiteral("Cannot plan %1: %2").arg(turnName(), e.message));
-                e.feature = QStringLiteral("row %1 -> row %2").arg(k + 1).arg(k + 2);
+                e.message = sentence(
+                    QCoreApplication::translate("sp::Planner", "Cannot plan %1: %2").arg(turnName(), e.message));
+                e.feature = QCoreApplication::translate("sp::Planner", "row %1 -> row %2").arg(k + 1).arg(k + 2);
                 return std::unexpected(std::move(e));
             }
             if (!low.fit.fits(params)) {
@@ -311,30 +311,39 @@ Expected<PlannedPath> planStraightRows(const std::vector<Row>& rows, const Field
                 QString why;
                 const double depthNeeded = f.depth + params.headlandMarginM;
                 if (depthNeeded > field.wb)
-                    why = QStringLiteral("the robot's footprint reaches %1 beyond the end of %2, %3 with the %4 margin "
-                                         "to the field boundary, but the headland is only w_b = %5 deep")
-                              .arg(metres(f.depth), QStringLiteral("row %1").arg(k + 1), metres(depthNeeded),
-                                   cmText(params.headlandMarginM), metres(field.wb));
+                    why = QCoreApplication::translate(
+                              "sp::Planner",
+                              "the robot's footprint reaches %1 beyond the end of %2, %3 with the %4 margin "
+                              "to the field boundary, but the headland is only w_b = %5 deep")
+                              .arg(metres(f.depth), QCoreApplication::translate("sp::Planner", "row %1").arg(k + 1),
+                                   metres(depthNeeded), cmText(params.headlandMarginM), metres(field.wb));
                 else if (f.boundaryMin < params.headlandMarginM)
-                    why = QStringLiteral("the robot's footprint comes within %1 of the field boundary (it needs %2 of "
-                                         "clearance) although it reaches only %3 beyond the row end of the headland's "
-                                         "w_b = %4")
+                    why = QCoreApplication::translate(
+                              "sp::Planner",
+                              "the robot's footprint comes within %1 of the field boundary (it needs %2 of "
+                              "clearance) although it reaches only %3 beyond the row end of the headland's "
+                              "w_b = %4")
                               .arg(metres(f.boundaryMin), cmText(params.headlandMarginM), metres(f.depth),
                                    metres(field.wb));
                 else
-                    why = QStringLiteral("the robot's footprint crosses the bed of row %1 (with a %2 margin) while "
-                                         "it bends")
+                    why = QCoreApplication::translate(
+                              "sp::Planner",
+                              "the robot's footprint crosses the bed of row %1 (with a %2 margin) while "
+                              "it bends")
                               .arg(f.bedHit + 1)
                               .arg(cmText(params.bedMarginM));
                 return fail(Error::Kind::Geometry,
-                            sentence(QStringLiteral("Cannot fit %1 into the headland: even with the smallest allowed "
-                                                    "turn radius, %2 (%3 x the vehicle's physical minimum %4), %5. "
-                                                    "A deeper headland (w_b), a smaller steering-limited radius or "
-                                                    "another row order is needed.")
+                            sentence(QCoreApplication::translate(
+                                         "sp::Planner",
+                                         "Cannot fit %1 into the headland: even with the smallest allowed "
+                                         "turn radius, %2 (%3 x the vehicle's physical minimum %4), %5. "
+                                         "A deeper headland (w_b), a smaller steering-limited radius or "
+                                         "another row order is needed.")
                                          .arg(turnName(), metres(rMin))
                                          .arg(params.radiusSafetyFactor, 0, 'f', 2)
                                          .arg(metres(vehicle.physicalMinRadius()), why)),
-                            {}, -1, QStringLiteral("row %1 -> row %2").arg(k + 1).arg(k + 2));
+                            {}, -1,
+                            QCoreApplication::translate("sp::Planner", "row %1 -> row %2").arg(k + 1).arg(k + 2));
             }
             double lo = rMin, hi = rMax;
             Candidate good = std::move(low);
@@ -355,20 +364,27 @@ Expected<PlannedPath> planStraightRows(const std::vector<Row>& rows, const Field
                 if (!atRm.turn)
                     reason = atRm.turn.error().message;
                 else if (atRm.fit.boundaryMin < 0.0)
-                    reason = QStringLiteral("with r_m its footprint would reach %1 beyond the row end and leave the "
-                                            "field by %2 (w_b = %3)")
+                    reason = QCoreApplication::translate(
+                                 "sp::Planner",
+                                 "with r_m its footprint would reach %1 beyond the row end and leave the "
+                                 "field by %2 (w_b = %3)")
                                  .arg(metres(atRm.fit.depth), metres(-atRm.fit.boundaryMin), metres(field.wb));
                 else if (atRm.fit.boundaryMin < params.headlandMarginM)
-                    reason = QStringLiteral("with r_m its footprint would reach %1 beyond the row end and come within "
-                                            "%2 of the field boundary, less than the %3 margin (w_b = %4)")
+                    reason = QCoreApplication::translate(
+                                 "sp::Planner",
+                                 "with r_m its footprint would reach %1 beyond the row end and come within "
+                                 "%2 of the field boundary, less than the %3 margin (w_b = %4)")
                                  .arg(metres(atRm.fit.depth), metres(atRm.fit.boundaryMin),
                                       cmText(params.headlandMarginM), metres(field.wb));
                 else
-                    reason = QStringLiteral("with r_m its footprint would cross the bed of row %1 while it bends")
+                    reason = QCoreApplication::translate(
+                                 "sp::Planner", "with r_m its footprint would cross the bed of row %1 while it bends")
                                  .arg(atRm.fit.bedHit + 1);
-                path.warnings << sentence(QStringLiteral("%1 bends with a radius of %2, less than r_m = %3, because "
-                                                         "%4; %2 is the largest radius that fits.")
-                                              .arg(turnName(), metres(radius), metres(field.rm), reason));
+                path.warnings << sentence(
+                    QCoreApplication::translate("sp::Planner",
+                                                "%1 bends with a radius of %2, less than r_m = %3, because "
+                                                "%4; %2 is the largest radius that fits.")
+                        .arg(turnName(), metres(radius), metres(field.rm), reason));
             }
         }
         TurnSummary summary;
@@ -488,8 +504,10 @@ Expected<PlannedPath> planStraightRows(const std::vector<Row>& rows, const Field
                                      std::abs(nrm.x() * g.x[3] + nrm.y() * g.y[3]) * T * T * T;
                 if (bound > kRowStraightToleranceM)
                     return fail(Error::Kind::Numeric,
-                                sentence(QStringLiteral("%1 of the straight-rows path leaves its centre line by up to "
-                                                        "%2, more than %3: the spline fit lost its straightness.")
+                                sentence(QCoreApplication::translate(
+                                             "sp::Planner",
+                                             "%1 of the straight-rows path leaves its centre line by up to "
+                                             "%2, more than %3: the spline fit lost its straightness.")
                                              .arg(describeRow(rows, static_cast<std::size_t>(pc.row)), metres(bound),
                                                   metres(kRowStraightToleranceM))));
             }

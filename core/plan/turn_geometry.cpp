@@ -6,6 +6,8 @@
 #include <numbers>
 #include <optional>
 
+#include <QCoreApplication>
+
 namespace sp {
 
 namespace {
@@ -150,8 +152,10 @@ Expected<HeadlandTurn> planHeadlandTurn(const Pose2& from, const Pose2& to, cons
     if (!(shape.radiusM > 0.0) || !(shape.clothoidM > 0.0) || !(shape.minStraightM >= 0.0) ||
         !std::isfinite(shape.radiusM) || !std::isfinite(shape.clothoidM) || !std::isfinite(shape.minStraightM))
         return fail(Error::Kind::Invalid,
-                    QStringLiteral("A headland turn needs a finite positive radius (%1 m) and clothoid length (%2 m) "
-                                   "and a finite non-negative straight run (%3 m).")
+                    QCoreApplication::translate(
+                        "sp::Planner",
+                        "A headland turn needs a finite positive radius (%1 m) and clothoid length (%2 m) "
+                        "and a finite non-negative straight run (%3 m).")
                         .arg(shape.radiusM)
                         .arg(shape.clothoidM)
                         .arg(shape.minStraightM));
@@ -160,8 +164,10 @@ Expected<HeadlandTurn> planHeadlandTurn(const Pose2& from, const Pose2& to, cons
     const double side = cross(u0, B - A);
     if (std::abs(side) < 1e-6)
         return fail(Error::Kind::Geometry,
-                    QStringLiteral("The next row starts on the line of the row being left (%1 m off it), so there is "
-                                   "no side to turn to.")
+                    QCoreApplication::translate(
+                        "sp::Planner",
+                        "The next row starts on the line of the row being left (%1 m off it), so there is "
+                        "no side to turn to.")
                         .arg(side, 0, 'g', 3));
     const double sigma = side > 0.0 ? 1.0 : -1.0;  // +1: turn left (counter-clockwise)
     double delta = wrapPi(to.heading - from.heading);
@@ -171,8 +177,10 @@ Expected<HeadlandTurn> planHeadlandTurn(const Pose2& from, const Pose2& to, cons
         delta -= 2.0 * kPi;
     if (std::abs(delta - sigma * kPi) > kPi / 4.0)
         return fail(Error::Kind::Geometry,
-                    QStringLiteral("The next row runs %1 degrees off the direction back along the row being left; a "
-                                   "headland turn needs it within 45 degrees of antiparallel.")
+                    QCoreApplication::translate(
+                        "sp::Planner",
+                        "The next row runs %1 degrees off the direction back along the row being left; a "
+                        "headland turn needs it within 45 degrees of antiparallel.")
                         .arg(std::abs(delta - sigma * kPi) * 180.0 / kPi, 0, 'f', 1));
 
     const double eMin = shape.minStraightM;
@@ -307,8 +315,10 @@ Expected<HeadlandTurn> planHeadlandTurn(const Pose2& from, const Pose2& to, cons
         return withStraights(*sol, omegaChain(sol->param));
     }
     return fail(Error::Kind::Geometry,
-                QStringLiteral("Neither a U nor an omega turn of radius %1 m with %2 m clothoids and at least %3 m "
-                               "straight at each end joins the row end to the next row's start.")
+                QCoreApplication::translate(
+                    "sp::Planner",
+                    "Neither a U nor an omega turn of radius %1 m with %2 m clothoids and at least %3 m "
+                    "straight at each end joins the row end to the next row's start.")
                     .arg(shape.radiusM, 0, 'f', 3)
                     .arg(shape.clothoidM, 0, 'f', 2)
                     .arg(eMin, 0, 'f', 2));

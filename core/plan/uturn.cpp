@@ -3,6 +3,8 @@
 #include <cmath>
 #include <numbers>
 
+#include <QCoreApplication>
+
 namespace sp {
 
 namespace {
@@ -21,47 +23,61 @@ Expected<UTurnPoints> tableIIIUTurn(const Eigen::Vector2d& p3, const Eigen::Vect
                                     double rowSpacingM, double rmM)
 {
     if (!p3.allFinite())
-        return fail(Error::Kind::Invalid, QStringLiteral("The end of the row (p3) is not a finite position."), {}, -1,
-                    QStringLiteral("p3"));
+        return fail(Error::Kind::Invalid,
+                    QCoreApplication::translate("sp::Planner", "The end of the row (p3) is not a finite position."), {},
+                    -1, QStringLiteral("p3"));
     if (!p7.allFinite())
-        return fail(Error::Kind::Invalid, QStringLiteral("The start of the next row (p7) is not a finite position."),
-                    {}, -1, QStringLiteral("p7"));
+        return fail(
+            Error::Kind::Invalid,
+            QCoreApplication::translate("sp::Planner", "The start of the next row (p7) is not a finite position."), {},
+            -1, QStringLiteral("p7"));
     if (!std::isfinite(rowHeadingRad))
-        return fail(Error::Kind::Invalid, QStringLiteral("The row heading is not a finite angle."));
+        return fail(Error::Kind::Invalid,
+                    QCoreApplication::translate("sp::Planner", "The row heading is not a finite angle."));
     if (!std::isfinite(rowSpacingM) || rowSpacingM <= 0.0)
         return fail(Error::Kind::Invalid,
-                    QStringLiteral("The row spacing w_f + w_p is %1; it must be finite and positive.")
+                    QCoreApplication::translate("sp::Planner",
+                                                "The row spacing w_f + w_p is %1; it must be finite and positive.")
                         .arg(metres(rowSpacingM)),
                     {}, -1, {}, QStringLiteral("w_f + w_p"));
     if (!std::isfinite(rmM) || rmM <= 0.0)
-        return fail(Error::Kind::Invalid,
-                    QStringLiteral("The turn radius r_m is %1; it must be finite and positive.").arg(metres(rmM)), {},
-                    -1, {}, QStringLiteral("r_m"));
+        return fail(
+            Error::Kind::Invalid,
+            QCoreApplication::translate("sp::Planner", "The turn radius r_m is %1; it must be finite and positive.")
+                .arg(metres(rmM)),
+            {}, -1, {}, QStringLiteral("r_m"));
 
     const Eigen::Vector2d forward(std::cos(rowHeadingRad), std::sin(rowHeadingRad));
     const Eigen::Vector2d right(forward.y(), -forward.x());
     const Eigen::Vector2d rel = p7 - p3;
     if (rel.norm() <= kMinOffsetM)
         return fail(Error::Kind::Invalid,
-                    QStringLiteral("The start of the next row (p7) coincides with the end of this row (p3), so there "
-                                   "is no U-turn to plan."),
+                    QCoreApplication::translate(
+                        "sp::Planner",
+                        "The start of the next row (p7) coincides with the end of this row (p3), so there "
+                        "is no U-turn to plan."),
                     {}, -1, QStringLiteral("p7"));
     const double lateral = rel.dot(right);
     if (std::abs(lateral) <= kMinOffsetM)
         return fail(Error::Kind::Invalid,
-                    QStringLiteral("The start of the next row (p7) lies on the line of the row being left, %1 %2 p3, "
-                                   "so the side of the U-turn is undefined.")
+                    QCoreApplication::translate(
+                        "sp::Planner",
+                        "The start of the next row (p7) lies on the line of the row being left, %1 %2 p3, "
+                        "so the side of the U-turn is undefined.")
                         .arg(metres(std::abs(rel.dot(forward))),
-                             rel.dot(forward) >= 0.0 ? QStringLiteral("ahead of") : QStringLiteral("behind")),
+                             rel.dot(forward) >= 0.0 ? QCoreApplication::translate("sp::Planner", "ahead of")
+                                                     : QStringLiteral("behind")),
                     {}, -1, QStringLiteral("p7"));
 
     const double halfSpacing = rowSpacingM / 2.0;
     if (halfSpacing > rmM)
         return fail(Error::Kind::Geometry,
-                    QStringLiteral("Table III has no solution: half the row spacing, (w_f + w_p)/2 = %1, exceeds the "
-                                   "turn radius r_m = %2, so the U-turn circle cannot reach the next row; this row "
-                                   "spacing needs another turn shape (for example two arcs joined by a straight "
-                                   "piece).")
+                    QCoreApplication::translate(
+                        "sp::Planner",
+                        "Table III has no solution: half the row spacing, (w_f + w_p)/2 = %1, exceeds the "
+                        "turn radius r_m = %2, so the U-turn circle cannot reach the next row; this row "
+                        "spacing needs another turn shape (for example two arcs joined by a straight "
+                        "piece).")
                         .arg(metres(halfSpacing), metres(rmM)));
 
     // Table III in the row frame (READING-NOTES §2): origin p3, y' along the direction of travel,

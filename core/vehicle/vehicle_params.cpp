@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include <QCoreApplication>
+
 namespace sp {
 
 namespace {
@@ -19,9 +21,10 @@ Expected<void> requirePositive(double value, const char* name, const char* what,
 {
     if (!std::isfinite(value) || value <= 0.0) {
         const QString u = *unit ? QStringLiteral(" ") + QString::fromLatin1(unit) : QString();
-        return badParameter(QString::fromLatin1(name),
-                            QStringLiteral("The %1 (%2) must be finite and greater than 0%3; it is %4%3.")
-                                .arg(QString::fromLatin1(what), QString::fromLatin1(name), u, number(value)));
+        return badParameter(
+            QString::fromLatin1(name),
+            QCoreApplication::translate("sp::Vehicle", "The %1 (%2) must be finite and greater than 0%3; it is %4%3.")
+                .arg(QString::fromLatin1(what), QString::fromLatin1(name), u, number(value)));
     }
     return {};
 }
@@ -54,32 +57,40 @@ Expected<void> validate(const VehicleParams& p)
         if (auto r = requirePositive(q.value, q.name, q.what, q.unit); !r)
             return r;
     if (!std::isfinite(p.lowSpeedBlendStartMps) || p.lowSpeedBlendStartMps < 0.0)
-        return badParameter(QStringLiteral("lowSpeedBlendStartMps"),
-                            QStringLiteral("The speed where the low-speed blend starts (lowSpeedBlendStartMps) must be "
-                                           "finite and at least 0 m/s; it is %1 m/s.")
-                                .arg(number(p.lowSpeedBlendStartMps)));
+        return badParameter(
+            QStringLiteral("lowSpeedBlendStartMps"),
+            QCoreApplication::translate("sp::Vehicle",
+                                        "The speed where the low-speed blend starts (lowSpeedBlendStartMps) must be "
+                                        "finite and at least 0 m/s; it is %1 m/s.")
+                .arg(number(p.lowSpeedBlendStartMps)));
     if (!std::isfinite(p.lowSpeedBlendEndMps) || p.lowSpeedBlendEndMps <= p.lowSpeedBlendStartMps)
-        return badParameter(QStringLiteral("lowSpeedBlendEndMps"),
-                            QStringLiteral("The speed where the low-speed blend ends (lowSpeedBlendEndMps) must be "
-                                           "finite and greater than where it starts (%1 m/s); it is %2 m/s.")
-                                .arg(number(p.lowSpeedBlendStartMps), number(p.lowSpeedBlendEndMps)));
+        return badParameter(
+            QStringLiteral("lowSpeedBlendEndMps"),
+            QCoreApplication::translate("sp::Vehicle",
+                                        "The speed where the low-speed blend ends (lowSpeedBlendEndMps) must be "
+                                        "finite and greater than where it starts (%1 m/s); it is %2 m/s.")
+                .arg(number(p.lowSpeedBlendStartMps), number(p.lowSpeedBlendEndMps)));
     return {};
 }
 
 Expected<void> validate(const ActuatorLimits& a)
 {
     if (!std::isfinite(a.steerMaxRad) || a.steerMaxRad <= 0.0 || a.steerMaxRad >= 0.5 * std::numbers::pi)
-        return badParameter(QStringLiteral("steerMaxRad"),
-                            QStringLiteral("The steering angle limit (steerMaxRad) must lie between 0 and 90 deg; it is "
-                                           "%1 deg.")
-                                .arg(number(a.steerMaxRad * kRadToDeg)));
+        return badParameter(
+            QStringLiteral("steerMaxRad"),
+            QCoreApplication::translate("sp::Vehicle",
+                                        "The steering angle limit (steerMaxRad) must lie between 0 and 90 deg; it is "
+                                        "%1 deg.")
+                .arg(number(a.steerMaxRad * kRadToDeg)));
     if (auto r = requirePositive(a.steerRateMaxRadPerS, "steerRateMaxRadPerS", "steering rate limit", "rad/s"); !r)
         return r;
     if (!std::isfinite(a.steerLagS) || a.steerLagS < 0.0)
-        return badParameter(QStringLiteral("steerLagS"),
-                            QStringLiteral("The steering lag time constant (steerLagS) must be finite and at least 0 s; "
-                                           "it is %1 s.")
-                                .arg(number(a.steerLagS)));
+        return badParameter(
+            QStringLiteral("steerLagS"),
+            QCoreApplication::translate("sp::Vehicle",
+                                        "The steering lag time constant (steerLagS) must be finite and at least 0 s; "
+                                        "it is %1 s.")
+                .arg(number(a.steerLagS)));
     if (auto r = requirePositive(a.accelMaxMps2, "accelMaxMps2", "longitudinal acceleration limit", "m/s^2"); !r)
         return r;
     return {};
