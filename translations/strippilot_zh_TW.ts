@@ -5,7 +5,7 @@
     <name>QObject</name>
     <message>
         <location filename="../widgets/docks/check_report_dock.cpp" line="+24"/>
-        <location filename="../widgets/map/map_view.cpp" line="+95"/>
+        <location filename="../widgets/map/map_view.cpp" line="+96"/>
         <source>%1 m</source>
         <translation>%1 m</translation>
     </message>
@@ -125,6 +125,307 @@
 </source>
         <translation>無法將截圖寫入 %1。
 </translation>
+    </message>
+</context>
+<context>
+    <name>sp::AnchorImport</name>
+    <message>
+        <location filename="../core/geo/anchor_import.cpp" line="+292"/>
+        <source>columns &quot;%1&quot; and &quot;%2&quot; both give the %3; keep only one</source>
+        <translation>欄位「%1」與「%2」都提供%3；請只保留其中一個</translation>
+    </message>
+    <message>
+        <location line="+25"/>
+        <source>%1 in column &quot;%2&quot; is empty; expected %3</source>
+        <translation>欄位「%2」中的%1是空的；應為%3</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>%1 &quot;%2&quot; in column &quot;%3&quot; is not a number; expected %4</source>
+        <translation>欄位「%3」中的%1「%2」不是數字；應為%4</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>latitude %1%2 is outside [-90, 90] degrees</source>
+        <translation>緯度 %1%2 超出 [-90, 90] 度</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>longitude %1%2 is outside [-180, 180] degrees</source>
+        <translation>經度 %1%2 超出 [-180, 180] 度</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>fix quality &quot;%1&quot; in column &quot;%2&quot; is not recognised; expected rtk-fixed, rtk-float, dgps or single (or the NMEA GGA numbers 4, 5, 2, 1)</source>
+        <translation>欄位「%2」中的定位品質「%1」無法辨識；應為 rtk-fixed、rtk-float、dgps 或 single（或 NMEA GGA 代碼 4、5、2、1）</translation>
+    </message>
+    <message>
+        <location line="+40"/>
+        <source>could not be read as CSV; it has no table</source>
+        <translation>無法以 CSV 讀取；其中沒有表格</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>has no latitude column; expected a column named %1 (any case)%2</source>
+        <translation>沒有緯度欄位；應有名為 %1 的欄位（大小寫不拘）%2</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>, or easting (%1) and northing (%2) columns with --crs EPSG:N</source>
+        <translation>，或以 --crs EPSG:N 搭配東距（%1）與北距（%2）欄位</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>has no longitude column; expected a column named %1 (any case)</source>
+        <translation>沒有經度欄位；應有名為 %1 的欄位（大小寫不拘）</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>has a northing column &quot;%1&quot; but no easting column; expected a column named %2 (any case)</source>
+        <translation>有北距欄位「%1」但沒有東距欄位；應有名為 %2 的欄位（大小寫不拘）</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>has an easting column &quot;%1&quot; but no northing column; expected a column named %2 (any case)</source>
+        <translation>有東距欄位「%1」但沒有北距欄位；應有名為 %2 的欄位（大小寫不拘）</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>holds easting and northing (columns &quot;%1&quot;, &quot;%2&quot;) but no CRS was given; pass --crs EPSG:N with the EPSG code of the projected CRS they are in (e.g. --crs EPSG:3826)</source>
+        <translation>含有東距與北距（欄位「%1」、「%2」），但未指定座標參考系統；請以 --crs EPSG:N 指定其所屬投影座標系統的 EPSG 代碼（例如 --crs EPSG:3826）</translation>
+    </message>
+    <message>
+        <location line="+27"/>
+        <source>decimal degrees between -90 and 90</source>
+        <translation>介於 -90 與 90 之間的十進位度數</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>decimal degrees between -180 and 180</source>
+        <translation>介於 -180 與 180 之間的十進位度數</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <location line="+206"/>
+        <source>a height in metres</source>
+        <translation>以公尺為單位的高度</translation>
+    </message>
+    <message>
+        <location line="-205"/>
+        <source>metres in %1</source>
+        <translation>%1 中的公尺數</translation>
+    </message>
+    <message>
+        <location line="+17"/>
+        <source>record %1</source>
+        <translation>第 %1 筆記錄</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>%1: record %2</source>
+        <translation>%1：第 %2 筆記錄</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>latitude</source>
+        <translation>緯度</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>longitude</source>
+        <translation>經度</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <location line="+1"/>
+        <source> in column &quot;%1&quot;</source>
+        <translation>（欄位「%1」）</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>easting</source>
+        <translation>東距</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>northing</source>
+        <translation>北距</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <location line="+147"/>
+        <source>altitude</source>
+        <translation>高度</translation>
+    </message>
+    <message>
+        <location line="-122"/>
+        <source> (converted from %1)</source>
+        <translation>（由 %1 轉換）</translation>
+    </message>
+    <message>
+        <location line="+48"/>
+        <source>waypoint</source>
+        <translation>航點</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>placemark</source>
+        <translation>地標</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>feature</source>
+        <translation>圖徵</translation>
+    </message>
+    <message>
+        <location line="+16"/>
+        <source>layer &quot;%1&quot; holds projected coordinates (%2); expected WGS-84 longitude and latitude in degrees</source>
+        <translation>圖層「%1」含有投影座標（%2）；應為以度為單位的 WGS-84 經緯度</translation>
+    </message>
+    <message>
+        <location line="+21"/>
+        <source>has no geometry; expected a Point</source>
+        <translation>沒有幾何；應為一個點（Point）</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>is a %1, not a Point; each anchor must be a single surveyed point</source>
+        <translation>是 %1，不是點（Point）；每個測量點都必須是單一的測量位置</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>has an empty Point; expected coordinates</source>
+        <translation>是空的點（Point）；應有座標</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>has coordinates that are not numbers</source>
+        <translation>的座標不是數字</translation>
+    </message>
+    <message>
+        <location line="+26"/>
+        <source>has an altitude that is not a number</source>
+        <translation>的高度不是數字</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>fix quality &quot;%1&quot; in %2 is not recognised; expected %3</source>
+        <translation>%2 中的定位品質「%1」無法辨識；應為 %3</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>property &quot;%1&quot;</source>
+        <translation>屬性「%1」</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>none, 2d, 3d, dgps or pps</source>
+        <translation>none、2d、3d、dgps 或 pps</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>rtk-fixed, rtk-float, dgps or single</source>
+        <translation>rtk-fixed、rtk-float、dgps 或 single</translation>
+    </message>
+    <message>
+        <location line="+77"/>
+        <source>anchor name &quot;%1&quot; is used twice, here and at %2; anchor names must be unique</source>
+        <translation>測量點名稱「%1」重複使用，在此處與 %2；測量點名稱不可重複</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>%1 lies %2 mm from %3, the same point; each anchor must be a separate surveyed point more than 1 mm from the others</source>
+        <translation>%1 距離 %3 只有 %2 mm，是同一個點；每個測量點都必須是與其他點相距 1 mm 以上的獨立測量位置</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source> (GPX anchors are read from waypoints, &lt;wpt&gt;; routes and tracks are ignored)</source>
+        <translation>（GPX 的測量點讀自航點 &lt;wpt&gt;；路線與航跡會被略過）</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>holds %1; a field needs at least 2 anchors, the two surveyed end points of a row%2</source>
+        <translation>含有%1；田區至少需要 2 個測量點，也就是一行的兩個測量端點%2</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>no anchors</source>
+        <translation>沒有測量點</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>only 1 anchor</source>
+        <translation>只有 1 個測量點</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>%1 is the last of %2 anchors, an odd number, so it has no partner; each row needs its two surveyed end points</source>
+        <translation>%1 是 %2 個測量點中的最後一個，總數為奇數，所以沒有配對；每一行都需要兩個測量端點</translation>
+    </message>
+    <message>
+        <location line="+15"/>
+        <source>%1: no anchor carries a fix quality (a fix or quality column or property, or GPX &lt;fix&gt;), so it could not be checked that they are rtk-fixed</source>
+        <translation>%1：沒有任何測量點帶有定位品質（fix 或 quality 欄位或屬性，或 GPX 的 &lt;fix&gt;），因此無法確認它們是否為 rtk-fixed</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>%1 has GPX fix &quot;none&quot; (the receiver had no fix), not rtk-fixed</source>
+        <translation>%1 的 GPX 定位為「none」（接收器沒有定位），不是 rtk-fixed</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>%1 has no fix quality, so it could not be checked to be rtk-fixed</source>
+        <translation>%1 沒有定位品質，因此無法確認是否為 rtk-fixed</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>%1 is %2, not rtk-fixed</source>
+        <translation>%1 是 %2，不是 rtk-fixed</translation>
+    </message>
+    <message>
+        <location line="+22"/>
+        <source>is empty; expected anchors as CSV, GeoJSON, GPX or KML</source>
+        <translation>是空的；應為 CSV、GeoJSON、GPX 或 KML 格式的測量點</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>has an unknown format%1; expected CSV (.csv), GeoJSON (.geojson, .json), GPX (.gpx) or KML (.kml)</source>
+        <translation>格式不明%1；應為 CSV（.csv）、GeoJSON（.geojson、.json）、GPX（.gpx）或 KML（.kml）</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source> (extension &quot;.%1&quot;)</source>
+        <translation>（副檔名「.%1」）</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>could not be placed in GDAL&apos;s memory file system</source>
+        <translation>無法放入 GDAL 的記憶體檔案系統</translation>
+    </message>
+    <message>
+        <location line="+28"/>
+        <source>could not be read as %1%2</source>
+        <translation>無法以 %1 讀取%2</translation>
+    </message>
+    <message>
+        <location line="+23"/>
+        <source>does not exist; expected an anchor file (CSV, GeoJSON, GPX or KML)</source>
+        <translation>不存在；應為測量點檔案（CSV、GeoJSON、GPX 或 KML）</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>is a directory; expected an anchor file</source>
+        <translation>是資料夾；應為測量點檔案</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>could not be opened: %1</source>
+        <translation>無法開啟：%1</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>could not be read: %1</source>
+        <translation>無法讀取：%1</translation>
     </message>
 </context>
 <context>
@@ -270,6 +571,250 @@
         <location line="+7"/>
         <source>t = %1 s, local x %2 m, y %3 m; click to show it on the map</source>
         <translation>t = %1 s，本地 x %2 m、y %3 m；點選即可在地圖上顯示</translation>
+    </message>
+</context>
+<context>
+    <name>sp::ConnectDialog</name>
+    <message>
+        <location filename="../app/desktop/robot/connect_dialog.cpp" line="+31"/>
+        <source>Connect to robot</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>StripPilot talks to the robot in MAVLink 2 over a serial port: a USB autopilot, a USB-serial adapter or a telemetry radio.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>The robot&apos;s serial port. Pick one the system lists, or type a path: /dev/ttyUSB0, /dev/ttyACM0, or a pseudo-terminal such as /tmp/robot (socat).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>/dev/ttyUSB0 or a path</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>List the serial ports again (after plugging in an adapter)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>&amp;Port:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>Serial speed, bits per second (baud). 57600 for SiK telemetry radios, 115200 for USB; it must match the robot&apos;s serial port setting.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>&amp;Baud rate:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Our MAVLink system id, 1 to 255 (ground stations usually use 255). Two ground stations on one link need different ids.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Our &amp;system id:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>&amp;Connect</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Open the port and wait for the robot&apos;s heartbeat</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+72"/>
+        <source>%1
+manufacturer: %2
+serial number: %3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <location line="+1"/>
+        <source>unknown</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>The system lists no serial ports. Pseudo-terminals are never listed: type their path.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <location line="+1"/>
+        <source>%n serial port(s) found. Pseudo-terminals are not listed: type their path.</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>sp::Crs</name>
+    <message>
+        <location filename="../core/geo/crs.cpp" line="+69"/>
+        <source>unknown PROJ error %1</source>
+        <translation>未知的 PROJ 錯誤 %1</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>a geographic 2D CRS (latitude and longitude in degrees)</source>
+        <translation>地理 2D 座標參考系統（以度為單位的緯度與經度）</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>a geographic 3D CRS (latitude, longitude and height)</source>
+        <translation>地理 3D 座標參考系統（緯度、經度與高度）</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>a geocentric CRS</source>
+        <translation>地心座標參考系統</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>a vertical CRS</source>
+        <translation>垂直座標參考系統</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>a compound CRS</source>
+        <translation>複合座標參考系統</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>an engineering CRS</source>
+        <translation>工程座標參考系統</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>a bound CRS</source>
+        <translation>附帶轉換的座標參考系統（bound CRS）</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>an ellipsoid</source>
+        <translation>橢球體</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>a datum</source>
+        <translation>大地基準</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>a coordinate operation</source>
+        <translation>座標轉換作業</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>not a projected CRS</source>
+        <translation>不是投影座標系統</translation>
+    </message>
+    <message>
+        <location line="+148"/>
+        <source>%1 is not a valid EPSG code; expected a positive number such as EPSG:3826</source>
+        <translation>%1 不是有效的 EPSG 代碼；應為正整數，例如 EPSG:3826</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>PROJ could not create a context for %1.</source>
+        <translation>PROJ 無法為 %1 建立執行環境。</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>PROJ does not know EPSG:4326 (WGS 84); its database proj.db may be missing: %1</source>
+        <translation>PROJ 不認得 EPSG:4326（WGS 84）；其資料庫 proj.db 可能遺失：%1</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>%1 is not a CRS that PROJ knows (%2); expected the EPSG code of a projected CRS such as EPSG:3826 or a UTM zone</source>
+        <translation>%1 不是 PROJ 認得的座標參考系統（%2）；應為投影座標系統的 EPSG 代碼，例如 EPSG:3826 或某個 UTM 分區</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>%1 (%2) is %3, not a projected CRS; StripPilot plans in easting and northing in metres, e.g. EPSG:3826 or a UTM zone</source>
+        <translation>%1（%2）是%3，不是投影座標系統；StripPilot 以公尺為單位的東距與北距規劃，例如 EPSG:3826 或某個 UTM 分區</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>EPSG:4326 has unexpected axes (%1) in this PROJ database.</source>
+        <translation>此 PROJ 資料庫中的 EPSG:4326 座標軸不如預期（%1）。</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>%1 (%2) has axes %3; StripPilot needs a projected CRS with an east and a north axis</source>
+        <translation>%1（%2）的座標軸為 %3；StripPilot 需要具有東向與北向座標軸的投影座標系統</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>%1 (%2) measures in %3; StripPilot needs a projected CRS in metres</source>
+        <translation>%1（%2）的單位是 %3；StripPilot 需要以公尺為單位的投影座標系統</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>PROJ could not search operations to %1.</source>
+        <translation>PROJ 無法搜尋轉換到 %1 的作業。</translation>
+    </message>
+    <message>
+        <location line="+17"/>
+        <source>PROJ has no usable operation from WGS 84 to %1 (%2); a transformation grid may be missing</source>
+        <translation>PROJ 沒有可用的 WGS 84 到 %1（%2）的轉換作業；可能缺少轉換格網檔</translation>
+    </message>
+    <message>
+        <location line="+27"/>
+        <source>WGS-84 position (latitude %1 deg, longitude %2 deg)</source>
+        <translation>WGS-84 位置（緯度 %1 度，經度 %2 度）</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <location line="+22"/>
+        <source> is not a finite number.</source>
+        <translation>不是有限數值。</translation>
+    </message>
+    <message>
+        <location line="-12"/>
+        <source>%1 does not transform to %2: %3</source>
+        <translation>%1 無法轉換到 %2：%3</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>%1 position (easting %2 m, northing %3 m)</source>
+        <translation>%1 位置（東距 %2 m，北距 %3 m）</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>%1 does not transform to WGS 84: %2</source>
+        <translation>%1 無法轉換到 WGS 84：%2</translation>
+    </message>
+    <message>
+        <location line="+26"/>
+        <location line="+31"/>
+        <source>PROJ returned a non-finite result</source>
+        <translation>PROJ 傳回非有限數值的結果</translation>
+    </message>
+    <message>
+        <location line="-28"/>
+        <location line="+31"/>
+        <source>Point %1 of %2: %3</source>
+        <translation>第 %1 點（共 %2 點）：%3</translation>
+    </message>
+    <message>
+        <location line="+68"/>
+        <source>&quot;%1&quot; is not an EPSG code; expected &quot;EPSG:3826&quot; or &quot;3826&quot;</source>
+        <translation>「%1」不是 EPSG 代碼；應為「EPSG:3826」或「3826」</translation>
     </message>
 </context>
 <context>
@@ -455,6 +1000,99 @@
         <location line="+35"/>
         <source>Export failed</source>
         <translation>匯出失敗</translation>
+    </message>
+</context>
+<context>
+    <name>sp::Field</name>
+    <message>
+        <location filename="../core/field/field_model.cpp" line="+104"/>
+        <source>The field has no rows: give at least one row (two anchors).</source>
+        <translation>田區沒有任何行：請至少給一行（兩個測量點）。</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Row %1 (%2 to %3) has no finite, non-zero length.</source>
+        <translation>第 %1 行（%2 到 %3）的長度不是有限的非零值。</translation>
+    </message>
+    <message>
+        <location filename="../core/field/field_params.cpp" line="+24"/>
+        <source>The %1 must be a finite length greater than 0 m; it is %2.</source>
+        <translation>%1必須是大於 0 m 的有限長度；目前為 %2。</translation>
+    </message>
+    <message>
+        <location line="+18"/>
+        <source>bed width w_f</source>
+        <translation>畦寬 w_f</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>furrow width w_p</source>
+        <translation>溝寬 w_p</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>The wheel clearance w_w must be a finite length of at least 0 m; it is %1.</source>
+        <translation>車輪間隙 w_w 必須是至少 0 m 的有限長度；目前為 %1。</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>headland depth w_b</source>
+        <translation>田頭深度 w_b</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>planning turn radius r_m</source>
+        <translation>規劃迴轉半徑 r_m</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>vehicle track w</source>
+        <translation>車輛輪距 w</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>body length l</source>
+        <translation>車身長度 l</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>wheelbase L</source>
+        <translation>軸距 L</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>The tyre width must be at least 0 m and less than the track (%1); it is %2.</source>
+        <translation>輪胎寬度必須至少 0 m 且小於輪距（%1）；目前為 %2。</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>The steering limit must lie strictly between 0 and 90 degrees; it is %1 degrees.</source>
+        <translation>轉向極限必須嚴格介於 0 與 90 度之間；目前為 %1 度。</translation>
+    </message>
+    <message>
+        <location line="+17"/>
+        <source>The wheel clearance w_w = %1 m does not match the vehicle: with track w = %2 m and bed width w_f = %3 m the wheel centre lines clear the bed edges by w/2 - w_f/2 = %4 m. The path checks use the vehicle&apos;s value.</source>
+        <translation>車輪間隙 w_w = %1 m 與車輛不符：輪距 w = %2 m、畦寬 w_f = %3 m 時，車輪中心線與畦邊的間隙為 w/2 - w_f/2 = %4 m。路徑檢查採用車輛的數值。</translation>
+    </message>
+    <message>
+        <location filename="../core/field/row.cpp" line="+53"/>
+        <source>A field needs at least one row, that is two anchors (its start and end point in driving order); %1 given.</source>
+        <translation>田區至少需要一行，也就是兩個測量點（依行駛順序的起點與終點）；目前給了 %1 個。</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Anchor %1 has no finite local position.</source>
+        <translation>測量點 %1 沒有有限的本地座標。</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Anchor %1 starts row %2 but no anchor ends it: rows need pairs of start and end points in driving order, and %3 anchors were given.</source>
+        <translation>測量點 %1 是第 %2 行的起點，但沒有測量點作為它的終點：每一行都需要依行駛順序成對的起點與終點，而目前給了 %3 個測量點。</translation>
+    </message>
+    <message>
+        <location line="+16"/>
+        <source>Row %1 has zero length: its end point %2 lies %3 mm from its start point %4.</source>
+        <translation>第 %1 行長度為零：其終點 %2 與起點 %4 只相距 %3 mm。</translation>
     </message>
 </context>
 <context>
@@ -888,6 +1526,11 @@
         <translation>機器人</translation>
     </message>
     <message>
+        <location line="+1"/>
+        <source>Robot (live)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <location line="+58"/>
         <source>Bed %1: %2 m long, %3 m wide</source>
         <translation>第 %1 畦：長 %2 m，寬 %3 m</translation>
@@ -1009,8 +1652,15 @@ drag to move, Delete to remove</source>
         <source>The robot, to scale (body %1 m x %2 m), at the playback time</source>
         <translation>依比例繪製的機器人（車身 %1 m x %2 m），位於播放時間點</translation>
     </message>
+    <message numerus="yes">
+        <location line="+53"/>
+        <source>The robot where its telemetry (GLOBAL_POSITION_INT) puts it, with its heading; the trail fades over the last %n position(s), at least %1 m apart.</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+        </translation>
+    </message>
     <message>
-        <location line="+126"/>
+        <location line="+110"/>
         <source>Added anchor %1 at local x %2 m, y %3 m.</source>
         <translation>已在本地 x %2 m、y %3 m 新增測量點 %1。</translation>
     </message>
@@ -1020,7 +1670,7 @@ drag to move, Delete to remove</source>
         <translation>北</translation>
     </message>
     <message>
-        <location line="+115"/>
+        <location line="+129"/>
         <source>Not planned: %1</source>
         <translation>未規劃：%1</translation>
     </message>
@@ -1140,6 +1790,151 @@ drag to move, Delete to remove</source>
         <location line="+10"/>
         <source>The mission has no CRS yet.</source>
         <translation>任務還沒有座標參考系統。</translation>
+    </message>
+</context>
+<context>
+    <name>sp::MissionFile</name>
+    <message>
+        <location filename="../core/mission/demo.cpp" line="+24"/>
+        <source>The embedded demo resource is missing from this build.</source>
+        <translation>此版本缺少內建的示範資源。</translation>
+    </message>
+    <message>
+        <location line="+24"/>
+        <source>The embedded demo settings are not a JSON object.</source>
+        <translation>內建的示範設定不是 JSON 物件。</translation>
+    </message>
+    <message>
+        <location filename="../core/mission/mission.cpp" line="+40"/>
+        <source>No anchors to plan with.</source>
+        <translation>沒有可用來規劃的測量點。</translation>
+    </message>
+    <message>
+        <location filename="../core/mission/mission_file.cpp" line="+49"/>
+        <source>unknown key (expected one of %1)</source>
+        <translation>未知的鍵（應為 %1 其中之一）</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>expected a number</source>
+        <translation>應為數字</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>expected a number of %1</source>
+        <translation>應為以 %1 為單位的數字</translation>
+    </message>
+    <message>
+        <location line="+22"/>
+        <location line="+452"/>
+        <source>expected an object</source>
+        <translation>應為物件</translation>
+    </message>
+    <message>
+        <location line="-443"/>
+        <source>expected an array</source>
+        <translation>應為陣列</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>expected a string</source>
+        <translation>應為字串</translation>
+    </message>
+    <message>
+        <location line="+78"/>
+        <source>latitude must lie in [-90, 90] degrees</source>
+        <translation>緯度必須介於 [-90, 90] 度</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>longitude must lie in [-180, 180] degrees</source>
+        <translation>經度必須介於 [-180, 180] 度</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>&apos;%1&apos; is not a fix quality (expected rtk-fixed, rtk-float, dgps, single or unknown)</source>
+        <translation>「%1」不是定位品質（應為 rtk-fixed、rtk-float、dgps、single 或 unknown）</translation>
+    </message>
+    <message>
+        <location line="+101"/>
+        <source>expected a positive whole EPSG code</source>
+        <translation>應為正整數的 EPSG 代碼</translation>
+    </message>
+    <message>
+        <location line="+54"/>
+        <source>give either segment_time_s or row_speed_mps and turn_speed_mps, not both</source>
+        <translation>請擇一給定 segment_time_s，或 row_speed_mps 與 turn_speed_mps，不可同時給定</translation>
+    </message>
+    <message>
+        <location line="+21"/>
+        <source>expected one of %1, got %2</source>
+        <translation>應為 %1 其中之一，實際為 %2</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>a value that is not a string</source>
+        <translation>非字串的值</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>cannot open the settings file: %1</source>
+        <translation>無法開啟設定檔：%1</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <location line="+96"/>
+        <source>not valid JSON at byte %1: %2</source>
+        <translation>第 %1 位元組處不是有效的 JSON：%2</translation>
+    </message>
+    <message>
+        <location line="-89"/>
+        <source>expected a JSON object with crs, origin, field, vehicle, timing or path_style</source>
+        <translation>應為含有 crs、origin、field、vehicle、timing 或 path_style 的 JSON 物件</translation>
+    </message>
+    <message>
+        <location line="+65"/>
+        <source>cannot write the mission file: %1</source>
+        <translation>無法寫入任務檔：%1</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>writing the mission file failed: %1</source>
+        <translation>寫入任務檔失敗：%1</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>saving the mission file failed: %1</source>
+        <translation>儲存任務檔失敗：%1</translation>
+    </message>
+    <message>
+        <location line="+18"/>
+        <source>not a StripPilot mission file (expected a JSON object)</source>
+        <translation>不是 StripPilot 任務檔（應為 JSON 物件）</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>not a StripPilot mission file (&quot;format&quot; is not &quot;%1&quot;)</source>
+        <translation>不是 StripPilot 任務檔（「format」不是「%1」）</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>expected the format version number</source>
+        <translation>應為格式版本號碼</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>mission format version %1 is not supported by this StripPilot (it reads versions 1 to %2)</source>
+        <translation>此版 StripPilot 不支援任務格式版本 %1（可讀取版本 1 到 %2）</translation>
+    </message>
+    <message>
+        <location line="+55"/>
+        <source>%1: the stored path differs from the one planned from its anchors and settings; the re-planned path is used.</source>
+        <translation>%1：儲存的路徑與依其測量點和設定規劃出的不同；改用重新規劃的路徑。</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>cannot open the mission file: %1</source>
+        <translation>無法開啟任務檔：%1</translation>
     </message>
 </context>
 <context>
@@ -1453,6 +2248,336 @@ drag to move, Delete to remove</source>
     </message>
 </context>
 <context>
+    <name>sp::Planner</name>
+    <message>
+        <location filename="../core/plan/cubic_spline.cpp" line="+38"/>
+        <source>A spline needs at least 2 knots, but %1 were given.</source>
+        <translation>雲形曲線至少需要 2 個節點，但只給了 %1 個。</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>A spline through %1 knots needs %2 segment times, but %3 were given.</source>
+        <translation>通過 %1 個節點的雲形曲線需要 %2 個段落時間，但給了 %3 個。</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Knot %1 is not a finite position (x = %2 m, y = %3 m).</source>
+        <translation>節點 %1 不是有限的位置（x = %2 m，y = %3 m）。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <location line="+20"/>
+        <source>knot %1</source>
+        <translation>節點 %1</translation>
+    </message>
+    <message>
+        <location line="-15"/>
+        <location line="+106"/>
+        <source>Segment %1 has time T = %2 s; a segment time must be finite and positive.</source>
+        <translation>第 %1 段的時間 T = %2 s；段落時間必須是有限的正數。</translation>
+    </message>
+    <message>
+        <location line="-102"/>
+        <location line="+106"/>
+        <location line="+6"/>
+        <location filename="../core/plan/segment_times.cpp" line="+59"/>
+        <location line="+10"/>
+        <source>segment %1</source>
+        <translation>第 %1 段</translation>
+    </message>
+    <message>
+        <location line="-108"/>
+        <source>The start velocity (%1 m/s, %2 m/s) is not finite.</source>
+        <translation>起始速度（%1 m/s，%2 m/s）不是有限數值。</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>knot 0</source>
+        <translation>節點 0</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>The end velocity (%1 m/s, %2 m/s) is not finite.</source>
+        <translation>結束速度（%1 m/s，%2 m/s）不是有限數值。</translation>
+    </message>
+    <message>
+        <location line="+85"/>
+        <source>A spline needs at least one segment, but none were given.</source>
+        <translation>雲形曲線至少需要一段，但一段也沒有給。</translation>
+    </message>
+    <message>
+        <location line="+16"/>
+        <source>Segment %1 has a coefficient that is not a finite number.</source>
+        <translation>第 %1 段有非有限數值的係數。</translation>
+    </message>
+    <message>
+        <location filename="../core/plan/path_planner.cpp" line="+25"/>
+        <source>%1 knots make %2 segments, but %3 %4 were given.</source>
+        <translation>%1 個節點構成 %2 段，但給了 %3 個%4。</translation>
+    </message>
+    <message>
+        <location line="+20"/>
+        <location line="+17"/>
+        <location filename="../core/plan/straight_rows.cpp" line="+318"/>
+        <source>row %1</source>
+        <translation>第 %1 行</translation>
+    </message>
+    <message>
+        <location line="-16"/>
+        <source>row %1 (anchors %2 -&gt; %3)</source>
+        <translation>第 %1 行（測量點 %2 -&gt; %3）</translation>
+    </message>
+    <message>
+        <location line="+19"/>
+        <source>The end points of %1 are not finite positions.</source>
+        <translation>%1的端點不是有限的位置。</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>%1 has zero length: its start and end coincide, so it has no direction.</source>
+        <translation>%1長度為零：起點與終點重合，因此沒有方向。</translation>
+    </message>
+    <message>
+        <location line="+61"/>
+        <source>A path needs at least 2 knots, but %1 were given.</source>
+        <translation>路徑至少需要 2 個節點，但只給了 %1 個。</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>segment roles</source>
+        <translation>段落角色</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>segment rows</source>
+        <translation>段落所屬行</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>segment times</source>
+        <translation>段落時間</translation>
+    </message>
+    <message>
+        <location line="+23"/>
+        <location filename="../core/plan/straight_rows.cpp" line="-99"/>
+        <source>There are no rows to plan a path through.</source>
+        <translation>沒有可規劃路徑的行。</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <location filename="../core/plan/straight_rows.cpp" line="+8"/>
+        <source>The segment time is %1 s; it must be finite and positive.</source>
+        <translation>段落時間為 %1 s；必須是有限的正數。</translation>
+    </message>
+    <message>
+        <location line="+43"/>
+        <source>Cannot plan the U-turn from %1 to %2: %3</source>
+        <translation>無法規劃從%1到%2的迴轉：%3</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <location filename="../core/plan/straight_rows.cpp" line="+79"/>
+        <location line="+40"/>
+        <source>row %1 -&gt; row %2</source>
+        <translation>第 %1 行 -&gt; 第 %2 行</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>The start of %1 lies %2 %3 the U-turn circle (radius r_m = %4) from %5: the surveyed row spacing is %6 and the start is %7 %8 the end of the row, but the turn is planned for w_f + w_p = %9, so the turn does not end on the circle.</source>
+        <translation>%1的起點位於從%5出發的迴轉圓（半徑 r_m = %4）%3 %2 處：測量到的行距為 %6，起點%8該行終點 %7，但迴轉是以 w_f + w_p = %9 規劃的，因此迴轉不會結束在圓上。</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>outside</source>
+        <translation>外</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>inside</source>
+        <translation>內</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>beyond</source>
+        <translation>超過</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>short of</source>
+        <translation>未達</translation>
+    </message>
+    <message>
+        <location filename="../core/plan/segment_times.cpp" line="-41"/>
+        <source>The row speed is %1 m/s; it must be finite and positive.</source>
+        <translation>行內速度為 %1 m/s；必須是有限的正數。</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>The turn speed is %1 m/s; it must be finite and positive.</source>
+        <translation>迴轉速度為 %1 m/s；必須是有限的正數。</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Segment times need at least 2 knots, but %1 were given.</source>
+        <translation>段落時間至少需要 2 個節點，但只給了 %1 個。</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>%1 knots make %2 segments, but %3 segment roles were given.</source>
+        <translation>%1 個節點構成 %2 段，但給了 %3 個段落角色。</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>Segment %1 (knot %1 to knot %2) has a knot that is not a finite position.</source>
+        <translation>第 %1 段（節點 %1 到節點 %2）有不是有限位置的節點。</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Segment %1 has zero length: knots %1 and %2 coincide at (%3 m, %4 m), so no segment time follows from a speed.</source>
+        <translation>第 %1 段長度為零：節點 %1 與 %2 重合於（%3 m，%4 m），因此無法由速度算出段落時間。</translation>
+    </message>
+    <message>
+        <location filename="../core/plan/straight_rows.cpp" line="-111"/>
+        <source>The %1 speed is %2 m/s; it must be finite and positive.</source>
+        <translation>%1速度為 %2 m/s；必須是有限的正數。</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>The straight-rows %1 is %2; it must be finite and positive.</source>
+        <translation>直行樣式的 %1 為 %2；必須是有限的正數。</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>The straight-rows headland margin (%1 m) and bed margin (%2 m) must be finite and not negative.</source>
+        <translation>直行樣式的田頭餘裕（%1 m）與畦邊餘裕（%2 m）必須是有限且非負的數值。</translation>
+    </message>
+    <message>
+        <location line="+25"/>
+        <source>the turn from %1 to %2</source>
+        <translation>從%1到%2的迴轉</translation>
+    </message>
+    <message>
+        <location line="+26"/>
+        <source>Cannot plan %1: %2</source>
+        <translation>無法規劃%1：%2</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>the robot&apos;s footprint reaches %1 beyond the end of %2, %3 with the %4 margin to the field boundary, but the headland is only w_b = %5 deep</source>
+        <translation>機器人的外廓超出%2的末端 %1，加上與田區邊界的 %4 餘裕為 %3，但田頭深度只有 w_b = %5</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>the robot&apos;s footprint comes within %1 of the field boundary (it needs %2 of clearance) although it reaches only %3 beyond the row end of the headland&apos;s w_b = %4</source>
+        <translation>機器人的外廓距田區邊界只有 %1（需要 %2 的間隙），雖然它只超出行末端 %3，田頭深度為 w_b = %4</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>the robot&apos;s footprint crosses the bed of row %1 (with a %2 margin) while it bends</source>
+        <translation>機器人的外廓在轉彎時越過第 %1 行的畦（含 %2 的餘裕）</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Cannot fit %1 into the headland: even with the smallest allowed turn radius, %2 (%3 x the vehicle&apos;s physical minimum %4), %5. A deeper headland (w_b), a smaller steering-limited radius or another row order is needed.</source>
+        <translation>無法把%1放進田頭：即使用允許的最小迴轉半徑 %2（車輛物理最小半徑 %4 的 %3 倍），%5。需要更深的田頭（w_b）、更小的轉向限制半徑，或改變行的順序。</translation>
+    </message>
+    <message>
+        <location line="+31"/>
+        <source>with r_m its footprint would reach %1 beyond the row end and leave the field by %2 (w_b = %3)</source>
+        <translation>若用 r_m，其外廓會超出行末端 %1，並離開田區 %2（w_b = %3）</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>with r_m its footprint would reach %1 beyond the row end and come within %2 of the field boundary, less than the %3 margin (w_b = %4)</source>
+        <translation>若用 r_m，其外廓會超出行末端 %1，且距田區邊界只有 %2，小於 %3 的餘裕（w_b = %4）</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>with r_m its footprint would cross the bed of row %1 while it bends</source>
+        <translation>若用 r_m，其外廓在轉彎時會越過第 %1 行的畦</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>%1 bends with a radius of %2, less than r_m = %3, because %4; %2 is the largest radius that fits.</source>
+        <translation>%1的轉彎半徑為 %2，小於 r_m = %3，因為%4；%2 是放得下的最大半徑。</translation>
+    </message>
+    <message>
+        <location line="+123"/>
+        <source>%1 of the straight-rows path leaves its centre line by up to %2, more than %3: the spline fit lost its straightness.</source>
+        <translation>直行樣式路徑的%1偏離其中心線最多 %2，超過 %3：雲形曲線擬合失去了直線性。</translation>
+    </message>
+    <message>
+        <location filename="../core/plan/turn_geometry.cpp" line="+155"/>
+        <source>A headland turn needs a finite positive radius (%1 m) and clothoid length (%2 m) and a finite non-negative straight run (%3 m).</source>
+        <translation>田頭迴轉需要有限的正半徑（%1 m）與緩和曲線長度（%2 m），以及有限且非負的直線段（%3 m）。</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>The next row starts on the line of the row being left (%1 m off it), so there is no side to turn to.</source>
+        <translation>下一行的起點位於正要離開的這一行的延長線上（偏離 %1 m），因此沒有可以轉向的一側。</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>The next row runs %1 degrees off the direction back along the row being left; a headland turn needs it within 45 degrees of antiparallel.</source>
+        <translation>下一行的方向與沿原行折返的方向相差 %1 度；田頭迴轉需要兩者在反平行方向 45 度以內。</translation>
+    </message>
+    <message>
+        <location line="+138"/>
+        <source>Neither a U nor an omega turn of radius %1 m with %2 m clothoids and at least %3 m straight at each end joins the row end to the next row&apos;s start.</source>
+        <translation>以半徑 %1 m、%2 m 緩和曲線、兩端至少 %3 m 直線段的 U 形或 Ω 形迴轉，都無法把行末端接到下一行的起點。</translation>
+    </message>
+    <message>
+        <location filename="../core/plan/uturn.cpp" line="+27"/>
+        <source>The end of the row (p3) is not a finite position.</source>
+        <translation>行的末端（p3）不是有限的位置。</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>The start of the next row (p7) is not a finite position.</source>
+        <translation>下一行的起點（p7）不是有限的位置。</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>The row heading is not a finite angle.</source>
+        <translation>行的方向不是有限的角度。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>The row spacing w_f + w_p is %1; it must be finite and positive.</source>
+        <translation>行距 w_f + w_p 為 %1；必須是有限的正數。</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>The turn radius r_m is %1; it must be finite and positive.</source>
+        <translation>迴轉半徑 r_m 為 %1；必須是有限的正數。</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>The start of the next row (p7) coincides with the end of this row (p3), so there is no U-turn to plan.</source>
+        <translation>下一行的起點（p7）與此行的終點（p3）重合，因此沒有需要規劃的迴轉。</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>The start of the next row (p7) lies on the line of the row being left, %1 %2 p3, so the side of the U-turn is undefined.</source>
+        <translation>下一行的起點（p7）位於正要離開的這一行的延長線上，在 p3 %2 %1 處，因此迴轉的方向無法確定。</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>ahead of</source>
+        <translation>前方</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>behind</source>
+        <translation>後方</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Table III has no solution: half the row spacing, (w_f + w_p)/2 = %1, exceeds the turn radius r_m = %2, so the U-turn circle cannot reach the next row; this row spacing needs another turn shape (for example two arcs joined by a straight piece).</source>
+        <translation>表 III 無解：行距的一半 (w_f + w_p)/2 = %1 超過迴轉半徑 r_m = %2，因此迴轉圓到不了下一行；這個行距需要其他迴轉形狀（例如以直線段連接的兩段圓弧）。</translation>
+    </message>
+</context>
+<context>
     <name>sp::Recovery</name>
     <message>
         <location filename="../app/desktop/files/recovery_prompt.cpp" line="+16"/>
@@ -1500,6 +2625,142 @@ drag to move, Delete to remove</source>
 %1</source>
         <translation>無法開啟回復檔，已保留該檔案：
 %1</translation>
+    </message>
+</context>
+<context>
+    <name>sp::RobotConnection</name>
+    <message>
+        <location filename="../app/desktop/robot/robot_connection.cpp" line="+52"/>
+        <source>Choose a serial port, or type the path of one (e.g. /dev/ttyUSB0).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>The baud rate must be a positive number of bits per second, not %1.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+26"/>
+        <source>No answer to MAV_CMD_MISSION_START: the connection was closed.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+17"/>
+        <source>Not connected to a robot: use Robot &gt; Connect first.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>The connection to the robot was lost: %1 Connect again.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>No robot has answered on %1 yet: waiting for its heartbeat.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>An upload to the robot is running.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>The mission has no items to upload.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+40"/>
+        <source>MAV_CMD_MISSION_START was sent and its answer is awaited.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <location line="+45"/>
+        <source>The robot did not answer MAV_CMD_MISSION_START: no COMMAND_ACK to %n tries, %1 ms apart.</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+54"/>
+        <source>The robot accepted MAV_CMD_MISSION_START (%1) and is driving the mission.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The robot refused MAV_CMD_MISSION_START with %1.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>No answer to MAV_CMD_MISSION_START: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+15"/>
+        <source>ground rover</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>ground station</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>generic vehicle</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>MAV_TYPE %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <location line="+1"/>
+        <source>booting</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>calibrating</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>standby</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>active</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>critical</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>emergency</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>powering off</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>terminated</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>MAV_STATE %1</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
@@ -2143,6 +3404,275 @@ drag to move, Delete to remove</source>
         <location line="+1"/>
         <source>Seed</source>
         <translation>亂數種子</translation>
+    </message>
+</context>
+<context>
+    <name>sp::UploadDialog</name>
+    <message>
+        <location filename="../app/desktop/robot/upload_dialog.cpp" line="+44"/>
+        <source>Upload mission to robot</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Upload anyway: I have read the errors in the check report and accept that the robot may drive over the crop or leave the headland.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Only needed when a check reports an error.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source> m</source>
+        <translation type="unfinished"> m</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Chord tolerance, metres: the largest distance the straight legs between waypoints may have from the planned spline. Smaller means more items.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Chord &amp;tolerance:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source> items</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The most mission items the robot takes, home included (ArduPilot: about 700).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Item &amp;limit:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Also send the mission file by MAVLink FTP (%1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>After the items are verified, write the mission JSON (with the spline coefficients) to the robot and compare its CRC32. A robot running StripPilot&apos;s controller then drives the exact path.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Do not compare item 0&apos;s position on read-back (ArduPilot returns its own home)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>ArduPilot answers item 0 with its home position, not the uploaded one; its other fields are still compared.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Mission:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Robot:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>%v / %m items</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Items sent, then items read back and matching</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>%v / %m bytes</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Bytes of the mission file the robot has acknowledged (MAVLink FTP)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>&amp;Upload</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <location line="+150"/>
+        <source>Send the items, read them back and compare them</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="-148"/>
+        <source>Cancel Upload</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Stop the upload; the robot is told, and the result is &quot;failed&quot;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Close this window (an upload still running is cancelled)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <location line="+104"/>
+        <source>There is no planned path to upload: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="-103"/>
+        <location line="+104"/>
+        <source>open or plan a mission first.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <location line="-96"/>
+        <source>The path checks failed: %n error(s). Fix the plan (see the check report), or override below.</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location line="+3"/>
+        <source>The path checks passed with %n warning(s).</source>
+        <translation type="unfinished">
+            <numerusform>路徑檢查通過，有 %n 個警告。</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>The path checks passed.</source>
+        <translation type="unfinished">路徑檢查通過。</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+67"/>
+        <source>%n item(s): home, %1 waypoints and %2 speed changes; the legs stay within %3 m of the spline (largest deviation %4 m).</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>There is no planned path to upload.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>An upload is running.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>The path checks failed; tick the override to upload anyway.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>system %1, component %2 (%3) on %4</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+26"/>
+        <source>The mission has no items to upload.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+17"/>
+        <source>Starting the upload…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <location line="+10"/>
+        <source>Uploading %n item(s); at most %1 s.</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+18"/>
+        <source>Sending items: %1 of %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Reading back and comparing: %1 of %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>Sending the mission file by MAVLink FTP: %1 of %2 bytes</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <location line="+9"/>
+        <source>Verified: %n item(s)</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Failed: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1 retries, %2 CRC errors, %3 s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Done.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>The upload failed.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>sp::Vehicle</name>
+    <message>
+        <location filename="../core/vehicle/vehicle_params.cpp" line="+26"/>
+        <source>The %1 (%2) must be finite and greater than 0%3; it is %4%3.</source>
+        <translation>%1（%2）必須是大於 0%3 的有限數值；目前為 %4%3。</translation>
+    </message>
+    <message>
+        <location line="+36"/>
+        <source>The speed where the low-speed blend starts (lowSpeedBlendStartMps) must be finite and at least 0 m/s; it is %1 m/s.</source>
+        <translation>低速混合的起始速度（lowSpeedBlendStartMps）必須是至少 0 m/s 的有限數值；目前為 %1 m/s。</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>The speed where the low-speed blend ends (lowSpeedBlendEndMps) must be finite and greater than where it starts (%1 m/s); it is %2 m/s.</source>
+        <translation>低速混合的結束速度（lowSpeedBlendEndMps）必須是大於起始速度（%1 m/s）的有限數值；目前為 %2 m/s。</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>The steering angle limit (steerMaxRad) must lie between 0 and 90 deg; it is %1 deg.</source>
+        <translation>轉向角極限（steerMaxRad）必須介於 0 與 90 度之間；目前為 %1 度。</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>The steering lag time constant (steerLagS) must be finite and at least 0 s; it is %1 s.</source>
+        <translation>轉向延遲時間常數（steerLagS）必須是至少 0 s 的有限數值；目前為 %1 s。</translation>
     </message>
 </context>
 <context>

@@ -230,9 +230,10 @@ Expected<PlannedPath> planPath(const std::vector<Row>& rows, const FieldParams& 
                             "but the turn is planned for w_f + w_p = %9, so the turn does not end "
                             "on the circle.")
                             .arg(describeRow(rows, k + 1), metres(std::abs(offCircle)),
-                                 offCircle > 0.0 ? QStringLiteral("outside") : QStringLiteral("inside"),
+                                 offCircle > 0.0 ? QCoreApplication::translate("sp::Planner", "outside")
+                                                 : QCoreApplication::translate("sp::Planner", "inside"),
                                  metres(field.rm), describeRow(rows, k), metres(surveyed), metres(std::abs(along)),
-                                 along >= 0.0 ? QStringLiteral("beyond")
+                                 along >= 0.0 ? QCoreApplication::translate("sp::Planner", "beyond")
                                               : QCoreApplication::translate("sp::Planner", "short of"),
                                  metres(field.rowSpacing()));
         }

@@ -66,7 +66,7 @@ Expected<UTurnPoints> tableIIIUTurn(const Eigen::Vector2d& p3, const Eigen::Vect
                         "so the side of the U-turn is undefined.")
                         .arg(metres(std::abs(rel.dot(forward))),
                              rel.dot(forward) >= 0.0 ? QCoreApplication::translate("sp::Planner", "ahead of")
-                                                     : QStringLiteral("behind")),
+                                                     : QCoreApplication::translate("sp::Planner", "behind")),
                     {}, -1, QStringLiteral("p7"));
 
     const double halfSpacing = rowSpacingM / 2.0;
