@@ -205,6 +205,22 @@ void FtpUploader::abort(const QString& reason)
     finish(false, reason);
 }
 
+void FtpUploader::cancel()
+{
+    if (result_)
+        return;
+    const bool open = sessionOpen_;
+    abort(QStringLiteral("The upload was cancelled."));
+    if (open) {
+        Packet t;
+        t.opcode = Opcode::TerminateSession;
+        t.session = session_;
+        t.seq = nextSeq_++;
+        sessionOpen_ = false;
+        send_(wrap(t, config_.targetSystem, config_.targetComponent));
+    }
+}
+
 void FtpUploader::writeNext()
 {
     if (acked_ >= content_.size()) {

@@ -94,6 +94,9 @@ public:
     void handle(const Message& message, std::uint8_t sysid, std::uint8_t compid);
     void poll();
     void abort(const QString& reason);
+    /// Ends it failed with "The upload was cancelled."; an open session is closed on the robot
+    /// (TerminateSession, not waited for).
+    void cancel();
 
     [[nodiscard]] bool finished() const { return result_.has_value(); }
     [[nodiscard]] const std::optional<FtpResult>& result() const { return result_; }

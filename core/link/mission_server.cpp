@@ -113,6 +113,12 @@ bool MissionServer::handle(const Message& message, std::uint8_t sysid, std::uint
     if (const auto* l = std::get_if<MissionRequestList>(&message)) {
         if (!forUs(*l, config_) || l->missionType != MavMissionType::Mission)
             return false;
+        if (receiving_) {
+            // One operation at a time, as on ArduPilot: a list request during an upload is refused.
+            // The uploader's check relies on this to tell "still receiving" from "lost the upload".
+            ack(MavMissionResult::Denied, sysid, compid);
+            return true;
+        }
         MissionCount c;
         c.count = static_cast<std::uint16_t>(mission_.size());
         c.targetSystem = sysid;

@@ -26,7 +26,8 @@ struct MissionServerConfig {
 /// A new mission replaces the kept one only when its last item has arrived, so a broken upload
 /// leaves the previous mission in place. The vehicle does not retry by itself: a repeated item
 /// (our request was lost) is answered by repeating the request, and a repeated last item by
-/// repeating the ACK. Transport-agnostic like MissionUploader: handle() per message, replies
+/// repeating the ACK. A read-back request (REQUEST_LIST) during an upload is refused with
+/// MAV_MISSION_DENIED, as ArduPilot does. Transport-agnostic like MissionUploader: handle() per message, replies
 /// through SendFn.
 class MissionServer {
 public:

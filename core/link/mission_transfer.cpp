@@ -69,26 +69,33 @@ MissionUploader::MissionUploader(std::vector<MissionItemInt> items, TransferConf
 
 double MissionUploader::budgetSeconds(int items, const TransferConfig& c)
 {
-    // Upload: COUNT, n-1 items waiting for the next request, the last waiting for the ACK.
-    // Read-back: REQUEST_LIST, n item requests. Each step at most (maxRetries + 1) timeouts.
+    // One attempt. Upload: COUNT, n-1 items waiting for the next request, the last waiting for the
+    // ACK. Read-back: REQUEST_LIST, n item requests. At most two checks (REQUEST_LIST): one after
+    // the upload (a lost ACK leads on to the read-back), one in the read-back; any other check
+    // ends the attempt. Each step at most (maxRetries + 1) timeouts. A restart is a new attempt.
     const double tries = c.maxRetries + 1.0;
     const double n = std::max(items, 1);
-    const double ms = tries * (c.ackTimeoutMs + (n - 1) * c.itemRetryMs + c.ackTimeoutMs + c.ackTimeoutMs + n * c.itemRetryMs);
-    return ms / 1000.0;
+    const double attemptMs = tries
+        * (c.ackTimeoutMs + (n - 1) * c.itemRetryMs + c.ackTimeoutMs + c.ackTimeoutMs + n * c.itemRetryMs
+           + 2.0 * c.ackTimeoutMs);
+    return (std::max(c.maxRestarts, 0) + 1.0) * attemptMs / 1000.0;
 }
 
 TransferProgress MissionUploader::progress() const
 {
     TransferProgress p;
     p.total = static_cast<int>(items_.size());
-    switch (step_) {
+    p.restarts = restarts_;
+    // A check belongs to the phase of the step it is about.
+    const Step step = step_ == Step::Check ? stalled_ : step_;
+    switch (step) {
     case Step::Idle: p.phase = TransferPhase::NotStarted; break;
     case Step::WaitFirstRequest:
     case Step::WaitNextRequest:
     case Step::WaitAck:
         p.phase = TransferPhase::Uploading;
         p.done = std::max(0, highest_);
-        if (step_ == Step::WaitAck)
+        if (step == Step::WaitAck)
             p.done = p.total;
         break;
     case Step::WaitCount:
@@ -100,6 +107,7 @@ TransferProgress MissionUploader::progress() const
         p.phase = TransferPhase::Finished;
         p.done = result_ && result_->verified ? p.total : std::max(0, highest_);
         break;
+    case Step::Check: break;  // replaced by stalled_ above
     }
     return p;
 }
@@ -119,6 +127,7 @@ void MissionUploader::finish(bool verified, QString reason, std::optional<MavMis
     r.items = static_cast<int>(items_.size());
     r.retries = retries_;
     r.crcErrors = crcErrors_;
+    r.restarts = restarts_;
     r.seconds = static_cast<double>(now_() - startMs_) / 1000.0;
     r.rejection = rejection;
     result_ = r;
@@ -216,7 +225,10 @@ void MissionUploader::onRequest(int seq)
     if (step_ != Step::WaitFirstRequest && step_ != Step::WaitNextRequest && step_ != Step::WaitAck)
         return;
     const int n = static_cast<int>(items_.size());
-    if (seq < 0 || seq >= n)
+    // The robot asks for item k + 1 only after receiving item k, which we send only when asked for
+    // it (or resend the last one asked for), so a request beyond highest_ + 1 cannot belong to this
+    // attempt: it is a late request from before a restart.
+    if (seq < 0 || seq >= n || seq > highest_ + 1)
         return;
     if (seq > highest_) {
         // Progress: the robot has the items before seq.
@@ -238,6 +250,23 @@ void MissionUploader::onRequest(int seq)
 void MissionUploader::onAck(const MissionAck& ack)
 {
     const int n = static_cast<int>(items_.size());
+    if (step_ == Step::Check) {
+        if (ack.type == MavMissionResult::Accepted)
+            return;  // a late answer to something before the check
+        if (stalled_ == Step::WaitItem) {
+            finish(false, stallReason_, stallRejection_);
+            return;
+        }
+        QString reason = stallReason_;
+        reason.chop(1);  // its full stop
+        finish(false,
+               QStringLiteral("%1, though it still holds the upload open: it refused a mission list request with %2.")
+                   .arg(reason, toString(ack.type)),
+               ack.type);
+        return;
+    }
+    if (step_ == Step::WaitFirstRequest && restarts_ > 0 && ack.type == MavMissionResult::InvalidSequence)
+        return;  // no item was sent yet: it answers a read-back request from before the restart
     if (step_ == Step::WaitFirstRequest || step_ == Step::WaitNextRequest || step_ == Step::WaitAck) {
         if (ack.type != MavMissionResult::Accepted) {
             finish(false,
@@ -257,9 +286,14 @@ void MissionUploader::onAck(const MissionAck& ack)
         return;
     }
     if ((step_ == Step::WaitCount || step_ == Step::WaitItem) && ack.type != MavMissionResult::Accepted) {
-        finish(false,
-               QStringLiteral("The robot refused the read-back with %1: %2").arg(toString(ack.type), describe(ack.type)),
-               ack.type);
+        QString reason =
+            QStringLiteral("The robot refused the read-back with %1: %2").arg(toString(ack.type), describe(ack.type));
+        // A robot that lost the mission answers item requests with an error (MAV_MISSION_INVALID_SEQUENCE);
+        // the check tells that from a refusal.
+        if (step_ == Step::WaitItem)
+            startCheck(Step::WaitItem, std::move(reason), ack.type);
+        else
+            finish(false, std::move(reason), ack.type);
     }
 }
 
@@ -274,9 +308,19 @@ void MissionUploader::startReadBack()
 
 void MissionUploader::onCount(const MissionCount& count)
 {
+    if (step_ == Step::Check) {
+        onCheckCount(count);
+        return;
+    }
     if (step_ != Step::WaitCount)
         return;
     const int n = static_cast<int>(items_.size());
+    if (count.count == 0) {
+        robotLostUpload(QStringLiteral("its mission was empty on read-back (MISSION_COUNT 0) after it had accepted "
+                                       "the %1 items")
+                            .arg(n));
+        return;
+    }
     if (count.count != n) {
         finish(false, QStringLiteral("The robot holds %1 items after the upload, but %2 were sent.").arg(count.count).arg(n));
         return;
@@ -286,6 +330,72 @@ void MissionUploader::onCount(const MissionCount& count)
     highest_ = 0;
     arm(config_.itemRetryMs);
     requestItem(0);
+}
+
+void MissionUploader::startCheck(Step stalled, QString reason, std::optional<MavMissionResult> rejection)
+{
+    stalled_ = stalled;
+    stallReason_ = std::move(reason);
+    stallRejection_ = rejection;
+    step_ = Step::Check;
+    tries_ = 0;
+    arm(config_.ackTimeoutMs);
+    sendRequestList();
+}
+
+void MissionUploader::onCheckCount(const MissionCount& count)
+{
+    const int n = static_cast<int>(items_.size());
+    if (stalled_ == Step::WaitItem) {
+        if (count.count == 0) {
+            robotLostUpload(QStringLiteral("its mission was empty on read-back (MISSION_COUNT 0 after item %1 of %2 "
+                                           "had been read back)")
+                                .arg(highest_)
+                                .arg(n));
+            return;
+        }
+        finish(false, stallReason_, stallRejection_);
+        return;
+    }
+    if (stalled_ == Step::WaitAck && count.count == n) {
+        // It received every item and is no longer receiving: only its ACK was lost. The read-back
+        // tells whether it holds our mission.
+        step_ = Step::WaitCount;
+        onCount(count);
+        return;
+    }
+    robotLostUpload(QStringLiteral("it stopped requesting items after item %1 of %2, then answered a mission list "
+                                   "request with a count of %3, so it was no longer receiving the upload")
+                        .arg(highest_)
+                        .arg(n)
+                        .arg(count.count));
+}
+
+void MissionUploader::robotLostUpload(const QString& what)
+{
+    const int allowed = std::max(0, config_.maxRestarts);
+    if (restarts_ >= allowed) {
+        if (allowed == 0)
+            finish(false, QStringLiteral("The robot appears to have rebooted: %1; restarting the upload is off "
+                                         "(maxRestarts 0).")
+                              .arg(what));
+        else
+            finish(false, QStringLiteral("The robot appears to have rebooted again: %1; the upload was already "
+                                         "restarted %2, the most allowed (maxRestarts %3).")
+                              .arg(what, restarts_ == 1 ? QStringLiteral("once") : QStringLiteral("%1 times").arg(restarts_))
+                              .arg(allowed));
+        return;
+    }
+    // The robot keeps nothing of the attempt, so everything starts again; the clock and the
+    // retry count do not (the budget covers every attempt).
+    ++restarts_;
+    lostWhat_ = what;
+    step_ = Step::WaitFirstRequest;
+    tries_ = 0;
+    highest_ = -1;
+    lastSentMs_.assign(items_.size(), -1);
+    arm(config_.ackTimeoutMs);
+    sendCount();
 }
 
 void MissionUploader::onItem(const MissionItemInt& item)
@@ -319,7 +429,14 @@ void MissionUploader::onItem(const MissionItemInt& item)
         a.targetComponent = config_.targetComponent;
         a.type = MavMissionResult::Accepted;
         send_(a);
-        finish(true, QStringLiteral("The robot holds the %1 items sent: read back and identical, item by item.").arg(n));
+        if (restarts_ == 0)
+            finish(true, QStringLiteral("The robot holds the %1 items sent: read back and identical, item by item.").arg(n));
+        else
+            finish(true, QStringLiteral("The robot holds the %1 items sent: read back and identical, item by item, "
+                                        "after restarting the upload %2 (the robot appears to have rebooted: %3).")
+                             .arg(n)
+                             .arg(restarts_ == 1 ? QStringLiteral("once") : QStringLiteral("%1 times").arg(restarts_))
+                             .arg(lostWhat_));
         return;
     }
     arm(config_.itemRetryMs);
@@ -353,32 +470,48 @@ void MissionUploader::onTimeout()
                               .arg(config_.ackTimeoutMs));
             break;
         case Step::WaitNextRequest:
-            finish(false, QStringLiteral("The robot stopped requesting items after item %1 of %2: no answer to %3 "
-                                         "tries, %4 ms apart.")
-                              .arg(highest_)
-                              .arg(n)
-                              .arg(tries)
-                              .arg(config_.itemRetryMs));
+            startCheck(Step::WaitNextRequest,
+                       QStringLiteral("The robot stopped requesting items after item %1 of %2: no answer to %3 "
+                                      "tries, %4 ms apart.")
+                           .arg(highest_)
+                           .arg(n)
+                           .arg(tries)
+                           .arg(config_.itemRetryMs));
             break;
         case Step::WaitAck:
-            finish(false, QStringLiteral("The robot did not acknowledge the mission after its last item: %1 tries, "
-                                         "%2 ms apart.")
-                              .arg(tries)
-                              .arg(config_.ackTimeoutMs));
+            startCheck(Step::WaitAck,
+                       QStringLiteral("The robot did not acknowledge the mission after its last item: %1 tries, "
+                                      "%2 ms apart.")
+                           .arg(tries)
+                           .arg(config_.ackTimeoutMs));
             break;
         case Step::WaitCount:
+            // The check would be this very request again.
             finish(false, QStringLiteral("The robot did not answer the read-back request (MISSION_REQUEST_LIST): %1 "
                                          "tries, %2 ms apart.")
                               .arg(tries)
                               .arg(config_.ackTimeoutMs));
             break;
         case Step::WaitItem:
-            finish(false, QStringLiteral("The robot did not send item %1 of %2 on read-back: %3 requests, %4 ms apart.")
-                              .arg(highest_)
-                              .arg(n)
-                              .arg(tries)
-                              .arg(config_.itemRetryMs));
+            startCheck(Step::WaitItem,
+                       QStringLiteral("The robot did not send item %1 of %2 on read-back: %3 requests, %4 ms apart.")
+                           .arg(highest_)
+                           .arg(n)
+                           .arg(tries)
+                           .arg(config_.itemRetryMs));
             break;
+        case Step::Check: {
+            QString reason = stallReason_;
+            reason.chop(1);  // its full stop
+            finish(false,
+                   QStringLiteral("%1, and it did not answer %2 mission list requests (MISSION_REQUEST_LIST) either, "
+                                  "%3 ms apart.")
+                       .arg(reason)
+                       .arg(tries)
+                       .arg(config_.ackTimeoutMs),
+                   stallRejection_);
+            break;
+        }
         case Step::Idle:
         case Step::Done: break;
         }
@@ -400,6 +533,7 @@ void MissionUploader::onTimeout()
         sendItem(highest_);
         break;
     case Step::WaitCount:
+    case Step::Check:
         arm(config_.ackTimeoutMs);
         sendRequestList();
         break;

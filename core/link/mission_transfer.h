@@ -22,6 +22,9 @@ struct TransferConfig {
     std::int64_t ackTimeoutMs = 1500;  ///< waiting for the first request, the final ACK, or a COUNT
     std::int64_t itemRetryMs = 250;    ///< waiting for the next request (upload) or item (read-back)
     int maxRetries = 5;                ///< resends of one message before the transfer fails
+    /// Restarts of the whole upload from MISSION_COUNT after the robot lost it (rebooted): see
+    /// MissionUploader for how that is detected. 0 turns restarting off.
+    int maxRestarts = 1;
     std::uint8_t targetSystem = 1;     ///< the robot
     std::uint8_t targetComponent = 1;  ///< its autopilot (MAV_COMP_ID_AUTOPILOT1)
     /// Compare item 0's position on read-back. ArduPilot answers item 0 with its own home, not the
@@ -37,6 +40,7 @@ struct TransferResult {
     int items = 0;      ///< items in the mission
     int retries = 0;    ///< resends after a timeout, both phases
     int crcErrors = 0;  ///< frames dropped for a bad checksum during the transfer (from the link)
+    int restarts = 0;   ///< uploads restarted from MISSION_COUNT because the robot had lost the mission
     double seconds = 0.0;
     std::optional<MavMissionResult> rejection;  ///< the error ACK's result, if the robot sent one
 
@@ -53,6 +57,7 @@ struct TransferProgress {
     TransferPhase phase = TransferPhase::NotStarted;
     int done = 0;   ///< items sent (upload) or read back and matching (read-back)
     int total = 0;
+    int restarts = 0;  ///< restarts so far (TransferResult::restarts)
 };
 
 /// Equal as the read-back compares them: every integer field exactly (target ids excepted: the
@@ -71,6 +76,18 @@ struct TransferProgress {
 /// MAV_MISSION_RESULT. Nothing here blocks or sleeps: the link calls handle() for each message
 /// and poll() every few milliseconds; the uploader sends through SendFn and reads time from NowFn.
 /// It updates its state before each send, so a link that answers inside SendFn (in memory) works too.
+///
+/// A robot that reboots loses the upload in progress (or, during read-back, the mission) and falls
+/// silent. Silence alone does not tell a reboot from a bad link, so when a step after the first
+/// request runs out of retries the uploader asks the robot with MISSION_REQUEST_LIST. An autopilot
+/// still receiving our upload refuses that with an error ACK (ArduPilot: MAV_MISSION_DENIED); one
+/// that answers with a MISSION_COUNT is no longer receiving it, so it has lost it. On read-back a
+/// COUNT of 0 (the robot's mission is empty though it accepted ours), from the check or from the
+/// read-back's own REQUEST_LIST, means the same. Then the whole upload starts again from
+/// MISSION_COUNT, at most maxRestarts times; once they are used up the transfer fails with a
+/// reason naming the reboot. A check that gets no answer or an error ACK fails with the step's own
+/// reason. After the last item, a COUNT equal to ours means only the ACK was lost: the read-back
+/// follows at once. Verified still needs the read-back to match item by item.
 class MissionUploader {
 public:
     /// `items` as missionToItems makes them; their seq and target ids are set here. An empty list
@@ -97,11 +114,12 @@ public:
     [[nodiscard]] TransferProgress progress() const;
 
     /// Longest a transfer of `items` items can take before it ends either way, seconds: every
-    /// step failing only after all its retries. poll() fails the transfer when it is exceeded.
+    /// step, and two checks (MISSION_REQUEST_LIST) per attempt, taking all their retries, for the
+    /// first attempt and each restart. poll() fails the transfer when it is exceeded.
     [[nodiscard]] static double budgetSeconds(int items, const TransferConfig& config);
 
 private:
-    enum class Step { Idle, WaitFirstRequest, WaitNextRequest, WaitAck, WaitCount, WaitItem, Done };
+    enum class Step { Idle, WaitFirstRequest, WaitNextRequest, WaitAck, WaitCount, WaitItem, Check, Done };
 
     void finish(bool verified, QString reason, std::optional<MavMissionResult> rejection = std::nullopt);
     void sendCount();
@@ -115,6 +133,12 @@ private:
     void onCount(const MissionCount& count);
     void onItem(const MissionItemInt& item);
     void onTimeout();
+    // The step `stalled` ran out of retries (or was refused): ask the robot whether it still
+    // holds the upload; `reason` is the failure if it does not answer.
+    void startCheck(Step stalled, QString reason, std::optional<MavMissionResult> rejection = std::nullopt);
+    void onCheckCount(const MissionCount& count);
+    // The robot lost the upload (`what`, a clause): restart from MISSION_COUNT or fail.
+    void robotLostUpload(const QString& what);
 
     std::vector<MissionItemInt> items_;
     TransferConfig config_;
@@ -129,6 +153,11 @@ private:
     std::vector<std::int64_t> lastSentMs_;  // per item, for rate-limiting answers to duplicate requests
     int retries_ = 0;
     int crcErrors_ = 0;
+    int restarts_ = 0;
+    Step stalled_ = Step::Idle;     // the step the check (Step::Check) is about
+    QString stallReason_;           // its failure, if the check does not settle it
+    std::optional<MavMissionResult> stallRejection_;
+    QString lostWhat_;              // what the last restart was for, for the final reason
     std::optional<TransferResult> result_;
 };
 

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <map>
 #include <random>
@@ -55,10 +56,17 @@ struct UploadRun {
     double budget = 0.0;
 };
 
+/// Fires once, when `when(server, names of the messages the robot sent)` first holds: the robot
+/// reboots (MissionServer::reboot).
+using RebootWhen = std::function<bool(const MissionServer&, const std::vector<std::string>&)>;
+
 struct Scenario {
     Faults up;
     Faults down;
     MissionServerConfig server;
+    TransferConfig config;
+    std::vector<RebootWhen> reboots;            // in order, each once
+    std::function<bool(const Message&)> dropDown;  // robot -> ground messages lost on purpose
     bool noRobot = false;
     std::optional<int> cutAfterItems;  // the port vanishes after the robot got this many items
     std::function<void(Message&)> tamperDown;  // edits robot -> ground messages
@@ -73,9 +81,10 @@ UploadRun runUpload(const std::vector<MissionItemInt>& items, const Scenario& s,
         if (s.tamperDown)
             s.tamperDown(copy);
         run.robotSent.emplace_back(messageName(copy));
-        link.sendFromRobot(copy);
+        if (!s.dropDown || !s.dropDown(copy))
+            link.sendFromRobot(copy);
     });
-    TransferConfig cfg;
+    const TransferConfig cfg = s.config;
     MissionUploader up(items, cfg, [&](const Message& m) {
         run.groundSent.emplace_back(link.now, messageName(m));
         link.sendFromGround(m);
@@ -89,8 +98,13 @@ UploadRun runUpload(const std::vector<MissionItemInt>& items, const Scenario& s,
     const std::uint64_t crcBefore = link.groundParser.stats().crcErrors;
     up.start();
     bool cut = false;
+    std::size_t nextReboot = 0;
     while (!up.finished() && link.now < static_cast<std::int64_t>(run.budget * 1000.0) + 60000) {
         link.advance(5);
+        if (nextReboot < s.reboots.size() && s.reboots[nextReboot](server, run.robotSent)) {
+            ++nextReboot;
+            server.reboot();
+        }
         up.setCrcErrors(static_cast<int>(link.groundParser.stats().crcErrors - crcBefore));
         if (s.cutAfterItems && !cut && server.itemsReceived() >= *s.cutAfterItems) {
             cut = true;
@@ -187,12 +201,21 @@ TEST(MissionTransfer, ItemIsResentEvery250MsWhenTheNextRequestDoesNotCome)
     EXPECT_TRUE(up.result()->reason.contains(QStringLiteral("stopped requesting items after item 0 of 5")))
         << up.result()->reason.toStdString();
     std::vector<std::int64_t> itemTimes;
-    for (const auto& [t, m] : sent)
+    std::vector<std::int64_t> checkTimes;
+    for (const auto& [t, m] : sent) {
         if (std::holds_alternative<MissionItemInt>(m))
             itemTimes.push_back(t);
+        if (std::holds_alternative<MissionRequestList>(m))
+            checkTimes.push_back(t);
+    }
     EXPECT_EQ(itemTimes, (std::vector<std::int64_t>{100, 350, 600, 850, 1100, 1350}));
-    EXPECT_EQ(now, 1600);
-    EXPECT_EQ(up.result()->retries, 5);
+    // Then it asks whether the robot still holds the upload (it might have rebooted), 6 times.
+    EXPECT_EQ(checkTimes, (std::vector<std::int64_t>{1600, 3100, 4600, 6100, 7600, 9100}));
+    EXPECT_TRUE(up.result()->reason.contains(QStringLiteral("did not answer 6 mission list requests")))
+        << up.result()->reason.toStdString();
+    EXPECT_EQ(now, 10600);
+    EXPECT_EQ(up.result()->retries, 10);
+    EXPECT_EQ(up.result()->restarts, 0);
 }
 
 TEST(MissionTransfer, EveryErrorAckAbortsNamingItsResult)
@@ -333,7 +356,7 @@ TEST(MissionTransfer, FaultMatrixInMemory)
     {
         Scenario s;
         s.server.rebootAfterItems = 20;
-        rows.push_back({"reboot after 20 items", s, 0});
+        rows.push_back({"reboot after 20 items", s, kRuns});  // each restarted once
     }
     {
         Scenario s;
@@ -430,6 +453,202 @@ TEST(MissionTransfer, SixHundredItemsVerifyOnACleanAndALossyLink)
     EXPECT_TRUE(run.result.verified) << run.result.reason.toStdString();
     EXPECT_GT(run.result.retries, 0);
     EXPECT_LE(run.result.seconds, run.budget);
+}
+
+}  // namespace
+}  // namespace sp::mavlink
+
+// A robot that reboots loses the upload (or the mission) and falls silent: the uploader checks with
+// MISSION_REQUEST_LIST, sees that the robot no longer holds the upload, and starts again from
+// MISSION_COUNT, at most TransferConfig::maxRestarts times.
+namespace sp::mavlink {
+namespace {
+
+int countOf(const std::vector<std::string>& names, const std::string& name)
+{
+    return static_cast<int>(std::count(names.begin(), names.end(), name));
+}
+
+int groundSentCount(const UploadRun& run, const std::string& name)
+{
+    int n = 0;
+    for (const auto& [t, m] : run.groundSent)
+        n += m == name ? 1 : 0;
+    return n;
+}
+
+RebootWhen afterItemsReceived(int items)
+{
+    return [items](const MissionServer& server, const std::vector<std::string>&) { return server.itemsReceived() >= items; };
+}
+
+/// Once the robot has sent `items` items on read-back.
+RebootWhen afterItemsReadBack(int items)
+{
+    return [items](const MissionServer&, const std::vector<std::string>& sent) {
+        return countOf(sent, "MISSION_ITEM_INT") >= items;
+    };
+}
+
+TEST(MissionTransfer, RebootMidUploadRestartsFromCountAndVerifies)
+{
+    constexpr int kItems = 40;
+    const auto items = makeItems(kItems, 50);
+    // After the first item, early, in the middle, before the last and at the last (no ACK comes).
+    for (int after : {1, 2, 13, 39, 40}) {
+        Scenario s;
+        s.server.rebootAfterItems = after;
+        const UploadRun run = runUpload(items, s, static_cast<std::uint32_t>(after));
+        EXPECT_TRUE(run.result.verified) << "reboot after " << after << ": " << run.result.reason.toStdString();
+        EXPECT_EQ(run.result.restarts, 1) << after;
+        EXPECT_TRUE(sameMission(run.robotMission, items)) << after;
+        EXPECT_TRUE(run.result.reason.contains(QStringLiteral("after restarting the upload once"))) << run.result.reason.toStdString();
+        EXPECT_TRUE(run.result.reason.contains(QStringLiteral("rebooted"))) << run.result.reason.toStdString();
+        EXPECT_TRUE(run.result.reason.contains(QStringLiteral("after item %1 of 40").arg(after - 1)))
+            << run.result.reason.toStdString();
+        // Two uploads: the first up to the reboot, then the whole mission again, after one check.
+        EXPECT_EQ(groundSentCount(run, "MISSION_COUNT"), 2) << after;
+        EXPECT_EQ(groundSentCount(run, "MISSION_REQUEST_LIST"), 2) << after;  // the check, the read-back
+        EXPECT_LE(run.result.seconds, run.budget) << after;
+        EXPECT_EQ(run.budget, MissionUploader::budgetSeconds(kItems, TransferConfig{}));
+    }
+}
+
+TEST(MissionTransfer, RebootDuringReadBackRestartsAndVerifies)
+{
+    constexpr int kItems = 30;
+    const auto items = makeItems(kItems, 51);
+    // Right after the ACK (the read-back COUNT is 0), and after 1, 17 and 29 items read back (the
+    // next request is answered MAV_MISSION_INVALID_SEQUENCE, then the check finds no mission).
+    std::vector<std::pair<const char*, RebootWhen>> cases;
+    cases.emplace_back("after the ACK", [](const MissionServer&, const std::vector<std::string>& sent) {
+        return countOf(sent, "MISSION_ACK") >= 1;
+    });
+    for (int k : {1, 17, 29})
+        cases.emplace_back("during the read-back", afterItemsReadBack(k));
+    for (const auto& [name, when] : cases) {
+        Scenario s;
+        s.reboots = {when};
+        const UploadRun run = runUpload(items, s, 51);
+        EXPECT_TRUE(run.result.verified) << name << ": " << run.result.reason.toStdString();
+        EXPECT_EQ(run.result.restarts, 1) << name;
+        EXPECT_TRUE(sameMission(run.robotMission, items)) << name;
+        EXPECT_TRUE(run.result.reason.contains(QStringLiteral("mission was empty on read-back")))
+            << run.result.reason.toStdString();
+        EXPECT_EQ(groundSentCount(run, "MISSION_COUNT"), 2) << name;
+        EXPECT_LE(run.result.seconds, run.budget) << name;
+    }
+}
+
+TEST(MissionTransfer, MoreRebootsThanMaxRestartsFailNamingTheReboot)
+{
+    constexpr int kItems = 40;
+    const auto items = makeItems(kItems, 52);
+    Scenario twice;
+    // At item 10 of the first upload and item 20 of the second (10 + 20 items received).
+    twice.reboots = {afterItemsReceived(10), afterItemsReceived(30)};
+    const UploadRun run = runUpload(items, twice, 52);
+    EXPECT_FALSE(run.result.verified);
+    EXPECT_EQ(run.result.resultName(), QStringLiteral("failed"));
+    EXPECT_EQ(run.result.restarts, 1);
+    EXPECT_TRUE(run.result.reason.contains(QStringLiteral("The robot appears to have rebooted again")))
+        << run.result.reason.toStdString();
+    EXPECT_TRUE(run.result.reason.contains(QStringLiteral("maxRestarts 1"))) << run.result.reason.toStdString();
+    EXPECT_TRUE(run.robotMission.empty());
+    EXPECT_LE(run.result.seconds, run.budget);
+    EXPECT_EQ(groundSentCount(run, "MISSION_COUNT"), 2);
+
+    // Allowed two restarts, the same robot is carried through.
+    twice.config.maxRestarts = 2;
+    const UploadRun two = runUpload(items, twice, 52);
+    EXPECT_TRUE(two.result.verified) << two.result.reason.toStdString();
+    EXPECT_EQ(two.result.restarts, 2);
+    EXPECT_TRUE(two.result.reason.contains(QStringLiteral("after restarting the upload 2 times")))
+        << two.result.reason.toStdString();
+    EXPECT_TRUE(sameMission(two.robotMission, items));
+    EXPECT_LE(two.result.seconds, two.budget);
+
+    // With restarting off, one reboot fails, saying so.
+    Scenario once;
+    once.server.rebootAfterItems = 25;
+    once.config.maxRestarts = 0;
+    const UploadRun off = runUpload(items, once, 53);
+    EXPECT_FALSE(off.result.verified);
+    EXPECT_EQ(off.result.restarts, 0);
+    EXPECT_TRUE(off.result.reason.contains(QStringLiteral("The robot appears to have rebooted:")))
+        << off.result.reason.toStdString();
+    EXPECT_TRUE(off.result.reason.contains(QStringLiteral("restarting the upload is off"))) << off.result.reason.toStdString();
+    EXPECT_EQ(groundSentCount(off, "MISSION_COUNT"), 1);
+}
+
+TEST(MissionTransfer, ASilentRobotStillReceivingIsNotRestarted)
+{
+    // The robot's requests from item 5 on are lost, but it keeps the upload open: the check is
+    // refused (MAV_MISSION_DENIED), and that is a failure of the link, not a reboot.
+    Scenario s;
+    s.dropDown = [](const Message& m) {
+        const auto* r = std::get_if<MissionRequestInt>(&m);
+        return r != nullptr && r->seq >= 5;
+    };
+    const UploadRun run = runUpload(makeItems(12, 54), s, 54);
+    EXPECT_FALSE(run.result.verified);
+    EXPECT_EQ(run.result.restarts, 0);
+    EXPECT_EQ(run.result.rejection, MavMissionResult::Denied);
+    EXPECT_TRUE(run.result.reason.contains(QStringLiteral("stopped requesting items after item 4 of 12")))
+        << run.result.reason.toStdString();
+    EXPECT_TRUE(run.result.reason.contains(QStringLiteral("still holds the upload open"))) << run.result.reason.toStdString();
+    EXPECT_TRUE(run.result.reason.contains(QStringLiteral("MAV_MISSION_DENIED"))) << run.result.reason.toStdString();
+    EXPECT_EQ(groundSentCount(run, "MISSION_COUNT"), 1);
+}
+
+TEST(MissionTransfer, LostFinalAckGoesOnToTheReadBack)
+{
+    // Every ACK of the upload is lost; the check finds the robot holding all the items.
+    Scenario s;
+    s.dropDown = [](const Message& m) { return std::holds_alternative<MissionAck>(m); };
+    const auto items = makeItems(10, 55);
+    const UploadRun run = runUpload(items, s, 55);
+    EXPECT_TRUE(run.result.verified) << run.result.reason.toStdString();
+    EXPECT_EQ(run.result.restarts, 0);
+    EXPECT_EQ(groundSentCount(run, "MISSION_COUNT"), 1);
+    EXPECT_TRUE(sameMission(run.robotMission, items));
+}
+
+TEST(MissionTransfer, RequestsAheadOfTheUploadAreIgnored)
+{
+    // The robot asks for item k + 1 only after item k, so a request further ahead is a late one from
+    // an attempt before a restart, and is not answered.
+    std::int64_t now = 0;
+    std::vector<MissionItemInt> sentItems;
+    MissionUploader up(makeItems(10, 56), {}, [&](const Message& m) {
+        if (const auto* it = std::get_if<MissionItemInt>(&m))
+            sentItems.push_back(*it);
+    }, [&] { return now; });
+    up.start();
+    const auto request = [&](int seq) {
+        MissionRequestInt r;
+        r.seq = static_cast<std::uint16_t>(seq);
+        up.handle(r, 1, 1);
+    };
+    request(0);
+    request(5);
+    request(1);
+    ASSERT_EQ(sentItems.size(), 2U);
+    EXPECT_EQ(sentItems[0].seq, 0);
+    EXPECT_EQ(sentItems[1].seq, 1);
+    EXPECT_EQ(up.progress().done, 1);
+}
+
+TEST(MissionTransfer, BudgetCoversEveryAttemptAndItsChecks)
+{
+    // 6 tries x (COUNT, 39 item waits, the ACK, REQUEST_LIST, 40 read-back items, two checks),
+    // for the first attempt and the one restart.
+    TransferConfig c;
+    EXPECT_DOUBLE_EQ(MissionUploader::budgetSeconds(40, c), 2 * 6 * (5 * 1.5 + 79 * 0.25));
+    c.maxRestarts = 0;
+    EXPECT_DOUBLE_EQ(MissionUploader::budgetSeconds(40, c), 6 * (5 * 1.5 + 79 * 0.25));
+    c.maxRestarts = 2;
+    EXPECT_DOUBLE_EQ(MissionUploader::budgetSeconds(600, c), 3 * 6 * (5 * 1.5 + 1199 * 0.25));
 }
 
 }  // namespace
