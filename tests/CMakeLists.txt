@@ -75,7 +75,7 @@ strippilot_add_test_binary(i18n_tests
 # What the desktop app writes besides the mission file: trajectory CSV, export dialog, autosave.
 strippilot_add_test_binary(files_tests
     SOURCES files/files_test_main.cpp files/trajectory_csv_test.cpp files/export_dialog_test.cpp
-        files/autosave_test.cpp files/path_style_test.cpp
+        files/autosave_test.cpp files/path_style_test.cpp files/restart_session_test.cpp
     LIBS sp_desktop_files sp_docks Qt6::Widgets Qt6::Test)
 
 # MAVLink link core; the same tests again with the link sources built under AddressSanitizer and
