@@ -12,8 +12,15 @@
 #include <QFile>
 #include <QFileInfo>
 #include <QJsonObject>
+#include <QSocketNotifier>
 
+#include <cerrno>
 #include <cmath>
+#include <csignal>
+#include <functional>
+#include <memory>
+#include <fcntl.h>
+#include <unistd.h>
 
 namespace sp::cli {
 
@@ -32,13 +39,15 @@ int printResult(const mavlink::TransferResult& r, bool json)
         o.insert(QStringLiteral("retries"), r.retries);
         o.insert(QStringLiteral("crc_errors"), r.crcErrors);
         o.insert(QStringLiteral("seconds"), std::round(r.seconds * 1000.0) / 1000.0);
+        o.insert(QStringLiteral("restarts"), r.restarts);
         printJson(o);
     } else {
         printLine(QStringLiteral("%1: %2").arg(r.verified ? QStringLiteral("Verified") : QStringLiteral("Failed"), r.reason));
-        printLine(QStringLiteral("%1 items, %2 retries, %3 CRC errors, %4 s")
+        printLine(QStringLiteral("%1 items, %2 retries, %3 CRC errors, %4 restarts, %5 s")
                       .arg(r.items)
                       .arg(r.retries)
                       .arg(r.crcErrors)
+                      .arg(r.restarts)
                       .arg(r.seconds, 0, 'f', 2));
     }
     return r.verified ? kExitOk : kExitFailure;
@@ -56,6 +65,68 @@ int failBefore(const Error& e, bool json, int items = 0)
     return printResult(r, true);
 }
 
+// SIGINT and SIGTERM cancel the upload. The handler only writes a byte to a pipe (write() is
+// async-signal-safe); a QSocketNotifier on the other end cancels the session in the event loop.
+int gSignalPipe[2] = {-1, -1};
+volatile std::sig_atomic_t gSignal = 0;
+
+extern "C" void onCancelSignal(int sig)
+{
+    const int savedErrno = errno;
+    gSignal = sig;
+    const char byte = 1;
+    [[maybe_unused]] const ssize_t n = ::write(gSignalPipe[1], &byte, 1);  // a full pipe already woke us
+    errno = savedErrno;
+}
+
+/// While it lives, SIGINT and SIGTERM call `onSignal` from the event loop; it puts the previous
+/// handlers back when it goes.
+class CancelOnSignal {
+public:
+    explicit CancelOnSignal(std::function<void()> onSignal) : onSignal_(std::move(onSignal))
+    {
+        if (::pipe2(gSignalPipe, O_NONBLOCK | O_CLOEXEC) != 0)
+            return;  // without the pipe, the default handlers stay: the signal still ends the program
+        notifier_ = std::make_unique<QSocketNotifier>(gSignalPipe[0], QSocketNotifier::Read);
+        QObject::connect(notifier_.get(), &QSocketNotifier::activated, [this] {
+            char buf[16];
+            while (::read(gSignalPipe[0], buf, sizeof buf) > 0) {
+            }
+            onSignal_();
+        });
+        struct sigaction sa {};
+        sa.sa_handler = onCancelSignal;
+        sigemptyset(&sa.sa_mask);
+        sa.sa_flags = SA_RESTART;
+        installed_ = ::sigaction(SIGINT, &sa, &oldInt_) == 0 && ::sigaction(SIGTERM, &sa, &oldTerm_) == 0;
+    }
+    ~CancelOnSignal()
+    {
+        if (installed_) {
+            ::sigaction(SIGINT, &oldInt_, nullptr);
+            ::sigaction(SIGTERM, &oldTerm_, nullptr);
+        }
+        notifier_.reset();
+        for (int& fd : gSignalPipe) {
+            if (fd >= 0)
+                ::close(fd);
+            fd = -1;
+        }
+    }
+    CancelOnSignal(const CancelOnSignal&) = delete;
+    CancelOnSignal& operator=(const CancelOnSignal&) = delete;
+
+    /// The signal that cancelled the upload, 0 if none.
+    [[nodiscard]] static int signal() { return gSignal; }
+
+private:
+    std::function<void()> onSignal_;
+    std::unique_ptr<QSocketNotifier> notifier_;
+    struct sigaction oldInt_ {};
+    struct sigaction oldTerm_ {};
+    bool installed_ = false;
+};
+
 }  // namespace
 
 int runUpload(const QStringList& args)
@@ -65,7 +136,8 @@ int runUpload(const QStringList& args)
                 QStringLiteral("Uploads the mission's path as MAVLink mission items (NAV_WAYPOINT and DO_CHANGE_SPEED)\n"
                                "over a serial port, reads the robot's copy back and compares it item by item.\n"
                                "Progress goes to stderr. Exit code 0 only when the read-back matched\n"
-                               "(\"verified\"); 1 when the upload failed or could not start; 2 on bad usage."));
+                               "(\"verified\"); 1 when the upload failed or could not start; 2 on bad usage;\n"
+                               "130 (SIGINT, Ctrl+C) or 143 (SIGTERM) when it was cancelled, the robot told so."));
     parser.addOption({QStringLiteral("mission"), QStringLiteral("Mission file to upload (strippilot-cli plan --out)."),
                       QStringLiteral("FILE")});
     parser.addOption({QStringLiteral("port"), QStringLiteral("Serial device, e.g. /dev/ttyUSB0 or a pty."),
@@ -162,7 +234,16 @@ int runUpload(const QStringList& args)
     // About ten progress lines per phase.
     mavlink::TransferPhase lastPhase = mavlink::TransferPhase::NotStarted;
     int lastShown = -1;
+    int lastRestarts = 0;
     QObject::connect(&session, &mavlink::UploadSession::progress, [&](const mavlink::TransferProgress& p) {
+        if (p.restarts != lastRestarts) {
+            lastRestarts = p.restarts;
+            lastPhase = mavlink::TransferPhase::NotStarted;  // show the new attempt from its start
+            printProgress(QStringLiteral("  the robot lost the upload (it appears to have rebooted); "
+                                         "starting again from MISSION_COUNT (restart %1 of at most %2)")
+                             .arg(p.restarts)
+                             .arg(config.maxRestarts));
+        }
         if (p.phase != mavlink::TransferPhase::Uploading && p.phase != mavlink::TransferPhase::ReadingBack)
             return;
         const bool newPhase = p.phase != lastPhase;
@@ -187,10 +268,25 @@ int runUpload(const QStringList& args)
     });
     QEventLoop loop;
     QObject::connect(&session, &mavlink::UploadSession::finished, &loop, &QEventLoop::quit);
+    int cancelledBy = 0;
+    const CancelOnSignal cancelOnSignal([&] {
+        if (session.isFinished())
+            return;
+        cancelledBy = CancelOnSignal::signal();
+        printProgress(QStringLiteral("  cancelled by %1; telling the robot")
+                         .arg(CancelOnSignal::signal() == SIGTERM ? QStringLiteral("SIGTERM") : QStringLiteral("SIGINT")));
+        session.cancel();
+    });
     session.start();
     if (!session.isFinished())
         loop.exec();
-    return printResult(*session.result(), json);
+    // The last message (the read-back's ACK, or a cancel's) must leave before the port closes.
+    link.flush();
+    link.close();
+    const int exit = printResult(*session.result(), json);
+    if (cancelledBy != 0)
+        return 128 + cancelledBy;  // the shell's convention: 130 for SIGINT, 143 for SIGTERM
+    return exit;
 }
 
 }  // namespace sp::cli

@@ -1,5 +1,6 @@
 #include "serial/mavlink_link.h"
 
+#include <QDeadlineTimer>
 #include <QFileInfo>
 #include <QSerialPortInfo>
 
@@ -101,6 +102,17 @@ void MavlinkLink::writeBytes(const Bytes& bytes)
         return;
     }
     ++framesSent_;
+}
+
+bool MavlinkLink::flush(int timeoutMs)
+{
+    if (!port_.isOpen())
+        return false;
+    const QDeadlineTimer deadline(timeoutMs);
+    while (port_.bytesToWrite() > 0 && !deadline.hasExpired())
+        if (!port_.waitForBytesWritten(static_cast<int>(std::max<qint64>(1, deadline.remainingTime()))))
+            break;
+    return port_.bytesToWrite() == 0;
 }
 
 void MavlinkLink::onReadyRead()

@@ -65,6 +65,10 @@ public:
     [[nodiscard]] Bytes frame(const Message& m) { return encodeMessage(encoder_, m); }
     /// Writes raw bytes.
     void writeBytes(const Bytes& bytes);
+    /// Blocks until QSerialPort has written what it still holds, at most `timeoutMs`; for a program
+    /// that ends right after its last message (a cancel's MISSION_ACK), which close() would drop.
+    /// True when nothing is left to write.
+    bool flush(int timeoutMs = 500);
     /// Called on every chunk read, before the parser sees it (the emulator's inbound faults).
     void setInboundFilter(std::function<void(QByteArray&)> filter) { inboundFilter_ = std::move(filter); }
 

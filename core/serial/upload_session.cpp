@@ -9,6 +9,7 @@ UploadSession::UploadSession(MavlinkLink& link, std::vector<MissionItemInt> item
     const auto send = [this](const Message& m) { link_.send(m); };
     const auto now = [this] { return nowMs(); };
     uploader_ = std::make_unique<MissionUploader>(std::move(items), config_, send, now);
+    clock_.start();  // restarted by start(); valid before it for a cancel
     poll_.setInterval(10);
     connect(&poll_, &QTimer::timeout, this, &UploadSession::onPoll);
     connect(&link_, &MavlinkLink::messageReceived, this, &UploadSession::onMessage);
@@ -30,6 +31,8 @@ double UploadSession::budgetSeconds() const
 
 void UploadSession::start()
 {
+    if (isFinished())
+        return;  // cancelled before it started
     clock_.start();
     crcAtStart_ = link_.crcErrors();
     if (!link_.isOpen()) {
@@ -48,8 +51,11 @@ void UploadSession::cancel()
 {
     if (isFinished())
         return;
+    cancelled_ = true;
     if (ftpUploader_ && !ftpUploader_->finished())
-        ftpUploader_->abort(QStringLiteral("The upload was cancelled."));
+        ftpUploader_->cancel();
+    else if (uploader_->progress().phase == TransferPhase::NotStarted)
+        uploader_->abort(QStringLiteral("The upload was cancelled."));  // nothing was sent to the robot
     else
         uploader_->cancel();
     checkDone();
@@ -134,6 +140,9 @@ void UploadSession::checkDone()
                        .arg(r.reason)
                        .arg(ftpResult_->bytes)
                        .arg(ftp_->remotePath);
+    } else if (cancelled_) {
+        r.verified = false;
+        r.reason = ftpResult_->reason;  // "The upload was cancelled.", as in the mission phase
     } else {
         r.verified = false;
         r.reason = QStringLiteral("The mission was verified, but sending the mission file failed: %1").arg(ftpResult_->reason);

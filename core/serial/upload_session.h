@@ -36,7 +36,9 @@ public:
 
     /// Starts the transfer (the link must be open; if it is not, the session fails at once).
     void start();
-    /// Ends it failed with "The upload was cancelled." (the robot is told, as the protocol asks).
+    /// Ends it failed with "The upload was cancelled.", in either phase: the robot is told, as the
+    /// protocols ask (MISSION_ACK MAV_MISSION_OPERATION_CANCELLED; FTP TerminateSession). Before
+    /// start() nothing is sent. finished() is emitted once, from inside this call.
     void cancel();
 
     [[nodiscard]] bool isFinished() const { return result_.has_value(); }
@@ -73,6 +75,7 @@ private:
     std::optional<TransferResult> result_;
     std::optional<ftp::FtpResult> ftpResult_;
     int crcAtStart_ = 0;
+    bool cancelled_ = false;
     int lastDone_ = -1;
     TransferPhase lastPhase_ = TransferPhase::NotStarted;
 };

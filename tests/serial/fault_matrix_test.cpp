@@ -191,7 +191,12 @@ TEST(FaultMatrix, rebootAfter50Items)
     Row row{QStringLiteral("reboot after 50 items (60-item mission)"), 20};
     row.items = 60;
     row.robotArgs = [](int run) { return seeded(run, {QStringLiteral("--reboot-after-items"), QStringLiteral("50")}); };
-    runRow(row);
+    row.check = [](int, const TransferResult& res) {
+        // The robot lost the upload once; the uploader starts again from MISSION_COUNT, once.
+        EXPECT_EQ(res.restarts, 1) << res.reason.toStdString();
+    };
+    const RowStats s = runRow(row);
+    EXPECT_EQ(s.verified, s.runs);
 }
 
 TEST(FaultMatrix, everyErrorAck)

@@ -4,10 +4,14 @@
 #include "serial_harness.h"
 
 #include "link/mission_items.h"
+#include "link/mission_server.h"
 #include "mission/demo.h"
 #include "mission/mission_file.h"
 
 #include <QJsonObject>
+
+#include <csignal>
+#include <sys/types.h>
 
 namespace sp::serialtest {
 namespace {
@@ -90,50 +94,85 @@ TEST(SerialPorts, openingAMissingPortIsAClearError)
     EXPECT_FALSE(session.result()->reason.isEmpty());
 }
 
+/// The upload command (--json) sending the demo mission at chord tolerance `tolerance` (m) to
+/// robot-sim started with `robotArgs`, on a pty pair of its own.
+struct DemoUpload {
+    CliRun run;
+    QJsonObject json;
+    std::vector<MissionItemInt> sent;                      // the items the mission makes
+    std::optional<std::vector<MissionItemInt>> kept;       // the emulator's mission afterwards
+    QByteArray robotErr;
+};
+
+DemoUpload uploadDemo(const QString& tolerance, const QStringList& robotArgs = {})
+{
+    DemoUpload d;
+    PtyPair pty;
+    if (!pty.waitReady()) {
+        ADD_FAILURE() << "socat did not make its ptys";
+        return d;
+    }
+    RobotSim robot(pty.a(), pty.path(QStringLiteral("kept.json")), robotArgs);
+    if (!robot.waitReady()) {
+        ADD_FAILURE() << "robot-sim did not start: " << robot.stderrText().toStdString();
+        return d;
+    }
+    const QString mission = demoFile(pty);
+    d.run = cli({QStringLiteral("upload"), QStringLiteral("--mission"), mission, QStringLiteral("--port"), pty.b(),
+                 QStringLiteral("--tolerance"), tolerance, QStringLiteral("--json")});
+    d.json = parseJson(d.run);
+    d.sent = itemsOfFile(mission, tolerance.toDouble());
+    d.kept = robot.keptMission();
+    robot.stop();
+    d.robotErr = robot.stderrText();
+    return d;
+}
+
+/// Exit 0, "verified", the item count, and the emulator holding exactly the items sent.
+void expectVerified(const DemoUpload& d)
+{
+    EXPECT_EQ(d.run.exitCode, 0) << d.run.err.toStdString();
+    EXPECT_EQ(d.json.value(QStringLiteral("result")).toString(), QStringLiteral("verified"))
+        << d.json.value(QStringLiteral("reason")).toString().toStdString();
+    EXPECT_EQ(d.json.value(QStringLiteral("items")).toInt(), static_cast<int>(d.sent.size()));
+    ASSERT_TRUE(d.kept.has_value());
+    EXPECT_TRUE(sameMission(*d.kept, d.sent));
+}
+
 TEST(SerialUpload, demoMissionVerifiedByTheUploadCommand)
 {
-    PtyPair pty;
-    ASSERT_TRUE(pty.waitReady());
-    RobotSim robot(pty.a(), pty.path(QStringLiteral("kept.json")), {});
-    ASSERT_TRUE(robot.waitReady()) << robot.stderrText().toStdString();
-    const QString mission = demoFile(pty);
-
-    const CliRun r = cli({QStringLiteral("upload"), QStringLiteral("--mission"), mission, QStringLiteral("--port"), pty.b(),
-                          QStringLiteral("--json")});
-    EXPECT_EQ(r.exitCode, 0) << r.err.toStdString();
-    const QJsonObject o = parseJson(r);
-    EXPECT_EQ(o.keys(), (QStringList{QStringLiteral("crc_errors"), QStringLiteral("items"), QStringLiteral("reason"),
-                                     QStringLiteral("result"), QStringLiteral("retries"), QStringLiteral("seconds")}));
-    EXPECT_EQ(o.value(QStringLiteral("result")).toString(), QStringLiteral("verified"));
-    const auto sent = itemsOfFile(mission, 0.02);
-    EXPECT_EQ(o.value(QStringLiteral("items")).toInt(), static_cast<int>(sent.size()));
-    EXPECT_EQ(o.value(QStringLiteral("crc_errors")).toInt(), 0);
-    EXPECT_TRUE(r.err.contains("reading back")) << r.err.toStdString();
-    const auto kept = robot.keptMission();
-    ASSERT_TRUE(kept.has_value());
-    EXPECT_TRUE(sameMission(*kept, sent));
+    const DemoUpload d = uploadDemo(QStringLiteral("0.02"));
+    expectVerified(d);
+    // The fields of issue 5 exactly, and "restarts".
+    EXPECT_EQ(d.json.keys(), (QStringList{QStringLiteral("crc_errors"), QStringLiteral("items"), QStringLiteral("reason"),
+                                          QStringLiteral("restarts"), QStringLiteral("result"), QStringLiteral("retries"),
+                                          QStringLiteral("seconds")}));
+    EXPECT_EQ(d.json.value(QStringLiteral("crc_errors")).toInt(), 0);
+    EXPECT_EQ(d.json.value(QStringLiteral("restarts")).toInt(), 0);
+    EXPECT_TRUE(d.run.err.contains("reading back")) << d.run.err.toStdString();
 }
 
 TEST(SerialUpload, sixHundredItemsVerified)
 {
-    PtyPair pty;
-    ASSERT_TRUE(pty.waitReady());
-    RobotSim robot(pty.a(), pty.path(QStringLiteral("kept.json")), {});
-    ASSERT_TRUE(robot.waitReady());
-    const QString mission = demoFile(pty);
     // A 30 um chord tolerance samples the demo into about 600 items.
-    const CliRun r = cli({QStringLiteral("upload"), QStringLiteral("--mission"), mission, QStringLiteral("--port"), pty.b(),
-                          QStringLiteral("--tolerance"), QStringLiteral("0.00003"), QStringLiteral("--json")});
-    EXPECT_EQ(r.exitCode, 0) << r.err.toStdString();
-    const QJsonObject o = parseJson(r);
-    EXPECT_EQ(o.value(QStringLiteral("result")).toString(), QStringLiteral("verified"));
-    const auto sent = itemsOfFile(mission, 0.00003);
-    EXPECT_GE(sent.size(), 580U);
-    EXPECT_LE(sent.size(), 700U);
-    EXPECT_EQ(o.value(QStringLiteral("items")).toInt(), static_cast<int>(sent.size()));
-    const auto kept = robot.keptMission();
-    ASSERT_TRUE(kept.has_value());
-    EXPECT_TRUE(sameMission(*kept, sent));
+    const DemoUpload d = uploadDemo(QStringLiteral("0.00003"));
+    expectVerified(d);
+    EXPECT_GE(d.sent.size(), 580U);
+    EXPECT_LE(d.sent.size(), 700U);
+}
+
+TEST(SerialUpload, rebootAfter50ItemsIsRestartedAndVerified)
+{
+    // At 3 mm the demo needs more than 50 items; the emulator reboots after 50 of them, losing the
+    // upload, and the upload starts again from MISSION_COUNT.
+    const DemoUpload d = uploadDemo(QStringLiteral("0.003"), {QStringLiteral("--reboot-after-items"), QStringLiteral("50")});
+    EXPECT_GT(d.sent.size(), 50U);
+    expectVerified(d);
+    EXPECT_EQ(d.json.value(QStringLiteral("restarts")).toInt(), 1);
+    EXPECT_TRUE(d.json.value(QStringLiteral("reason")).toString().contains(QLatin1String("rebooted")))
+        << d.json.value(QStringLiteral("reason")).toString().toStdString();
+    EXPECT_TRUE(d.run.err.contains("starting again from MISSION_COUNT")) << d.run.err.toStdString();
+    EXPECT_TRUE(d.robotErr.contains("rebooted after 50 items")) << d.robotErr.toStdString();
 }
 
 TEST(SerialUpload, missionFileByFtpAndTooManyItems)
@@ -287,6 +326,111 @@ TEST(SerialRobot, missionStartDrivesTheFtpMissionFileWithTheSimulator)
     // The simulated robot starts at home: within 1e-5 deg (about 1 m) of item 0.
     EXPECT_NEAR(positions.front().lat, items.front().x, 100);
     EXPECT_NEAR(positions.front().lon, items.front().y, 100);
+}
+
+/// The upload command cancelled by `sig` once it has sent a few items to a robot-sim whose
+/// replies come 100 ms late: the JSON result, the exit code, and the robot keeps no mission.
+void expectCancelledBySignal(const PtyPair& pty, RobotSim& robot, const QString& mission, int sig, int exitCode)
+{
+    QProcess p;
+    p.start(QStringLiteral(STRIPPILOT_CLI),
+            {QStringLiteral("upload"), QStringLiteral("--mission"), mission, QStringLiteral("--port"), pty.b(),
+             QStringLiteral("--json")});
+    QByteArray err;
+    QObject::connect(&p, &QProcess::readyReadStandardError, [&] { err += p.readAllStandardError(); });
+    // Progress shows every second item: wait until it is well into the upload.
+    ASSERT_TRUE(spinUntil([&] { return err.contains("uploading: 4/"); }, 30000)) << err.toStdString();
+    ASSERT_EQ(::kill(static_cast<pid_t>(p.processId()), sig), 0);
+    ASSERT_TRUE(spinUntil([&] { return p.state() == QProcess::NotRunning; }, 10000)) << "the upload did not end";
+    err += p.readAllStandardError();
+    EXPECT_EQ(p.exitStatus(), QProcess::NormalExit) << "it died of the signal instead of handling it";
+    EXPECT_EQ(p.exitCode(), exitCode) << err.toStdString();
+    const CliRun r{p.exitCode(), p.readAllStandardOutput(), err};
+    const QJsonObject o = parseJson(r);
+    EXPECT_EQ(o.value(QStringLiteral("result")).toString(), QStringLiteral("failed"));
+    EXPECT_EQ(o.value(QStringLiteral("reason")).toString(), QStringLiteral("The upload was cancelled."));
+    EXPECT_GT(o.value(QStringLiteral("items")).toInt(), 4);
+    EXPECT_TRUE(err.contains("cancelled by")) << err.toStdString();
+    // The half-sent mission was not accepted: the emulator still holds none.
+    const auto kept = robot.keptMission();
+    ASSERT_TRUE(kept.has_value());
+    EXPECT_TRUE(kept->empty()) << kept->size() << " items kept";
+}
+
+TEST(SerialUpload, sigintAndSigtermCancelTheUploadAndFreeThePort)
+{
+    PtyPair pty;
+    ASSERT_TRUE(pty.waitReady());
+    RobotSim robot(pty.a(), pty.path(QStringLiteral("kept.json")), {QStringLiteral("--delay-ms"), QStringLiteral("100")});
+    ASSERT_TRUE(robot.waitReady()) << robot.stderrText().toStdString();
+    const QString mission = demoFile(pty);
+    expectCancelledBySignal(pty, robot, mission, SIGINT, 130);
+    expectCancelledBySignal(pty, robot, mission, SIGTERM, 143);
+    // The port was let go: the next upload on it opens it and verifies.
+    const CliRun r = cli({QStringLiteral("upload"), QStringLiteral("--mission"), mission, QStringLiteral("--port"), pty.b(),
+                          QStringLiteral("--json")});
+    EXPECT_EQ(r.exitCode, 0) << r.err.toStdString();
+    EXPECT_EQ(parseJson(r).value(QStringLiteral("result")).toString(), QStringLiteral("verified"));
+}
+
+TEST(SerialUpload, cancelEndsTheSessionOnceAndTellsTheRobot)
+{
+    // The robot side in this process, so that what it receives can be checked.
+    PtyPair pty;
+    ASSERT_TRUE(pty.waitReady());
+    MavlinkLink robotLink;
+    robotLink.setSystemId(1);
+    robotLink.setComponentId(1);
+    ASSERT_TRUE(robotLink.open(pty.a(), 115200).has_value());
+    MissionServer server({}, [&](const Message& m) { robotLink.send(m); });
+    std::vector<MissionAck> acks;
+    int itemsAfterCancel = 0;
+    bool cancelled = false;
+    QObject::connect(&robotLink, &MavlinkLink::messageReceived, [&](const Message& m, std::uint8_t sysid, std::uint8_t compid) {
+        if (const auto* a = std::get_if<MissionAck>(&m))
+            acks.push_back(*a);
+        if (cancelled && std::holds_alternative<MissionItemInt>(m))
+            ++itemsAfterCancel;
+        server.handle(m, sysid, compid);
+    });
+
+    MavlinkLink link;
+    ASSERT_TRUE(link.open(pty.b(), 115200).has_value());
+    UploadSession session(link, makeItems(200), TransferConfig{});
+    int finishedCount = 0;
+    std::optional<TransferResult> emitted;
+    QObject::connect(&session, &UploadSession::finished, [&](const TransferResult& r) {
+        ++finishedCount;
+        emitted = r;
+    });
+    session.start();
+    ASSERT_TRUE(spinUntil([&] { return server.itemsReceived() >= 20; }, 20000)) << server.itemsReceived();
+    ASSERT_FALSE(session.isFinished());
+    ASSERT_TRUE(server.uploading());
+    cancelled = true;
+    session.cancel();
+    EXPECT_EQ(finishedCount, 1);  // from inside cancel()
+    ASSERT_TRUE(session.isFinished());
+    EXPECT_FALSE(session.result()->verified);
+    EXPECT_EQ(session.result()->resultName(), QStringLiteral("failed"));
+    EXPECT_EQ(session.result()->reason, QStringLiteral("The upload was cancelled."));
+    ASSERT_TRUE(emitted.has_value());
+    EXPECT_EQ(emitted->reason, session.result()->reason);
+    EXPECT_FALSE(emitted->verified);
+
+    // The robot is told, as the mission protocol asks, and keeps no half mission.
+    ASSERT_TRUE(spinUntil([&] { return !acks.empty(); }, 5000)) << "no MISSION_ACK reached the robot";
+    EXPECT_EQ(acks.back().type, MavMissionResult::OperationCancelled);
+    EXPECT_EQ(acks.back().targetSystem, 1);
+    EXPECT_FALSE(server.uploading());
+    EXPECT_TRUE(server.mission().empty());
+
+    // Nothing more is sent, and neither a second cancel nor the robot's next request ends it again.
+    spinUntil([] { return false; }, 600);
+    session.cancel();
+    EXPECT_EQ(finishedCount, 1);
+    EXPECT_EQ(itemsAfterCancel, 0);
+    EXPECT_EQ(acks.size(), 1U);
 }
 
 }  // namespace
