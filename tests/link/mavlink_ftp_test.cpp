@@ -141,6 +141,59 @@ TEST(MavlinkFtp, CleanUploadCreatesWritesChecksAndCloses)
     EXPECT_TRUE(run.result.reason.contains(kPath));
 }
 
+TEST(MavlinkFtp, CancelClosesTheOpenSession)
+{
+    Link link({}, {}, 9);
+    FtpServer server({}, [&](const Message& m) { link.sendFromRobot(m); });
+    std::vector<Packet> commands;
+    std::vector<Packet> answers;
+    FtpUploader up(kPath, randomContent(3000, 9), {}, [&](const Message& m) {
+        commands.push_back(Packet::decode(std::get<FileTransferProtocol>(m).payload));
+        link.sendFromGround(m);
+    }, [&] { return link.now; });
+    link.onRobot = [&](const Message& m, std::uint8_t a, std::uint8_t b) { server.handle(m, a, b); };
+    link.onGround = [&](const Message& m, std::uint8_t a, std::uint8_t b) {
+        if (const auto* f = std::get_if<FileTransferProtocol>(&m))
+            answers.push_back(Packet::decode(f->payload));
+        up.handle(m, a, b);
+    };
+    up.start();
+    while (up.bytesDone() < 3 * static_cast<int>(kMaxData)) {
+        link.advance(5);
+        up.poll();
+    }
+    const std::uint8_t session = commands.at(1).session;  // the first WriteFile's
+    up.cancel();
+    ASSERT_TRUE(up.result());
+    EXPECT_FALSE(up.result()->verified);
+    EXPECT_EQ(up.result()->reason, QStringLiteral("The upload was cancelled."));
+    ASSERT_FALSE(commands.empty());
+    EXPECT_EQ(commands.back().opcode, Opcode::TerminateSession);
+    EXPECT_EQ(commands.back().session, session);
+    const std::size_t sent = commands.size();
+    for (int i = 0; i < 400; ++i) {
+        link.advance(5);
+        up.poll();
+    }
+    // The robot closed it, and nothing more was sent: no resend, no second TerminateSession.
+    ASSERT_FALSE(answers.empty());
+    EXPECT_EQ(answers.back().reqOpcode, Opcode::TerminateSession);
+    EXPECT_EQ(answers.back().opcode, Opcode::Ack);
+    up.cancel();
+    EXPECT_EQ(commands.size(), sent);
+
+    // Before the robot opened a session there is nothing to close.
+    std::vector<Packet> early;
+    FtpUploader first(kPath, randomContent(100, 10), {}, [&](const Message& m) {
+        early.push_back(Packet::decode(std::get<FileTransferProtocol>(m).payload));
+    }, [&] { return link.now; });
+    first.start();
+    first.cancel();
+    ASSERT_EQ(early.size(), 1U);
+    EXPECT_EQ(early.front().opcode, Opcode::CreateFile);
+    EXPECT_EQ(first.result()->reason, QStringLiteral("The upload was cancelled."));
+}
+
 TEST(MavlinkFtp, EmptyFileIsCreatedAndChecked)
 {
     const FtpRun run = runFtp({}, {}, 2);
