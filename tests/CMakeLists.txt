@@ -62,10 +62,12 @@ endif()
 # QApplication.
 strippilot_add_test_binary(desktop_tests
     SOURCES desktop/desktop_test_main.cpp desktop/mission_document_test.cpp desktop/map_view_test.cpp
-        desktop/main_window_test.cpp desktop/simulation_view_test.cpp
-    LIBS sp_desktop_window sp_document sp_map sp_docks sp_simview Qt6::Widgets Qt6::Test)
-add_dependencies(desktop_tests strippilot)
-target_compile_definitions(desktop_tests PRIVATE STRIPPILOT_DESKTOP="$<TARGET_FILE:strippilot>")
+        desktop/main_window_test.cpp desktop/simulation_view_test.cpp desktop/robot_menu_test.cpp
+    LIBS sp_desktop_window sp_desktop_robot sp_document sp_map sp_docks sp_simview Qt6::Widgets Qt6::Test)
+add_dependencies(desktop_tests strippilot strippilot-cli)
+# The Robot menu tests run the emulator (strippilot-cli robot-sim) over socat pty pairs.
+target_compile_definitions(desktop_tests PRIVATE STRIPPILOT_DESKTOP="$<TARGET_FILE:strippilot>"
+    STRIPPILOT_CLI="$<TARGET_FILE:strippilot-cli>")
 
 # Translations: the embedded .qm files, the .ts files' completeness and wording, the language menu.
 strippilot_add_test_binary(i18n_tests

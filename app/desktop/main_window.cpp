@@ -9,6 +9,7 @@
 #include "map_view.h"
 #include "mission_document.h"
 #include "parameter_dock.h"
+#include "robot_menu.h"
 #include "simulation_view.h"
 
 #include <QAction>
@@ -86,6 +87,9 @@ MainWindow::MainWindow(MissionDocument* doc, QWidget* parent)
     resizeDocks({anchorDock_, checkDock_}, {430, 360}, Qt::Horizontal);
     resizeDocks({anchorDock_, parameterDock_}, {200, 600}, Qt::Vertical);
 
+    robotMenu_ = new RobotMenu(doc_, map_, this);
+    connect(robotMenu_, &RobotMenu::message, statusBar(), &QStatusBar::showMessage);
+    statusBar()->addPermanentWidget(robotMenu_->statusLabel());
     statusBar()->addPermanentWidget(planLabel_);
     statusBar()->addPermanentWidget(crsLabel_);
     statusBar()->addPermanentWidget(cursorLabel_);
@@ -205,6 +209,7 @@ void MainWindow::createActions()
     view->addAction(parameterDock_->toggleViewAction());
     view->addAction(checkDock_->toggleViewAction());
     createSimulationActions(view);
+    menuBar()->addMenu(robotMenu_->menu());
 
     QToolBar* tools = addToolBar(tr("Main"));
     tools->setObjectName(QStringLiteral("mainToolBar"));

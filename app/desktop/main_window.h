@@ -16,6 +16,7 @@ class CheckReportDock;
 class MapView;
 class MissionDocument;
 class ParameterDock;
+class RobotMenu;
 class SimulationView;
 struct CursorPosition;
 
@@ -47,6 +48,8 @@ public:
     /// File > Export robot mission: the export dialog (modal), which refuses failed checks unless
     /// the user overrides.
     void exportMission();
+    /// The Robot menu: the connection to a robot, upload, start and its live position.
+    [[nodiscard]] RobotMenu* robotMenu() const { return robotMenu_; }
 
 protected:
     void closeEvent(QCloseEvent* event) override;
@@ -80,6 +83,7 @@ private:
     CheckReportDock* checkDock_;
     QMenu* recentMenu_ = nullptr;
     Autosave* autosave_ = nullptr;
+    RobotMenu* robotMenu_ = nullptr;
     QLabel* cursorLabel_;
     QLabel* crsLabel_;
     QLabel* planLabel_;

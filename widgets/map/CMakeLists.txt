@@ -2,6 +2,7 @@
 add_library(sp_map STATIC
     map_palette.h
     map_items.h map_items.cpp
+    live_robot_item.h live_robot_item.cpp
     map_view.h map_view.cpp
 )
 target_include_directories(sp_map PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,6 +1,7 @@
 #include "map_view.h"
 
 #include "commands.h"
+#include "live_robot_item.h"
 #include "map_items.h"
 #include "map_palette.h"
 #include "mission_document.h"
@@ -144,6 +145,7 @@ QString MapView::layerName(Layer layer)
     case Layer::SimPath: return tr("Simulated path (faded: previous run)");
     case Layer::SimWheelTracks: return tr("Simulated wheel tracks");
     case Layer::Robot: return tr("Robot");
+    case Layer::LiveRobot: return tr("Robot (live)");
     }
     return {};
 }
@@ -188,7 +190,7 @@ void MapView::rebuild()
 {
     for (int i = 0; i < kLayerCount; ++i) {
         const auto layer = static_cast<Layer>(i);
-        if (layer != Layer::SimPath && layer != Layer::SimWheelTracks && layer != Layer::Robot)
+        if (layer != Layer::SimPath && layer != Layer::SimWheelTracks && layer != Layer::Robot && layer != Layer::LiveRobot)
             clearLayer(layer);
     }
     const Mission* mission = doc_->mission();
@@ -525,6 +527,43 @@ void MapView::setFollowRobot(bool on)
         userAdjusted_ = true;  // a resize keeps following instead of fitting the field
         centerOn(robot_->pos());
     }
+}
+
+void MapView::setLiveRobotFix(const QPointF& local, std::optional<double> psi)
+{
+    if (!live_) {
+        live_ = new map::LiveRobotItem;
+        live_->setToolTip(tr("The robot where its telemetry (GLOBAL_POSITION_INT) puts it, with its heading; "
+                             "the trail fades over the last %n position(s), at least %1 m apart.",
+                             nullptr, map::LiveRobotItem::kDefaultMaxPoints)
+                              .arg(map::LiveRobotItem::kDefaultMinStepM, 0, 'f', 2));
+        addToLayer(Layer::LiveRobot, live_);
+    }
+    live_->addFix(local, psi);
+    viewport()->update();
+}
+
+void MapView::setLiveRobotStale(bool stale)
+{
+    if (live_)
+        live_->setStale(stale);
+}
+
+void MapView::clearLiveRobot()
+{
+    clearLayer(Layer::LiveRobot);
+    live_ = nullptr;
+    viewport()->update();
+}
+
+std::optional<QPointF> MapView::liveRobotPosition() const
+{
+    return live_ ? std::optional<QPointF>(live_->position()) : std::nullopt;
+}
+
+int MapView::liveTrailPoints() const
+{
+    return live_ ? live_->trailPoints() : 0;
 }
 
 double MapView::pixelsPerMetre() const
@@ -869,6 +908,20 @@ void MapView::drawForeground(QPainter* painter, const QRectF&)
                 painter->setPen(QPen(mapcolors::simulated().darker(150), 1.0));
                 painter->setBrush(fill);
                 painter->drawRect(QRectF(s.x() - 11, s.y() - 5, 22, 10));
+                break;
+            }
+            case Layer::LiveRobot: {
+                QColor trail = map::liveRobotColour();
+                trail.setAlpha(140);
+                painter->setPen(QPen(trail, 2.5));
+                painter->drawLine(s - QPointF(12, 0), s);
+                map::LiveRobotMarker m;
+                m.setHeading(0.0);
+                painter->save();
+                painter->translate(s + QPointF(2, 0));
+                painter->scale(0.6, 0.6);
+                m.paint(painter, nullptr, nullptr);
+                painter->restore();
                 break;
             }
             case Layer::Generated: {

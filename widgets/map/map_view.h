@@ -19,6 +19,7 @@ class MissionDocument;
 struct SimResult;
 namespace map {
 class RobotItem;
+class LiveRobotItem;
 }
 
 /// Where the cursor is, in every frame the user may think in.
@@ -43,11 +44,12 @@ public:
     /// WheelTracks are the path offset by +/- w/2 (the paper's lane margins); Wheels are the
     /// traces of the four wheels at +/- L/2 along the body, which the checks also follow.
     /// SimPath, SimWheelTracks and Robot come from setSimulatedRun() and are empty without one.
+    /// LiveRobot is the real robot from its telemetry (setLiveRobotFix), empty until it reports.
     enum class Layer {
         Beds, Furrows, Boundary, Path, WheelTracks, Wheels, Generated, Anchors, Violations,
-        SimPath, SimWheelTracks, Robot
+        SimPath, SimWheelTracks, Robot, LiveRobot
     };
-    static constexpr int kLayerCount = 12;
+    static constexpr int kLayerCount = 13;
 
     explicit MapView(MissionDocument* doc, QWidget* parent = nullptr);
 
@@ -91,6 +93,18 @@ public:
     [[nodiscard]] std::optional<std::array<double, 3>> robotPose() const;
     void setFollowRobot(bool on);
     [[nodiscard]] bool followRobot() const { return follow_; }
+
+    /// The real robot reported itself at `local` (m, local frame) heading `psi` (rad from +x,
+    /// counter-clockwise; empty if unknown): moves the live marker and extends its fading trail.
+    void setLiveRobotFix(const QPointF& local, std::optional<double> psi);
+    /// Draws the live marker hollow while its telemetry has stopped (heartbeat or port lost).
+    void setLiveRobotStale(bool stale);
+    /// Removes the live marker and its trail (a new connection).
+    void clearLiveRobot();
+    /// The live marker's position (m, local frame), nullopt before the first fix.
+    [[nodiscard]] std::optional<QPointF> liveRobotPosition() const;
+    /// Points in the live trail.
+    [[nodiscard]] int liveTrailPoints() const;
 
 signals:
     void cursorMoved(const sp::CursorPosition& position);
@@ -138,6 +152,7 @@ private:
     map::RobotItem* robot_ = nullptr;  // owned by the Robot layer
     double robotT_ = 0.0;
     bool follow_ = false;
+    map::LiveRobotItem* live_ = nullptr;  // owned by the LiveRobot layer, made at the first fix
 };
 
 }  // namespace sp
