@@ -17,6 +17,11 @@ STRIPPILOT_DEBIAN_PACKAGES=(
     # the zh_TW interface: a CJK font (else Chinese renders as empty boxes) and Qt's own zh_TW strings
     fonts-noto-cjk qt6-translations-l10n
 )
+# The independent MAVLink peer of the tests (tests/peer) runs node-mavlink, from npm, on Node.js.
+# Only when the commands are missing: a Node.js from elsewhere (nodesource's package bundles npm) conflicts
+# with Debian's npm package, and Debian 12's node 18 is new enough.
+command -v node >/dev/null 2>&1 || STRIPPILOT_DEBIAN_PACKAGES+=(nodejs)
+command -v npm >/dev/null 2>&1 || STRIPPILOT_DEBIAN_PACKAGES+=(npm)
 
 strippilot_missing_packages() {
     local pkg missing=()

@@ -100,3 +100,7 @@ strippilot_add_test_binary(serial_tests
     LIBS sp_serial sp_link sp_mission)
 add_dependencies(serial_tests strippilot-cli)
 target_compile_definitions(serial_tests PRIVATE STRIPPILOT_CLI="$<TARGET_FILE:strippilot-cli>")
+
+# The independent peer: node-mavlink (from npm, installed by a ctest fixture) on the robot side of
+# a pty and as a second decoder of every message.
+add_subdirectory(peer)

@@ -1,0 +1,166 @@
+#pragma once
+
+// The node-mavlink peer (robot_peer.mjs) behind a socat pty, and node and strippilot-cli runs.
+
+#include <gtest/gtest.h>
+
+#include <QByteArray>
+#include <QCoreApplication>
+#include <QDeadlineTimer>
+#include <QFile>
+#include <QFileInfo>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+#include <QProcessEnvironment>
+#include <QStringList>
+#include <QTemporaryDir>
+#include <QThread>
+
+#include <functional>
+#include <optional>
+#include <ostream>
+
+// Readable gtest messages for Qt values (found by ADL in Qt's namespace, the global one).
+inline void PrintTo(const QString& s, std::ostream* os)
+{
+    *os << '"' << s.toStdString() << '"';
+}
+inline void PrintTo(const QJsonArray& a, std::ostream* os)
+{
+    *os << QJsonDocument(a).toJson(QJsonDocument::Compact).toStdString();
+}
+inline void PrintTo(const QJsonObject& o, std::ostream* os)
+{
+    *os << QJsonDocument(o).toJson(QJsonDocument::Compact).toStdString();
+}
+inline void PrintTo(const QJsonValue& v, std::ostream* os)
+{
+    *os << QJsonDocument(QJsonArray{v}).toJson(QJsonDocument::Compact).toStdString();
+}
+
+namespace sp::peertest {
+
+/// Runs the event loop until `done()` or `timeoutMs`; returns done().
+inline bool spinUntil(const std::function<bool()>& done, int timeoutMs)
+{
+    QDeadlineTimer deadline(timeoutMs);
+    while (!done() && !deadline.hasExpired()) {
+        QCoreApplication::processEvents(QEventLoop::AllEvents, 5);
+        QThread::usleep(500);
+    }
+    return done();
+}
+
+struct ProcessRun {
+    int exitCode = -1;
+    QByteArray out;
+    QByteArray err;
+};
+
+/// Runs `program` to its end (at most `timeoutMs`), keeping the event loop going.
+inline ProcessRun runProcess(const QString& program, const QStringList& args, const QString& workDir = {},
+                      int timeoutMs = 60000)
+{
+    QProcess p;
+    if (!workDir.isEmpty())
+        p.setWorkingDirectory(workDir);
+    p.start(program, args);
+    const bool started = p.waitForStarted(10000);
+    EXPECT_TRUE(started) << program.toStdString() << " did not start: " << p.errorString().toStdString();
+    spinUntil([&] { return p.state() == QProcess::NotRunning; }, timeoutMs);
+    EXPECT_EQ(p.state(), QProcess::NotRunning) << program.toStdString() << " did not finish in " << timeoutMs << " ms";
+    if (p.state() != QProcess::NotRunning) {
+        p.kill();
+        p.waitForFinished(3000);
+    }
+    ProcessRun r;
+    r.exitCode = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1;
+    r.out = p.readAllStandardOutput();
+    r.err = p.readAllStandardError();
+    return r;
+}
+
+/// `node SCRIPT args...` in the build tree's peer directory, where node_modules is.
+inline ProcessRun runNode(const QString& script, const QStringList& args)
+{
+    return runProcess(QStringLiteral(STRIPPILOT_NODE), QStringList{script} + args, QStringLiteral(STRIPPILOT_PEER_DIR));
+}
+
+inline ProcessRun runCli(const QStringList& args)
+{
+    return runProcess(QStringLiteral(STRIPPILOT_CLI), args, {}, 120000);
+}
+
+inline std::optional<QJsonObject> parseObject(const QByteArray& bytes)
+{
+    QJsonParseError e{};
+    const QJsonDocument doc = QJsonDocument::fromJson(bytes, &e);
+    if (e.error != QJsonParseError::NoError || !doc.isObject())
+        return std::nullopt;
+    return doc.object();
+}
+
+/// robot_peer.mjs on the far end of a pty: socat makes the pty `port()` and joins it to node's
+/// stdin and stdout.
+class Peer {
+public:
+    Peer()
+    {
+        port_ = dir_.filePath(QStringLiteral("robot"));
+        report_ = dir_.filePath(QStringLiteral("report.json"));
+        QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+        env.insert(QStringLiteral("STRIPPILOT_PEER_REPORT"), report_);
+        socat_.setProcessEnvironment(env);
+        socat_.setWorkingDirectory(QStringLiteral(STRIPPILOT_PEER_DIR));
+        socat_.start(QStringLiteral("socat"),
+                     {QStringLiteral("pty,raw,echo=0,link=") + port_,
+                      QStringLiteral("EXEC:%1 robot_peer.mjs").arg(QStringLiteral(STRIPPILOT_NODE))});
+    }
+    ~Peer()
+    {
+        if (socat_.state() != QProcess::NotRunning) {
+            socat_.kill();
+            socat_.waitForFinished(3000);
+        }
+    }
+    Peer(const Peer&) = delete;
+    Peer& operator=(const Peer&) = delete;
+
+    /// The pty exists and node listens, within 15 s.
+    [[nodiscard]] bool waitReady()
+    {
+        return spinUntil(
+                   [&] {
+                       return (QFileInfo::exists(port_) && QFileInfo::exists(report_ + QStringLiteral(".ready")))
+                              || socat_.state() == QProcess::NotRunning;
+                   },
+                   15000)
+               && socat_.state() == QProcess::Running;
+    }
+    /// Ends socat (node sees the end of its input) and returns the peer's report, or nullopt if
+    /// none was written within 10 s.
+    [[nodiscard]] std::optional<QJsonObject> stop()
+    {
+        socat_.terminate();
+        spinUntil([&] { return QFileInfo::exists(report_); }, 10000);
+        socat_.waitForFinished(3000);
+        QFile f(report_);
+        if (!f.open(QIODevice::ReadOnly))
+            return std::nullopt;
+        return parseObject(f.readAll());
+    }
+    [[nodiscard]] const QString& port() const { return port_; }
+    [[nodiscard]] QString path(const QString& name) const { return dir_.filePath(name); }
+    /// What socat and node wrote on stderr so far.
+    [[nodiscard]] QByteArray stderrText() { return socat_.readAllStandardError(); }
+
+private:
+    QTemporaryDir dir_;
+    QProcess socat_;
+    QString port_;
+    QString report_;
+};
+
+}  // namespace sp::peertest
