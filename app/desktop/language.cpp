@@ -6,7 +6,9 @@
 #include <QLocale>
 #include <QMenu>
 #include <QMessageBox>
+#include <QPushButton>
 #include <QSettings>
+#include <QTimer>
 #include <QTranslator>
 
 namespace sp {
@@ -14,6 +16,12 @@ namespace sp {
 namespace {
 
 const QString kSettingsKey = QStringLiteral("ui/language");
+
+std::function<void()>& restartHandler()
+{
+    static std::function<void()> handler;
+    return handler;
+}
 
 QString& installedLanguage()
 {
@@ -86,6 +94,11 @@ QString currentLanguage()
     return installedLanguage();
 }
 
+void setLanguageRestartHandler(std::function<void()> handler)
+{
+    restartHandler() = std::move(handler);
+}
+
 QMenu* createLanguageMenu(QWidget* parent)
 {
     auto* menu = new QMenu(QCoreApplication::translate("sp::Language", "&Language"), parent);
@@ -113,9 +126,28 @@ QMenu* createLanguageMenu(QWidget* parent)
                 QCoreApplication::translate("sp::Language",
                                             "The interface will be in %1 from the next start of StripPilot.")
                     .arg(l.nativeName),
-                QMessageBox::Ok, parent);
+                QMessageBox::NoButton, parent);
             box->setObjectName(QStringLiteral("languageChangedBox"));
             box->setAttribute(Qt::WA_DeleteOnClose);
+            if (restartHandler()) {
+                box->setInformativeText(QCoreApplication::translate(
+                    "sp::Language", "Restart now to switch at once; the open mission, saved or not, comes along."));
+                QPushButton* now =
+                    box->addButton(QCoreApplication::translate("sp::Language", "&Restart Now"), QMessageBox::AcceptRole);
+                now->setObjectName(QStringLiteral("restartNowButton"));
+                box->addButton(QCoreApplication::translate("sp::Language", "&Later"), QMessageBox::RejectRole);
+                box->setDefaultButton(now);
+                QObject::connect(box, &QMessageBox::buttonClicked, box, [now](QAbstractButton* clicked) {
+                    if (clicked == now && restartHandler())
+                        // Queued: the box finishes closing before the app goes away.
+                        QTimer::singleShot(0, qApp, [] {
+                            if (restartHandler())
+                                restartHandler()();
+                        });
+                });
+            } else {
+                box->addButton(QMessageBox::Ok);
+            }
             box->open();
         });
     }

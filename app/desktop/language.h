@@ -3,6 +3,8 @@
 #include <QList>
 #include <QString>
 
+#include <functional>
+
 class QApplication;
 class QMenu;
 class QWidget;
@@ -39,7 +41,12 @@ bool installTranslation(QApplication& app, const QString& lang);
 
 /// A "Language" menu with one checkable entry per available language. Choosing one saves it
 /// (QSettings "ui/language") and tells the user, in a message box on `parent`, that it takes effect
-/// at the next start; widgets are not re-translated while the app runs.
+/// at the next start; widgets are not re-translated while the app runs. With a restart handler
+/// (setLanguageRestartHandler) the box offers "Restart Now", which calls it.
 QMenu* createLanguageMenu(QWidget* parent);
+
+/// What "Restart Now" does: the app restarts itself with the open document (restart_session.h).
+/// An empty handler removes the offer.
+void setLanguageRestartHandler(std::function<void()> handler);
 
 }  // namespace sp

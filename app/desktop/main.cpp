@@ -2,20 +2,27 @@
 //   strippilot [FILE]                       open a mission file or import an anchor file
 //   strippilot --screenshot FILE [--view plan|simulation] [--lang zh_TW]
 //                                           render the main window on the demo to a PNG and exit
+//   strippilot --resume FILE [--resume-original PATH] [--resume-dirty] [--view V]
+//                                           what File > Language > Restart Now starts (restart_session.h)
 
 #include "commands.h"
 #include "language.h"
 #include "main_window.h"
 #include "map_view.h"
 #include "mission_document.h"
+#include "autosave.h"
 #include "recovery_prompt.h"
+#include "restart_session.h"
 #include "simulation_view.h"
 
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QDir>
 #include <QElapsedTimer>
+#include <QFile>
 #include <QLocale>
+#include <QMessageBox>
+#include <QProcess>
 #include <QStatusBar>
 #include <QTextStream>
 #include <QTimer>
@@ -44,7 +51,17 @@ int main(int argc, char** argv)
     const QCommandLineOption style(QStringLiteral("path-style"),
                                    QCoreApplication::translate("main", "Path style of the demo: paper-spline or straight-rows."),
                                    QStringLiteral("style"));
-    parser.addOptions({screenshot, view, lang, size, style});
+    // Written by a restart (File > Language > Restart Now), not by people: hidden from --help.
+    QCommandLineOption resume(QStringLiteral("resume"), QCoreApplication::translate("main", "Reopen the mission a restart left in <file>, then delete it."),
+                              QStringLiteral("file"));
+    QCommandLineOption resumeOriginal(QStringLiteral("resume-original"),
+                                      QCoreApplication::translate("main", "The file the resumed mission belongs to."),
+                                      QStringLiteral("path"));
+    QCommandLineOption resumeDirty(QStringLiteral("resume-dirty"),
+                                   QCoreApplication::translate("main", "The resumed mission has unsaved changes."));
+    for (QCommandLineOption* o : {&resume, &resumeOriginal, &resumeDirty})
+        o->setFlags(QCommandLineOption::HiddenFromHelp);
+    parser.addOptions({screenshot, view, lang, size, style, resume, resumeOriginal, resumeDirty});
     parser.addPositionalArgument(QStringLiteral("file"), QCoreApplication::translate("main", "Mission or anchor file to open."));
     parser.process(app);
 
@@ -62,7 +79,14 @@ int main(int argc, char** argv)
     sp::MissionDocument doc;
     const QStringList files = parser.positionalArguments();
     const bool shot = parser.isSet(screenshot);
-    if (shot || files.isEmpty()) {
+    bool resumed = false;
+    if (parser.isSet(resume)) {
+        if (auto ok = sp::resumeSession(doc, parser.value(resume), parser.value(resumeOriginal), parser.isSet(resumeDirty)); ok)
+            resumed = true;
+        else
+            err << QCoreApplication::translate("main", "The mission of the restart could not be reopened: %1\n").arg(ok.error().toString());
+    }
+    if (!resumed && (shot || files.isEmpty())) {
         if (auto ok = doc.loadDemo(); !ok) {
             err << QCoreApplication::translate("main", "The embedded demo could not be planned: %1\n").arg(ok.error().toString());
             return 1;
@@ -88,6 +112,30 @@ int main(int argc, char** argv)
             (void)doc.loadDemo();
         }
         window.enableAutosave();
+        if (viewName == QLatin1String("simulation"))
+            window.showView(sp::MainWindow::View::Simulation);
+        sp::setLanguageRestartHandler([&window, &doc] {
+            auto args = sp::restartArguments(doc, sp::Autosave::defaultDirectory());
+            if (!args) {
+                QMessageBox::warning(&window, QCoreApplication::translate("main", "Restart"), args.error().toString());
+                return;
+            }
+            if (window.currentView() == sp::MainWindow::View::Simulation)
+                *args << QStringLiteral("--view") << QStringLiteral("simulation");
+            if (!QProcess::startDetached(QCoreApplication::applicationFilePath(), *args)) {
+                if (const qsizetype i = args->indexOf(QStringLiteral("--resume")); i >= 0)
+                    QFile::remove(args->at(i + 1));
+                QMessageBox::warning(&window, QCoreApplication::translate("main", "Restart"),
+                                     QCoreApplication::translate("main", "StripPilot could not be started again (%1); the "
+                                                                         "language applies at the next start.")
+                                         .arg(QCoreApplication::applicationFilePath()));
+                return;
+            }
+            // The new StripPilot has the document: nothing here is left to recover or to ask about.
+            if (window.autosave())
+                window.autosave()->discard();
+            QCoreApplication::exit(0);
+        });
         // Once the window is up: changes a crashed session had autosaved, if any.
         QTimer::singleShot(0, &window, [&window, &doc] {
             if (sp::offerRecovery(doc, &window))

@@ -5,6 +5,7 @@
 #include "mission/mission.h"
 
 #include <QAction>
+#include <QAbstractButton>
 #include <QApplication>
 #include <QFile>
 #include <QMenu>
@@ -322,6 +323,45 @@ TEST_F(I18n, languageMenuSavesTheChoiceAndSaysWhenItApplies)
     QCoreApplication::processEvents();
     // The running interface keeps its language until the next start.
     EXPECT_EQ(currentLanguage(), QStringLiteral("zh_TW"));
+}
+
+TEST_F(I18n, languageMenuOffersARestartThatCallsTheHandler)
+{
+    int restarts = 0;
+    setLanguageRestartHandler([&restarts] { ++restarts; });
+    QWidget window;
+    QMenu* menu = createLanguageMenu(&window);
+    const QList<QAction*> actions = menu->actions();
+    ASSERT_EQ(actions.size(), 2);
+    const int pick = savedLanguage() == QStringLiteral("zh_TW") ? 0 : 1;
+    actions[pick]->trigger();
+    auto* box = window.findChild<QMessageBox*>(QStringLiteral("languageChangedBox"));
+    ASSERT_NE(box, nullptr);
+    auto* now = box->findChild<QAbstractButton*>(QStringLiteral("restartNowButton"));
+    ASSERT_NE(now, nullptr);
+    EXPECT_FALSE(box->informativeText().isEmpty());
+    EXPECT_EQ(restarts, 0);  // choosing alone does not restart
+    now->click();
+    QCoreApplication::processEvents();
+    EXPECT_EQ(restarts, 1);
+
+    // "Later" leaves the app running; without a handler there is only OK.
+    actions[1 - pick]->trigger();
+    box = window.findChild<QMessageBox*>(QStringLiteral("languageChangedBox"));
+    ASSERT_NE(box, nullptr);
+    for (QAbstractButton* b : box->buttons())
+        if (box->buttonRole(b) == QMessageBox::RejectRole)
+            b->click();
+    QCoreApplication::processEvents();
+    EXPECT_EQ(restarts, 1);
+    setLanguageRestartHandler({});
+    QWidget other;
+    QMenu* plain = createLanguageMenu(&other);
+    plain->actions()[pick]->trigger();
+    box = other.findChild<QMessageBox*>(QStringLiteral("languageChangedBox"));
+    ASSERT_NE(box, nullptr);
+    EXPECT_EQ(box->findChild<QAbstractButton*>(QStringLiteral("restartNowButton")), nullptr);
+    EXPECT_EQ(box->buttons().size(), 1);
 }
 
 }  // namespace
