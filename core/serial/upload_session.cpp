@@ -101,9 +101,10 @@ void UploadSession::checkDone()
         return;
     if (!ftpUploader_) {
         const TransferProgress p = uploader_->progress();
-        if (p.done != lastDone_ || p.phase != lastPhase_) {
+        if (p.done != lastDone_ || p.phase != lastPhase_ || p.restarts != lastRestarts_) {
             lastDone_ = p.done;
             lastPhase_ = p.phase;
+            lastRestarts_ = p.restarts;
             emit progress(p);
         }
         if (!uploader_->finished())

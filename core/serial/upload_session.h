@@ -49,7 +49,7 @@ public:
     [[nodiscard]] double budgetSeconds() const;
 
 signals:
-    /// The mission transfer's phase and item count, at every change.
+    /// The mission transfer's phase, item count and restarts, at every change.
     void progress(const sp::mavlink::TransferProgress& progress);
     /// The mission file's bytes acknowledged by the robot (FTP), at every change.
     void fileProgress(int bytesDone, int bytesTotal);
@@ -78,6 +78,7 @@ private:
     bool cancelled_ = false;
     int lastDone_ = -1;
     TransferPhase lastPhase_ = TransferPhase::NotStarted;
+    int lastRestarts_ = 0;
 };
 
 }  // namespace sp::mavlink
