@@ -94,15 +94,11 @@ void uploadAndCompare(Peer& peer, const QString& mission, double tolerance)
     EXPECT_EQ(frames(*report, "MISSION_REQUEST_LIST"), 1);
     EXPECT_EQ(frames(*report, "MISSION_REQUEST_INT"), n);
     EXPECT_EQ(report->value(QStringLiteral("acks_sent")).toArray(), (QJsonArray{QStringLiteral("ACCEPTED")}));
-    // StripPilot's ACK that ends the read-back is written just before strippilot-cli closes the
-    // port, and most of the time it never reaches the pty (a known fault of the upload command,
-    // see docs/robot-link.md, "Independent peer"); when it arrives it must be the only one and
-    // ACCEPTED.
+    // StripPilot's ACK that ends the read-back, exactly once: strippilot-cli flushes the port
+    // before it closes it (MavlinkLink::flush).
     const QJsonArray acks = report->value(QStringLiteral("acks_received")).toArray();
-    EXPECT_LE(acks.size(), 1);
-    EXPECT_EQ(frames(*report, "MISSION_ACK"), acks.size());
-    for (const QJsonValue& a : acks)
-        EXPECT_EQ(a.toString(), QStringLiteral("ACCEPTED"));
+    EXPECT_EQ(acks, (QJsonArray{QStringLiteral("ACCEPTED")}));
+    EXPECT_EQ(frames(*report, "MISSION_ACK"), 1);
     EXPECT_EQ(report->value(QStringLiteral("read_backs")).toInt(), 1);
 
     // The stored mission, as node-mavlink decoded it, field for field.
