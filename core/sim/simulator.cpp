@@ -168,7 +168,8 @@ void annotateSeries(std::span<SimSample> samples, const PlannedPath& path, const
 }
 
 Expected<SimResult> simulate(const PlannedPath& path, const FieldModel& field, const VehicleFootprint& footprint,
-                             const SimConfig& config, ControllerKind kind, const ControllerParams& params)
+                             const SimConfig& config, ControllerKind kind, const ControllerParams& params,
+                             const std::function<bool()>& stop)
 {
     const auto wallStart = std::chrono::steady_clock::now();
     if (auto r = validate(config); !r)
@@ -308,6 +309,13 @@ Expected<SimResult> simulate(const PlannedPath& path, const FieldModel& field, c
         s.alphaR = po.alphaR;
         if (k == nTicks)
             break;
+        // Every 64 updates (0.64 s of run time at 100 Hz, a fraction of a millisecond of wall time):
+        // a stale run frees its core at once.
+        constexpr long long kStopCheckTicks = 64;
+        if (stop && k % kStopCheckTicks == kStopCheckTicks - 1 && stop())
+            return fail(Error::Kind::Invalid,
+                        QStringLiteral("The simulation was stopped at t = %1 s of %2 s, before its end.")
+                            .arg(number(t), number(runS)));
 
         // The command is held up to the next update: the plant advances in runs of steps that end
         // at the next GNSS fix (measured after its step) or at the update.

@@ -8,6 +8,7 @@
 #include "sim/sim_config.h"
 #include "sim/sim_result.h"
 
+#include <functional>
 #include <span>
 
 namespace sp {
@@ -37,9 +38,14 @@ namespace sp {
 /// plus fix period longer than the estimator's buffer holds at the control period, a path without
 /// segments, or a path whose roles or segment rows do not match its spline and the field's rows.
 /// A run in which the robot strays is a result, not an error.
+///
+/// `stop`, if given, is asked every few dozen controller updates whether the run is still wanted
+/// (the desktop app drops a run that a newer gain change superseded); once it says true the run
+/// ends there and fails (Error::Kind::Invalid, saying at what time it was stopped).
 [[nodiscard]] Expected<SimResult> simulate(const PlannedPath& path, const FieldModel& field,
                                            const VehicleFootprint& footprint, const SimConfig& config,
-                                           ControllerKind kind, const ControllerParams& params);
+                                           ControllerKind kind, const ControllerParams& params,
+                                           const std::function<bool()>& stop = {});
 
 /// Fills the derived columns of a series (crossTrack, closestT, alongTrack, headingError, bed,
 /// laneLeft, laneRight) from ref and pose, as simulate() does; for tests and for series that come

@@ -6,14 +6,20 @@
 #include "simulation_view.h"
 #include "tuning_panel.h"
 
+#include <QAbstractEventDispatcher>
 #include <QApplication>
 #include <QDoubleSpinBox>
 #include <QElapsedTimer>
+#include <QTimer>
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <array>
 #include <cstdlib>
+#include <future>
 #include <memory>
+#include <vector>
 
 namespace {
 
@@ -27,12 +33,16 @@ bool waitFor(Done done)
 {
     QElapsedTimer timer;
     timer.start();
+    // Wakes the wait below now and then, so that the time-out is seen without any other event.
+    QTimer tick;
+    tick.start(50);
     while (!done()) {
         if (timer.elapsed() > kWaitMs)
             return false;
-        // Sleep until the next event (the worker's queued result, a timer): a busy loop here
-        // would take a core from the simulation it is waiting for.
-        QCoreApplication::processEvents(QEventLoop::AllEvents | QEventLoop::WaitForMoreEvents, 5);
+        // Sleep until the next event (the worker's queued result, a paint, the tick): a busy loop
+        // here would take a core from the simulation it is waiting for. (The dispatcher, not
+        // QCoreApplication::processEvents(flags, ms), which drops WaitForMoreEvents and spins.)
+        QAbstractEventDispatcher::instance()->processEvents(QEventLoop::AllEvents | QEventLoop::WaitForMoreEvents);
     }
     return true;
 }
@@ -53,12 +63,49 @@ struct Demo {
     }
 };
 
-/// Change of C1 in the spin box -> simulate() off the GUI thread -> map and five plots redrawn
-/// with the new run (SimulationView::plotsUpdated). The metrics that follow from the same worker
-/// are waited for outside the timing, so that each change starts from an idle view.
+/// Counts the paint events of the widgets that show a run: the map's viewport and the five
+/// QCustomPlots, from the moment the view shows a new run (SimulationView::plotsUpdated).
+class PaintWatch : public QObject {
+public:
+    explicit PaintWatch(SimulationView* view)
+    {
+        targets_.push_back(view->map()->viewport());
+        for (SimPlotKind k : kAllSimPlotKinds)
+            for (QWidget* w : view->plot(k)->findChildren<QWidget*>())
+                if (QLatin1String(w->metaObject()->className()) == QLatin1String("QCustomPlot"))
+                    targets_.push_back(w);
+        painted_.assign(targets_.size(), false);
+        for (QWidget* w : targets_)
+            w->installEventFilter(this);
+        connect(view, &SimulationView::plotsUpdated, this, [this] { painted_.assign(targets_.size(), false); });
+    }
+    /// The map and every plot have been painted since the last new run.
+    [[nodiscard]] bool allPainted() const { return targets_.size() == 6 && std::find(painted_.begin(), painted_.end(), false) == painted_.end(); }
+
+protected:
+    bool eventFilter(QObject* watched, QEvent* event) override
+    {
+        if (event->type() == QEvent::Paint)
+            for (std::size_t i = 0; i < targets_.size(); ++i)
+                if (targets_[i] == watched)
+                    painted_[i] = true;
+        return false;
+    }
+
+private:
+    std::vector<QWidget*> targets_;
+    std::vector<bool> painted_;
+};
+
+/// Change of C1 in the spin box -> simulate() and the drawn data prepared off the GUI thread ->
+/// map and five plots given the new run (SimulationView::plotsUpdated) and painted on screen
+/// (a paint event of the map's viewport and of each plot after that). The metrics that follow
+/// from the same worker are waited for outside the timing, so that each change starts from an
+/// idle view.
 void BM_GainChangeToPlots(benchmark::State& state)
 {
     Demo demo;
+    PaintWatch paints(demo.view.get());
     QDoubleSpinBox* c1 = demo.view->tuning()->gainSpinBox(QStringLiteral("C1"));
     double value = c1->value();
     double simulateS = 0.0;  // simulate()'s own wall time, to tell it from the GUI's share
@@ -66,8 +113,8 @@ void BM_GainChangeToPlots(benchmark::State& state)
         const int generation = demo.view->currentRun()->generation;
         value = value == 2.0 ? 2.5 : 2.0;
         c1->setValue(value);
-        if (!waitFor([&] { return demo.view->currentRun()->generation > generation; })) {
-            state.SkipWithError("no new run within two minutes");
+        if (!waitFor([&] { return demo.view->currentRun()->generation > generation && paints.allPainted(); })) {
+            state.SkipWithError("no new run drawn within two minutes");
             break;
         }
         state.PauseTiming();
@@ -79,8 +126,9 @@ void BM_GainChangeToPlots(benchmark::State& state)
 }
 BENCHMARK(BM_GainChangeToPlots)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3.0);
 
-/// The GUI thread's share of a new run, plots: five plots given the run and its ghost (copy the
-/// columns, thin to the pixels, replot).
+/// The GUI thread's share of a new run, plots: five plots given the run and its ghost, both
+/// prepared by the worker as in the view (the reference levels made again, the axes fitted, the
+/// thinned data swapped in, replotted).
 void BM_ShowRunOnPlots(benchmark::State& state)
 {
     Demo demo;
@@ -98,17 +146,36 @@ void BM_ShowRunOnPlots(benchmark::State& state)
 }
 BENCHMARK(BM_ShowRunOnPlots)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-/// The GUI thread's share of a new run, map: the simulated layers rebuilt and the map repainted.
+/// The GUI thread's share of a new run, map: the simulated layers rebuilt from the worker's
+/// geometry, as in the view, and the map repainted.
 void BM_ShowRunOnMap(benchmark::State& state)
 {
     Demo demo;
     const auto run = demo.view->currentRun();
     for (auto _ : state) {
-        demo.view->map()->setSimulatedRun(run->result, run->result);
+        demo.view->map()->setSimulatedRun(run->result, run->result, run->mapPaths, run->mapPaths);
         demo.view->map()->viewport()->repaint();
     }
 }
 BENCHMARK(BM_ShowRunOnMap)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+/// The worker's share after simulate(): the five plots' columns thinned to their widths, and the
+/// map's geometry beside them on a second thread (SimulationView's Job::prepare).
+void BM_PrepareRun(benchmark::State& state)
+{
+    Demo demo;
+    const auto run = demo.view->currentRun();
+    std::array<int, 5> columns{};
+    for (SimPlotKind k : kAllSimPlotKinds)
+        columns[static_cast<std::size_t>(k)] = demo.view->plot(k)->thinningColumns();
+    for (auto _ : state) {
+        auto paths = std::async(std::launch::async, [&] { return MapView::prepareSimulatedPaths(*run->result); });
+        auto plots = SimPlotWidget::prepareAll(*run->result, columns);
+        benchmark::DoNotOptimize(plots);
+        benchmark::DoNotOptimize(paths.get());
+    }
+}
+BENCHMARK(BM_PrepareRun)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 /// One playback frame: the robot and five cursors moved, the map repainted.
 void BM_PlaybackFrame(benchmark::State& state)

@@ -135,6 +135,30 @@ TEST(Simulator, sameSeedSameResultBitForBitOtherSeedDiffers)
     EXPECT_TRUE(identical(*a, *f));
 }
 
+TEST(Simulator, stopEndsTheRunEarlyAndANeverStopLeavesItAsItWas)
+{
+    const PlannedPath& path = demoPath(speedTiming());
+    const SimConfig c;
+    int asked = 0;
+    // Wanted for the first ten questions, then no longer.
+    auto stopped = simulate(path, m().field, m().settings.vehicle, c, ControllerKind::Bsmc, {}, [&asked] { return ++asked > 10; });
+    ASSERT_FALSE(stopped.has_value());
+    EXPECT_EQ(stopped.error().kind, Error::Kind::Invalid);
+    EXPECT_TRUE(stopped.error().message.contains(QStringLiteral("stopped at t =")));
+    EXPECT_EQ(asked, 11);
+
+    asked = 0;
+    auto full = simulate(path, m().field, m().settings.vehicle, c, ControllerKind::Bsmc, {}, [&asked] {
+        ++asked;
+        return false;
+    });
+    auto plain = simulateDemo(path, c);
+    ASSERT_TRUE(full && plain);
+    EXPECT_TRUE(identical(*full, *plain));
+    // Asked about every 64 updates, so that a stale run ends within a fraction of a millisecond.
+    EXPECT_EQ(asked, static_cast<int>((full->samples.size() - 1) / 64));
+}
+
 TEST(Simulator, slopePushesTheRobotDownhill)
 {
     // Rows run along +Y; the default downhill direction +X is to the right of row 1.

@@ -11,6 +11,18 @@
 
 namespace sp::map {
 
+PolylineItem::PolylineItem(const QPainterPath& path, const QPen& pen)
+    : QGraphicsPathItem(path)
+{
+    // Bevelled joins: at two or three pixels they look the same as round ones, and rounding each
+    // of the thousand joins of a track made its stroke several times dearer to paint.
+    QPen p = pen;
+    p.setJoinStyle(Qt::BevelJoin);
+    setPen(p);
+    const double pad = pen.widthF() / 2.0;
+    bounds_ = path.controlPointRect().adjusted(-pad, -pad, pad, pad);
+}
+
 MarkerItem::MarkerItem(Shape shape, QColor colour, double radiusPx, QGraphicsItem* parent)
     : QGraphicsItem(parent)
     , shape_(shape)

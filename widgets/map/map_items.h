@@ -4,6 +4,7 @@
 
 #include <QColor>
 #include <QGraphicsItem>
+#include <QGraphicsPathItem>
 
 namespace sp::map {
 
@@ -32,6 +33,21 @@ private:
     QColor colour_;
     double r_;
     bool highlighted_ = false;
+};
+
+/// A long polyline drawn with a cosmetic pen (a simulated path or wheel track). Its bounding
+/// rectangle is the path's control-point rectangle padded by the pen width, as
+/// QGraphicsPathItem's own, but without stroking the whole path to find it: that stroke cost
+/// milliseconds per track each time a new run was shown. The shape (for tooltips) is still the
+/// stroked path, made when the mouse is over the item.
+class PolylineItem : public QGraphicsPathItem {
+public:
+    PolylineItem(const QPainterPath& path, const QPen& pen);
+
+    [[nodiscard]] QRectF boundingRect() const override { return bounds_; }
+
+private:
+    QRectF bounds_;
 };
 
 /// The robot drawn to scale in the local frame (metres): the body (l x w), the four wheels turned

@@ -395,6 +395,32 @@ void MapView::rebuild()
     viewport()->update();
 }
 
+std::vector<MapView::Layer> MapView::legendLayers() const
+{
+    std::vector<Layer> shown;
+    for (int i = 0; i < kLayerCount; ++i)
+        if (visible_[static_cast<std::size_t>(i)] && itemCount(static_cast<Layer>(i)) > 0)
+            shown.push_back(static_cast<Layer>(i));
+    return shown;
+}
+
+QSizeF MapView::legendBoxSize(const QFontMetrics& fm, const std::vector<Layer>& shown)
+{
+    if (shown.empty())
+        return {};
+    int textW = 0;
+    for (Layer l : shown)
+        textW = std::max(textW, fm.horizontalAdvance(layerName(l)));
+    const int rowH = std::max(fm.height(), 18) + 4;
+    return {static_cast<double>(textW + 56), static_cast<double>(rowH * static_cast<int>(shown.size()) + 12)};
+}
+
+void MapView::refitIfLegendChanged()
+{
+    if (!userAdjusted_ && static_cast<int>(legendLayers().size()) != fittedLegendRows_)
+        fitToField();
+}
+
 void MapView::fitToField()
 {
     if (fieldRect_.isNull())
@@ -402,17 +428,37 @@ void MapView::fitToField()
     const double margin = std::max({fieldRect_.width(), fieldRect_.height(), 1.0});
     scene_->setSceneRect(fieldRect_.adjusted(-20 * margin, -20 * margin, 20 * margin, 20 * margin));
     const QRectF r = fieldRect_.adjusted(-0.5, -0.5, 0.5, 0.5);
-    const QSize vp = viewport()->size();
-    // Leave room for the legend on the right and the scale bar at the bottom, as far as the
-    // view is large enough to spare it.
-    const double legendW = std::min(300.0, 0.3 * vp.width());
-    const double bottomH = std::min(110.0, 0.15 * vp.height());
-    const double sx = std::max(1.0, vp.width() - legendW) / r.width();
-    const double sy = std::max(1.0, vp.height() - bottomH) / r.height();
-    const double s = std::max(1e-6, std::min(sx, sy));
+    const QSizeF vp = viewport()->size();
+    // The field goes where neither the legend (bottom right) nor the scale bar and north arrow
+    // (drawForeground) cover it: left of the legend, or above it, whichever shows it larger.
+    const std::vector<Layer> shown = legendLayers();
+    fittedLegendRows_ = static_cast<int>(shown.size());
+    const QSizeF legend = legendBoxSize(QFontMetrics(viewport()->font()), shown);
+    const double gap = 8.0;
+    const double legendW = legend.isEmpty() ? 0.0 : legend.width() + 14.0 + gap;   // box 14 px from the edge
+    const double legendH = legend.isEmpty() ? 0.0 : legend.height() + 12.0 + gap;  // box 12 px from the bottom
+    const double decorW = 80.0;   // the north arrow, top right
+    const double decorH = 104.0;  // the north arrow (and the scale bar when it goes to the top)
+    const double barH = 64.0;     // the scale bar, bottom left
+    // Beside the legend: the scale bar goes to the top when the legend leaves it no room below
+    // (drawForeground), so reserve it there.
+    const bool barOnTop = vp.width() - legend.width() - 14.0 < 20.0 + 150.0 + 30.0 + QFontMetrics(viewport()->font()).horizontalAdvance(QStringLiteral("0000 m"));
+    const QRectF beside(gap, barOnTop ? decorH : gap, vp.width() - std::max(legendW, decorW) - gap,
+                        vp.height() - (barOnTop ? decorH : gap) - (barOnTop ? gap : barH));
+    const QRectF above(gap, decorH, vp.width() - 2.0 * gap, vp.height() - decorH - std::max(legendH, barH));
+    auto scaleFor = [&r](const QRectF& box) {
+        return box.width() < 1.0 || box.height() < 1.0 ? 0.0 : std::min(box.width() / r.width(), box.height() / r.height());
+    };
+    const bool useAbove = scaleFor(above) > scaleFor(beside);
+    const QRectF box = useAbove ? above : beside;
+    double s = scaleFor(box);
+    if (s <= 0.0)  // a tiny view: the whole viewport, under whatever covers it
+        s = std::min(std::max(1.0, vp.width()) / r.width(), std::max(1.0, vp.height()) / r.height());
+    s = std::max(1e-6, s);
     setTransform(QTransform::fromScale(s, -s));
-    // Shift the field left of centre by half the legend width.
-    centerOn(r.center() + QPointF(legendW / 2.0 / s, -bottomH / 5.0 / s));
+    // The field's centre on the box's centre (the view flips y).
+    const QPointF shift = QPointF(vp.width() / 2.0, vp.height() / 2.0) - box.center();
+    centerOn(r.center() + QPointF(shift.x() / s, -shift.y() / s));
     userAdjusted_ = false;
 }
 
@@ -423,9 +469,60 @@ void MapView::centreOn(const QPointF& local)
 
 void MapView::setSimulatedRun(std::shared_ptr<const SimResult> run, std::shared_ptr<const SimResult> ghost)
 {
+    setSimulatedRun(std::move(run), std::move(ghost), nullptr, nullptr);
+}
+
+void MapView::setSimulatedRun(std::shared_ptr<const SimResult> run, std::shared_ptr<const SimResult> ghost,
+                              std::shared_ptr<const SimulatedPaths> runPaths, std::shared_ptr<const SimulatedPaths> ghostPaths)
+{
+    // The previous run's geometry is usually the ghost's now: kept, not made again.
+    auto pathsOf = [this](const std::shared_ptr<const SimResult>& r, std::shared_ptr<const SimulatedPaths> given) {
+        if (!r || given)
+            return r ? given : nullptr;
+        if (r == run_ && runPaths_)
+            return runPaths_;
+        if (r == ghost_ && ghostPaths_)
+            return ghostPaths_;
+        return prepareSimulatedPaths(*r);
+    };
+    auto rp = pathsOf(run, std::move(runPaths));
+    auto gp = pathsOf(ghost, std::move(ghostPaths));
     run_ = std::move(run);
     ghost_ = std::move(ghost);
+    runPaths_ = std::move(rp);
+    ghostPaths_ = std::move(gp);
     rebuildSimulation();
+}
+
+std::shared_ptr<const SimulatedPaths> MapView::prepareSimulatedPaths(const SimResult& run)
+{
+    auto out = std::make_shared<SimulatedPaths>();
+    const auto& smp = run.samples;
+    if (smp.empty())
+        return out;
+    out->centre = thinnedPath(smp.size(), [&](std::size_t i) { return QPointF(smp[i].pose.x(), smp[i].pose.y()); }, kSimStepM);
+    // The wheels' contact points sit lf ahead of and L - lf behind the centre of gravity, w/2 to
+    // either side, as simulate() annotates the lane margins.
+    std::vector<double> c(smp.size()), sn(smp.size());
+    for (std::size_t i = 0; i < smp.size(); ++i) {
+        c[i] = std::cos(smp[i].pose.z());
+        sn[i] = std::sin(smp[i].pose.z());
+    }
+    const VehicleParams& v = run.config.vehicle;
+    const double offsets[2] = {v.lf, -v.lr};
+    for (int axle = 0; axle < 2; ++axle) {
+        for (int side = 0; side < 2; ++side) {
+            const double lateral = side == 0 ? 0.5 * v.track : -0.5 * v.track;
+            const double ahead = offsets[axle];
+            out->wheels[static_cast<std::size_t>(2 * axle + side)] = thinnedPath(
+                smp.size(),
+                [&](std::size_t i) {
+                    return QPointF(smp[i].pose.x() + c[i] * ahead - sn[i] * lateral, smp[i].pose.y() + sn[i] * ahead + c[i] * lateral);
+                },
+                kSimStepM);
+        }
+    }
+    return out;
 }
 
 void MapView::rebuildSimulation()
@@ -434,41 +531,24 @@ void MapView::rebuildSimulation()
     clearLayer(Layer::SimWheelTracks);
     clearLayer(Layer::Robot);
     robot_ = nullptr;
-    if (ghost_ && !ghost_->samples.empty()) {
-        const auto& g = ghost_->samples;
-        auto* item = new QGraphicsPathItem(thinnedPath(g.size(), [&](std::size_t i) { return QPointF(g[i].pose.x(), g[i].pose.y()); }, kSimStepM));
-        item->setPen(cosmeticPen(mapcolors::ghost(), 3.0));
+    if (ghost_ && !ghost_->samples.empty() && ghostPaths_) {
+        auto* item = new map::PolylineItem(ghostPaths_->centre, cosmeticPen(mapcolors::ghost(), 3.0));
         item->setZValue(-1);
         item->setToolTip(tr("Previous run: simulated path of the centre of gravity"));
         addToLayer(Layer::SimPath, item);
     }
-    if (run_ && !run_->samples.empty()) {
+    if (run_ && !run_->samples.empty() && runPaths_) {
         const auto& smp = run_->samples;
-        auto* item = new QGraphicsPathItem(thinnedPath(smp.size(), [&](std::size_t i) { return QPointF(smp[i].pose.x(), smp[i].pose.y()); }, kSimStepM));
-        item->setPen(cosmeticPen(mapcolors::simulated(), 2.0));
+        auto* item = new map::PolylineItem(runPaths_->centre, cosmeticPen(mapcolors::simulated(), 2.0));
         item->setToolTip(tr("Simulated path of the centre of gravity: %1 s").arg(smp.back().t, 0, 'f', 1));
         addToLayer(Layer::SimPath, item);
 
-        // The wheels' contact points sit lf ahead of and L - lf behind the centre of gravity,
-        // w/2 to either side, as simulate() annotates the lane margins.
         const VehicleParams& v = run_->config.vehicle;
-        const double offsets[2] = {v.lf, -v.lr};
         const QString names[4] = {tr("front-left"), tr("front-right"), tr("rear-left"), tr("rear-right")};
-        for (int axle = 0; axle < 2; ++axle) {
-            for (int side = 0; side < 2; ++side) {
-                const double lateral = side == 0 ? 0.5 * v.track : -0.5 * v.track;
-                const double ahead = offsets[axle];
-                auto* track = new QGraphicsPathItem(thinnedPath(
-                    smp.size(),
-                    [&](std::size_t i) {
-                        const double c = std::cos(smp[i].pose.z()), sn = std::sin(smp[i].pose.z());
-                        return QPointF(smp[i].pose.x() + c * ahead - sn * lateral, smp[i].pose.y() + sn * ahead + c * lateral);
-                    },
-                    kSimStepM));
-                track->setPen(cosmeticPen(side == 0 ? mapcolors::leftWheel() : mapcolors::rightWheel(), 1.2));
-                track->setToolTip(tr("Simulated track of the %1 wheel").arg(names[2 * axle + side]));
-                addToLayer(Layer::SimWheelTracks, track);
-            }
+        for (std::size_t w = 0; w < 4; ++w) {
+            auto* track = new map::PolylineItem(runPaths_->wheels[w], cosmeticPen(w % 2 == 0 ? mapcolors::leftWheel() : mapcolors::rightWheel(), 1.2));
+            track->setToolTip(tr("Simulated track of the %1 wheel").arg(names[w]));
+            addToLayer(Layer::SimWheelTracks, track);
         }
 
         robot_ = new map::RobotItem;
@@ -486,6 +566,7 @@ void MapView::rebuildSimulation()
         addToLayer(Layer::Robot, robot_);
         setRobotTime(robotT_);
     }
+    refitIfLegendChanged();
     viewport()->update();
 }
 

@@ -3,13 +3,16 @@
 #include "geo/coordinates.h"
 
 #include <QGraphicsView>
+#include <QPainterPath>
 #include <QPointF>
 #include <QString>
 
 #include <array>
 #include <memory>
 #include <optional>
+#include <vector>
 
+class QFontMetrics;
 class QGraphicsItem;
 class QGraphicsPathItem;
 
@@ -27,6 +30,15 @@ struct CursorPosition {
     QPointF local;                     ///< local frame, m
     Projected projected;               ///< mission CRS, m
     std::optional<Geodetic> geodetic;  ///< WGS-84, degrees; empty if the inverse failed
+};
+
+/// What the map draws of one simulated run (local frame, m): the centre of gravity's path and the
+/// tracks of the front-left, front-right, rear-left and rear-right wheels, each thinned to steps
+/// of at least 3 cm (a few pixels apart at any zoom that shows the whole field). Made by
+/// MapView::prepareSimulatedPaths(), on any thread.
+struct SimulatedPaths {
+    QPainterPath centre;
+    std::array<QPainterPath, 4> wheels;
 };
 
 /// The plan map: the field, the anchors, the planned path and its check findings, in the local
@@ -85,6 +97,12 @@ public:
     /// SimWheelTracks, the robot on Robot) and `ghost`, the previous run, faded on SimPath.
     /// Either may be null; both null clears the simulation layers. The runs are kept (shared).
     void setSimulatedRun(std::shared_ptr<const SimResult> run, std::shared_ptr<const SimResult> ghost = {});
+    /// The same with the runs' geometry made beforehand (prepareSimulatedPaths(), e.g. on the
+    /// simulation's worker thread), so that showing a run only swaps it in. A null one is made here.
+    void setSimulatedRun(std::shared_ptr<const SimResult> run, std::shared_ptr<const SimResult> ghost,
+                         std::shared_ptr<const SimulatedPaths> runPaths, std::shared_ptr<const SimulatedPaths> ghostPaths);
+    /// The geometry setSimulatedRun() draws for `run`. Touches no widget: safe on any thread.
+    [[nodiscard]] static std::shared_ptr<const SimulatedPaths> prepareSimulatedPaths(const SimResult& run);
     /// Puts the robot where the run has it at time tS (s, clamped to the run), interpolating
     /// between samples; with follow on, the view keeps it centred.
     void setRobotTime(double tS);
@@ -127,6 +145,14 @@ protected:
 private:
     void rebuild();
     void rebuildSimulation();
+    /// The layers the legend lists: visible and not empty.
+    [[nodiscard]] std::vector<Layer> legendLayers() const;
+    /// The legend box's size in pixels (drawForeground draws it bottom right).
+    [[nodiscard]] static QSizeF legendBoxSize(const QFontMetrics& fm, const std::vector<Layer>& shown);
+    /// Fits the field again if the legend grew or shrank since the last fit and the user has not
+    /// moved the view: when a simulated run first appears (its three rows). Not after an edit of
+    /// the plan, where the map must stay under the user's mouse.
+    void refitIfLegendChanged();
     void clearLayer(Layer layer);
     void addToLayer(Layer layer, QGraphicsItem* item);
     [[nodiscard]] int anchorAt(const QPoint& viewportPos) const;
@@ -141,6 +167,7 @@ private:
     std::array<bool, kLayerCount> visible_{};
     QRectF fieldRect_;
     bool userAdjusted_ = false;  // zoomed or panned by the user: a resize keeps their view
+    int fittedLegendRows_ = -1;  // the legend's rows at the last fitToField()
     bool addMode_ = false;
     int selected_ = -1;
     int dragging_ = -1;
@@ -149,6 +176,7 @@ private:
     QPoint panStart_;
     std::shared_ptr<const SimResult> run_;
     std::shared_ptr<const SimResult> ghost_;
+    std::shared_ptr<const SimulatedPaths> runPaths_, ghostPaths_;
     map::RobotItem* robot_ = nullptr;  // owned by the Robot layer
     double robotT_ = 0.0;
     bool follow_ = false;

@@ -17,7 +17,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <functional>
 #include <limits>
 #include <numbers>
 
@@ -36,7 +35,7 @@ struct SeriesDef {
     QColor colour;
     Qt::PenStyle style = Qt::SolidLine;
     double width = 1.4;
-    std::function<double(const SimSample&)> value;
+    double (*value)(const SimSample&) = nullptr;
 };
 
 /// A horizontal reference line of a panel (a limit or the nominal position).
@@ -62,6 +61,62 @@ QPen makePen(const QColor& c, double width, Qt::PenStyle style = Qt::SolidLine)
 QString hex(const QColor& c)
 {
     return c.name(QColor::HexRgb);
+}
+
+/// What a kind of plot shows: its title, panels and series.
+struct Definitions {
+    QString title;
+    std::vector<PanelDef> panels;
+    std::vector<SeriesDef> series;
+};
+
+Definitions definitions(SimPlotKind kind)
+{
+    Definitions defs;
+    switch (kind) {
+    case SimPlotKind::Heading:
+        defs.title = SimPlotWidget::tr("Heading (deg)");
+        defs.panels = {{SimPlotWidget::tr("ψ (deg)"), 5.0}};
+        defs.series = {{QStringLiteral("psi_ref_deg"), SimPlotWidget::tr("target ψ_ref"), 0, palette::planned(), Qt::DashLine, 1.4,
+                     [](const SimSample& s) { return s.ref.z() * kDeg; }},
+                    {QStringLiteral("psi_deg"), SimPlotWidget::tr("actual ψ"), 0, palette::actual(), Qt::SolidLine, 1.4,
+                     [](const SimSample& s) { return s.pose.z() * kDeg; }}};
+        break;
+    case SimPlotKind::LaneMargins:
+        defs.title = SimPlotWidget::tr("Lane margins (m)");
+        defs.panels = {{SimPlotWidget::tr("w_dl (m)"), 0.05}, {SimPlotWidget::tr("w_dr (m)"), 0.05}};
+        defs.series = {{QStringLiteral("w_dl_m"), SimPlotWidget::tr("left track w_dl"), 0, palette::leftWheel(), Qt::SolidLine, 1.4,
+                     [](const SimSample& s) { return s.bed >= 0 ? s.laneLeft : kNaN; }},
+                    {QStringLiteral("w_dr_m"), SimPlotWidget::tr("right track w_dr"), 1, palette::rightWheel(), Qt::SolidLine, 1.4,
+                     [](const SimSample& s) { return s.bed >= 0 ? s.laneRight : kNaN; }}};
+        break;
+    case SimPlotKind::CrossTrack:
+        defs.title = SimPlotWidget::tr("Cross-track error (cm, + left)");
+        defs.panels = {{SimPlotWidget::tr("e (cm)"), 1.0}};
+        defs.series = {{QStringLiteral("cross_track_cm"), SimPlotWidget::tr("cross-track error"), 0, palette::actual(), Qt::SolidLine, 1.2,
+                     [](const SimSample& s) { return s.crossTrack * 100.0; }}};
+        break;
+    case SimPlotKind::Steering:
+        defs.title = SimPlotWidget::tr("Steering angles (deg)");
+        defs.panels = {{SimPlotWidget::tr("δ (deg)"), 5.0}};
+        defs.series = {{QStringLiteral("delta_f_deg"), SimPlotWidget::tr("front δ_f"), 0, palette::frontAxle(), Qt::SolidLine, 1.2,
+                     [](const SimSample& s) { return s.deltaF * kDeg; }},
+                    {QStringLiteral("delta_r_deg"), SimPlotWidget::tr("rear δ_r"), 0, palette::rearAxle(), Qt::SolidLine, 1.2,
+                     [](const SimSample& s) { return s.deltaR * kDeg; }}};
+        break;
+    case SimPlotKind::SlidingSurface:
+        defs.title = SimPlotWidget::tr("Sliding variable S (eq. 25)");
+        defs.panels = {{SimPlotWidget::tr("S"), 0.01}};
+        defs.series = {{QStringLiteral("s_x_mps"), SimPlotWidget::tr("S_x (m/s)"), 0, palette::componentX(), Qt::SolidLine, 1.0,
+                     [](const SimSample& s) { return s.S.x(); }},
+                    {QStringLiteral("s_y_mps"), SimPlotWidget::tr("S_y (m/s)"), 0, palette::componentY(), Qt::SolidLine, 1.0,
+                     [](const SimSample& s) { return s.S.y(); }},
+                    {QStringLiteral("s_psi_radps"), SimPlotWidget::tr("S_ψ (rad/s)"), 0, palette::componentHeading(), Qt::SolidLine, 1.0,
+                     [](const SimSample& s) { return s.S.z(); }}};
+        break;
+    }
+
+    return defs;
 }
 
 /// The curve thinned to at most two points (the minimum and the maximum, in time order) per
@@ -119,21 +174,92 @@ QVector<QCPGraphData> thinToPixels(const QVector<double>& t, const QVector<doubl
 
 }  // namespace
 
+/// A run's columns for one kind of plot, at full rate (the cursor readout, CSV, zooming in) and
+/// thinned over the whole run for a plot `columns` pixels wide (what is drawn after a change).
+/// Immutable once made, so that it is made on a worker thread and shared by the GUI.
+struct SimPlotData {
+    QVector<double> t;                   ///< s, one per sample
+    std::vector<QVector<double>> values;  ///< per series, in the units drawn
+    double endT = 1.0;                   ///< the time axis of the whole run is [0, endT]
+    int columns = 0;                     ///< `thinned` was made for this many buckets over [0, endT]
+    std::vector<QSharedPointer<QCPGraphDataContainer>> thinned;  ///< per series
+    std::vector<std::pair<double, double>> span;                  ///< per panel: finite min and max (min > max: none)
+};
+
+namespace {
+
+std::shared_ptr<const SimPlotData> prepareData(SimPlotKind kind, const SimResult& result, int columns, const QVector<double>& t)
+{
+    const Definitions defs = definitions(kind);
+    auto data = std::make_shared<SimPlotData>();
+    const auto& samples = result.samples;
+    const auto n = static_cast<qsizetype>(samples.size());
+    data->t = t;  // shared, not copied
+    data->endT = samples.empty() ? 1.0 : std::max(samples.back().t, 1e-3);
+    data->columns = std::max(16, columns);
+    data->span.assign(defs.panels.size(), {std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()});
+    for (const SeriesDef& def : defs.series) {
+        QVector<double> v(n);
+        double* out = v.data();
+        auto& [lo, hi] = data->span[static_cast<std::size_t>(def.panel)];
+        for (qsizetype k = 0; k < n; ++k) {
+            const double x = def.value(samples[static_cast<std::size_t>(k)]);
+            out[k] = x;
+            if (std::isfinite(x)) {
+                lo = std::min(lo, x);
+                hi = std::max(hi, x);
+            }
+        }
+        auto container = QSharedPointer<QCPGraphDataContainer>::create();
+        container->set(thinToPixels(data->t, v, 0.0, data->endT, data->columns), true);
+        data->thinned.push_back(std::move(container));
+        data->values.push_back(std::move(v));
+    }
+    return data;
+}
+
+QVector<double> timeColumn(const SimResult& result)
+{
+    QVector<double> t(static_cast<qsizetype>(result.samples.size()));
+    for (std::size_t k = 0; k < result.samples.size(); ++k)
+        t[static_cast<qsizetype>(k)] = result.samples[k].t;
+    return t;
+}
+
+}  // namespace
+
+std::shared_ptr<const SimPlotData> SimPlotWidget::prepare(SimPlotKind kind, const SimResult& result, int columns)
+{
+    return prepareData(kind, result, columns, timeColumn(result));
+}
+
+std::array<std::shared_ptr<const SimPlotData>, 5> SimPlotWidget::prepareAll(const SimResult& result, const std::array<int, 5>& columns)
+{
+    const QVector<double> t = timeColumn(result);
+    std::array<std::shared_ptr<const SimPlotData>, 5> out;
+    for (SimPlotKind k : kAllSimPlotKinds) {
+        const auto i = static_cast<std::size_t>(k);
+        out[i] = prepareData(k, result, columns[i], t);
+    }
+    return out;
+}
+
 struct SimPlotWidget::Impl {
     QCustomPlot* plot = nullptr;
     QLabel* titleLabel = nullptr;
     QLabel* legendLabel = nullptr;
+    SimPlotKind kind = SimPlotKind::Heading;
     std::vector<PanelDef> panels;
     std::vector<QCPAxisRect*> rects;
     std::vector<SeriesDef> series;
     std::vector<QCPGraph*> graphs;       // current run, one per series
     std::vector<QCPGraph*> ghostGraphs;  // previous run, one per series
     std::vector<QCPItemStraightLine*> cursors;
-    std::vector<QCPAbstractItem*> runItems;  // limits and headland shading of the current run
+    std::vector<QCPItemStraightLine*> levelItems;  // limits and reference levels of the current run
+    std::vector<QCPAbstractItem*> shadeItems;      // the headland shading of `shadedMission`'s path
+    std::shared_ptr<const Mission> shadedMission;
     std::shared_ptr<const SimRun> current, ghost;
-    // Full-rate data per series: time and value, of the current run and the ghost.
-    QVector<double> t, ghostT;
-    std::vector<QVector<double>> values, ghostValues;
+    std::shared_ptr<const SimPlotData> data, ghostData;
     double cursorT = 0.0;
     double endT = 1.0;
     bool userZoomed = false;
@@ -141,15 +267,41 @@ struct SimPlotWidget::Impl {
     QPoint pressPos;
     QString title;
 
+    [[nodiscard]] int columns() const { return rects.empty() ? 16 : std::max(16, rects[0]->width()); }
+
+    /// The run's prepared columns (made by the worker, or kept from when it was shown), or made now.
+    [[nodiscard]] std::shared_ptr<const SimPlotData> dataFor(const std::shared_ptr<const SimRun>& run) const
+    {
+        if (!run || !run->result)
+            return nullptr;
+        if (const auto& prepared = run->plots[static_cast<std::size_t>(kind)])
+            return prepared;
+        if (run == current && data)
+            return data;
+        if (run == ghost && ghostData)
+            return ghostData;
+        return SimPlotWidget::prepare(kind, *run->result, columns());
+    }
+
     void rethin()
     {
         if (rects.empty())
             return;
         const QCPRange r = rects[0]->axis(QCPAxis::atBottom)->range();
-        const int buckets = std::max(16, rects[0]->width());
+        const int buckets = columns();
+        // The whole run at the plot's width is what the worker thinned already: shared, not redone.
+        auto thinned = [&](const std::shared_ptr<const SimPlotData>& d, std::size_t i) {
+            if (!d || i >= d->values.size())
+                return QSharedPointer<QCPGraphDataContainer>::create();
+            if (d->columns == buckets && std::abs(r.lower) < 1e-12 && std::abs(r.upper - d->endT) < 1e-12)
+                return d->thinned[i];
+            auto c = QSharedPointer<QCPGraphDataContainer>::create();
+            c->set(thinToPixels(d->t, d->values[i], r.lower, r.upper, buckets), true);
+            return c;
+        };
         for (std::size_t i = 0; i < series.size(); ++i) {
-            graphs[i]->data()->set(thinToPixels(t, values[i], r.lower, r.upper, buckets), true);
-            ghostGraphs[i]->data()->set(thinToPixels(ghostT, ghostValues[i], r.lower, r.upper, buckets), true);
+            graphs[i]->setData(thinned(data, i));
+            ghostGraphs[i]->setData(thinned(ghostData, i));
         }
     }
 
@@ -157,23 +309,18 @@ struct SimPlotWidget::Impl {
     {
         for (std::size_t p = 0; p < rects.size(); ++p) {
             double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-            auto add = [&](double v) {
-                if (std::isfinite(v)) {
-                    lo = std::min(lo, v);
-                    hi = std::max(hi, v);
+            for (const auto* d : {data.get(), ghostData.get()}) {
+                if (d && p < d->span.size()) {
+                    lo = std::min(lo, d->span[p].first);
+                    hi = std::max(hi, d->span[p].second);
                 }
-            };
-            for (std::size_t i = 0; i < series.size(); ++i) {
-                if (series[i].panel != static_cast<int>(p))
-                    continue;
-                for (double v : values[i])
-                    add(v);
-                for (double v : ghostValues[i])
-                    add(v);
             }
-            for (QCPAbstractItem* item : runItems)
-                if (auto* line = qobject_cast<QCPItemStraightLine*>(item); line && line->clipAxisRect() == rects[p])
-                    add(line->point1->coords().y());
+            for (QCPItemStraightLine* line : levelItems) {
+                if (line->clipAxisRect() == rects[p]) {
+                    lo = std::min(lo, line->point1->coords().y());
+                    hi = std::max(hi, line->point1->coords().y());
+                }
+            }
             const double minHalf = panels[p].minHalfRange;
             if (lo > hi) {
                 lo = -minHalf;
@@ -192,48 +339,11 @@ SimPlotWidget::SimPlotWidget(SimPlotKind kind, QWidget* parent)
     , d_(std::make_unique<Impl>())
 {
     auto& d = *d_;
-    switch (kind) {
-    case SimPlotKind::Heading:
-        d.title = tr("Heading (deg)");
-        d.panels = {{tr("ψ (deg)"), 5.0}};
-        d.series = {{QStringLiteral("psi_ref_deg"), tr("target ψ_ref"), 0, palette::planned(), Qt::DashLine, 1.4,
-                     [](const SimSample& s) { return s.ref.z() * kDeg; }},
-                    {QStringLiteral("psi_deg"), tr("actual ψ"), 0, palette::actual(), Qt::SolidLine, 1.4,
-                     [](const SimSample& s) { return s.pose.z() * kDeg; }}};
-        break;
-    case SimPlotKind::LaneMargins:
-        d.title = tr("Lane margins (m)");
-        d.panels = {{tr("w_dl (m)"), 0.05}, {tr("w_dr (m)"), 0.05}};
-        d.series = {{QStringLiteral("w_dl_m"), tr("left track w_dl"), 0, palette::leftWheel(), Qt::SolidLine, 1.4,
-                     [](const SimSample& s) { return s.bed >= 0 ? s.laneLeft : kNaN; }},
-                    {QStringLiteral("w_dr_m"), tr("right track w_dr"), 1, palette::rightWheel(), Qt::SolidLine, 1.4,
-                     [](const SimSample& s) { return s.bed >= 0 ? s.laneRight : kNaN; }}};
-        break;
-    case SimPlotKind::CrossTrack:
-        d.title = tr("Cross-track error (cm, + left)");
-        d.panels = {{tr("e (cm)"), 1.0}};
-        d.series = {{QStringLiteral("cross_track_cm"), tr("cross-track error"), 0, palette::actual(), Qt::SolidLine, 1.2,
-                     [](const SimSample& s) { return s.crossTrack * 100.0; }}};
-        break;
-    case SimPlotKind::Steering:
-        d.title = tr("Steering angles (deg)");
-        d.panels = {{tr("δ (deg)"), 5.0}};
-        d.series = {{QStringLiteral("delta_f_deg"), tr("front δ_f"), 0, palette::frontAxle(), Qt::SolidLine, 1.2,
-                     [](const SimSample& s) { return s.deltaF * kDeg; }},
-                    {QStringLiteral("delta_r_deg"), tr("rear δ_r"), 0, palette::rearAxle(), Qt::SolidLine, 1.2,
-                     [](const SimSample& s) { return s.deltaR * kDeg; }}};
-        break;
-    case SimPlotKind::SlidingSurface:
-        d.title = tr("Sliding variable S (eq. 25)");
-        d.panels = {{tr("S"), 0.01}};
-        d.series = {{QStringLiteral("s_x_mps"), tr("S_x (m/s)"), 0, palette::componentX(), Qt::SolidLine, 1.0,
-                     [](const SimSample& s) { return s.S.x(); }},
-                    {QStringLiteral("s_y_mps"), tr("S_y (m/s)"), 0, palette::componentY(), Qt::SolidLine, 1.0,
-                     [](const SimSample& s) { return s.S.y(); }},
-                    {QStringLiteral("s_psi_radps"), tr("S_ψ (rad/s)"), 0, palette::componentHeading(), Qt::SolidLine, 1.0,
-                     [](const SimSample& s) { return s.S.z(); }}};
-        break;
-    }
+    d.kind = kind;
+    Definitions defs = definitions(kind);
+    d.title = std::move(defs.title);
+    d.panels = std::move(defs.panels);
+    d.series = std::move(defs.series);
 
     d.plot = new QCustomPlot(this);
     d.plot->setMinimumHeight(90);
@@ -308,8 +418,6 @@ SimPlotWidget::SimPlotWidget(SimPlotKind kind, QWidget* parent)
         g->setPen(makePen(s.colour, s.width, s.style));
         g->setAdaptiveSampling(false);
         d.graphs.push_back(g);
-        d.values.emplace_back();
-        d.ghostValues.emplace_back();
     }
     d.plot->legend->setVisible(false);  // the legend is the header line: it never covers data
 
@@ -381,38 +489,49 @@ void SimPlotWidget::setTimeAxisLabelVisible(bool visible)
 void SimPlotWidget::setRuns(std::shared_ptr<const SimRun> current, std::shared_ptr<const SimRun> ghost)
 {
     auto& d = *d_;
-    // After a change the ghost is the run shown until now: its columns are taken over, not copied again.
-    const bool ghostWasCurrent = ghost && ghost == d.current && ghost != current;
-    if (ghostWasCurrent) {
-        std::swap(d.t, d.ghostT);
-        std::swap(d.values, d.ghostValues);
-    }
+    // After a change the ghost is the run shown until now: its columns are kept, not made again.
+    auto data = d.dataFor(current);
+    auto ghostData = d.dataFor(ghost);
     d.current = std::move(current);
     d.ghost = std::move(ghost);
-    auto fill = [&d](const std::shared_ptr<const SimRun>& run, QVector<double>& t, std::vector<QVector<double>>& values) {
-        t.clear();
-        for (auto& v : values)
-            v.clear();
-        if (!run || !run->result)
-            return;
-        const auto& samples = run->result->samples;
-        t.reserve(static_cast<qsizetype>(samples.size()));
-        for (const SimSample& s : samples)
-            t.append(s.t);
-        for (std::size_t i = 0; i < d.series.size(); ++i) {
-            values[i].reserve(static_cast<qsizetype>(samples.size()));
-            for (const SimSample& s : samples)
-                values[i].append(d.series[i].value(s));
-        }
-    };
-    fill(d.current, d.t, d.values);
-    if (!ghostWasCurrent)
-        fill(d.ghost, d.ghostT, d.ghostValues);
+    d.data = std::move(data);
+    d.ghostData = std::move(ghostData);
 
-    // Reference lines and the headland shading, from the current run.
-    for (QCPAbstractItem* item : d.runItems)
+    // Reference levels from the current run; the headland shading only when the path changed
+    // (a gain change keeps the plan).
+    for (QCPItemStraightLine* item : d.levelItems)
         d.plot->removeItem(item);
-    d.runItems.clear();
+    d.levelItems.clear();
+    const std::shared_ptr<const Mission> mission = d.current && d.current->result ? d.current->mission : nullptr;
+    if (mission != d.shadedMission) {
+        for (QCPAbstractItem* item : d.shadeItems)
+            d.plot->removeItem(item);
+        d.shadeItems.clear();
+        d.shadedMission = mission;
+        // U-turns in the headland, shaded, so that the rows and the turns tell apart at a glance.
+        if (mission) {
+            const auto& knots = mission->path.spline.knotTimes();
+            for (std::size_t i = 0; i < mission->path.roles.size() && i + 1 < knots.size(); ++i) {
+                if (mission->path.roles[i] != SegmentRole::Turn)
+                    continue;
+                for (QCPAxisRect* rect : d.rects) {
+                    auto* shade = new QCPItemRect(d.plot);
+                    shade->setLayer(QStringLiteral("background"));
+                    shade->setClipAxisRect(rect);
+                    for (QCPItemPosition* corner : {shade->topLeft, shade->bottomRight}) {
+                        corner->setAxisRect(rect);
+                        corner->setAxes(rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft));
+                        corner->setTypeY(QCPItemPosition::ptAxisRectRatio);
+                    }
+                    shade->topLeft->setCoords(knots[i], 0.0);
+                    shade->bottomRight->setCoords(knots[i + 1], 1.0);
+                    shade->setPen(Qt::NoPen);
+                    shade->setBrush(palette::headlandShade());
+                    d.shadeItems.push_back(shade);
+                }
+            }
+        }
+    }
     std::vector<LevelDef> levels;
     QStringList legendExtra;
     if (d.current && d.current->result) {
@@ -457,30 +576,9 @@ void SimPlotWidget::setRuns(std::shared_ptr<const SimRun> current, std::shared_p
             line->point1->setCoords(0.0, l.value);
             line->point2->setCoords(1.0, l.value);
             line->setPen(makePen(l.colour, 1.2, l.style));
-            d.runItems.push_back(line);
+            d.levelItems.push_back(line);
         }
-        // U-turns in the headland, shaded, so that the rows and the turns tell apart at a glance.
-        const auto& knots = m.path.spline.knotTimes();
-        for (std::size_t i = 0; i < m.path.roles.size() && i + 1 < knots.size(); ++i) {
-            if (m.path.roles[i] != SegmentRole::Turn)
-                continue;
-            for (QCPAxisRect* rect : d.rects) {
-                auto* shade = new QCPItemRect(d.plot);
-                shade->setLayer(QStringLiteral("background"));
-                shade->setClipAxisRect(rect);
-                for (QCPItemPosition* corner : {shade->topLeft, shade->bottomRight}) {
-                    corner->setAxisRect(rect);
-                    corner->setAxes(rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft));
-                    corner->setTypeY(QCPItemPosition::ptAxisRectRatio);
-                }
-                shade->topLeft->setCoords(knots[i], 0.0);
-                shade->bottomRight->setCoords(knots[i + 1], 1.0);
-                shade->setPen(Qt::NoPen);
-                shade->setBrush(palette::headlandShade());
-                d.runItems.push_back(shade);
-            }
-        }
-        d.endT = r.samples.empty() ? 1.0 : std::max(r.samples.back().t, 1e-3);
+        d.endT = d.data ? d.data->endT : 1.0;
     }
 
     QStringList legend;
@@ -505,6 +603,11 @@ void SimPlotWidget::setRuns(std::shared_ptr<const SimRun> current, std::shared_p
     d.rethin();
     setCursorTime(d.cursorT);
     d.plot->replot();
+}
+
+int SimPlotWidget::thinningColumns() const
+{
+    return d_->columns();
 }
 
 void SimPlotWidget::setCursorTime(double tS)
@@ -632,16 +735,16 @@ Expected<void> SimPlotWidget::exportPdf(const QString& path) const
 
 Expected<void> SimPlotWidget::exportCsv(const QString& path) const
 {
-    const auto& d = *d_;
-    if (d.t.isEmpty())
+    if (!d_->data || d_->data->t.isEmpty())
         return fail(Error::Kind::Invalid, tr("There is no simulated run to export yet."), path);
     QByteArray out = csvColumns().join(QLatin1Char(',')).toUtf8() + '\n';
-    out.reserve(out.size() + d.t.size() * static_cast<qsizetype>(12 * (d.series.size() + 1)));
+    const SimPlotData& d = *d_->data;
+    out.reserve(out.size() + d.t.size() * static_cast<qsizetype>(12 * (d.values.size() + 1)));
     for (qsizetype k = 0; k < d.t.size(); ++k) {
         out += QByteArray::number(d.t[k], 'g', 10);
-        for (std::size_t i = 0; i < d.series.size(); ++i) {
+        for (const QVector<double>& column : d.values) {
             out += ',';
-            const double v = d.values[i][k];
+            const double v = column[k];
             out += std::isfinite(v) ? QByteArray::number(v, 'g', 10) : QByteArray("NaN");
         }
         out += '\n';

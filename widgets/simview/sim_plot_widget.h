@@ -17,7 +17,10 @@
 
 namespace sp {
 
+struct SimResult;
 struct SimRun;
+/// A run's columns for one plot, full rate and thinned to the plot's width (SimPlotWidget::prepare).
+struct SimPlotData;
 
 enum class SimPlotKind {
     Heading,         ///< target psi_ref and actual psi against time (Fig. 6)
@@ -53,6 +56,17 @@ public:
 
     /// Shows `current` and, faded, `ghost` (either may be null) and redraws once.
     void setRuns(std::shared_ptr<const SimRun> current, std::shared_ptr<const SimRun> ghost);
+    /// The columns setRuns() draws for `result`, thinned for a plot `columns` pixels wide
+    /// (thinningColumns()). Touches no widget: SimulationView's worker calls it, so that a new
+    /// run reaches the GUI thread ready to draw (SimRun::plots). setRuns() makes them itself for
+    /// a run without them, and thins again when the width or the visible time range differs.
+    [[nodiscard]] static std::shared_ptr<const SimPlotData> prepare(SimPlotKind kind, const SimResult& result, int columns);
+    /// prepare() for every kind (indexed by SimPlotKind), sharing one time column.
+    [[nodiscard]] static std::array<std::shared_ptr<const SimPlotData>, 5> prepareAll(const SimResult& result,
+                                                                                       const std::array<int, 5>& columns);
+    /// The number of buckets a run is thinned to for this plot as it is laid out now.
+    [[nodiscard]] int thinningColumns() const;
+
     /// Moves the time cursor to tS (s).
     void setCursorTime(double tS);
     /// The time the cursor line is drawn at, s (read back from the plot, for tests).

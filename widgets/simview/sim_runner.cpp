@@ -40,7 +40,8 @@ int SimRunner::start(Job job)
         if (latest->load() != generation)
             return;  // superseded before it began
         const Mission& m = *job.mission;
-        Expected<SimResult> result = simulate(m.path, m.field, m.settings.vehicle, job.config, job.kind, job.params);
+        Expected<SimResult> result = simulate(m.path, m.field, m.settings.vehicle, job.config, job.kind, job.params,
+                                              [&latest, generation] { return latest->load() != generation; });
         if (latest->load() != generation)
             return;
         if (!result) {
@@ -58,6 +59,11 @@ int SimRunner::start(Job job)
         run->mission = job.mission;
         auto shared = std::make_shared<const SimResult>(std::move(*result));
         run->result = shared;
+        if (job.prepare) {
+            job.prepare(*run);
+            if (latest->load() != generation)
+                return;
+        }
         QMetaObject::invokeMethod(this, [this, generation, run] {
             if (latest_->load() != generation)
                 return;

@@ -10,17 +10,26 @@
 #include <QString>
 #include <QThreadPool>
 
+#include <array>
 #include <atomic>
+#include <functional>
 #include <memory>
 #include <optional>
 
 namespace sp {
+
+struct SimPlotData;
+struct SimulatedPaths;
 
 /// One finished simulation run, shared read-only between the map, the plots and the table.
 struct SimRun {
     int generation = 0;                      ///< the SimRunner::start() that made it
     std::shared_ptr<const Mission> mission;  ///< the plan it ran on
     std::shared_ptr<const SimResult> result;
+    /// What the plots (indexed by SimPlotKind) and the map draw of the run, made by the worker
+    /// (Job::prepare) so that the GUI thread only swaps it in; empty if none was made.
+    std::array<std::shared_ptr<const SimPlotData>, 5> plots{};
+    std::shared_ptr<const SimulatedPaths> mapPaths;
     /// Set on the GUI thread when SimRunner::metricsReady arrives (the plots do not wait for it).
     std::optional<SimMetrics> metrics;
 };
@@ -28,8 +37,9 @@ struct SimRun {
 /// Runs simulate() off the GUI thread. Each start() gets a new generation; a result or a failure
 /// is delivered only while its generation is still the latest, so a newer start supersedes an
 /// older one (simulate() cannot be interrupted, but its stale result is dropped, and a queued
-/// start whose generation is already stale never runs). The run is delivered as soon as
-/// simulate() returns; its metrics follow from the same worker, so that plots need not wait.
+/// start whose generation is already stale never runs, and a running one stops within a fraction
+/// of a millisecond, freeing its core for the newest). The run is delivered as soon as simulate()
+/// and Job::prepare return; its metrics follow from the same worker, so that plots need not wait.
 class SimRunner : public QObject {
     Q_OBJECT
 
@@ -39,6 +49,9 @@ public:
         SimConfig config;
         ControllerKind kind = ControllerKind::Bsmc;
         ControllerParams params;
+        /// Run on the worker after simulate(), before the run is delivered: fills what the GUI
+        /// draws (SimRun::plots, SimRun::mapPaths). May be empty.
+        std::function<void(SimRun&)> prepare;
     };
 
     explicit SimRunner(QObject* parent = nullptr);

@@ -24,6 +24,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <future>
 
 namespace sp {
 
@@ -333,7 +334,18 @@ void SimulationView::startCurrent()
         showBanner(tr("The controller gains are not valid: %1").arg(ok.error().toString()));
         return;
     }
-    currentRunner_.start({mission_, *config, tuning_->controllerKind(), params});
+    // The worker makes what the map and the plots draw, the plots thinned to their widths now,
+    // so that showing the run on the GUI thread only swaps it in; the map's share runs beside the
+    // plots' on the other core.
+    std::array<int, 5> columns{};
+    for (SimPlotKind k : kAllSimPlotKinds)
+        columns[static_cast<std::size_t>(k)] = plot(k)->thinningColumns();
+    auto prepare = [columns](SimRun& run) {
+        auto mapPaths = std::async(std::launch::async, [&run] { return MapView::prepareSimulatedPaths(*run.result); });
+        run.plots = SimPlotWidget::prepareAll(*run.result, columns);
+        run.mapPaths = mapPaths.get();
+    };
+    currentRunner_.start({mission_, *config, tuning_->controllerKind(), params, prepare});
     metricsPending_ = true;
     metrics_->setColumn(MetricsTable::Current, current_ && current_->metrics ? current_->metrics : std::nullopt, true);
     if (!busyTimer_->isActive())
@@ -348,7 +360,7 @@ void SimulationView::startBaseline()
         return;  // the current run says why
     baseline_.reset();
     metrics_->setColumn(MetricsTable::Baseline, std::nullopt, true);
-    baselineRunner_.start({mission_, *config, static_cast<ControllerKind>(baselineCombo_->currentData().toInt()), ControllerParams{}});
+    baselineRunner_.start({mission_, *config, static_cast<ControllerKind>(baselineCombo_->currentData().toInt()), ControllerParams{}, {}});
     if (!busyTimer_->isActive())
         busyTimer_->start();
 }
@@ -359,7 +371,8 @@ void SimulationView::showCurrent(const std::shared_ptr<SimRun>& run)
         previous_ = current_;
     current_ = run;
     showBanner(QString());
-    map_->setSimulatedRun(current_->result, previous_ ? previous_->result : nullptr);
+    map_->setSimulatedRun(current_->result, previous_ ? previous_->result : nullptr, current_->mapPaths,
+                          previous_ ? previous_->mapPaths : nullptr);
     const std::shared_ptr<const SimRun> ghost = previous_;
     for (SimPlotWidget* p : plots_)
         p->setRuns(current_, ghost);
