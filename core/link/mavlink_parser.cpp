@@ -64,7 +64,10 @@ bool MavlinkParser::step(const FrameHandler& onFrame)
         discard(1, true);
         return true;
     }
-    if (len == 0 || len > info->maxLen) {
+    // len 0 is accepted: serialization.md says a sender keeps the first byte, but the reference C
+    // parser (and node-mavlink as a sender) treat an all-zero payload truncated to nothing as valid,
+    // and the CRC still covers the header. It decodes as all zeros.
+    if (len > info->maxLen) {
         ++stats_.invalidLength;
         discard(1, true);
         return true;

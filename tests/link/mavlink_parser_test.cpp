@@ -129,16 +129,41 @@ TEST(MavlinkParser, UnknownIdSignedFrameAndOversizedLengthAreCountedNotDelivered
     Bytes oversized = {kMagicV2, 200, 0, 0, 0, 1, 1, MissionAck::kId, 0, 0};
     p.feed(oversized, c.handler());
     EXPECT_EQ(p.stats().invalidLength, 1u);
-    // A zero-length payload: MAVLink 2 never truncates the first byte.
+    EXPECT_TRUE(c.frames.empty());
+    // A zero-length payload with a wrong CRC is a CRC error, not a frame.
     Bytes empty = {kMagicV2, 0, 0, 0, 0, 1, 1, 0, 0, 0, 0x12, 0x34};
+    const auto crcBefore = p.stats().crcErrors;
     p.feed(empty, c.handler());
-    EXPECT_EQ(p.stats().invalidLength, 2u);
+    EXPECT_EQ(p.stats().crcErrors, crcBefore + 1);
+    EXPECT_EQ(p.stats().invalidLength, 1u);
     EXPECT_TRUE(c.frames.empty());
     // Still in sync afterwards.
     FrameEncoder enc(1, 1);
     p.feed(encodeMessage(enc, Heartbeat{}), c.handler());
     EXPECT_EQ(c.frames.size(), 1u);
     expectAccountingHolds(p);
+}
+
+TEST(MavlinkParser, ZeroLengthPayloadDecodesAsAllZeros)
+{
+    // MISSION_ITEM_REACHED seq 0 as node-mavlink sends it: the all-zero payload truncated to
+    // nothing (the reference C parser accepts this too), with a correct CRC.
+    Bytes f = {kMagicV2, 0, 0, 0, 7, 1, 1, MissionItemReached::kId, 0, 0};
+    std::uint16_t crc = crcX25(std::span<const std::uint8_t>(f.data() + 1, f.size() - 1));
+    crc = crcAccumulate(MissionItemReached::kCrcExtra, crc);
+    f.push_back(static_cast<std::uint8_t>(crc & 0xFF));
+    f.push_back(static_cast<std::uint8_t>(crc >> 8));
+    MavlinkParser p;
+    Collected c;
+    p.feed(f, c.handler());
+    ASSERT_EQ(c.frames.size(), 1u);
+    EXPECT_EQ(c.frames[0].payloadLen, 0);
+    EXPECT_EQ(p.stats().invalidLength, 0u);
+    EXPECT_EQ(p.stats().crcErrors, 0u);
+    const auto m = decodeMessage(c.frames[0]);
+    ASSERT_TRUE(m);
+    ASSERT_TRUE(std::holds_alternative<MissionItemReached>(*m));
+    EXPECT_EQ(std::get<MissionItemReached>(*m).seq, 0);
 }
 
 TEST(MavlinkParser, FramesSplitAtEveryByteBoundaryAreReassembled)

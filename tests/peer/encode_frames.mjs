@@ -32,6 +32,8 @@ const messages = [
     ['MISSION_COUNT', { count: 700, target_system: 255, target_component: 190, mission_type: 0, opaque_id: 2712847316 }],
     ['MISSION_CLEAR_ALL', { target_system: 255, target_component: 0, mission_type: 255 }],
     ['MISSION_ITEM_REACHED', { seq: 65535 }],
+    // All zeros: node-mavlink sends length 0, which StripPilot's parser accepts (docs/robot-link.md).
+    ['MISSION_ITEM_REACHED', { seq: 0 }],
     ['MISSION_ACK', { target_system: 255, target_component: 190, type: 13, mission_type: 2, opaque_id: 77 }],
     ['MISSION_REQUEST_INT', { seq: 699, target_system: 255, target_component: 190, mission_type: 0 }],
     ['MISSION_ITEM_INT', { param1: '0x3f800000', param2: '0xbf000000', param3: '0x80000000', param4: '0x7fc00000',
