@@ -2,6 +2,8 @@
 
 // The node-mavlink peer (robot_peer.mjs) behind a socat pty, and node and strippilot-cli runs.
 
+#include "../serial/serial_harness.h"
+
 #include <gtest/gtest.h>
 
 #include <QByteArray>
@@ -42,16 +44,7 @@ inline void PrintTo(const QJsonValue& v, std::ostream* os)
 
 namespace sp::peertest {
 
-/// Runs the event loop until `done()` or `timeoutMs`; returns done().
-inline bool spinUntil(const std::function<bool()>& done, int timeoutMs)
-{
-    QDeadlineTimer deadline(timeoutMs);
-    while (!done() && !deadline.hasExpired()) {
-        QCoreApplication::processEvents(QEventLoop::AllEvents, 5);
-        QThread::usleep(500);
-    }
-    return done();
-}
+using serialtest::spinUntil;  // the serial tests' event-loop wait
 
 struct ProcessRun {
     int exitCode = -1;
