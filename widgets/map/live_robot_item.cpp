@@ -10,8 +10,8 @@ namespace sp::map {
 
 namespace {
 
-constexpr double kMarkerRadiusPx = 7.0;
-constexpr double kArrowPx = 20.0;
+constexpr double kMarkerRadiusPx = 8.0;
+constexpr double kArrowPx = 24.0;
 /// The trail is drawn in this many bands of falling opacity, oldest faintest.
 constexpr int kFadeBands = 6;
 

@@ -51,7 +51,9 @@ ConnectDialog::ConnectDialog(QWidget* parent) : QDialog(parent)
     auto* portRow = new QHBoxLayout;
     portRow->addWidget(port_, 1);
     portRow->addWidget(refresh_);
-    form->addRow(tr("&Port:"), portRow);
+    auto* portLabel = new QLabel(tr("&Port:"), this);
+    portLabel->setBuddy(port_);
+    form->addRow(portLabel, portRow);
     portInfo_ = new QLabel(this);
     portInfo_->setWordWrap(true);
     form->addRow(QString(), portInfo_);

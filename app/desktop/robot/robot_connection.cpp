@@ -61,6 +61,7 @@ Expected<void> RobotConnection::connectTo(const QString& port, std::int32_t baud
     connect(link_.get(), &MavlinkLink::portLost, this, &RobotConnection::onPortLost);
     portName_ = link_->portName();
     baud_ = baud;
+    ourSysid_ = ourSysid;
     lostReason_.clear();
     robot_.reset();
     lastFix_.reset();

@@ -80,6 +80,8 @@ public:
     [[nodiscard]] const std::optional<RobotIdentity>& robot() const { return robot_; }
     [[nodiscard]] QString portName() const { return portName_; }
     [[nodiscard]] std::int32_t baudRate() const { return baud_; }
+    /// The system id we speak as.
+    [[nodiscard]] std::uint8_t ourSystemId() const { return ourSysid_; }
     [[nodiscard]] QString lostReason() const { return lostReason_; }
     /// Milliseconds since the robot's last HEARTBEAT, or -1 if none arrived.
     [[nodiscard]] qint64 msSinceHeartbeat() const;
@@ -146,6 +148,7 @@ private:
     State state_ = State::Disconnected;
     QString portName_;
     std::int32_t baud_ = 0;
+    std::uint8_t ourSysid_ = 255;
     QString lostReason_;
     std::optional<RobotIdentity> robot_;
     std::optional<RobotFix> lastFix_;

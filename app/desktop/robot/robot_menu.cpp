@@ -221,47 +221,54 @@ void RobotMenu::updateActions()
 
 void RobotMenu::updateStatus()
 {
+    // Short, since it shares the status bar with the messages; the details are in the tooltip.
     const QString port = connection_->portName().toHtmlEscaped();
     QString text;
+    QString tip;
     switch (connection_->state()) {
     case RobotConnection::State::Disconnected:
         text = tr("Robot: not connected");
+        tip = tr("No robot link: Robot > Connect opens one (MAVLink 2 over a serial port).");
         break;
     case RobotConnection::State::WaitingForHeartbeat:
-        text = tr("Robot: %1 at %2 baud, waiting for heartbeat…").arg(port).arg(connection_->baudRate());
+        text = tr("Robot: waiting for heartbeat on %1…").arg(port);
+        tip = tr("%1 is open at %2 baud; no robot has sent a HEARTBEAT yet.").arg(connection_->portName()).arg(connection_->baudRate());
         break;
     case RobotConnection::State::Connected:
     case RobotConnection::State::HeartbeatLost: {
         const RobotIdentity& r = *connection_->robot();
         if (connection_->state() == RobotConnection::State::HeartbeatLost)
-            text = tr("<b style='color:#c00000'>Robot %1: heartbeat lost (none for more than %2 s) on %3</b>")
+            text = tr("<b style='color:#c00000'>Robot %1: heartbeat lost (none for over %2 s)</b>")
                        .arg(r.sysid)
-                       .arg(connection_->heartbeatTimeoutMs() / 1000.0, 0, 'f', 1)
-                       .arg(port);
+                       .arg(connection_->heartbeatTimeoutMs() / 1000.0, 0, 'f', 1);
         else
-            text = tr("Robot %1 (%2, %3) on %4")
-                       .arg(r.sysid)
-                       .arg(RobotConnection::typeName(r.type), RobotConnection::stateName(r.systemStatus), port);
+            text = tr("Robot %1: %2, %3").arg(r.sysid).arg(RobotConnection::typeName(r.type), RobotConnection::stateName(r.systemStatus));
         if (currentSeq_ >= 0) {
             const QString state = missionStateName(missionState_);
-            text += total_ > 0 ? tr(" · item %1 of %2").arg(currentSeq_).arg(total_) : tr(" · item %1").arg(currentSeq_);
+            text += total_ > 0 ? tr(" · item %1/%2").arg(currentSeq_).arg(total_) : tr(" · item %1").arg(currentSeq_);
             if (!state.isEmpty())
                 text += tr(", %1").arg(state);
         }
         if (reached_ >= 0)
-            text += tr(" · reached item %1").arg(reached_);
+            text += tr(" · reached %1").arg(reached_);
+        tip = tr("System %1, component %2 (%3) on %4 at %5 baud; we are system %6.")
+                  .arg(r.sysid)
+                  .arg(r.compid)
+                  .arg(RobotConnection::typeName(r.type), connection_->portName())
+                  .arg(connection_->baudRate())
+                  .arg(connection_->ourSystemId());
+        if (currentSeq_ >= 0)
+            tip += QLatin1Char('\n') + tr("The robot heads for mission item %1 (MISSION_CURRENT); the last it reached is %2.")
+                                           .arg(currentSeq_)
+                                           .arg(reached_ >= 0 ? QString::number(reached_) : tr("none"));
         break;
     }
     case RobotConnection::State::PortLost:
         text = tr("<b style='color:#c00000'>Robot: port lost</b>");
+        tip = connection_->lostReason();
         break;
     }
     status_->setText(text);
-    QString tip;
-    if (connection_->state() == RobotConnection::State::PortLost)
-        tip = connection_->lostReason();
-    else
-        tip = tr("The robot link: MAVLink 2 over a serial port (Robot > Connect).");
     if (!log_.isEmpty())
         tip += QStringLiteral("\n\n") + tr("Messages from the robot:") + QStringLiteral("\n") + log_.join(QLatin1Char('\n'));
     status_->setToolTip(tip);

@@ -48,8 +48,8 @@ UploadDialog::UploadDialog(const MissionDocument* doc, RobotConnection* robot, Q
     checks_->setWordWrap(true);
     checks_->setTextFormat(Qt::RichText);
     layout->addWidget(checks_);
-    override_ = new QCheckBox(tr("Upload anyway: I have read the errors in the check report and accept that the robot "
-                                 "may drive over the crop or leave the headland."),
+    override_ = new QCheckBox(tr("Upload &anyway: I have read the errors in the check report and accept\n"
+                                 "that the robot may drive over the crop or leave the headland."),
                               this);
     override_->setToolTip(tr("Only needed when a check reports an error."));
     layout->addWidget(override_);
@@ -79,6 +79,9 @@ UploadDialog::UploadDialog(const MissionDocument* doc, RobotConnection* robot, Q
     itemsLabel_ = new QLabel(this);
     itemsLabel_->setWordWrap(true);
     itemsLabel_->setTextFormat(Qt::RichText);
+    // Room for three wrapped lines (the item-limit sentence): a top-level layout does not grow a
+    // dialog for a label's height-for-width, so a longer text would be clipped.
+    itemsLabel_->setMinimumHeight(3 * itemsLabel_->fontMetrics().lineSpacing() + 4);
     form->addRow(tr("Mission:"), itemsLabel_);
     robotLabel_ = new QLabel(this);
     robotLabel_->setWordWrap(true);
@@ -87,6 +90,8 @@ UploadDialog::UploadDialog(const MissionDocument* doc, RobotConnection* robot, Q
     layout->addLayout(form);
 
     phase_ = new QLabel(this);
+    phase_->setWordWrap(true);
+    phase_->setTextFormat(Qt::RichText);
     layout->addWidget(phase_);
     itemsBar_ = new QProgressBar(this);
     itemsBar_->setFormat(tr("%v / %m items"));
@@ -104,6 +109,7 @@ UploadDialog::UploadDialog(const MissionDocument* doc, RobotConnection* robot, Q
     result_->setWordWrap(true);
     result_->setTextFormat(Qt::RichText);
     result_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    result_->setMinimumHeight(4 * result_->fontMetrics().lineSpacing() + 4);
     layout->addWidget(result_);
 
     auto* buttons = new QDialogButtonBox(this);
@@ -175,7 +181,8 @@ UploadDialog::UploadDialog(const MissionDocument* doc, RobotConnection* robot, Q
     connect(robot_, &RobotConnection::uploadFinished, this, &UploadDialog::onFinished);
 
     makeItems();
-    resize(620, sizeHint().height());
+    // Wrapped labels change height with their text: the dialog grows with them, never clips them.
+    layout->setSizeConstraint(QLayout::SetMinimumSize);
 }
 
 UploadDialog::~UploadDialog()
@@ -207,8 +214,12 @@ void UploadDialog::makeItems()
         auto made = mavlink::missionToItems(*m, o);
         if (made) {
             items_ = std::move(made->items);
-            itemsLabel_->setText(tr("%n item(s): home, %1 waypoints and %2 speed changes; the legs stay within %3 m of "
-                                    "the spline (largest deviation %4 m).",
+            if (!uploading_) {
+                itemsBar_->setRange(0, itemCount());
+                itemsBar_->setValue(0);
+            }
+            itemsLabel_->setText(tr("%n item(s): home, %1 NAV_WAYPOINT and %2 DO_CHANGE_SPEED; the legs stay within %3 m "
+                                    "of the spline (largest deviation %4 m).",
                                     nullptr, itemCount())
                                      .arg(made->waypoints)
                                      .arg(made->speedChanges)
@@ -263,6 +274,13 @@ void UploadDialog::updateState()
     uploadButton_->setEnabled(uploadEnabled());
     const QString refused = refusal();
     uploadButton_->setToolTip(refused.isEmpty() ? tr("Send the items, read them back and compare them") : refused);
+    if (!uploading_) {
+        // Say why Upload is off where the progress would be, not only in its tooltip.
+        if (!refused.isEmpty())
+            phase_->setText(QStringLiteral("<span style='color:#c00000'>%1</span>").arg(tr("Cannot upload: %1").arg(refused).toHtmlEscaped()));
+        else if (resultText_.isEmpty() && !stale_)
+            phase_->setText(tr("Ready to upload %n item(s).", nullptr, itemCount()));
+    }
     cancelButton_->setEnabled(uploading_);
     tolerance_->setEnabled(!uploading_);
     itemLimit_->setEnabled(!uploading_);
@@ -355,8 +373,8 @@ void UploadDialog::onFinished(const mavlink::TransferResult& r)
     result_->setText(QStringLiteral("%1<br>%2<br><small>%3</small>")
                          .arg(r.verified ? green(resultText_) : red(resultText_), r.verified ? r.reason.toHtmlEscaped() : QString(),
                               details.toHtmlEscaped()));
-    phase_->setText(r.verified ? tr("Done.") : tr("The upload failed."));
     updateState();
+    phase_->setText(r.verified ? tr("Done.") : tr("The upload failed."));
     emit uploadEnded(r.verified, resultText_);
 }
 
