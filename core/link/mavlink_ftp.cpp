@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cstring>
 
+#include <QCoreApplication>
+
 namespace sp::mavlink::ftp {
 
 namespace {
@@ -70,26 +72,37 @@ QString toString(Opcode op)
     case Opcode::Ack: return QStringLiteral("ACK");
     case Opcode::Nak: return QStringLiteral("NAK");
     }
-    return QStringLiteral("opcode %1").arg(static_cast<int>(op));
+    return QCoreApplication::translate("sp::RobotLink", "opcode %1").arg(static_cast<int>(op));
 }
 
 QString toString(ErrorCode e)
 {
     switch (e) {
-    case ErrorCode::None: return QStringLiteral("None (no error)");
-    case ErrorCode::Fail: return QStringLiteral("Fail (unknown failure)");
-    case ErrorCode::FailErrno: return QStringLiteral("FailErrno (a file-system error on the robot)");
-    case ErrorCode::InvalidDataSize: return QStringLiteral("InvalidDataSize (payload size is invalid)");
-    case ErrorCode::InvalidSession: return QStringLiteral("InvalidSession (session is not currently open)");
-    case ErrorCode::NoSessionsAvailable:
-        return QStringLiteral("NoSessionsAvailable (all available sessions are already in use)");
-    case ErrorCode::Eof: return QStringLiteral("EOF (offset past end of file)");
-    case ErrorCode::UnknownCommand: return QStringLiteral("UnknownCommand (unknown command / opcode)");
-    case ErrorCode::FileExists: return QStringLiteral("FileExists (file/directory already exists)");
-    case ErrorCode::FileProtected: return QStringLiteral("FileProtected (file/directory is write protected)");
-    case ErrorCode::FileNotFound: return QStringLiteral("FileNotFound (file/directory not found)");
+        case ErrorCode::None:
+            return QCoreApplication::translate("sp::RobotLink", "None (no error)");
+        case ErrorCode::Fail:
+            return QCoreApplication::translate("sp::RobotLink", "Fail (unknown failure)");
+        case ErrorCode::FailErrno:
+            return QCoreApplication::translate("sp::RobotLink", "FailErrno (a file-system error on the robot)");
+        case ErrorCode::InvalidDataSize:
+            return QCoreApplication::translate("sp::RobotLink", "InvalidDataSize (payload size is invalid)");
+        case ErrorCode::InvalidSession:
+            return QCoreApplication::translate("sp::RobotLink", "InvalidSession (session is not currently open)");
+        case ErrorCode::NoSessionsAvailable:
+            return QCoreApplication::translate("sp::RobotLink",
+                                               "NoSessionsAvailable (all available sessions are already in use)");
+        case ErrorCode::Eof:
+            return QCoreApplication::translate("sp::RobotLink", "EOF (offset past end of file)");
+        case ErrorCode::UnknownCommand:
+            return QCoreApplication::translate("sp::RobotLink", "UnknownCommand (unknown command / opcode)");
+        case ErrorCode::FileExists:
+            return QCoreApplication::translate("sp::RobotLink", "FileExists (file/directory already exists)");
+        case ErrorCode::FileProtected:
+            return QCoreApplication::translate("sp::RobotLink", "FileProtected (file/directory is write protected)");
+        case ErrorCode::FileNotFound:
+            return QCoreApplication::translate("sp::RobotLink", "FileNotFound (file/directory not found)");
     }
-    return QStringLiteral("error %1").arg(static_cast<int>(e));
+    return QCoreApplication::translate("sp::RobotLink", "error %1").arg(static_cast<int>(e));
 }
 
 std::array<std::uint8_t, kPacketLen> Packet::encode() const
@@ -189,7 +202,10 @@ void FtpUploader::start()
     startMs_ = now_();
     const QByteArray utf8 = path_.toUtf8();
     if (utf8.isEmpty() || static_cast<std::size_t>(utf8.size()) > kMaxData) {
-        finish(false, QStringLiteral("The path on the robot must be 1 to %1 bytes long, not %2.").arg(kMaxData).arg(utf8.size()));
+        finish(false,
+               QCoreApplication::translate("sp::RobotLink", "The path on the robot must be 1 to %1 bytes long, not %2.")
+                   .arg(kMaxData)
+                   .arg(utf8.size()));
         return;
     }
     Packet p;
@@ -210,7 +226,7 @@ void FtpUploader::cancel()
     if (result_)
         return;
     const bool open = sessionOpen_;
-    abort(QStringLiteral("The upload was cancelled."));
+    abort(QCoreApplication::translate("sp::RobotLink", "The upload was cancelled."));
     if (open) {
         Packet t;
         t.opcode = Opcode::TerminateSession;
@@ -261,8 +277,10 @@ void FtpUploader::onResponse(const Packet& p)
     const Opcode op = pending_.opcode;
     if (p.opcode == Opcode::Nak) {
         if (op == Opcode::TerminateSession) {
-            finish(true, QStringLiteral("%1 (%2 bytes) is on the robot with CRC32 0x%3, checked; closing the session "
-                                        "was refused.")
+            finish(true, QCoreApplication::translate(
+                             "sp::RobotLink",
+                             "%1 (%2 bytes) is on the robot with CRC32 0x%3, checked; closing the session "
+                             "was refused.")
                              .arg(path_)
                              .arg(content_.size())
                              .arg(crc_, 8, 16, QLatin1Char('0')));
@@ -270,7 +288,7 @@ void FtpUploader::onResponse(const Packet& p)
         }
         const auto error = static_cast<ErrorCode>(p.data[0]);
         const bool open = sessionOpen_;
-        finish(false, QStringLiteral("The robot refused %1 for %2 at byte %3: %4.")
+        finish(false, QCoreApplication::translate("sp::RobotLink", "The robot refused %1 for %2 at byte %3: %4.")
                           .arg(toString(op), path_)
                           .arg(pending_.offset)
                           .arg(toString(error)));
@@ -297,7 +315,8 @@ void FtpUploader::onResponse(const Packet& p)
         const std::uint32_t theirs = static_cast<std::uint32_t>(p.data[0]) | (static_cast<std::uint32_t>(p.data[1]) << 8)
             | (static_cast<std::uint32_t>(p.data[2]) << 16) | (static_cast<std::uint32_t>(p.data[3]) << 24);
         if (p.size != 4 || theirs != crc_) {
-            finish(false, QStringLiteral("The robot's copy of %1 has CRC32 0x%2, the file sent has 0x%3.")
+            finish(false, QCoreApplication::translate("sp::RobotLink",
+                                                      "The robot's copy of %1 has CRC32 0x%2, the file sent has 0x%3.")
                               .arg(path_)
                               .arg(theirs, 8, 16, QLatin1Char('0'))
                               .arg(crc_, 8, 16, QLatin1Char('0')));
@@ -311,10 +330,11 @@ void FtpUploader::onResponse(const Packet& p)
     }
     case Opcode::TerminateSession:
         sessionOpen_ = false;
-        finish(true, QStringLiteral("%1 (%2 bytes) is on the robot with CRC32 0x%3, checked.")
-                         .arg(path_)
-                         .arg(content_.size())
-                         .arg(crc_, 8, 16, QLatin1Char('0')));
+        finish(true,
+               QCoreApplication::translate("sp::RobotLink", "%1 (%2 bytes) is on the robot with CRC32 0x%3, checked.")
+                   .arg(path_)
+                   .arg(content_.size())
+                   .arg(crc_, 8, 16, QLatin1Char('0')));
         break;
     default: break;
     }
@@ -327,14 +347,17 @@ void FtpUploader::poll()
     if (tries_ >= config_.maxRetries) {
         if (pending_.opcode == Opcode::TerminateSession) {
             // ftp.md: the client may ignore a lost TerminateSession answer; the file is checked.
-            finish(true, QStringLiteral("%1 (%2 bytes) is on the robot with CRC32 0x%3, checked; the robot did not "
-                                        "confirm closing the session.")
+            finish(true, QCoreApplication::translate(
+                             "sp::RobotLink",
+                             "%1 (%2 bytes) is on the robot with CRC32 0x%3, checked; the robot did not "
+                             "confirm closing the session.")
                              .arg(path_)
                              .arg(content_.size())
                              .arg(crc_, 8, 16, QLatin1Char('0')));
             return;
         }
-        finish(false, QStringLiteral("The robot did not answer %1 for %2 at byte %3: %4 tries, %5 ms apart.")
+        finish(false, QCoreApplication::translate(
+                          "sp::RobotLink", "The robot did not answer %1 for %2 at byte %3: %4 tries, %5 ms apart.")
                           .arg(toString(pending_.opcode), path_)
                           .arg(pending_.offset)
                           .arg(config_.maxRetries + 1)

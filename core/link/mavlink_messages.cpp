@@ -5,6 +5,8 @@
 #include <cstring>
 #include <type_traits>
 
+#include <QCoreApplication>
+
 namespace sp::mavlink {
 
 namespace {
@@ -445,7 +447,7 @@ QString toString(MavMissionResult r)
     const auto i = static_cast<std::size_t>(r);
     if (i < kMissionResults.size())
         return QString::fromLatin1(kMissionResults[i].name);
-    return QStringLiteral("MAV_MISSION_RESULT %1").arg(static_cast<int>(r));
+    return QCoreApplication::translate("sp::RobotLink", "MAV_MISSION_RESULT %1").arg(static_cast<int>(r));
 }
 
 QString describe(MavMissionResult r)
@@ -453,7 +455,7 @@ QString describe(MavMissionResult r)
     const auto i = static_cast<std::size_t>(r);
     if (i < kMissionResults.size())
         return QString::fromLatin1(kMissionResults[i].description);
-    return QStringLiteral("An unknown mission result (%1).").arg(static_cast<int>(r));
+    return QCoreApplication::translate("sp::RobotLink", "An unknown mission result (%1).").arg(static_cast<int>(r));
 }
 
 std::optional<MavMissionResult> missionResultFromString(const QString& name)
@@ -472,7 +474,7 @@ QString toString(MavResult r)
     const auto i = static_cast<std::size_t>(r);
     if (i < kResults.size())
         return QString::fromLatin1(kResults[i]);
-    return QStringLiteral("MAV_RESULT %1").arg(static_cast<int>(r));
+    return QCoreApplication::translate("sp::RobotLink", "MAV_RESULT %1").arg(static_cast<int>(r));
 }
 
 std::span<const MessageInfo> messageTable() { return kTable; }

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include <QCoreApplication>
+
 namespace sp::mavlink {
 
 namespace {
@@ -193,18 +195,24 @@ Expected<MissionItems> itemsFromSpline(const CubicSpline& spline, const LocalFra
 {
     if (!(o.chordToleranceM > 0.0) || !std::isfinite(o.chordToleranceM))
         return fail(Error::Kind::Invalid,
-                    QStringLiteral("The chord tolerance must be a positive number of metres, not %1.").arg(o.chordToleranceM));
+                    QCoreApplication::translate("sp::RobotLink",
+                                                "The chord tolerance must be a positive number of metres, not %1.")
+                        .arg(o.chordToleranceM));
     if (o.itemLimit < 3)
         return fail(Error::Kind::Invalid,
-                    QStringLiteral("The item limit must allow at least 3 items (home and two waypoints), not %1.")
+                    QCoreApplication::translate(
+                        "sp::RobotLink", "The item limit must allow at least 3 items (home and two waypoints), not %1.")
                         .arg(o.itemLimit));
     if (!(o.speedStepMps >= 0.0) || !(o.minSpeedMps > 0.0))
         return fail(Error::Kind::Invalid,
-                    QStringLiteral("The speed step (%1 m/s) must not be negative and the minimum speed (%2 m/s) must be positive.")
+                    QCoreApplication::translate(
+                        "sp::RobotLink",
+                        "The speed step (%1 m/s) must not be negative and the minimum speed (%2 m/s) must be positive.")
                         .arg(o.speedStepMps)
                         .arg(o.minSpeedMps));
     if (spline.segmentCount() == 0 || !(spline.duration() > 0.0))
-        return fail(Error::Kind::Invalid, QStringLiteral("The mission has no path to send to the robot."));
+        return fail(Error::Kind::Invalid,
+                    QCoreApplication::translate("sp::RobotLink", "The mission has no path to send to the robot."));
 
     Layout l = layout(spline, o.chordToleranceM, o);
     if (l.count > o.itemLimit) {
@@ -235,8 +243,10 @@ Expected<MissionItems> itemsFromSpline(const CubicSpline& spline, const LocalFra
             suggestedCount = layout(spline, suggested, o).count;
         }
         return fail(Error::Kind::Invalid,
-                    QStringLiteral("The mission needs %1 items at a chord tolerance of %2 m, more than the robot's "
-                                   "limit of %3 items; a tolerance of %4 m would fit (%5 items).")
+                    QCoreApplication::translate(
+                        "sp::RobotLink",
+                        "The mission needs %1 items at a chord tolerance of %2 m, more than the robot's "
+                        "limit of %3 items; a tolerance of %4 m would fit (%5 items).")
                         .arg(l.count)
                         .arg(o.chordToleranceM, 0, 'f', 3)
                         .arg(o.itemLimit)
@@ -284,7 +294,8 @@ Expected<MissionItems> itemsFromSpline(const CubicSpline& spline, const LocalFra
 Expected<MissionItems> missionToItems(const Mission& mission, const MissionItemsOptions& options)
 {
     if (!mission.settings.epsg || !mission.settings.origin)
-        return fail(Error::Kind::Invalid, QStringLiteral("The mission has no resolved CRS or local origin."));
+        return fail(Error::Kind::Invalid,
+                    QCoreApplication::translate("sp::RobotLink", "The mission has no resolved CRS or local origin."));
     return itemsFromSpline(mission.path.spline, mission.frame(), *mission.settings.epsg, options);
 }
 

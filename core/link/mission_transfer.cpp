@@ -3,6 +3,8 @@
 #include <bit>
 #include <cmath>
 
+#include <QCoreApplication>
+
 namespace sp::mavlink {
 
 namespace {
@@ -17,7 +19,8 @@ QString firstDifference(const MissionItemInt& sent, const MissionItemInt& got)
 {
     const auto num = [](auto v) { return QString::number(static_cast<double>(v), 'g', 9); };
     const auto diff = [&](const char* name, auto a, auto b) {
-        return QStringLiteral("%1 %2 was sent, %3 came back").arg(QLatin1String(name), num(a), num(b));
+        return QCoreApplication::translate("sp::RobotLink", "%1 %2 was sent, %3 came back")
+            .arg(QLatin1String(name), num(a), num(b));
     };
     if (sent.command != got.command)
         return diff("command", static_cast<int>(sent.command), static_cast<int>(got.command));
@@ -173,7 +176,7 @@ void MissionUploader::start()
         return;
     startMs_ = now_();
     if (items_.empty()) {
-        finish(false, QStringLiteral("There are no mission items to upload."));
+        finish(false, QCoreApplication::translate("sp::RobotLink", "There are no mission items to upload."));
         return;
     }
     step_ = Step::WaitFirstRequest;
@@ -191,7 +194,7 @@ void MissionUploader::cancel()
     a.targetComponent = config_.targetComponent;
     a.type = MavMissionResult::OperationCancelled;
     send_(a);
-    finish(false, QStringLiteral("The upload was cancelled."));
+    finish(false, QCoreApplication::translate("sp::RobotLink", "The upload was cancelled."));
 }
 
 void MissionUploader::abort(const QString& reason)
@@ -260,7 +263,9 @@ void MissionUploader::onAck(const MissionAck& ack)
         QString reason = stallReason_;
         reason.chop(1);  // its full stop
         finish(false,
-               QStringLiteral("%1, though it still holds the upload open: it refused a mission list request with %2.")
+               QCoreApplication::translate(
+                   "sp::RobotLink",
+                   "%1, though it still holds the upload open: it refused a mission list request with %2.")
                    .arg(reason, toString(ack.type)),
                ack.type);
         return;
@@ -270,14 +275,16 @@ void MissionUploader::onAck(const MissionAck& ack)
     if (step_ == Step::WaitFirstRequest || step_ == Step::WaitNextRequest || step_ == Step::WaitAck) {
         if (ack.type != MavMissionResult::Accepted) {
             finish(false,
-                   QStringLiteral("The robot rejected the mission with %1: %2")
+                   QCoreApplication::translate("sp::RobotLink", "The robot rejected the mission with %1: %2")
                        .arg(toString(ack.type), describe(ack.type)),
                    ack.type);
             return;
         }
         if (step_ != Step::WaitAck) {
-            finish(false, QStringLiteral("The robot acknowledged the mission after %1 of %2 items were requested; "
-                                         "it cannot hold all of them.")
+            finish(false, QCoreApplication::translate(
+                              "sp::RobotLink",
+                              "The robot acknowledged the mission after %1 of %2 items were requested; "
+                              "it cannot hold all of them.")
                               .arg(highest_ + 1)
                               .arg(n));
             return;
@@ -286,8 +293,8 @@ void MissionUploader::onAck(const MissionAck& ack)
         return;
     }
     if ((step_ == Step::WaitCount || step_ == Step::WaitItem) && ack.type != MavMissionResult::Accepted) {
-        QString reason =
-            QStringLiteral("The robot refused the read-back with %1: %2").arg(toString(ack.type), describe(ack.type));
+        QString reason = QCoreApplication::translate("sp::RobotLink", "The robot refused the read-back with %1: %2")
+                             .arg(toString(ack.type), describe(ack.type));
         // A robot that lost the mission answers item requests with an error (MAV_MISSION_INVALID_SEQUENCE);
         // the check tells that from a refusal.
         if (step_ == Step::WaitItem)
@@ -316,13 +323,18 @@ void MissionUploader::onCount(const MissionCount& count)
         return;
     const int n = static_cast<int>(items_.size());
     if (count.count == 0) {
-        robotLostUpload(QStringLiteral("its mission was empty on read-back (MISSION_COUNT 0) after it had accepted "
-                                       "the %1 items")
-                            .arg(n));
+        robotLostUpload(
+            QCoreApplication::translate("sp::RobotLink",
+                                        "its mission was empty on read-back (MISSION_COUNT 0) after it had accepted "
+                                        "the %1 items")
+                .arg(n));
         return;
     }
     if (count.count != n) {
-        finish(false, QStringLiteral("The robot holds %1 items after the upload, but %2 were sent.").arg(count.count).arg(n));
+        finish(false, QCoreApplication::translate("sp::RobotLink",
+                                                  "The robot holds %1 items after the upload, but %2 were sent.")
+                          .arg(count.count)
+                          .arg(n));
         return;
     }
     step_ = Step::WaitItem;
@@ -348,10 +360,12 @@ void MissionUploader::onCheckCount(const MissionCount& count)
     const int n = static_cast<int>(items_.size());
     if (stalled_ == Step::WaitItem) {
         if (count.count == 0) {
-            robotLostUpload(QStringLiteral("its mission was empty on read-back (MISSION_COUNT 0 after item %1 of %2 "
-                                           "had been read back)")
-                                .arg(highest_)
-                                .arg(n));
+            robotLostUpload(
+                QCoreApplication::translate("sp::RobotLink",
+                                            "its mission was empty on read-back (MISSION_COUNT 0 after item %1 of %2 "
+                                            "had been read back)")
+                    .arg(highest_)
+                    .arg(n));
             return;
         }
         finish(false, stallReason_, stallRejection_);
@@ -364,11 +378,13 @@ void MissionUploader::onCheckCount(const MissionCount& count)
         onCount(count);
         return;
     }
-    robotLostUpload(QStringLiteral("it stopped requesting items after item %1 of %2, then answered a mission list "
-                                   "request with a count of %3, so it was no longer receiving the upload")
-                        .arg(highest_)
-                        .arg(n)
-                        .arg(count.count));
+    robotLostUpload(
+        QCoreApplication::translate("sp::RobotLink",
+                                    "it stopped requesting items after item %1 of %2, then answered a mission list "
+                                    "request with a count of %3, so it was no longer receiving the upload")
+            .arg(highest_)
+            .arg(n)
+            .arg(count.count));
 }
 
 void MissionUploader::robotLostUpload(const QString& what)
@@ -376,14 +392,20 @@ void MissionUploader::robotLostUpload(const QString& what)
     const int allowed = std::max(0, config_.maxRestarts);
     if (restarts_ >= allowed) {
         if (allowed == 0)
-            finish(false, QStringLiteral("The robot appears to have rebooted: %1; restarting the upload is off "
-                                         "(maxRestarts 0).")
-                              .arg(what));
+            finish(false,
+                   QCoreApplication::translate("sp::RobotLink",
+                                               "The robot appears to have rebooted: %1; restarting the upload is off "
+                                               "(maxRestarts 0).")
+                       .arg(what));
         else
-            finish(false, QStringLiteral("The robot appears to have rebooted again: %1; the upload was already "
-                                         "restarted %2, the most allowed (maxRestarts %3).")
-                              .arg(what, restarts_ == 1 ? QStringLiteral("once") : QStringLiteral("%1 times").arg(restarts_))
-                              .arg(allowed));
+            finish(
+                false,
+                QCoreApplication::translate("sp::RobotLink",
+                                            "The robot appears to have rebooted again: %1; the upload was already "
+                                            "restarted %2, the most allowed (maxRestarts %3).")
+                    .arg(what, restarts_ == 1 ? QCoreApplication::translate("sp::RobotLink", "once")
+                                              : QCoreApplication::translate("sp::RobotLink", "%1 times").arg(restarts_))
+                    .arg(allowed));
         return;
     }
     // The robot keeps nothing of the attempt, so everything starts again; the clock and the
@@ -415,10 +437,11 @@ void MissionUploader::onItem(const MissionItemInt& item)
         a.targetComponent = config_.targetComponent;
         a.type = MavMissionResult::OperationCancelled;
         send_(a);
-        finish(false, QStringLiteral("Item %1 of %2 read back differs from the one sent: %3.")
-                          .arg(highest_)
-                          .arg(n)
-                          .arg(firstDifference(sent, item)));
+        finish(false,
+               QCoreApplication::translate("sp::RobotLink", "Item %1 of %2 read back differs from the one sent: %3.")
+                   .arg(highest_)
+                   .arg(n)
+                   .arg(firstDifference(sent, item)));
         return;
     }
     ++highest_;
@@ -430,13 +453,20 @@ void MissionUploader::onItem(const MissionItemInt& item)
         a.type = MavMissionResult::Accepted;
         send_(a);
         if (restarts_ == 0)
-            finish(true, QStringLiteral("The robot holds the %1 items sent: read back and identical, item by item.").arg(n));
+            finish(true,
+                   QCoreApplication::translate(
+                       "sp::RobotLink", "The robot holds the %1 items sent: read back and identical, item by item.")
+                       .arg(n));
         else
-            finish(true, QStringLiteral("The robot holds the %1 items sent: read back and identical, item by item, "
-                                        "after restarting the upload %2 (the robot appears to have rebooted: %3).")
-                             .arg(n)
-                             .arg(restarts_ == 1 ? QStringLiteral("once") : QStringLiteral("%1 times").arg(restarts_))
-                             .arg(lostWhat_));
+            finish(
+                true,
+                QCoreApplication::translate("sp::RobotLink",
+                                            "The robot holds the %1 items sent: read back and identical, item by item, "
+                                            "after restarting the upload %2 (the robot appears to have rebooted: %3).")
+                    .arg(n)
+                    .arg(restarts_ == 1 ? QCoreApplication::translate("sp::RobotLink", "once")
+                                        : QCoreApplication::translate("sp::RobotLink", "%1 times").arg(restarts_))
+                    .arg(lostWhat_));
         return;
     }
     arm(config_.itemRetryMs);
@@ -450,7 +480,8 @@ void MissionUploader::poll()
     const std::int64_t now = now_();
     const double budget = budgetSeconds(static_cast<int>(items_.size()), config_);
     if (static_cast<double>(now - startMs_) / 1000.0 > budget) {
-        finish(false, QStringLiteral("The transfer took longer than its budget of %1 s.").arg(budget, 0, 'f', 1));
+        finish(false, QCoreApplication::translate("sp::RobotLink", "The transfer took longer than its budget of %1 s.")
+                          .arg(budget, 0, 'f', 1));
         return;
     }
     if (now >= deadlineMs_)
@@ -464,48 +495,59 @@ void MissionUploader::onTimeout()
     if (tries_ >= config_.maxRetries) {
         switch (step_) {
         case Step::WaitFirstRequest:
-            finish(false, QStringLiteral("The robot did not answer the mission count: no MISSION_REQUEST_INT after "
-                                         "%1 tries, %2 ms apart.")
+            finish(false, QCoreApplication::translate(
+                              "sp::RobotLink",
+                              "The robot did not answer the mission count: no MISSION_REQUEST_INT after "
+                              "%1 tries, %2 ms apart.")
                               .arg(tries)
                               .arg(config_.ackTimeoutMs));
             break;
         case Step::WaitNextRequest:
-            startCheck(Step::WaitNextRequest,
-                       QStringLiteral("The robot stopped requesting items after item %1 of %2: no answer to %3 "
-                                      "tries, %4 ms apart.")
-                           .arg(highest_)
-                           .arg(n)
-                           .arg(tries)
-                           .arg(config_.itemRetryMs));
+            startCheck(
+                Step::WaitNextRequest,
+                QCoreApplication::translate("sp::RobotLink",
+                                            "The robot stopped requesting items after item %1 of %2: no answer to %3 "
+                                            "tries, %4 ms apart.")
+                    .arg(highest_)
+                    .arg(n)
+                    .arg(tries)
+                    .arg(config_.itemRetryMs));
             break;
         case Step::WaitAck:
-            startCheck(Step::WaitAck,
-                       QStringLiteral("The robot did not acknowledge the mission after its last item: %1 tries, "
-                                      "%2 ms apart.")
-                           .arg(tries)
-                           .arg(config_.ackTimeoutMs));
+            startCheck(Step::WaitAck, QCoreApplication::translate(
+                                          "sp::RobotLink",
+                                          "The robot did not acknowledge the mission after its last item: %1 tries, "
+                                          "%2 ms apart.")
+                                          .arg(tries)
+                                          .arg(config_.ackTimeoutMs));
             break;
         case Step::WaitCount:
             // The check would be this very request again.
-            finish(false, QStringLiteral("The robot did not answer the read-back request (MISSION_REQUEST_LIST): %1 "
-                                         "tries, %2 ms apart.")
+            finish(false, QCoreApplication::translate(
+                              "sp::RobotLink",
+                              "The robot did not answer the read-back request (MISSION_REQUEST_LIST): %1 "
+                              "tries, %2 ms apart.")
                               .arg(tries)
                               .arg(config_.ackTimeoutMs));
             break;
         case Step::WaitItem:
-            startCheck(Step::WaitItem,
-                       QStringLiteral("The robot did not send item %1 of %2 on read-back: %3 requests, %4 ms apart.")
-                           .arg(highest_)
-                           .arg(n)
-                           .arg(tries)
-                           .arg(config_.itemRetryMs));
+            startCheck(
+                Step::WaitItem,
+                QCoreApplication::translate(
+                    "sp::RobotLink", "The robot did not send item %1 of %2 on read-back: %3 requests, %4 ms apart.")
+                    .arg(highest_)
+                    .arg(n)
+                    .arg(tries)
+                    .arg(config_.itemRetryMs));
             break;
         case Step::Check: {
             QString reason = stallReason_;
             reason.chop(1);  // its full stop
             finish(false,
-                   QStringLiteral("%1, and it did not answer %2 mission list requests (MISSION_REQUEST_LIST) either, "
-                                  "%3 ms apart.")
+                   QCoreApplication::translate(
+                       "sp::RobotLink",
+                       "%1, and it did not answer %2 mission list requests (MISSION_REQUEST_LIST) either, "
+                       "%3 ms apart.")
                        .arg(reason)
                        .arg(tries)
                        .arg(config_.ackTimeoutMs),

@@ -1,5 +1,6 @@
 #include "serial/mavlink_link.h"
 
+#include <QCoreApplication>
 #include <QDeadlineTimer>
 #include <QFileInfo>
 #include <QSerialPortInfo>
@@ -53,13 +54,16 @@ Expected<void> MavlinkLink::open(const QString& port, std::int32_t baud)
     baud_ = baud;
     if (!port_.open(QIODevice::ReadWrite))
         return fail(Error::Kind::Io,
-                    QStringLiteral("Could not open the serial port %1: %2.").arg(portPath_, port_.errorString()));
+                    QCoreApplication::translate("sp::RobotLink", "Could not open the serial port %1: %2.")
+                        .arg(portPath_, port_.errorString()));
     if (!port_.setBaudRate(baud) || !port_.setDataBits(QSerialPort::Data8) || !port_.setParity(QSerialPort::NoParity)
         || !port_.setStopBits(QSerialPort::OneStop) || !port_.setFlowControl(QSerialPort::NoFlowControl)) {
         const QString why = port_.errorString();
         port_.close();
-        return fail(Error::Kind::Io,
-                    QStringLiteral("Could not set %1 baud, 8N1 on the serial port %2: %3.").arg(baud).arg(portPath_, why));
+        return fail(Error::Kind::Io, QCoreApplication::translate(
+                                         "sp::RobotLink", "Could not set %1 baud, 8N1 on the serial port %2: %3.")
+                                         .arg(baud)
+                                         .arg(portPath_, why));
     }
     nodeCheck_.start();
     return {};
@@ -81,9 +85,10 @@ Expected<void> MavlinkLink::setBaudRate(std::int32_t baud)
 {
     baud_ = baud;
     if (port_.isOpen() && !port_.setBaudRate(baud))
-        return fail(Error::Kind::Io, QStringLiteral("Could not set %1 baud on the serial port %2: %3.")
-                                         .arg(baud)
-                                         .arg(portPath_, port_.errorString()));
+        return fail(Error::Kind::Io,
+                    QCoreApplication::translate("sp::RobotLink", "Could not set %1 baud on the serial port %2: %3.")
+                        .arg(baud)
+                        .arg(portPath_, port_.errorString()));
     return {};
 }
 
@@ -98,7 +103,7 @@ void MavlinkLink::writeBytes(const Bytes& bytes)
         return;
     const qint64 n = port_.write(reinterpret_cast<const char*>(bytes.data()), static_cast<qint64>(bytes.size()));
     if (n != static_cast<qint64>(bytes.size())) {
-        lose(QStringLiteral("writing to it failed (%1)").arg(port_.errorString()));
+        lose(QCoreApplication::translate("sp::RobotLink", "writing to it failed (%1)").arg(port_.errorString()));
         return;
     }
     ++framesSent_;
@@ -141,17 +146,17 @@ void MavlinkLink::onError(QSerialPort::SerialPortError error)
     case QSerialPort::TimeoutError:  // only from the blocking waitFor* calls, which we do not use
         return;
     case QSerialPort::ResourceError:
-        lose(QStringLiteral("it disappeared (%1)").arg(port_.errorString()));
+        lose(QCoreApplication::translate("sp::RobotLink", "it disappeared (%1)").arg(port_.errorString()));
         return;
     case QSerialPort::ReadError:
-        lose(QStringLiteral("reading from it failed (%1)").arg(port_.errorString()));
+        lose(QCoreApplication::translate("sp::RobotLink", "reading from it failed (%1)").arg(port_.errorString()));
         return;
     case QSerialPort::WriteError:
-        lose(QStringLiteral("writing to it failed (%1)").arg(port_.errorString()));
+        lose(QCoreApplication::translate("sp::RobotLink", "writing to it failed (%1)").arg(port_.errorString()));
         return;
     default:
         if (port_.isOpen())
-            lose(QStringLiteral("it reported an error (%1)").arg(port_.errorString()));
+            lose(QCoreApplication::translate("sp::RobotLink", "it reported an error (%1)").arg(port_.errorString()));
         return;
     }
 }
@@ -159,14 +164,14 @@ void MavlinkLink::onError(QSerialPort::SerialPortError error)
 void MavlinkLink::checkNode()
 {
     if (port_.isOpen() && !QFileInfo::exists(portPath_))
-        lose(QStringLiteral("its device node is gone"));
+        lose(QCoreApplication::translate("sp::RobotLink", "its device node is gone"));
 }
 
 void MavlinkLink::lose(const QString& why)
 {
     if (!lostReason_.isEmpty())
         return;
-    lostReason_ = QStringLiteral("The serial port %1 was lost: %2.").arg(portPath_, why);
+    lostReason_ = QCoreApplication::translate("sp::RobotLink", "The serial port %1 was lost: %2.").arg(portPath_, why);
     close();
     emit portLost(lostReason_);
 }

@@ -1,5 +1,7 @@
 #include "serial/upload_session.h"
 
+#include <QCoreApplication>
+
 namespace sp::mavlink {
 
 UploadSession::UploadSession(MavlinkLink& link, std::vector<MissionItemInt> items, TransferConfig config,
@@ -38,7 +40,9 @@ void UploadSession::start()
     if (!link_.isOpen()) {
         TransferResult r;
         r.items = items_;
-        r.reason = link_.lostReason().isEmpty() ? QStringLiteral("The serial port is not open.") : link_.lostReason();
+        r.reason = link_.lostReason().isEmpty()
+                       ? QCoreApplication::translate("sp::RobotLink", "The serial port is not open.")
+                       : link_.lostReason();
         finish(std::move(r));
         return;
     }
@@ -55,7 +59,8 @@ void UploadSession::cancel()
     if (ftpUploader_ && !ftpUploader_->finished())
         ftpUploader_->cancel();
     else if (uploader_->progress().phase == TransferPhase::NotStarted)
-        uploader_->abort(QStringLiteral("The upload was cancelled."));  // nothing was sent to the robot
+        uploader_->abort(QCoreApplication::translate("sp::RobotLink",
+                                                     "The upload was cancelled."));  // nothing was sent to the robot
     else
         uploader_->cancel();
     checkDone();
@@ -137,7 +142,9 @@ void UploadSession::checkDone()
     r.crcErrors = link_.crcErrors() - crcAtStart_;
     r.seconds = static_cast<double>(nowMs()) / 1000.0;
     if (ftpResult_->verified) {
-        r.reason = QStringLiteral("%1 The mission file (%2 bytes) was written to %3 by MAVLink FTP and its CRC32 matches.")
+        r.reason = QCoreApplication::translate(
+                       "sp::RobotLink",
+                       "%1 The mission file (%2 bytes) was written to %3 by MAVLink FTP and its CRC32 matches.")
                        .arg(r.reason)
                        .arg(ftpResult_->bytes)
                        .arg(ftp_->remotePath);
@@ -146,7 +153,9 @@ void UploadSession::checkDone()
         r.reason = ftpResult_->reason;  // "The upload was cancelled.", as in the mission phase
     } else {
         r.verified = false;
-        r.reason = QStringLiteral("The mission was verified, but sending the mission file failed: %1").arg(ftpResult_->reason);
+        r.reason = QCoreApplication::translate("sp::RobotLink",
+                                               "The mission was verified, but sending the mission file failed: %1")
+                       .arg(ftpResult_->reason);
     }
     finish(std::move(r));
 }
