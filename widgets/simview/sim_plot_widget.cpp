@@ -305,7 +305,11 @@ struct SimPlotWidget::Impl {
         }
     }
 
-    void fitValues()
+    /// Sets each panel's value range to its data, padded. With `keepIfFits` a range that still
+    /// holds the data, and is not more than half empty, stays: after a small gain change the axes
+    /// stand still, which makes the run easier to compare with its ghost and lets the plot redraw
+    /// only its curves.
+    void fitValues(bool keepIfFits = false)
     {
         for (std::size_t p = 0; p < rects.size(); ++p) {
             double lo = std::numeric_limits<double>::infinity(), hi = -lo;
@@ -328,6 +332,9 @@ struct SimPlotWidget::Impl {
             }
             const double mid = 0.5 * (lo + hi);
             const double half = std::max(0.5 * (hi - lo) * 1.1, minHalf);
+            const QCPRange now = rects[p]->axis(QCPAxis::atLeft)->range();
+            if (keepIfFits && lo >= now.lower && hi <= now.upper && 2.0 * half >= 0.5 * now.size())
+                continue;
             rects[p]->axis(QCPAxis::atLeft)->setRange(mid - half, mid + half);
         }
     }
@@ -356,6 +363,9 @@ SimPlotWidget::SimPlotWidget(SimPlotKind kind, QWidget* parent)
     d.plot->setInteractions(QCP::iRangeDrag | QCP::iRangeZoom);
     d.plot->addLayer(QStringLiteral("cursor"), d.plot->layer(QStringLiteral("main")), QCustomPlot::limAbove);
     d.plot->layer(QStringLiteral("cursor"))->setMode(QCPLayer::lmBuffered);
+    // The curves have a buffer of their own: when a new run leaves the axes as they were, only
+    // they are drawn again (setRuns).
+    d.plot->layer(QStringLiteral("main"))->setMode(QCPLayer::lmBuffered);
     QFont tickFont = font();
     tickFont.setPointSizeF(std::max(7.0, tickFont.pointSizeF() - 1.0));
 
@@ -497,11 +507,11 @@ void SimPlotWidget::setRuns(std::shared_ptr<const SimRun> current, std::shared_p
     d.data = std::move(data);
     d.ghostData = std::move(ghostData);
 
-    // Reference levels from the current run; the headland shading only when the path changed
-    // (a gain change keeps the plan).
-    for (QCPItemStraightLine* item : d.levelItems)
-        d.plot->removeItem(item);
-    d.levelItems.clear();
+    // Reference levels from the current run (below); the headland shading only when the path
+    // changed (a gain change keeps the plan).
+    QList<QCPRange> rangesBefore;
+    for (QCPAxisRect* rect : d.rects)
+        rangesBefore << rect->axis(QCPAxis::atBottom)->range() << rect->axis(QCPAxis::atLeft)->range();
     const std::shared_ptr<const Mission> mission = d.current && d.current->result ? d.current->mission : nullptr;
     if (mission != d.shadedMission) {
         for (QCPAbstractItem* item : d.shadeItems)
@@ -567,18 +577,27 @@ void SimPlotWidget::setRuns(std::shared_ptr<const SimRun> current, std::shared_p
             break;
         case SimPlotKind::Heading: break;
         }
-        for (const LevelDef& l : levels) {
-            QCPAxisRect* rect = d.rects[static_cast<std::size_t>(l.panel)];
-            auto* line = new QCPItemStraightLine(d.plot);
-            line->setClipAxisRect(rect);
-            for (QCPItemPosition* pos : {line->point1, line->point2})
-                pos->setAxes(rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft));
-            line->point1->setCoords(0.0, l.value);
-            line->point2->setCoords(1.0, l.value);
-            line->setPen(makePen(l.colour, 1.2, l.style));
-            d.levelItems.push_back(line);
-        }
         d.endT = d.data ? d.data->endT : 1.0;
+    }
+    // The same levels as before are moved, not made again: a new item would make the plot
+    // redraw every layer.
+    if (levels.size() != d.levelItems.size()) {
+        for (QCPItemStraightLine* item : d.levelItems)
+            d.plot->removeItem(item);
+        d.levelItems.clear();
+        for (std::size_t i = 0; i < levels.size(); ++i)
+            d.levelItems.push_back(new QCPItemStraightLine(d.plot));
+    }
+    for (std::size_t i = 0; i < levels.size(); ++i) {
+        const LevelDef& l = levels[i];
+        QCPAxisRect* rect = d.rects[static_cast<std::size_t>(l.panel)];
+        QCPItemStraightLine* line = d.levelItems[i];
+        line->setClipAxisRect(rect);
+        for (QCPItemPosition* pos : {line->point1, line->point2})
+            pos->setAxes(rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft));
+        line->point1->setCoords(0.0, l.value);
+        line->point2->setCoords(1.0, l.value);
+        line->setPen(makePen(l.colour, 1.2, l.style));
     }
 
     QStringList legend;
@@ -598,11 +617,19 @@ void SimPlotWidget::setRuns(std::shared_ptr<const SimRun> current, std::shared_p
         for (QCPAxisRect* rect : d.rects)
             rect->axis(QCPAxis::atBottom)->setRange(0.0, d.endT);
         d.syncing = false;
-        d.fitValues();
+        d.fitValues(true);
     }
     d.rethin();
     setCursorTime(d.cursorT);
-    d.plot->replot();
+    QList<QCPRange> rangesAfter;
+    for (QCPAxisRect* rect : d.rects)
+        rangesAfter << rect->axis(QCPAxis::atBottom)->range() << rect->axis(QCPAxis::atLeft)->range();
+    // Same axes: only the curves' layer (QCPLayer::replot falls back to the whole plot when an
+    // item was added or removed since the last full replot).
+    if (rangesAfter == rangesBefore)
+        d.plot->layer(QStringLiteral("main"))->replot();
+    else
+        d.plot->replot();
 }
 
 int SimPlotWidget::thinningColumns() const
