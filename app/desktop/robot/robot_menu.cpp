@@ -76,6 +76,8 @@ RobotMenu::RobotMenu(MissionDocument* doc, MapView* map, QWidget* window)
                               &RobotMenu::startMission);
     start_->setStatusTip(tr("Tell the robot to drive its mission (MAV_CMD_MISSION_START)"));
 
+    // A disabled action's tooltip says why it is disabled (not connected, waiting, uploading).
+    menu_->setToolTipsVisible(true);
     status_->setObjectName(QStringLiteral("robotStatus"));
     status_->setTextFormat(Qt::RichText);
 
