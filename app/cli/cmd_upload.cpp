@@ -26,9 +26,6 @@ namespace sp::cli {
 
 namespace {
 
-/// Where the mission file goes by MAVLink FTP (--ftp).
-constexpr const char* kRemoteMissionPath = "/strippilot/mission.json";
-
 int printResult(const mavlink::TransferResult& r, bool json)
 {
     if (json) {
@@ -158,7 +155,7 @@ int runUpload(const QStringList& args)
                       QStringLiteral("N"), QStringLiteral("1")});
     parser.addOption({QStringLiteral("ftp"),
                       QStringLiteral("Also write the mission file to the robot by MAVLink FTP (%1) and check its CRC32.")
-                          .arg(QLatin1String(kRemoteMissionPath))});
+                          .arg(QLatin1String(mavlink::kMissionFtpPath))});
     parser.addOption({QStringLiteral("ignore-home"),
                       QStringLiteral("Do not compare item 0's position on read-back (ArduPilot returns its own home there).")});
     parser.addOption({QStringLiteral("json"), QStringLiteral("Print the result as one JSON object on stdout.")});
@@ -208,7 +205,7 @@ int runUpload(const QStringList& args)
                                   .error(),
                               json, count);
         const QByteArray bytes = f.readAll();
-        ftp = mavlink::FtpUpload{QLatin1String(kRemoteMissionPath), mavlink::Bytes(bytes.begin(), bytes.end()), {}};
+        ftp = mavlink::FtpUpload{QLatin1String(mavlink::kMissionFtpPath), mavlink::Bytes(bytes.begin(), bytes.end()), {}};
     }
 
     mavlink::MavlinkLink link;

@@ -15,9 +15,13 @@
 
 namespace sp::mavlink {
 
+/// Where StripPilot puts the mission file on the robot (a robot that runs StripPilot's own
+/// controller reads the exact spline from it); the CLI's `upload --ftp` and the Robot menu use it.
+inline constexpr const char* kMissionFtpPath = "/strippilot/mission.json";
+
 /// A file to send by MAVLink FTP after the mission has been verified.
 struct FtpUpload {
-    QString remotePath;  ///< e.g. "/strippilot/mission.json"
+    QString remotePath;  ///< e.g. kMissionFtpPath
     Bytes content;
     ftp::FtpConfig config;
 };

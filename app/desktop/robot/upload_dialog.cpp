@@ -68,7 +68,7 @@ UploadDialog::UploadDialog(const MissionDocument* doc, RobotConnection* robot, Q
     itemLimit_->setSuffix(tr(" items"));
     itemLimit_->setToolTip(tr("The most mission items the robot takes, home included (ArduPilot: about 700)."));
     form->addRow(tr("Item &limit:"), itemLimit_);
-    ftp_ = new QCheckBox(tr("Also send the mission file by MAVLink FTP (%1)").arg(QLatin1String(kRemoteMissionPath)), this);
+    ftp_ = new QCheckBox(tr("Also send the mission file by MAVLink FTP (%1)").arg(QLatin1String(mavlink::kMissionFtpPath)), this);
     ftp_->setToolTip(tr("After the items are verified, write the mission JSON (with the spline coefficients) to the "
                         "robot and compare its CRC32. A robot running StripPilot's controller then drives the exact path."));
     form->addRow(QString(), ftp_);
@@ -301,7 +301,7 @@ Expected<void> UploadDialog::upload()
     std::optional<mavlink::FtpUpload> ftp;
     if (ftp_->isChecked()) {
         const QByteArray json = missionToJson(*doc_->mission());
-        ftp = mavlink::FtpUpload{QLatin1String(kRemoteMissionPath), mavlink::Bytes(json.begin(), json.end()), {}};
+        ftp = mavlink::FtpUpload{QLatin1String(mavlink::kMissionFtpPath), mavlink::Bytes(json.begin(), json.end()), {}};
         bytesBar_->setRange(0, static_cast<int>(json.size()));
         bytesBar_->setValue(0);
     }

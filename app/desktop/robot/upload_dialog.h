@@ -39,9 +39,6 @@ class UploadDialog : public QDialog {
     Q_OBJECT
 
 public:
-    /// Where the mission file goes by FTP, as `strippilot-cli upload --ftp` puts it.
-    static constexpr const char* kRemoteMissionPath = "/strippilot/mission.json";
-
     UploadDialog(const MissionDocument* doc, RobotConnection* robot, QWidget* parent = nullptr);
     ~UploadDialog() override;
 
