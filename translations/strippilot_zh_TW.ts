@@ -33,7 +33,7 @@
 <context>
     <name>main</name>
     <message>
-        <location filename="../app/desktop/main.cpp" line="+32"/>
+        <location filename="../app/desktop/main.cpp" line="+39"/>
         <source>Mission planner for a four-wheel-steered strip-farming robot.</source>
         <translation>四輪轉向畦作農業機器人的任務規劃程式。</translation>
     </message>
@@ -64,6 +64,21 @@
     </message>
     <message>
         <location line="+3"/>
+        <source>Reopen the mission a restart left in &lt;file&gt;, then delete it.</source>
+        <translation>重新開啟重新啟動時留在 &lt;file&gt; 中的任務，然後刪除該檔。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>The file the resumed mission belongs to.</source>
+        <translation>恢復的任務所屬的檔案。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>The resumed mission has unsaved changes.</source>
+        <translation>恢復的任務有尚未儲存的變更。</translation>
+    </message>
+    <message>
+        <location line="+4"/>
         <source>Mission or anchor file to open.</source>
         <translation>要開啟的任務檔或測量點檔。</translation>
     </message>
@@ -82,7 +97,14 @@
 </translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+12"/>
+        <source>The mission of the restart could not be reopened: %1
+</source>
+        <translation>無法重新開啟重新啟動前的任務：%1
+</translation>
+    </message>
+    <message>
+        <location line="+4"/>
         <source>The embedded demo could not be planned: %1
 </source>
         <translation>內建示範田區無法規劃：%1
@@ -96,7 +118,18 @@
 </translation>
     </message>
     <message>
-        <location line="+28"/>
+        <location line="+21"/>
+        <location line="+8"/>
+        <source>Restart</source>
+        <translation>重新啟動</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>StripPilot could not be started again (%1); the language applies at the next start.</source>
+        <translation>無法再次啟動 StripPilot（%1）；語言將在下次啟動時套用。</translation>
+    </message>
+    <message>
+        <location line="+22"/>
         <source>The screenshot size &quot;%1&quot; is not WIDTHxHEIGHT of at least 200x200 pixels.
 </source>
         <translation>截圖尺寸「%1」不是至少 200x200 像素的 寬x高 格式。
@@ -578,86 +611,88 @@
     <message>
         <location filename="../app/desktop/robot/connect_dialog.cpp" line="+31"/>
         <source>Connect to robot</source>
-        <translation type="unfinished"></translation>
+        <translation>連線到機器人</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>StripPilot talks to the robot in MAVLink 2 over a serial port: a USB autopilot, a USB-serial adapter or a telemetry radio.</source>
-        <translation type="unfinished"></translation>
+        <translation>StripPilot 透過序列埠以 MAVLink 2 與機器人通訊：USB 自動駕駛儀、USB 轉序列轉接器或數傳電臺。</translation>
     </message>
     <message>
         <location line="+11"/>
         <source>The robot&apos;s serial port. Pick one the system lists, or type a path: /dev/ttyUSB0, /dev/ttyACM0, or a pseudo-terminal such as /tmp/robot (socat).</source>
-        <translation type="unfinished"></translation>
+        <translation>機器人的序列埠。可從系統列出的連接埠中挑選，或輸入路徑：/dev/ttyUSB0、/dev/ttyACM0，或虛擬終端機，例如 /tmp/robot（socat）。</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>/dev/ttyUSB0 or a path</source>
-        <translation type="unfinished"></translation>
+        <translation>/dev/ttyUSB0 或路徑</translation>
     </message>
     <message>
         <location line="+3"/>
         <source>List the serial ports again (after plugging in an adapter)</source>
-        <translation type="unfinished"></translation>
+        <translation>重新列出序列埠（插上轉接器之後）</translation>
     </message>
     <message>
         <location line="+5"/>
         <source>&amp;Port:</source>
-        <translation type="unfinished"></translation>
+        <translation>連接埠(&amp;P)：</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+13"/>
         <source>Serial speed, bits per second (baud). 57600 for SiK telemetry radios, 115200 for USB; it must match the robot&apos;s serial port setting.</source>
-        <translation type="unfinished"></translation>
+        <translation>序列速率，每秒位元數（鮑率）。SiK 數傳電臺用 57600，USB 用 115200；必須與機器人序列埠的設定相同。</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>&amp;Baud rate:</source>
-        <translation type="unfinished"></translation>
+        <translation>鮑率(&amp;B)：</translation>
     </message>
     <message>
         <location line="+4"/>
         <source>Our MAVLink system id, 1 to 255 (ground stations usually use 255). Two ground stations on one link need different ids.</source>
-        <translation type="unfinished"></translation>
+        <translation>我方的 MAVLink 系統編號，1 到 255（地面站通常用 255）。同一條連線上的兩個地面站需要不同的編號。</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>Our &amp;system id:</source>
-        <translation type="unfinished"></translation>
+        <translation>我方系統編號(&amp;S)：</translation>
     </message>
     <message>
         <location line="+4"/>
         <source>&amp;Connect</source>
-        <translation type="unfinished"></translation>
+        <translation>連線(&amp;C)</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Open the port and wait for the robot&apos;s heartbeat</source>
-        <translation type="unfinished"></translation>
+        <translation>開啟連接埠並等待機器人的心跳訊號</translation>
     </message>
     <message>
         <location line="+72"/>
         <source>%1
 manufacturer: %2
 serial number: %3</source>
-        <translation type="unfinished"></translation>
+        <translation>%1
+製造商：%2
+序號：%3</translation>
     </message>
     <message>
         <location line="+1"/>
         <location line="+1"/>
         <source>unknown</source>
-        <translation type="unfinished"></translation>
+        <translation>不明</translation>
     </message>
     <message>
         <location line="+3"/>
         <source>The system lists no serial ports. Pseudo-terminals are never listed: type their path.</source>
-        <translation type="unfinished"></translation>
+        <translation>系統沒有列出任何序列埠。虛擬終端機不會被列出：請輸入其路徑。</translation>
     </message>
     <message numerus="yes">
         <location line="+1"/>
         <source>%n serial port(s) found. Pseudo-terminals are not listed: type their path.</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>找到 %n 個序列埠。虛擬終端機不會被列出：請輸入其路徑。</numerusform>
         </translation>
     </message>
 </context>
@@ -1098,7 +1133,7 @@ serial number: %3</source>
 <context>
     <name>sp::Language</name>
     <message>
-        <location filename="../app/desktop/language.cpp" line="+91"/>
+        <location filename="../app/desktop/language.cpp" line="+104"/>
         <source>&amp;Language</source>
         <translation>語言(&amp;L)</translation>
     </message>
@@ -1117,11 +1152,26 @@ serial number: %3</source>
         <source>The interface will be in %1 from the next start of StripPilot.</source>
         <translation>下次啟動 StripPilot 時，介面會改為「%1」。</translation>
     </message>
+    <message>
+        <location line="+7"/>
+        <source>Restart now to switch at once; the open mission, saved or not, comes along.</source>
+        <translation>立即重新啟動即可馬上切換；開啟中的任務（不論是否已儲存）會一併帶過去。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>&amp;Restart Now</source>
+        <translation>立即重新啟動(&amp;R)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>&amp;Later</source>
+        <translation>稍後(&amp;L)</translation>
+    </message>
 </context>
 <context>
     <name>sp::MainWindow</name>
     <message>
-        <location filename="../app/desktop/main_window.cpp" line="+72"/>
+        <location filename="../app/desktop/main_window.cpp" line="+73"/>
         <source>Plan</source>
         <translation>規劃</translation>
     </message>
@@ -1141,7 +1191,7 @@ serial number: %3</source>
         <translation>觀看受控機器人沿路徑行駛，並調整控制器（Ctrl+2）</translation>
     </message>
     <message>
-        <location line="+33"/>
+        <location line="+36"/>
         <source>&lt;b style=&apos;color:#c00000&apos;&gt;not planned&lt;/b&gt;</source>
         <translation>&lt;b style=&apos;color:#c00000&apos;&gt;未規劃&lt;/b&gt;</translation>
     </message>
@@ -1291,7 +1341,7 @@ serial number: %3</source>
         <translation>圖層(&amp;L)</translation>
     </message>
     <message>
-        <location line="+18"/>
+        <location line="+19"/>
         <source>Main</source>
         <translation>主工具列</translation>
     </message>
@@ -1528,7 +1578,7 @@ serial number: %3</source>
     <message>
         <location line="+1"/>
         <source>Robot (live)</source>
-        <translation type="unfinished"></translation>
+        <translation>機器人（即時）</translation>
     </message>
     <message>
         <location line="+58"/>
@@ -1562,30 +1612,30 @@ serial number: %3</source>
     </message>
     <message>
         <location line="+3"/>
-        <location line="+153"/>
+        <location line="+244"/>
         <source>front-left</source>
         <translation>左前</translation>
     </message>
     <message>
-        <location line="-153"/>
-        <location line="+153"/>
+        <location line="-244"/>
+        <location line="+244"/>
         <source>front-right</source>
         <translation>右前</translation>
     </message>
     <message>
-        <location line="-153"/>
-        <location line="+153"/>
+        <location line="-244"/>
+        <location line="+244"/>
         <source>rear-left</source>
         <translation>左後</translation>
     </message>
     <message>
-        <location line="-153"/>
-        <location line="+153"/>
+        <location line="-244"/>
+        <location line="+244"/>
         <source>rear-right</source>
         <translation>右後</translation>
     </message>
     <message>
-        <location line="-147"/>
+        <location line="-238"/>
         <source>Trace of the %1 wheel: %2 m along the body and %3 m sideways from the path</source>
         <translation>%1車輪的軌跡：沿車身方向 %2 m、距路徑側向 %3 m</translation>
     </message>
@@ -1633,30 +1683,30 @@ drag to move, Delete to remove</source>
 拖曳可移動，按 Delete 可刪除</translation>
     </message>
     <message>
-        <location line="+68"/>
+        <location line="+163"/>
         <source>Previous run: simulated path of the centre of gravity</source>
         <translation>上一次模擬：重心的模擬路徑</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+6"/>
         <source>Simulated path of the centre of gravity: %1 s</source>
         <translation>重心的模擬路徑：%1 s</translation>
     </message>
     <message>
-        <location line="+20"/>
+        <location line="+7"/>
         <source>Simulated track of the %1 wheel</source>
         <translation>%1車輪的模擬輪跡</translation>
     </message>
     <message>
-        <location line="+14"/>
+        <location line="+13"/>
         <source>The robot, to scale (body %1 m x %2 m), at the playback time</source>
         <translation>依比例繪製的機器人（車身 %1 m x %2 m），位於播放時間點</translation>
     </message>
     <message numerus="yes">
-        <location line="+53"/>
+        <location line="+54"/>
         <source>The robot where its telemetry (GLOBAL_POSITION_INT) puts it, with its heading; the trail fades over the last %n position(s), at least %1 m apart.</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>依遙測資料（GLOBAL_POSITION_INT）所示的機器人位置與航向；軌跡會隨最近 %n 個位置（彼此相距至少 %1 m）逐漸淡出。</numerusform>
         </translation>
     </message>
     <message>
@@ -2628,145 +2678,761 @@ drag to move, Delete to remove</source>
     </message>
 </context>
 <context>
+    <name>sp::Restart</name>
+    <message>
+        <location filename="../app/desktop/files/restart_session.cpp" line="+19"/>
+        <source>The current edits cannot be planned (%1), so they cannot be carried over to the restarted StripPilot. Fix or undo them, or save elsewhere first.</source>
+        <translation>目前的編輯無法規劃（%1），因此無法帶到重新啟動後的 StripPilot。請先修正或復原這些編輯，或另存到別處。</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Cannot create the folder %1 for the restart.</source>
+        <translation>無法建立重新啟動用的資料夾 %1。</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Cannot write the mission for the restart: %1</source>
+        <translation>無法寫入重新啟動用的任務：%1</translation>
+    </message>
+</context>
+<context>
     <name>sp::RobotConnection</name>
     <message>
         <location filename="../app/desktop/robot/robot_connection.cpp" line="+52"/>
         <source>Choose a serial port, or type the path of one (e.g. /dev/ttyUSB0).</source>
-        <translation type="unfinished"></translation>
+        <translation>請選擇序列埠，或輸入其路徑（例如 /dev/ttyUSB0）。</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>The baud rate must be a positive number of bits per second, not %1.</source>
-        <translation type="unfinished"></translation>
+        <translation>鮑率必須是以每秒位元數表示的正數，而不是 %1。</translation>
     </message>
     <message>
-        <location line="+26"/>
+        <location line="+27"/>
         <source>No answer to MAV_CMD_MISSION_START: the connection was closed.</source>
-        <translation type="unfinished"></translation>
+        <translation>MAV_CMD_MISSION_START 沒有回應：連線已關閉。</translation>
     </message>
     <message>
         <location line="+17"/>
         <source>Not connected to a robot: use Robot &gt; Connect first.</source>
-        <translation type="unfinished"></translation>
+        <translation>尚未連線到機器人：請先使用「機器人 &gt; 連線」。</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>The connection to the robot was lost: %1 Connect again.</source>
-        <translation type="unfinished"></translation>
+        <translation>與機器人的連線中斷：%1 請重新連線。</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>No robot has answered on %1 yet: waiting for its heartbeat.</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 上尚無機器人回應：正在等待其心跳訊號。</translation>
     </message>
     <message>
         <location line="+6"/>
         <source>An upload to the robot is running.</source>
-        <translation type="unfinished"></translation>
+        <translation>正在上傳到機器人。</translation>
     </message>
     <message>
         <location line="+9"/>
         <source>The mission has no items to upload.</source>
-        <translation type="unfinished"></translation>
+        <translation>任務沒有可上傳的項目。</translation>
     </message>
     <message>
         <location line="+40"/>
         <source>MAV_CMD_MISSION_START was sent and its answer is awaited.</source>
-        <translation type="unfinished"></translation>
+        <translation>已送出 MAV_CMD_MISSION_START，正在等待回應。</translation>
     </message>
     <message numerus="yes">
         <location line="+45"/>
         <source>The robot did not answer MAV_CMD_MISSION_START: no COMMAND_ACK to %n tries, %1 ms apart.</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>機器人沒有回應 MAV_CMD_MISSION_START：嘗試 %n 次，每次間隔 %1 ms，都沒有收到 COMMAND_ACK。</numerusform>
         </translation>
     </message>
     <message>
         <location line="+54"/>
         <source>The robot accepted MAV_CMD_MISSION_START (%1) and is driving the mission.</source>
-        <translation type="unfinished"></translation>
+        <translation>機器人已接受 MAV_CMD_MISSION_START（%1），正在執行任務。</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>The robot refused MAV_CMD_MISSION_START with %1.</source>
-        <translation type="unfinished"></translation>
+        <translation>機器人以 %1 拒絕了 MAV_CMD_MISSION_START。</translation>
     </message>
     <message>
         <location line="+10"/>
         <source>No answer to MAV_CMD_MISSION_START: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>MAV_CMD_MISSION_START 沒有回應：%1</translation>
     </message>
     <message>
         <location line="+15"/>
         <source>ground rover</source>
-        <translation type="unfinished"></translation>
+        <translation>地面車輛</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>ground station</source>
-        <translation type="unfinished"></translation>
+        <translation>地面站</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>generic vehicle</source>
-        <translation type="unfinished"></translation>
+        <translation>一般載具</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>MAV_TYPE %1</source>
-        <translation type="unfinished"></translation>
+        <translation>MAV_TYPE %1</translation>
     </message>
     <message>
         <location line="+6"/>
         <location line="+1"/>
         <source>booting</source>
-        <translation type="unfinished"></translation>
+        <translation>開機中</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>calibrating</source>
-        <translation type="unfinished"></translation>
+        <translation>校正中</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>standby</source>
-        <translation type="unfinished"></translation>
+        <translation>待命</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>active</source>
-        <translation type="unfinished"></translation>
+        <translation>運作中</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>critical</source>
-        <translation type="unfinished"></translation>
+        <translation>嚴重</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>emergency</source>
-        <translation type="unfinished"></translation>
+        <translation>緊急</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>powering off</source>
-        <translation type="unfinished"></translation>
+        <translation>關機中</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>terminated</source>
-        <translation type="unfinished"></translation>
+        <translation>已終止</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>MAV_STATE %1</source>
-        <translation type="unfinished"></translation>
+        <translation>MAV_STATE %1</translation>
+    </message>
+</context>
+<context>
+    <name>sp::RobotLink</name>
+    <message>
+        <location filename="../core/link/mavlink_ftp.cpp" line="+75"/>
+        <source>opcode %1</source>
+        <translation>操作碼 %1</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>None (no error)</source>
+        <translation>None（沒有錯誤）</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Fail (unknown failure)</source>
+        <translation>Fail（不明的失敗）</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>FailErrno (a file-system error on the robot)</source>
+        <translation>FailErrno（機器人上的檔案系統錯誤）</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>InvalidDataSize (payload size is invalid)</source>
+        <translation>InvalidDataSize（資料大小不正確）</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>InvalidSession (session is not currently open)</source>
+        <translation>InvalidSession（工作階段目前未開啟）</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>NoSessionsAvailable (all available sessions are already in use)</source>
+        <translation>NoSessionsAvailable（所有可用的工作階段都在使用中）</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>EOF (offset past end of file)</source>
+        <translation>EOF（位移超過檔案結尾）</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>UnknownCommand (unknown command / opcode)</source>
+        <translation>UnknownCommand（不明的指令或操作碼）</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>FileExists (file/directory already exists)</source>
+        <translation>FileExists（檔案或資料夾已存在）</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>FileProtected (file/directory is write protected)</source>
+        <translation>FileProtected（檔案或資料夾有防寫保護）</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>FileNotFound (file/directory not found)</source>
+        <translation>FileNotFound（找不到檔案或資料夾）</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>error %1</source>
+        <translation>錯誤 %1</translation>
+    </message>
+    <message>
+        <location line="+101"/>
+        <source>The path on the robot must be 1 to %1 bytes long, not %2.</source>
+        <translation>機器人上的路徑長度必須是 1 到 %1 位元組，而不是 %2。</translation>
+    </message>
+    <message>
+        <location line="+23"/>
+        <location filename="../core/link/mission_transfer.cpp" line="+197"/>
+        <location filename="../core/serial/upload_session.cpp" line="+62"/>
+        <source>The upload was cancelled.</source>
+        <translation>上傳已取消。</translation>
+    </message>
+    <message>
+        <location line="+51"/>
+        <source>%1 (%2 bytes) is on the robot with CRC32 0x%3, checked; closing the session was refused.</source>
+        <translation>%1（%2 位元組）已在機器人上，CRC32 為 0x%3，已核對；但關閉工作階段遭到拒絕。</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>The robot refused %1 for %2 at byte %3: %4.</source>
+        <translation>機器人拒絕了 %2 的 %1（位元組 %3）：%4。</translation>
+    </message>
+    <message>
+        <location line="+27"/>
+        <source>The robot&apos;s copy of %1 has CRC32 0x%2, the file sent has 0x%3.</source>
+        <translation>機器人上的 %1 副本 CRC32 為 0x%2，送出的檔案為 0x%3。</translation>
+    </message>
+    <message>
+        <location line="+16"/>
+        <source>%1 (%2 bytes) is on the robot with CRC32 0x%3, checked.</source>
+        <translation>%1（%2 位元組）已在機器人上，CRC32 為 0x%3，已核對。</translation>
+    </message>
+    <message>
+        <location line="+16"/>
+        <source>%1 (%2 bytes) is on the robot with CRC32 0x%3, checked; the robot did not confirm closing the session.</source>
+        <translation>%1（%2 位元組）已在機器人上，CRC32 為 0x%3，已核對；機器人沒有確認關閉工作階段。</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>The robot did not answer %1 for %2 at byte %3: %4 tries, %5 ms apart.</source>
+        <translation>機器人沒有回應 %2 的 %1（位元組 %3）：嘗試 %4 次，每次間隔 %5 ms。</translation>
+    </message>
+    <message>
+        <location filename="../core/link/mavlink_messages.cpp" line="+450"/>
+        <source>MAV_MISSION_RESULT %1</source>
+        <translation>MAV_MISSION_RESULT %1</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>An unknown mission result (%1).</source>
+        <translation>不明的任務結果（%1）。</translation>
+    </message>
+    <message>
+        <location line="+19"/>
+        <source>MAV_RESULT %1</source>
+        <translation>MAV_RESULT %1</translation>
+    </message>
+    <message>
+        <location filename="../core/link/mission_items.cpp" line="+198"/>
+        <source>The chord tolerance must be a positive number of metres, not %1.</source>
+        <translation>弦距容許值必須是以公尺為單位的正數，而不是 %1。</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>The item limit must allow at least 3 items (home and two waypoints), not %1.</source>
+        <translation>項目上限至少要能容納 3 個項目（起始點與兩個航點），而不是 %1。</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>The speed step (%1 m/s) must not be negative and the minimum speed (%2 m/s) must be positive.</source>
+        <translation>速度級距（%1 m/s）不可為負，最低速度（%2 m/s）必須為正。</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>The mission has no path to send to the robot.</source>
+        <translation>任務沒有可送到機器人的路徑。</translation>
+    </message>
+    <message>
+        <location line="+31"/>
+        <source>The mission needs %1 items at a chord tolerance of %2 m, more than the robot&apos;s limit of %3 items; a tolerance of %4 m would fit (%5 items).</source>
+        <translation>以 %2 m 的弦距容許值，任務需要 %1 個項目，超過機器人的上限 %3 個；容許值 %4 m 即可容納（%5 個項目）。</translation>
+    </message>
+    <message>
+        <location line="+52"/>
+        <source>The mission has no resolved CRS or local origin.</source>
+        <translation>任務沒有確定的座標參考系統或本地原點。</translation>
+    </message>
+    <message>
+        <location filename="../core/link/mission_transfer.cpp" line="-175"/>
+        <source>%1 %2 was sent, %3 came back</source>
+        <translation>%1 送出的是 %2，讀回的是 %3</translation>
+    </message>
+    <message>
+        <location line="+157"/>
+        <source>There are no mission items to upload.</source>
+        <translation>沒有可上傳的任務項目。</translation>
+    </message>
+    <message>
+        <location line="+87"/>
+        <source>%1, though it still holds the upload open: it refused a mission list request with %2.</source>
+        <translation>%1，但它仍保持上傳開啟：它以 %2 拒絕了任務清單請求。</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>The robot rejected the mission with %1: %2</source>
+        <translation>機器人以 %1 拒絕了任務：%2</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>The robot acknowledged the mission after %1 of %2 items were requested; it cannot hold all of them.</source>
+        <translation>機器人在 %2 個項目中只請求了 %1 個後就確認了任務；它無法容納全部項目。</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>The robot refused the read-back with %1: %2</source>
+        <translation>機器人以 %1 拒絕了讀回：%2</translation>
+    </message>
+    <message>
+        <location line="+31"/>
+        <source>its mission was empty on read-back (MISSION_COUNT 0) after it had accepted the %1 items</source>
+        <translation>在它接受 %1 個項目後，讀回時任務是空的（MISSION_COUNT 0）</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>The robot holds %1 items after the upload, but %2 were sent.</source>
+        <translation>上傳後機器人持有 %1 個項目，但送出的是 %2 個。</translation>
+    </message>
+    <message>
+        <location line="+30"/>
+        <source>its mission was empty on read-back (MISSION_COUNT 0 after item %1 of %2 had been read back)</source>
+        <translation>讀回時它的任務是空的（在讀回 %2 個項目中的第 %1 個後 MISSION_COUNT 為 0）</translation>
+    </message>
+    <message>
+        <location line="+18"/>
+        <source>it stopped requesting items after item %1 of %2, then answered a mission list request with a count of %3, so it was no longer receiving the upload</source>
+        <translation>它在 %2 個項目中的第 %1 個之後停止請求項目，之後以數量 %3 回應任務清單請求，因此它已不再接收這次上傳</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>The robot appears to have rebooted: %1; restarting the upload is off (maxRestarts 0).</source>
+        <translation>機器人似乎重新開機了：%1；重新上傳的功能已關閉（maxRestarts 0）。</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>The robot appears to have rebooted again: %1; the upload was already restarted %2, the most allowed (maxRestarts %3).</source>
+        <translation>機器人似乎又重新開機了：%1；上傳已重新開始過%2，已達上限（maxRestarts %3）。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <location line="+61"/>
+        <source>once</source>
+        <translation>一次</translation>
+    </message>
+    <message>
+        <location line="-60"/>
+        <location line="+61"/>
+        <source>%1 times</source>
+        <translation>%1 次</translation>
+    </message>
+    <message>
+        <location line="-27"/>
+        <source>Item %1 of %2 read back differs from the one sent: %3.</source>
+        <translation>讀回的第 %1 個項目（共 %2 個）與送出的不同：%3。</translation>
+    </message>
+    <message>
+        <location line="+16"/>
+        <source>The robot holds the %1 items sent: read back and identical, item by item.</source>
+        <translation>機器人持有送出的 %1 個項目：已讀回並逐項核對相同。</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>The robot holds the %1 items sent: read back and identical, item by item, after restarting the upload %2 (the robot appears to have rebooted: %3).</source>
+        <translation>機器人持有送出的 %1 個項目：已讀回並逐項核對相同，期間重新上傳了%2（機器人似乎重新開機了：%3）。</translation>
+    </message>
+    <message>
+        <location line="+20"/>
+        <source>The transfer took longer than its budget of %1 s.</source>
+        <translation>傳輸時間超過其預算 %1 s。</translation>
+    </message>
+    <message>
+        <location line="+15"/>
+        <source>The robot did not answer the mission count: no MISSION_REQUEST_INT after %1 tries, %2 ms apart.</source>
+        <translation>機器人沒有回應任務數量：嘗試 %1 次，每次間隔 %2 ms，都沒有收到 MISSION_REQUEST_INT。</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>The robot stopped requesting items after item %1 of %2: no answer to %3 tries, %4 ms apart.</source>
+        <translation>機器人在 %2 個項目中的第 %1 個之後停止請求項目：嘗試 %3 次，每次間隔 %4 ms，都沒有回應。</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>The robot did not acknowledge the mission after its last item: %1 tries, %2 ms apart.</source>
+        <translation>機器人在最後一個項目之後沒有確認任務：嘗試 %1 次，每次間隔 %2 ms。</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>The robot did not answer the read-back request (MISSION_REQUEST_LIST): %1 tries, %2 ms apart.</source>
+        <translation>機器人沒有回應讀回請求（MISSION_REQUEST_LIST）：嘗試 %1 次，每次間隔 %2 ms。</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>The robot did not send item %1 of %2 on read-back: %3 requests, %4 ms apart.</source>
+        <translation>讀回時機器人沒有送出第 %1 個項目（共 %2 個）：請求 %3 次，每次間隔 %4 ms。</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>%1, and it did not answer %2 mission list requests (MISSION_REQUEST_LIST) either, %3 ms apart.</source>
+        <translation>%1，而且它也沒有回應 %2 次任務清單請求（MISSION_REQUEST_LIST），每次間隔 %3 ms。</translation>
+    </message>
+    <message>
+        <location filename="../core/serial/mavlink_link.cpp" line="+57"/>
+        <source>Could not open the serial port %1: %2.</source>
+        <translation>無法開啟序列埠 %1：%2。</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Could not set %1 baud, 8N1 on the serial port %2: %3.</source>
+        <translation>無法將序列埠 %2 設為 %1 鮑、8N1：%3。</translation>
+    </message>
+    <message>
+        <location line="+26"/>
+        <source>Could not set %1 baud on the serial port %2: %3.</source>
+        <translation>無法將序列埠 %2 設為 %1 鮑：%3。</translation>
+    </message>
+    <message>
+        <location line="+17"/>
+        <location line="+49"/>
+        <source>writing to it failed (%1)</source>
+        <translation>寫入失敗（%1）</translation>
+    </message>
+    <message>
+        <location line="-6"/>
+        <source>it disappeared (%1)</source>
+        <translation>它消失了（%1）</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>reading from it failed (%1)</source>
+        <translation>讀取失敗（%1）</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>it reported an error (%1)</source>
+        <translation>它回報錯誤（%1）</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>its device node is gone</source>
+        <translation>它的裝置節點不見了</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>The serial port %1 was lost: %2.</source>
+        <translation>序列埠 %1 中斷：%2。</translation>
+    </message>
+    <message>
+        <location filename="../core/serial/upload_session.cpp" line="-18"/>
+        <source>The serial port is not open.</source>
+        <translation>序列埠未開啟。</translation>
+    </message>
+    <message>
+        <location line="+101"/>
+        <source>%1 The mission file (%2 bytes) was written to %3 by MAVLink FTP and its CRC32 matches.</source>
+        <translation>%1 任務檔（%2 位元組）已透過 MAVLink FTP 寫入 %3，CRC32 相符。</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>The mission was verified, but sending the mission file failed: %1</source>
+        <translation>任務已驗證，但傳送任務檔失敗：%1</translation>
+    </message>
+</context>
+<context>
+    <name>sp::RobotMenu</name>
+    <message>
+        <location filename="../app/desktop/robot/robot_menu.cpp" line="+31"/>
+        <source>no mission</source>
+        <translation>沒有任務</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>not started</source>
+        <translation>尚未開始</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>active</source>
+        <translation>執行中</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>paused</source>
+        <translation>已暫停</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>complete</source>
+        <translation>已完成</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>emergency</source>
+        <translation>緊急</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>alert</source>
+        <translation>警報</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>critical</source>
+        <translation>嚴重</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>error</source>
+        <translation>錯誤</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>warning</source>
+        <translation>警告</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>notice</source>
+        <translation>注意</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>info</source>
+        <translation>資訊</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>debug</source>
+        <translation>除錯</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>&amp;Robot</source>
+        <translation>機器人(&amp;R)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>&amp;Connect...</source>
+        <translation>連線(&amp;C)...</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Open the robot&apos;s serial port (MAVLink 2) and wait for its heartbeat</source>
+        <translation>開啟機器人的序列埠（MAVLink 2）並等待其心跳訊號</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Disconnect</source>
+        <translation>中斷連線(&amp;D)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Disconnected from the robot.</source>
+        <translation>已與機器人中斷連線。</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Close the serial port; an upload still running is cancelled</source>
+        <translation>關閉序列埠；仍在進行的上傳會被取消</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>&amp;Upload Mission...</source>
+        <translation>上傳任務(&amp;U)...</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Send the planned path to the robot as mission items, read them back and compare them</source>
+        <translation>將規劃路徑以任務項目送到機器人，再讀回比對</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Start Mission</source>
+        <translation>開始任務(&amp;S)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Tell the robot to drive its mission (MAV_CMD_MISSION_START)</source>
+        <translation>要求機器人執行其任務（MAV_CMD_MISSION_START）</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>Robot connection lost: %1</source>
+        <translation>與機器人的連線中斷：%1</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>The robot&apos;s heartbeat stopped: nothing heard for more than %1 s.</source>
+        <translation>機器人的心跳訊號停止了：超過 %1 s 沒有收到任何訊息。</translation>
+    </message>
+    <message>
+        <location line="+22"/>
+        <source>%1 %2: %3</source>
+        <translation>%1 %2：%3</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Robot (%1): %2</source>
+        <translation>機器人（%1）：%2</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+4"/>
+        <source>Upload verified: %n item(s).</source>
+        <translation>
+            <numerusform>上傳已驗證：%n 個項目。</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Upload failed: %1</source>
+        <translation>上傳失敗：%1</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>%1 %2</source>
+        <translation>%1 %2</translation>
+    </message>
+    <message>
+        <location line="+27"/>
+        <source>Opened %1 at %2 baud; waiting for the robot&apos;s heartbeat.</source>
+        <translation>已以 %2 鮑開啟 %1；正在等待機器人的心跳訊號。</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>Connect to robot</source>
+        <translation>連線到機器人</translation>
+    </message>
+    <message>
+        <location line="+25"/>
+        <source>Sent MAV_CMD_MISSION_START to the robot; waiting for its COMMAND_ACK.</source>
+        <translation>已送出 MAV_CMD_MISSION_START 給機器人；正在等待其 COMMAND_ACK。</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>The robot&apos;s position cannot be drawn on the map: %1</source>
+        <translation>無法在地圖上繪出機器人的位置：%1</translation>
+    </message>
+    <message>
+        <location line="+23"/>
+        <source>Upload the planned path to the robot (Ctrl+U)</source>
+        <translation>將規劃路徑上傳到機器人（Ctrl+U）</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Start the robot&apos;s mission</source>
+        <translation>開始機器人的任務</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>Robot: not connected</source>
+        <translation>機器人：未連線</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>No robot link: Robot &gt; Connect opens one (MAVLink 2 over a serial port).</source>
+        <translation>沒有機器人連線：「機器人 &gt; 連線」可開啟連線（透過序列埠的 MAVLink 2）。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Robot: waiting for heartbeat on %1…</source>
+        <translation>機器人：正在 %1 上等待心跳訊號…</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1 is open at %2 baud; no robot has sent a HEARTBEAT yet.</source>
+        <translation>%1 已以 %2 鮑開啟；尚無機器人送出 HEARTBEAT。</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>&lt;b style=&apos;color:#c00000&apos;&gt;Robot %1: heartbeat lost (none for over %2 s)&lt;/b&gt;</source>
+        <translation>&lt;b style=&apos;color:#c00000&apos;&gt;機器人 %1：心跳訊號中斷（超過 %2 s 沒有收到）&lt;/b&gt;</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Robot %1: %2, %3</source>
+        <translation>機器人 %1：%2，%3</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source> · item %1/%2</source>
+        <translation> · 項目 %1/%2</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source> · item %1</source>
+        <translation> · 項目 %1</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>, %1</source>
+        <translation>，%1</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source> · reached %1</source>
+        <translation> · 已到達 %1</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>System %1, component %2 (%3) on %4 at %5 baud; we are system %6.</source>
+        <translation>系統 %1、元件 %2（%3），於 %4，%5 鮑；我方為系統 %6。</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>The robot heads for mission item %1 (MISSION_CURRENT); the last it reached is %2.</source>
+        <translation>機器人正前往任務項目 %1（MISSION_CURRENT）；最後到達的是 %2。</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>none</source>
+        <translation>無</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>&lt;b style=&apos;color:#c00000&apos;&gt;Robot: port lost&lt;/b&gt;</source>
+        <translation>&lt;b style=&apos;color:#c00000&apos;&gt;機器人：連接埠中斷&lt;/b&gt;</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Messages from the robot:</source>
+        <translation>來自機器人的訊息：</translation>
     </message>
 </context>
 <context>
     <name>sp::SimPlotWidget</name>
     <message>
-        <location filename="../widgets/simview/sim_plot_widget.cpp" line="+199"/>
+        <location filename="../widgets/simview/sim_plot_widget.cpp" line="+80"/>
         <source>target ψ_ref</source>
         <translation>目標 ψ_ref</translation>
     </message>
@@ -2816,7 +3482,7 @@ drag to move, Delete to remove</source>
         <translation>滑動變數 S（式 25）</translation>
     </message>
     <message>
-        <location line="+150"/>
+        <location line="+387"/>
         <source>t (s)</source>
         <translation>t (s)</translation>
     </message>
@@ -2826,7 +3492,7 @@ drag to move, Delete to remove</source>
         <translation>匯出</translation>
     </message>
     <message>
-        <location line="-147"/>
+        <location line="-384"/>
         <source>Heading (deg)</source>
         <translation>航向 (deg)</translation>
     </message>
@@ -2881,7 +3547,7 @@ drag to move, Delete to remove</source>
         <translation>S_ψ (rad/s)</translation>
     </message>
     <message>
-        <location line="+112"/>
+        <location line="+349"/>
         <source>Save this plot as PNG or PDF, or its data as CSV (also on the right-click menu)</source>
         <translation>將此圖存成 PNG 或 PDF，或將資料存成 CSV（右鍵選單也有）</translation>
     </message>
@@ -2911,7 +3577,7 @@ drag to move, Delete to remove</source>
         <translation>時間 t，單位 s。滾輪：縮放；拖曳：平移；點選：跳到該時間；按兩下：顯示整段模擬</translation>
     </message>
     <message>
-        <location line="+69"/>
+        <location line="+80"/>
         <source>&lt;span style=&apos;color:%1&apos;&gt;- -&lt;/span&gt; bed edge ±%2</source>
         <translation>&lt;span style=&apos;color:%1&apos;&gt;- -&lt;/span&gt; 畦邊 ±%2</translation>
     </message>
@@ -2936,7 +3602,7 @@ drag to move, Delete to remove</source>
         <translation>（S 為 0：不是滑動模式控制器）</translation>
     </message>
     <message>
-        <location line="+46"/>
+        <location line="+34"/>
         <source>&lt;span style=&apos;color:#a8c8e0&apos;&gt;━━&lt;/span&gt; faded: previous run</source>
         <translation>&lt;span style=&apos;color:#a8c8e0&apos;&gt;━━&lt;/span&gt; 淡色：上一次模擬</translation>
     </message>
@@ -2946,7 +3612,7 @@ drag to move, Delete to remove</source>
         <translation>&lt;span style=&apos;background:#e4e4e4&apos;&gt;&amp;nbsp;&amp;nbsp;&amp;nbsp;&lt;/span&gt; 迴轉（田頭）</translation>
     </message>
     <message>
-        <location line="+90"/>
+        <location line="+103"/>
         <location line="+13"/>
         <location line="+14"/>
         <location line="+40"/>
@@ -2964,12 +3630,12 @@ drag to move, Delete to remove</source>
         <translation>無法為圖表建立 PDF 頁面。</translation>
     </message>
     <message>
-        <location line="+15"/>
+        <location line="+14"/>
         <source>There is no simulated run to export yet.</source>
         <translation>目前還沒有可匯出的模擬結果。</translation>
     </message>
     <message>
-        <location line="+22"/>
+        <location line="+23"/>
         <source>PNG images (*.png)</source>
         <translation>PNG 圖片 (*.png)</translation>
     </message>
@@ -3018,7 +3684,7 @@ drag to move, Delete to remove</source>
         <translation>Stanley</translation>
     </message>
     <message>
-        <location filename="../widgets/simview/simulation_view.cpp" line="+61"/>
+        <location filename="../widgets/simview/simulation_view.cpp" line="+62"/>
         <source>Follow robot</source>
         <translation>跟隨機器人</translation>
     </message>
@@ -3148,7 +3814,7 @@ drag to move, Delete to remove</source>
         <translation>控制器增益無效：%1</translation>
     </message>
     <message>
-        <location line="+77"/>
+        <location line="+89"/>
         <source>t = %1 s / %2 s</source>
         <translation>t = %1 s / %2 s</translation>
     </message>
@@ -3411,240 +4077,259 @@ drag to move, Delete to remove</source>
     <message>
         <location filename="../app/desktop/robot/upload_dialog.cpp" line="+44"/>
         <source>Upload mission to robot</source>
-        <translation type="unfinished"></translation>
+        <translation>上傳任務到機器人</translation>
     </message>
     <message>
         <location line="+7"/>
-        <source>Upload anyway: I have read the errors in the check report and accept that the robot may drive over the crop or leave the headland.</source>
-        <translation type="unfinished"></translation>
+        <source>Upload &amp;anyway: I have read the errors in the check report and accept
+that the robot may drive over the crop or leave the headland.</source>
+        <translation>仍要上傳(&amp;A)：我已看過檢查報告中的錯誤，並接受
+機器人可能壓到作物或駛出田頭。</translation>
     </message>
     <message>
         <location line="+3"/>
         <source>Only needed when a check reports an error.</source>
-        <translation type="unfinished"></translation>
+        <translation>只在檢查回報錯誤時才需要。</translation>
     </message>
     <message>
         <location line="+8"/>
         <source> m</source>
-        <translation type="unfinished"> m</translation>
+        <translation> m</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Chord tolerance, metres: the largest distance the straight legs between waypoints may have from the planned spline. Smaller means more items.</source>
-        <translation type="unfinished"></translation>
+        <translation>弦距容許值，公尺：航點之間的直線段與規劃雲形曲線之間允許的最大距離。數值越小，項目越多。</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>Chord &amp;tolerance:</source>
-        <translation type="unfinished"></translation>
+        <translation>弦距容許值(&amp;T)：</translation>
     </message>
     <message>
         <location line="+3"/>
         <source> items</source>
-        <translation type="unfinished"></translation>
+        <translation> 個項目</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>The most mission items the robot takes, home included (ArduPilot: about 700).</source>
-        <translation type="unfinished"></translation>
+        <translation>機器人可接受的任務項目上限，含起始點（ArduPilot：約 700）。</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Item &amp;limit:</source>
-        <translation type="unfinished"></translation>
+        <translation>項目上限(&amp;L)：</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Also send the mission file by MAVLink FTP (%1)</source>
-        <translation type="unfinished"></translation>
+        <translation>同時以 MAVLink FTP 傳送任務檔（%1）</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>After the items are verified, write the mission JSON (with the spline coefficients) to the robot and compare its CRC32. A robot running StripPilot&apos;s controller then drives the exact path.</source>
-        <translation type="unfinished"></translation>
+        <translation>項目驗證後，將任務 JSON（含雲形曲線係數）寫入機器人並比對其 CRC32。執行 StripPilot 控制器的機器人便能走出完全相同的路徑。</translation>
     </message>
     <message>
         <location line="+3"/>
         <source>Do not compare item 0&apos;s position on read-back (ArduPilot returns its own home)</source>
-        <translation type="unfinished"></translation>
+        <translation>讀回時不比對項目 0 的位置（ArduPilot 會傳回自己的起始點）</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>ArduPilot answers item 0 with its home position, not the uploaded one; its other fields are still compared.</source>
-        <translation type="unfinished"></translation>
+        <translation>ArduPilot 對項目 0 回覆的是它自己的起始點位置，而非上傳的位置；其他欄位仍會比對。</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+9"/>
         <source>Mission:</source>
-        <translation type="unfinished"></translation>
+        <translation>任務：</translation>
     </message>
     <message>
         <location line="+4"/>
         <source>Robot:</source>
-        <translation type="unfinished"></translation>
+        <translation>機器人：</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+8"/>
         <source>%v / %m items</source>
-        <translation type="unfinished"></translation>
+        <translation>%v / %m 個項目</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Items sent, then items read back and matching</source>
-        <translation type="unfinished"></translation>
+        <translation>已送出的項目，然後是已讀回且相符的項目</translation>
     </message>
     <message>
         <location line="+5"/>
         <source>%v / %m bytes</source>
-        <translation type="unfinished"></translation>
+        <translation>%v / %m 位元組</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Bytes of the mission file the robot has acknowledged (MAVLink FTP)</source>
-        <translation type="unfinished"></translation>
+        <translation>機器人已確認收到的任務檔位元組數（MAVLink FTP）</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+12"/>
         <source>&amp;Upload</source>
-        <translation type="unfinished"></translation>
+        <translation>上傳(&amp;U)</translation>
     </message>
     <message>
         <location line="+1"/>
-        <location line="+150"/>
+        <location line="+159"/>
         <source>Send the items, read them back and compare them</source>
-        <translation type="unfinished"></translation>
+        <translation>送出項目、讀回並比對</translation>
     </message>
     <message>
-        <location line="-148"/>
+        <location line="-157"/>
         <source>Cancel Upload</source>
-        <translation type="unfinished"></translation>
+        <translation>取消上傳</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Stop the upload; the robot is told, and the result is &quot;failed&quot;</source>
-        <translation type="unfinished"></translation>
+        <translation>停止上傳；會通知機器人，結果為「失敗」</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>Close this window (an upload still running is cancelled)</source>
-        <translation type="unfinished"></translation>
+        <translation>關閉此視窗（仍在進行的上傳會被取消）</translation>
     </message>
     <message>
         <location line="+13"/>
-        <location line="+104"/>
+        <location line="+109"/>
         <source>There is no planned path to upload: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>沒有可上傳的規劃路徑：%1</translation>
     </message>
     <message>
-        <location line="-103"/>
-        <location line="+104"/>
+        <location line="-108"/>
+        <location line="+109"/>
         <source>open or plan a mission first.</source>
-        <translation type="unfinished"></translation>
+        <translation>請先開啟或規劃任務。</translation>
     </message>
     <message numerus="yes">
-        <location line="-96"/>
+        <location line="-101"/>
         <source>The path checks failed: %n error(s). Fix the plan (see the check report), or override below.</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>路徑檢查未通過：%n 個錯誤。請修正規劃（見檢查報告），或在下方選擇仍要上傳。</numerusform>
         </translation>
     </message>
     <message numerus="yes">
         <location line="+3"/>
         <source>The path checks passed with %n warning(s).</source>
-        <translation type="unfinished">
+        <translation>
             <numerusform>路徑檢查通過，有 %n 個警告。</numerusform>
         </translation>
     </message>
     <message>
         <location line="+2"/>
         <source>The path checks passed.</source>
-        <translation type="unfinished">路徑檢查通過。</translation>
+        <translation>路徑檢查通過。</translation>
     </message>
     <message numerus="yes">
-        <location line="+67"/>
-        <source>%n item(s): home, %1 waypoints and %2 speed changes; the legs stay within %3 m of the spline (largest deviation %4 m).</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
+        <location line="+72"/>
+        <source>%n item(s): home, %1 NAV_WAYPOINT and %2 DO_CHANGE_SPEED; the legs stay within %3 m of the spline (largest deviation %4 m).</source>
+        <translation>
+            <numerusform>%n 個項目：起始點、%1 個 NAV_WAYPOINT 與 %2 個 DO_CHANGE_SPEED；各直線段與雲形曲線的距離都在 %3 m 以內（最大偏差 %4 m）。</numerusform>
         </translation>
     </message>
     <message>
         <location line="+12"/>
         <source>There is no planned path to upload.</source>
-        <translation type="unfinished"></translation>
+        <translation>沒有可上傳的規劃路徑。</translation>
     </message>
     <message>
         <location line="+9"/>
         <source>An upload is running.</source>
-        <translation type="unfinished"></translation>
+        <translation>正在上傳。</translation>
     </message>
     <message>
         <location line="+7"/>
         <source>The path checks failed; tick the override to upload anyway.</source>
-        <translation type="unfinished"></translation>
+        <translation>路徑檢查未通過；勾選「仍要上傳」才能上傳。</translation>
     </message>
     <message>
-        <location line="+14"/>
+        <location line="+2"/>
+        <source>Not connected to a robot: use Robot &gt; Connect first.</source>
+        <translation>尚未連線到機器人：請先使用「機器人 &gt; 連線」。</translation>
+    </message>
+    <message>
+        <location line="+16"/>
         <source>system %1, component %2 (%3) on %4</source>
-        <translation type="unfinished"></translation>
+        <translation>系統 %1、元件 %2（%3），於 %4</translation>
     </message>
     <message>
-        <location line="+26"/>
+        <location line="+13"/>
+        <source>Cannot upload: %1</source>
+        <translation>無法上傳：%1</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+2"/>
+        <source>Ready to upload %n item(s).</source>
+        <translation>
+            <numerusform>準備上傳 %n 個項目。</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+18"/>
         <source>The mission has no items to upload.</source>
-        <translation type="unfinished"></translation>
+        <translation>任務沒有可上傳的項目。</translation>
     </message>
     <message>
         <location line="+17"/>
         <source>Starting the upload…</source>
-        <translation type="unfinished"></translation>
+        <translation>正在開始上傳…</translation>
     </message>
     <message numerus="yes">
         <location line="+10"/>
         <source>Uploading %n item(s); at most %1 s.</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>正在上傳 %n 個項目；最多 %1 s。</numerusform>
         </translation>
     </message>
     <message>
         <location line="+18"/>
         <source>Sending items: %1 of %2</source>
-        <translation type="unfinished"></translation>
+        <translation>正在送出項目：%1 / %2</translation>
     </message>
     <message>
         <location line="+3"/>
         <source>Reading back and comparing: %1 of %2</source>
-        <translation type="unfinished"></translation>
+        <translation>正在讀回並比對：%1 / %2</translation>
     </message>
     <message>
         <location line="+14"/>
         <source>Sending the mission file by MAVLink FTP: %1 of %2 bytes</source>
-        <translation type="unfinished"></translation>
+        <translation>正在以 MAVLink FTP 傳送任務檔：%1 / %2 位元組</translation>
     </message>
     <message numerus="yes">
         <location line="+9"/>
         <source>Verified: %n item(s)</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>已驗證：%n 個項目</numerusform>
         </translation>
     </message>
     <message>
         <location line="+0"/>
         <source>Failed: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>失敗：%1</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>%1 retries, %2 CRC errors, %3 s</source>
-        <translation type="unfinished"></translation>
+        <translation>重試 %1 次，CRC 錯誤 %2 個，%3 s</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+5"/>
         <source>Done.</source>
-        <translation type="unfinished"></translation>
+        <translation>完成。</translation>
     </message>
     <message>
         <location line="+0"/>
         <source>The upload failed.</source>
-        <translation type="unfinished"></translation>
+        <translation>上傳失敗。</translation>
     </message>
 </context>
 <context>
