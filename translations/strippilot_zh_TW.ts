@@ -697,6 +697,19 @@ serial number: %3</source>
     </message>
 </context>
 <context>
+    <name>sp::Controller</name>
+    <message>
+        <location filename="../core/control/controller.cpp" line="+43"/>
+        <source>The %1 (%2) must be finite and %3%4; it is %5%4.</source>
+        <translation>%1（%2）必須是有限數值且%3%4；目前為 %5%4。</translation>
+    </message>
+    <message>
+        <location line="+22"/>
+        <source>Unknown controller &quot;%1&quot;; expected one of bsmc, feedforward, pure-pursuit, stanley.</source>
+        <translation>不明的控制器「%1」；應為 bsmc、feedforward、pure-pursuit 或 stanley 其中之一。</translation>
+    </message>
+</context>
+<context>
     <name>sp::Crs</name>
     <message>
         <location filename="../core/geo/crs.cpp" line="+69"/>
@@ -3817,6 +3830,49 @@ drag to move, Delete to remove</source>
         <location line="+89"/>
         <source>t = %1 s / %2 s</source>
         <translation>t = %1 s / %2 s</translation>
+    </message>
+</context>
+<context>
+    <name>sp::Simulator</name>
+    <message>
+        <location filename="../core/sim/sim_config.cpp" line="+26"/>
+        <source>The %1 (%2) must be finite and %3; it is %4%5.</source>
+        <translation>%1（%2）必須是有限數值且%3；目前為 %4%5。</translation>
+    </message>
+    <message>
+        <location filename="../core/sim/simulator.cpp" line="+61"/>
+        <source>The footprint&apos;s %1 (%2 %3) differs from the simulated vehicle&apos;s (%4 %3); copy the footprint into the simulation settings first.</source>
+        <translation>車輛外廓的%1（%2 %3）與模擬車輛的（%4 %3）不同；請先將外廓複製到模擬設定中。</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>The path has no segments to simulate.</source>
+        <translation>路徑沒有可模擬的段落。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>The path has %1 spline segments but %2 segment roles and %3 segment rows.</source>
+        <translation>路徑有 %1 個雲形曲線段落，卻有 %2 個段落角色與 %3 個段落所屬行。</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Path segment %1 refers to row %2, but the field has %3 rows.</source>
+        <translation>路徑段落 %1 指向第 %2 行，但田區只有 %3 行。</translation>
+    </message>
+    <message>
+        <location line="+115"/>
+        <source>The control period (%1 s) must be a whole number of plant steps of %2 s.</source>
+        <translation>控制週期（%1 s）必須是模型步長 %2 s 的整數倍。</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>The GNSS latency (%1 s) plus the fix period (%2 s) spans %3 control periods of %4 s, more than the estimator&apos;s buffer of %5 odometry samples.</source>
+        <translation>GNSS 延遲（%1 s）加上定位週期（%2 s）跨越 %3 個 %4 s 的控制週期，超過估測器 %5 筆里程計樣本的緩衝。</translation>
+    </message>
+    <message>
+        <location line="+115"/>
+        <source>The simulation was stopped at t = %1 s of %2 s, before its end.</source>
+        <translation>模擬在 t = %1 s（共 %2 s）時被中止，未跑完。</translation>
     </message>
 </context>
 <context>

@@ -6,6 +6,8 @@
 
 #include <cmath>
 
+#include <QCoreApplication>
+
 namespace sp {
 
 Controller::~Controller() = default;
@@ -36,9 +38,10 @@ Expected<void> require(bool ok, double value, const char* name, const char* what
     if (ok && std::isfinite(value))
         return {};
     const QString u = *unit ? QStringLiteral(" ") + QString::fromLatin1(unit) : QString();
-    return badParameter(name, QStringLiteral("The %1 (%2) must be finite and %3%4; it is %5%4.")
-                                  .arg(QString::fromLatin1(what), QString::fromLatin1(name), QString::fromLatin1(rule),
-                                       u, number(value)));
+    return badParameter(
+        name,
+        QCoreApplication::translate("sp::Controller", "The %1 (%2) must be finite and %3%4; it is %5%4.")
+            .arg(QString::fromLatin1(what), QString::fromLatin1(name), QString::fromLatin1(rule), u, number(value)));
 }
 
 }  // namespace
@@ -57,10 +60,12 @@ Expected<ControllerKind> parseControllerKind(QStringView name)
     for (const KindName& k : kKindNames)
         if (trimmed.compare(QLatin1StringView(k.name), Qt::CaseInsensitive) == 0)
             return k.kind;
-    return fail(Error::Kind::Parse,
-                QStringLiteral("Unknown controller \"%1\"; expected one of bsmc, feedforward, pure-pursuit, stanley.")
-                    .arg(name.toString()),
-                {}, -1, {}, QStringLiteral("controller"));
+    return fail(
+        Error::Kind::Parse,
+        QCoreApplication::translate(
+            "sp::Controller", "Unknown controller \"%1\"; expected one of bsmc, feedforward, pure-pursuit, stanley.")
+            .arg(name.toString()),
+        {}, -1, {}, QStringLiteral("controller"));
 }
 
 Expected<void> validate(const ControllerParams& p)

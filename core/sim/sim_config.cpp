@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include <QCoreApplication>
+
 namespace sp {
 
 namespace {
@@ -19,9 +21,10 @@ Expected<void> require(bool ok, double value, const char* field, const char* wha
     if (ok && std::isfinite(value))
         return {};
     const QString u = *unit ? QStringLiteral(" ") + QString::fromLatin1(unit) : QString();
-    return bad(QString::fromLatin1(field), QStringLiteral("The %1 (%2) must be finite and %3; it is %4%5.")
-                                               .arg(QString::fromLatin1(what), QString::fromLatin1(field),
-                                                    QString::fromLatin1(rule), number(value), u));
+    return bad(
+        QString::fromLatin1(field),
+        QCoreApplication::translate("sp::Simulator", "The %1 (%2) must be finite and %3; it is %4%5.")
+            .arg(QString::fromLatin1(what), QString::fromLatin1(field), QString::fromLatin1(rule), number(value), u));
 }
 
 // Re-labels an error of a nested validate() with the path of the struct it sits in.

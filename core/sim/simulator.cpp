@@ -12,6 +12,8 @@
 #include <cmath>
 #include <limits>
 
+#include <QCoreApplication>
+
 namespace sp {
 
 namespace {
@@ -54,11 +56,13 @@ Expected<void> checkFootprint(const VehicleFootprint& f, const SimConfig& c)
     };
     for (const Pair& p : pairs)
         if (!same(p.footprint, p.vehicle))
-            return invalid(QString::fromLatin1(p.field),
-                           QStringLiteral("The footprint's %1 (%2 %3) differs from the simulated vehicle's (%4 %3); "
-                                          "copy the footprint into the simulation settings first.")
-                               .arg(QString::fromLatin1(p.what), number(p.footprint * p.scale),
-                                    QString::fromLatin1(p.unit), number(p.vehicle * p.scale)));
+            return invalid(
+                QString::fromLatin1(p.field),
+                QCoreApplication::translate("sp::Simulator",
+                                            "The footprint's %1 (%2 %3) differs from the simulated vehicle's (%4 %3); "
+                                            "copy the footprint into the simulation settings first.")
+                    .arg(QString::fromLatin1(p.what), number(p.footprint * p.scale), QString::fromLatin1(p.unit),
+                         number(p.vehicle * p.scale)));
     return {};
 }
 
@@ -66,17 +70,20 @@ Expected<void> checkPath(const PlannedPath& path, const FieldModel& field)
 {
     const std::size_t n = path.spline.segmentCount();
     if (n == 0)
-        return invalid(QStringLiteral("path"), QStringLiteral("The path has no segments to simulate."));
+        return invalid(QStringLiteral("path"),
+                       QCoreApplication::translate("sp::Simulator", "The path has no segments to simulate."));
     if (path.roles.size() != n || path.segmentRow.size() != n)
         return invalid(QStringLiteral("path"),
-                       QStringLiteral("The path has %1 spline segments but %2 segment roles and %3 segment rows.")
+                       QCoreApplication::translate(
+                           "sp::Simulator", "The path has %1 spline segments but %2 segment roles and %3 segment rows.")
                            .arg(n)
                            .arg(path.roles.size())
                            .arg(path.segmentRow.size()));
     for (std::size_t i = 0; i < n; ++i)
         if (path.segmentRow[i] < 0 || static_cast<std::size_t>(path.segmentRow[i]) >= field.beds().size())
             return invalid(QStringLiteral("path"),
-                           QStringLiteral("Path segment %1 refers to row %2, but the field has %3 rows.")
+                           QCoreApplication::translate("sp::Simulator",
+                                                       "Path segment %1 refers to row %2, but the field has %3 rows.")
                                .arg(i + 1)
                                .arg(path.segmentRow[i] + 1)
                                .arg(field.beds().size()));
@@ -190,7 +197,8 @@ Expected<SimResult> simulate(const PlannedPath& path, const FieldModel& field, c
     const long long stepsPerControl = std::llround(stepsPerControlD);
     if (stepsPerControl < 1 || std::abs(stepsPerControlD - static_cast<double>(stepsPerControl)) > 1e-6)
         return invalid(QStringLiteral("controller.controlPeriodS"),
-                       QStringLiteral("The control period (%1 s) must be a whole number of plant steps of %2 s.")
+                       QCoreApplication::translate(
+                           "sp::Simulator", "The control period (%1 s) must be a whole number of plant steps of %2 s.")
                            .arg(number(params.controlPeriodS), number(dt)));
     const long long fixPeriodSteps = std::max(1LL, std::llround(config.plantRateHz / config.gnss.rateHz));
     const long long latencySteps = std::llround(config.gnss.latencyS / dt);
@@ -199,12 +207,14 @@ Expected<SimResult> simulate(const PlannedPath& path, const FieldModel& field, c
     if (!exact) {
         const double needed = (config.gnss.latencyS + 1.0 / config.gnss.rateHz) / period + 2.0;
         if (needed > static_cast<double>(PoseEstimator::kCapacity))
-            return invalid(QStringLiteral("gnss.latencyS"),
-                           QStringLiteral("The GNSS latency (%1 s) plus the fix period (%2 s) spans %3 control "
-                                          "periods of %4 s, more than the estimator's buffer of %5 odometry samples.")
-                               .arg(number(config.gnss.latencyS), number(1.0 / config.gnss.rateHz),
-                                    number(needed - 2.0), number(period))
-                               .arg(PoseEstimator::kCapacity));
+            return invalid(
+                QStringLiteral("gnss.latencyS"),
+                QCoreApplication::translate("sp::Simulator",
+                                            "The GNSS latency (%1 s) plus the fix period (%2 s) spans %3 control "
+                                            "periods of %4 s, more than the estimator's buffer of %5 odometry samples.")
+                    .arg(number(config.gnss.latencyS), number(1.0 / config.gnss.rateHz), number(needed - 2.0),
+                         number(period))
+                    .arg(PoseEstimator::kCapacity));
     }
 
     const CubicSpline& spline = path.spline;
@@ -314,7 +324,8 @@ Expected<SimResult> simulate(const PlannedPath& path, const FieldModel& field, c
         constexpr long long kStopCheckTicks = 64;
         if (stop && k % kStopCheckTicks == kStopCheckTicks - 1 && stop())
             return fail(Error::Kind::Invalid,
-                        QStringLiteral("The simulation was stopped at t = %1 s of %2 s, before its end.")
+                        QCoreApplication::translate("sp::Simulator",
+                                                    "The simulation was stopped at t = %1 s of %2 s, before its end.")
                             .arg(number(t), number(runS)));
 
         // The command is held up to the next update: the plant advances in runs of steps that end
