@@ -93,7 +93,8 @@ MainWindow::MainWindow(MissionDocument* doc, QWidget* parent)
     statusBar()->addPermanentWidget(planLabel_);
     statusBar()->addPermanentWidget(crsLabel_);
     statusBar()->addPermanentWidget(cursorLabel_);
-    cursorLabel_->setMinimumWidth(cursorLabel_->fontMetrics().horizontalAdvance(QString(86, QLatin1Char('0'))));
+    // No width until the cursor is first over the map, so that status messages have the room on a
+    // small screen; from then on it only grows (showCursor), so the readout does not jitter.
 
     connect(map_, &MapView::cursorMoved, this, &MainWindow::showCursor);
     connect(map_, &MapView::anchorSelected, anchorDock_, &AnchorTableDock::selectAnchor);
@@ -329,6 +330,7 @@ void MainWindow::showCursor(const CursorPosition& c)
     if (c.geodetic)
         text += tr(" | lat %1°, lon %2°").arg(c.geodetic->latDeg, 0, 'f', 8).arg(c.geodetic->lonDeg, 0, 'f', 8);
     cursorLabel_->setText(text);
+    cursorLabel_->setMinimumWidth(std::max(cursorLabel_->minimumWidth(), cursorLabel_->sizeHint().width()));
 }
 
 void MainWindow::showError(const QString& title, const QString& text)
