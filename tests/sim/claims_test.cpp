@@ -50,6 +50,28 @@ double integratedError(const SimResult& r, double until)
     return sum;
 }
 
+// Cross-track figures of BSMC over seeds 1..seeds, worst and mean, m.
+struct SeedSpread {
+    double rmsMean = 0.0, rmsWorst = 0.0, maxWorst = 0.0, rowRmsWorst = 0.0, rowMaxWorst = 0.0, turnMaxWorst = 0.0,
+           saturatedWorst = 0.0;
+};
+
+SeedSpread overSeeds(const PlannedPath& path, int seeds)
+{
+    SeedSpread w;
+    for (std::uint64_t seed = 1; seed <= static_cast<std::uint64_t>(seeds); ++seed) {
+        const SimMetrics m = run(path, seeded(seed)).metrics;
+        w.rmsMean += m.crossTrackRmsM / seeds;
+        w.rmsWorst = std::max(w.rmsWorst, m.crossTrackRmsM);
+        w.maxWorst = std::max(w.maxWorst, m.crossTrackMaxM);
+        w.rowRmsWorst = std::max(w.rowRmsWorst, m.crossTrackRowRmsM);
+        w.rowMaxWorst = std::max(w.rowMaxWorst, m.crossTrackRowMaxM);
+        w.turnMaxWorst = std::max(w.turnMaxWorst, m.crossTrackTurnMaxM);
+        w.saturatedWorst = std::max(w.saturatedWorst, m.saturatedShare);
+    }
+    return w;
+}
+
 }  // namespace
 
 // Fig. 5/8: with BSMC the wheel tracks stay off the beds. At 0.5 m/s rows and 0.3 m/s turns this
@@ -239,27 +261,19 @@ TEST(Claims, bsmcTracksCloserThanPurePursuitAndStanley)
 TEST(Claims, accuracyAtRowSpeedWithDefaultDisturbances)
 {
     const PlannedPath& path = demoPath(speedTiming());
-    double rmsSum = 0.0, rmsWorst = 0.0, maxWorst = 0.0, rowMaxWorst = 0.0, rowRmsWorst = 0.0;
-    for (std::uint64_t seed = 1; seed <= kSeeds; ++seed) {
-        const SimRun r = run(path, seeded(seed));
-        rmsSum += r.metrics.crossTrackRmsM;
-        rmsWorst = std::max(rmsWorst, r.metrics.crossTrackRmsM);
-        maxWorst = std::max(maxWorst, r.metrics.crossTrackMaxM);
-        rowRmsWorst = std::max(rowRmsWorst, r.metrics.crossTrackRowRmsM);
-        rowMaxWorst = std::max(rowMaxWorst, r.metrics.crossTrackRowMaxM);
-    }
+    const SeedSpread w = overSeeds(path, kSeeds);
     const SimRun ideal = run(path, SimConfig::ideal());
     std::printf("[figures] accuracy 0.5/0.3 over %d seeds: RMS mean %.4f worst %.4f m, max worst %.4f m; rows: RMS "
                 "worst %.4f m, max worst %.4f m; ideal: RMS %.4f max %.4f m\n",
-                kSeeds, rmsSum / kSeeds, rmsWorst, maxWorst, rowRmsWorst, rowMaxWorst, ideal.metrics.crossTrackRmsM,
+                kSeeds, w.rmsMean, w.rmsWorst, w.maxWorst, w.rowRmsWorst, w.rowMaxWorst, ideal.metrics.crossTrackRmsM,
                 ideal.metrics.crossTrackMaxM);
-    EXPECT_LE(rmsSum / kSeeds, 0.010);
-    EXPECT_LE(rowRmsWorst, 0.005);
-    EXPECT_LE(rowMaxWorst, 0.015);
+    EXPECT_LE(w.rmsMean, 0.010);
+    EXPECT_LE(w.rowRmsWorst, 0.005);
+    EXPECT_LE(w.rowMaxWorst, 0.015);
     // The maximum is set by the infeasible turn, not by sensing: within 2 cm of the ideal run's,
     // which alone is about 3 cm.
     EXPECT_GT(ideal.metrics.crossTrackMaxM, 0.025);
-    EXPECT_LT(maxWorst, ideal.metrics.crossTrackMaxM + 0.02);
+    EXPECT_LT(w.maxWorst, ideal.metrics.crossTrackMaxM + 0.02);
 }
 
 // The 0.5/0.3 demo turn is tighter than the robot can steer: every controller saturates, turns at
@@ -405,23 +419,14 @@ TEST(ClaimsStraightRows, bsmcKeepsEveryWheelOffTheBeds)
 TEST(ClaimsStraightRows, bsmcMeetsTheAccuracyTargetAtRowSpeed)
 {
     const PlannedPath& path = straightRowsPath(speedTiming());
-    double rmsSum = 0.0, rmsWorst = 0.0, maxWorst = 0.0, turnMaxWorst = 0.0, rowMaxWorst = 0.0, satWorst = 0.0;
-    for (std::uint64_t seed = 1; seed <= kStraightSeeds; ++seed) {
-        const SimRun r = run(path, seeded(seed));
-        rmsSum += r.metrics.crossTrackRmsM;
-        rmsWorst = std::max(rmsWorst, r.metrics.crossTrackRmsM);
-        maxWorst = std::max(maxWorst, r.metrics.crossTrackMaxM);
-        turnMaxWorst = std::max(turnMaxWorst, r.metrics.crossTrackTurnMaxM);
-        rowMaxWorst = std::max(rowMaxWorst, r.metrics.crossTrackRowMaxM);
-        satWorst = std::max(satWorst, r.metrics.saturatedShare);
-    }
+    const SeedSpread w = overSeeds(path, kStraightSeeds);
     const SimRun ideal = run(path, SimConfig::ideal());
     std::printf("[figures] straight-rows accuracy 0.5/0.3 over %d seeds: RMS mean %.4f worst %.4f m, max worst "
                 "%.4f m (rows %.4f, turn %.4f), saturated worst %.2f %%; ideal: RMS %.4f max %.4f m\n",
-                kStraightSeeds, rmsSum / kStraightSeeds, rmsWorst, maxWorst, rowMaxWorst, turnMaxWorst,
-                100.0 * satWorst, ideal.metrics.crossTrackRmsM, ideal.metrics.crossTrackMaxM);
-    EXPECT_LE(rmsWorst, 0.010);
-    EXPECT_LE(maxWorst, 0.030);
+                kStraightSeeds, w.rmsMean, w.rmsWorst, w.maxWorst, w.rowMaxWorst, w.turnMaxWorst,
+                100.0 * w.saturatedWorst, ideal.metrics.crossTrackRmsM, ideal.metrics.crossTrackMaxM);
+    EXPECT_LE(w.rmsWorst, 0.010);
+    EXPECT_LE(w.maxWorst, 0.030);
 }
 
 // BSMC tracks closer than pure pursuit and Stanley on the straight-rows demo, at both timings
