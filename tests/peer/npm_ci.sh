@@ -28,7 +28,7 @@ fi
 
 echo "Installing node-mavlink with npm ci (node $(node --version), npm $(npm --version)) into $dir/node_modules"
 if ! npm ci --no-audit --no-fund; then
-    echo "error: 'npm ci' could not install node-mavlink from the npm registry ($(npm config get registry)) into $dir; the peer tests need it and do not skip without it. Check the network connection or the registry setting." >&2
+    echo "error: 'npm ci' could not install node-mavlink from the npm registry ($(npm config get registry)) into $dir; the peer tests need it and do not skip without it. Check the network connection, the registry setting, and (behind a proxy that re-signs TLS: SELF_SIGNED_CERT_IN_CHAIN above) that its CA is trusted (update-ca-certificates, npm config cafile or NODE_EXTRA_CA_CERTS)." >&2
     exit 1
 fi
 echo "$want" > "$stamp"
