@@ -1,6 +1,7 @@
 qt_add_executable(strippilot-cli
     main.cpp
     cli_common.h cli_common.cpp
+    stop_on_signal.h stop_on_signal.cpp
     cmd_import.cpp
     cmd_uturn.cpp
     cmd_spline.cpp

@@ -2,6 +2,7 @@
 // and for the fault tests (docs/robot-link.md, "The robot emulator").
 
 #include "cli_common.h"
+#include "stop_on_signal.h"
 
 #include "geo/crs.h"
 #include "link/mavlink_ftp.h"
@@ -18,9 +19,7 @@
 #include <QSaveFile>
 #include <QTimer>
 
-#include <atomic>
 #include <cmath>
-#include <csignal>
 #include <numbers>
 #include <random>
 
@@ -29,13 +28,6 @@ namespace sp::cli {
 namespace {
 
 using namespace sp::mavlink;
-
-std::atomic<int> gStopSignal{0};
-
-extern "C" void onStopSignal(int sig)
-{
-    gStopSignal.store(sig);
-}
 
 /// MISSION_STATE (common.xml), what MISSION_CURRENT reports.
 constexpr std::uint8_t kMissionStateNotStarted = 2;
@@ -545,21 +537,14 @@ int runRobotSim(const QStringList& args)
     RobotSim sim(o);
     if (auto started = sim.start(); !started)
         return reportError(started.error());
-    std::signal(SIGINT, onStopSignal);
-    std::signal(SIGTERM, onStopSignal);
-    QTimer stopCheck;
-    QObject::connect(&stopCheck, &QTimer::timeout, [] {
-        if (gStopSignal.load() != 0)
-            QCoreApplication::quit();
-    });
-    stopCheck.start(50);
+    const StopOnSignal stopOnSignal([] { QCoreApplication::quit(); });
     printProgress(QStringLiteral("robot-sim: system %1 component %2 on %3 at %4 baud.")
                      .arg(o.sysid)
                      .arg(o.compid)
                      .arg(o.port)
                      .arg(o.baud));
     QCoreApplication::exec();
-    return gStopSignal.load() != 0 ? kExitOk : sim.exitCode();
+    return StopOnSignal::signal() != 0 ? kExitOk : sim.exitCode();
 }
 
 }  // namespace sp::cli

@@ -2,6 +2,7 @@
 // protocol, reads it back and compares it (docs/robot-link.md, "Uploading from the command line").
 
 #include "cli_common.h"
+#include "stop_on_signal.h"
 
 #include "link/mission_items.h"
 #include "mission/mission_file.h"
@@ -12,15 +13,10 @@
 #include <QFile>
 #include <QFileInfo>
 #include <QJsonObject>
-#include <QSocketNotifier>
 
-#include <cerrno>
 #include <cmath>
-#include <csignal>
 #include <functional>
 #include <memory>
-#include <fcntl.h>
-#include <unistd.h>
 
 namespace sp::cli {
 
@@ -61,68 +57,6 @@ int failBefore(const Error& e, bool json, int items = 0)
     printProgress(QStringLiteral("error: %1").arg(r.reason));
     return printResult(r, true);
 }
-
-// SIGINT and SIGTERM cancel the upload. The handler only writes a byte to a pipe (write() is
-// async-signal-safe); a QSocketNotifier on the other end cancels the session in the event loop.
-int gSignalPipe[2] = {-1, -1};
-volatile std::sig_atomic_t gSignal = 0;
-
-extern "C" void onCancelSignal(int sig)
-{
-    const int savedErrno = errno;
-    gSignal = sig;
-    const char byte = 1;
-    [[maybe_unused]] const ssize_t n = ::write(gSignalPipe[1], &byte, 1);  // a full pipe already woke us
-    errno = savedErrno;
-}
-
-/// While it lives, SIGINT and SIGTERM call `onSignal` from the event loop; it puts the previous
-/// handlers back when it goes.
-class CancelOnSignal {
-public:
-    explicit CancelOnSignal(std::function<void()> onSignal) : onSignal_(std::move(onSignal))
-    {
-        if (::pipe2(gSignalPipe, O_NONBLOCK | O_CLOEXEC) != 0)
-            return;  // without the pipe, the default handlers stay: the signal still ends the program
-        notifier_ = std::make_unique<QSocketNotifier>(gSignalPipe[0], QSocketNotifier::Read);
-        QObject::connect(notifier_.get(), &QSocketNotifier::activated, [this] {
-            char buf[16];
-            while (::read(gSignalPipe[0], buf, sizeof buf) > 0) {
-            }
-            onSignal_();
-        });
-        struct sigaction sa {};
-        sa.sa_handler = onCancelSignal;
-        sigemptyset(&sa.sa_mask);
-        sa.sa_flags = SA_RESTART;
-        installed_ = ::sigaction(SIGINT, &sa, &oldInt_) == 0 && ::sigaction(SIGTERM, &sa, &oldTerm_) == 0;
-    }
-    ~CancelOnSignal()
-    {
-        if (installed_) {
-            ::sigaction(SIGINT, &oldInt_, nullptr);
-            ::sigaction(SIGTERM, &oldTerm_, nullptr);
-        }
-        notifier_.reset();
-        for (int& fd : gSignalPipe) {
-            if (fd >= 0)
-                ::close(fd);
-            fd = -1;
-        }
-    }
-    CancelOnSignal(const CancelOnSignal&) = delete;
-    CancelOnSignal& operator=(const CancelOnSignal&) = delete;
-
-    /// The signal that cancelled the upload, 0 if none.
-    [[nodiscard]] static int signal() { return gSignal; }
-
-private:
-    std::function<void()> onSignal_;
-    std::unique_ptr<QSocketNotifier> notifier_;
-    struct sigaction oldInt_ {};
-    struct sigaction oldTerm_ {};
-    bool installed_ = false;
-};
 
 }  // namespace
 
@@ -266,12 +200,12 @@ int runUpload(const QStringList& args)
     QEventLoop loop;
     QObject::connect(&session, &mavlink::UploadSession::finished, &loop, &QEventLoop::quit);
     int cancelledBy = 0;
-    const CancelOnSignal cancelOnSignal([&] {
+    const StopOnSignal cancelOnSignal([&] {
         if (session.isFinished())
             return;
-        cancelledBy = CancelOnSignal::signal();
+        cancelledBy = StopOnSignal::signal();
         printProgress(QStringLiteral("  cancelled by %1; telling the robot")
-                         .arg(CancelOnSignal::signal() == SIGTERM ? QStringLiteral("SIGTERM") : QStringLiteral("SIGINT")));
+                         .arg(StopOnSignal::signal() == SIGTERM ? QStringLiteral("SIGTERM") : QStringLiteral("SIGINT")));
         session.cancel();
     });
     session.start();
