@@ -384,12 +384,13 @@ TEST(SerialUpload, cancelEndsTheSessionOnceAndTellsTheRobot)
     ASSERT_TRUE(robotLink.open(pty.a(), 115200).has_value());
     MissionServer server({}, [&](const Message& m) { robotLink.send(m); });
     std::vector<MissionAck> acks;
+    // Items the robot receives after the cancel's ACK: the pty keeps order, so these were sent
+    // after the cancel. (An item already on its way when cancel() ran arrives before the ACK.)
     int itemsAfterCancel = 0;
-    bool cancelled = false;
     QObject::connect(&robotLink, &MavlinkLink::messageReceived, [&](const Message& m, std::uint8_t sysid, std::uint8_t compid) {
         if (const auto* a = std::get_if<MissionAck>(&m))
             acks.push_back(*a);
-        if (cancelled && std::holds_alternative<MissionItemInt>(m))
+        if (!acks.empty() && std::holds_alternative<MissionItemInt>(m))
             ++itemsAfterCancel;
         server.handle(m, sysid, compid);
     });
@@ -407,7 +408,6 @@ TEST(SerialUpload, cancelEndsTheSessionOnceAndTellsTheRobot)
     ASSERT_TRUE(spinUntil([&] { return server.itemsReceived() >= 20; }, 20000)) << server.itemsReceived();
     ASSERT_FALSE(session.isFinished());
     ASSERT_TRUE(server.uploading());
-    cancelled = true;
     session.cancel();
     EXPECT_EQ(finishedCount, 1);  // from inside cancel()
     ASSERT_TRUE(session.isFinished());
