@@ -46,34 +46,8 @@ namespace sp::peertest {
 
 using serialtest::spinUntil;  // the serial tests' event-loop wait
 
-struct ProcessRun {
-    int exitCode = -1;
-    QByteArray out;
-    QByteArray err;
-};
-
-/// Runs `program` to its end (at most `timeoutMs`), keeping the event loop going.
-inline ProcessRun runProcess(const QString& program, const QStringList& args, const QString& workDir = {},
-                      int timeoutMs = 60000)
-{
-    QProcess p;
-    if (!workDir.isEmpty())
-        p.setWorkingDirectory(workDir);
-    p.start(program, args);
-    const bool started = p.waitForStarted(10000);
-    EXPECT_TRUE(started) << program.toStdString() << " did not start: " << p.errorString().toStdString();
-    spinUntil([&] { return p.state() == QProcess::NotRunning; }, timeoutMs);
-    EXPECT_EQ(p.state(), QProcess::NotRunning) << program.toStdString() << " did not finish in " << timeoutMs << " ms";
-    if (p.state() != QProcess::NotRunning) {
-        p.kill();
-        p.waitForFinished(3000);
-    }
-    ProcessRun r;
-    r.exitCode = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1;
-    r.out = p.readAllStandardOutput();
-    r.err = p.readAllStandardError();
-    return r;
-}
+using serialtest::ProcessRun;
+using serialtest::runProcess;
 
 /// `node SCRIPT args...` in the build tree's peer directory, where node_modules is.
 inline ProcessRun runNode(const QString& script, const QStringList& args)

@@ -23,23 +23,13 @@ using namespace sp::mavlink;
 
 QString demoFile(const Peer& peer)
 {
-    const QString path = peer.path(QStringLiteral("demo.json"));
-    const auto mission = demoMission();
-    EXPECT_TRUE(mission.has_value());
-    EXPECT_TRUE(saveMission(*mission, path).has_value());
-    return path;
+    return serialtest::writeDemoMission(peer.path(QStringLiteral("demo.json")));
 }
 
 /// The items strippilot-cli sends for `path`: missionToItems, numbered, addressed to robot 1/1.
 std::vector<MissionItemInt> sentItems(const QString& path, double tolerance)
 {
-    const auto mission = loadMission(path);
-    EXPECT_TRUE(mission.has_value());
-    MissionItemsOptions o;
-    o.chordToleranceM = tolerance;
-    const auto items = missionToItems(*mission, o);
-    EXPECT_TRUE(items.has_value()) << (items ? "" : items.error().message.toStdString());
-    std::vector<MissionItemInt> out = items ? items->items : std::vector<MissionItemInt>{};
+    std::vector<MissionItemInt> out = serialtest::missionItemsOfFile(path, tolerance);
     for (std::size_t i = 0; i < out.size(); ++i) {
         out[i].seq = static_cast<std::uint16_t>(i);
         out[i].targetSystem = 1;

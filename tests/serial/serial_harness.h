@@ -4,9 +4,12 @@
 // (strippilot-cli robot-sim) on one end, UploadSession or the upload command on the other.
 
 #include "link/mavlink_messages.h"
+#include "link/mission_items.h"
 #include "link/mission_transfer.h"
 #include "serial/mavlink_link.h"
 #include "serial/upload_session.h"
+#include "mission/demo.h"
+#include "mission/mission_file.h"
 
 #include <gtest/gtest.h>
 
@@ -39,6 +42,60 @@ inline bool spinUntil(const std::function<bool()>& done, int timeoutMs)
         QThread::usleep(500);
     }
     return done();
+}
+
+/// A program's exit code (-1 if it crashed or never finished) and output.
+struct ProcessRun {
+    int exitCode = -1;
+    QByteArray out;
+    QByteArray err;
+};
+
+/// Runs `program` to its end (at most `timeoutMs`), keeping the event loop going, so that a
+/// robot side in this process keeps being served.
+inline ProcessRun runProcess(const QString& program, const QStringList& args, const QString& workDir = {},
+                             int timeoutMs = 60000)
+{
+    QProcess p;
+    if (!workDir.isEmpty())
+        p.setWorkingDirectory(workDir);
+    p.start(program, args);
+    const bool started = p.waitForStarted(10000);
+    EXPECT_TRUE(started) << program.toStdString() << " did not start: " << p.errorString().toStdString();
+    spinUntil([&] { return p.state() == QProcess::NotRunning; }, timeoutMs);
+    EXPECT_EQ(p.state(), QProcess::NotRunning) << program.toStdString() << " did not finish in " << timeoutMs << " ms";
+    if (p.state() != QProcess::NotRunning) {
+        p.kill();
+        p.waitForFinished(3000);
+    }
+    ProcessRun r;
+    r.exitCode = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1;
+    r.out = p.readAllStandardOutput();
+    r.err = p.readAllStandardError();
+    return r;
+}
+
+/// Writes the embedded demo mission to `path`; returns `path`.
+inline QString writeDemoMission(const QString& path)
+{
+    const auto mission = demoMission();
+    EXPECT_TRUE(mission.has_value());
+    EXPECT_TRUE(saveMission(*mission, path).has_value());
+    return path;
+}
+
+/// The items missionToItems makes of the mission file `path` at `tolerance`, m.
+inline std::vector<mavlink::MissionItemInt> missionItemsOfFile(const QString& path, double tolerance)
+{
+    const auto mission = loadMission(path);
+    EXPECT_TRUE(mission.has_value());
+    if (!mission)
+        return {};
+    mavlink::MissionItemsOptions o;
+    o.chordToleranceM = tolerance;
+    const auto items = missionToItems(*mission, o);
+    EXPECT_TRUE(items.has_value()) << (items ? "" : items.error().message.toStdString());
+    return items ? items->items : std::vector<mavlink::MissionItemInt>{};
 }
 
 /// A socat pty pair: ends `a()` and `b()` (symlinks in a temporary directory).

@@ -18,25 +18,11 @@ namespace {
 
 using namespace sp::mavlink;
 
-struct CliRun {
-    int exitCode = -1;
-    QByteArray out;
-    QByteArray err;
-};
+using CliRun = ProcessRun;
 
 CliRun cli(const QStringList& args)
 {
-    QProcess p;
-    p.start(QStringLiteral(STRIPPILOT_CLI), args);
-    // The event loop keeps running so that a robot-sim of this process keeps being served.
-    spinUntil([&] { return p.state() == QProcess::NotRunning; }, 180000);
-    EXPECT_EQ(p.state(), QProcess::NotRunning) << "strippilot-cli did not finish";
-    p.waitForFinished(1000);
-    CliRun r;
-    r.exitCode = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1;
-    r.out = p.readAllStandardOutput();
-    r.err = p.readAllStandardError();
-    return r;
+    return runProcess(QStringLiteral(STRIPPILOT_CLI), args, {}, 180000);
 }
 
 QJsonObject parseJson(const CliRun& r)
@@ -47,26 +33,12 @@ QJsonObject parseJson(const CliRun& r)
     return doc.object();
 }
 
-/// The demo mission written by the plan command, in `pty`'s directory.
+/// The demo mission, in `pty`'s directory.
 QString demoFile(const PtyPair& pty)
 {
-    const QString path = pty.path(QStringLiteral("demo.json"));
-    const auto mission = demoMission();
-    EXPECT_TRUE(mission.has_value());
-    EXPECT_TRUE(saveMission(*mission, path).has_value());
-    return path;
+    return writeDemoMission(pty.path(QStringLiteral("demo.json")));
 }
 
-std::vector<MissionItemInt> itemsOfFile(const QString& path, double tolerance)
-{
-    const auto mission = loadMission(path);
-    EXPECT_TRUE(mission.has_value());
-    MissionItemsOptions o;
-    o.chordToleranceM = tolerance;
-    const auto items = missionToItems(*mission, o);
-    EXPECT_TRUE(items.has_value());
-    return items ? items->items : std::vector<MissionItemInt>{};
-}
 
 TEST(SerialPorts, baudRatesAndListing)
 {
@@ -121,7 +93,7 @@ DemoUpload uploadDemo(const QString& tolerance, const QStringList& robotArgs = {
     d.run = cli({QStringLiteral("upload"), QStringLiteral("--mission"), mission, QStringLiteral("--port"), pty.b(),
                  QStringLiteral("--tolerance"), tolerance, QStringLiteral("--json")});
     d.json = parseJson(d.run);
-    d.sent = itemsOfFile(mission, tolerance.toDouble());
+    d.sent = missionItemsOfFile(mission, tolerance.toDouble());
     d.kept = robot.keptMission();
     robot.stop();
     d.robotErr = robot.stderrText();
@@ -302,7 +274,7 @@ TEST(SerialRobot, missionStartDrivesTheFtpMissionFileWithTheSimulator)
     const CliRun r = cli({QStringLiteral("upload"), QStringLiteral("--mission"), mission, QStringLiteral("--port"), pty.b(),
                           QStringLiteral("--ftp")});
     ASSERT_EQ(r.exitCode, 0) << r.err.toStdString();
-    const auto items = itemsOfFile(mission, 0.02);
+    const auto items = missionItemsOfFile(mission, 0.02);
 
     MavlinkLink link;
     ASSERT_TRUE(link.open(pty.b(), 115200).has_value());
