@@ -21,6 +21,7 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(PROJ REQUIRED CONFIG)
 find_package(GDAL REQUIRED CONFIG)
 find_package(QCustomPlotQt6 REQUIRED CONFIG)  # Debian: libqcustomplot-dev
+find_package(Boost 1.74 REQUIRED)  # Debian: libboost-dev; header-only Boost.Geometry
 
 # Warning flags travel on an interface target, linked PRIVATE by every project target.
 add_library(strippilot_warnings INTERFACE)

@@ -26,7 +26,7 @@ add_library(sp_field STATIC
 target_include_directories(sp_field PUBLIC ${STRIPPILOT_CORE_INCLUDE})
 target_link_libraries(sp_field
     PUBLIC Qt6::Core Eigen3::Eigen
-    PRIVATE StripPilot::warnings)
+    PRIVATE Boost::headers StripPilot::warnings)
 
 # --- plan: Table III U-turns, clamped cubic spline, path checks ----------------------------------
 add_library(sp_plan STATIC

@@ -8,6 +8,8 @@ STRIPPILOT_DEBIAN_PACKAGES=(
     qt6-base-dev qt6-base-dev-tools qt6-serialport-dev qt6-positioning-dev qt6-tools-dev
     qt6-tools-dev-tools qt6-l10n-tools linguist-qt6
     libeigen3-dev libproj-dev proj-data libgdal-dev libqcustomplot-dev
+    # Boost.Geometry (header-only): the R-trees of beds and boundary edges (core/field)
+    libboost-dev
     # tests and benchmarks
     libgtest-dev libgmock-dev libbenchmark-dev
     # pty pairs for the serial link tests (tests/serial)

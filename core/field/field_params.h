@@ -31,6 +31,9 @@ struct VehicleFootprint {
     double wheelbase = 1.6;     ///< L = l_f + l_r
     double tyreWidth = 0.0;     ///< tyre width; a wheel is on a bed when |w_d| < w_f/2 + tyreWidth/2
     double steerLimitRad = 30.0 * std::numbers::pi / 180.0;  ///< delta_max, per axle
+    /// The robot may drive backwards, so the planner may use a three-point turn (K-turn) with a
+    /// reverse leg where no forward turn fits the headland (docs/uturn.md).
+    bool canReverse = true;
 
     /// Kinematic minimum turning radius of the four-wheel-steered robot in opposite-phase
     /// steering, L / (2 tan(delta_max)) (READING-NOTES §3): 1.386 m with the defaults.

@@ -40,6 +40,19 @@ QString display(const LocalAnchor& a)
 
 }  // namespace
 
+QString toString(AnchorOrder o)
+{
+    return o == AnchorOrder::Driving ? QStringLiteral("driving") : QStringLiteral("geometry");
+}
+
+std::optional<AnchorOrder> anchorOrderFromString(const QString& name)
+{
+    for (AnchorOrder o : {AnchorOrder::Geometry, AnchorOrder::Driving})
+        if (name == toString(o))
+            return o;
+    return std::nullopt;
+}
+
 double Row::heading() const
 {
     const Eigen::Vector2d d = end - start;

@@ -5,6 +5,7 @@
 #include <Eigen/Core>
 #include <QString>
 
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -28,7 +29,24 @@ struct LocalAnchor {
     Eigen::Vector2d position;  ///< m
     QString name;
     QString source;
+    /// Anchors made from one line feature of the survey file (a row drawn as a LineString: its
+    /// first and last vertex) share this number, which pairs them into a row; -1 for points.
+    int rowFeature = -1;
 };
+
+/// How anchors become rows (docs/row-pairing.md).
+enum class AnchorOrder {
+    /// From the anchors' geometry and names, in any survey order: each start paired with its end,
+    /// the rows ordered across the field.
+    Geometry,
+    /// Consecutive pairs in driving order, (0,1), (2,3), ...: the robot drives them as listed.
+    Driving,
+};
+
+/// "geometry", "driving".
+[[nodiscard]] QString toString(AnchorOrder o);
+/// The order named by `name` (exact, as toString), or nullopt.
+[[nodiscard]] std::optional<AnchorOrder> anchorOrderFromString(const QString& name);
 
 /// Groups anchors, in driving order, into rows: (0,1), (2,3), ... Fails if there are fewer than
 /// two anchors, an odd number (the last row lacks its end point, named), or a row of zero length.

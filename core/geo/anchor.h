@@ -26,6 +26,9 @@ struct Anchor {
     Geodetic position;                ///< WGS-84; degrees, ellipsoidal height in metres
     FixQuality fix = FixQuality::Unknown;
     QString source;                   ///< where it came from, for messages: "anchors.csv:3", "track.gpx: waypoint 2"
+    /// Anchors made from one line feature (a row drawn as a LineString: its first and last vertex,
+    /// in that order) share this number, counted from 0 in file order; -1 for a point feature.
+    int rowFeature = -1;
 };
 
 /// The result of an import: every anchor of the file, in file order, or nothing.

@@ -47,7 +47,8 @@ Expected<MissionSettings> demoSettings()
         return fail(Error::Kind::Parse,
                     QCoreApplication::translate("sp::MissionFile", "The embedded demo settings are not a JSON object."),
                     kSettingsResource);
-    return settingsFromJson(doc.object(), MissionSettings{}, kSettingsResource);
+    // The demo reproduces the paper: its spline, its two rows as surveyed in driving order.
+    return settingsFromJson(doc.object(), legacyMissionSettings(), kSettingsResource);
 }
 
 Expected<Mission> demoMission()

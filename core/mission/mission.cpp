@@ -34,6 +34,15 @@ Projected centroidRounded(const std::vector<Projected>& points)
 
 }  // namespace
 
+MissionSettings legacyMissionSettings()
+{
+    MissionSettings s;
+    s.pathStyle = PathStyle::PaperSpline;
+    s.anchorOrder = AnchorOrder::Driving;
+    s.rowOrder = RowOrder{RowOrder::Kind::Survey, 1};
+    return s;
+}
+
 Expected<Mission> buildMission(AnchorSet anchors, const MissionSettings& settings)
 {
     if (anchors.anchors.empty())
@@ -69,7 +78,8 @@ Expected<Mission> buildMission(AnchorSet anchors, const MissionSettings& setting
     std::vector<LocalAnchor> local;
     local.reserve(anchors.anchors.size());
     for (std::size_t i = 0; i < anchors.anchors.size(); ++i)
-        local.push_back({frame.toLocal(m.projected[i]), anchors.anchors[i].name, anchors.anchors[i].source});
+        local.push_back({frame.toLocal(m.projected[i]), anchors.anchors[i].name, anchors.anchors[i].source,
+                         anchors.anchors[i].rowFeature});
 
     auto rows = rowsFromAnchors(local);
     if (!rows)
@@ -80,6 +90,7 @@ Expected<Mission> buildMission(AnchorSet anchors, const MissionSettings& setting
     PlanOptions options;
     options.style = m.settings.pathStyle;
     options.vehicle = m.settings.vehicle;
+    options.rowOrder = m.settings.rowOrder;
     auto path = planPath(*rows, m.settings.field, m.settings.timing, options);
     if (!path)
         return std::unexpected(path.error());

@@ -16,7 +16,7 @@
 
 namespace sp {
 
-/// What a mission is planned with, besides its anchors. Unset optionals are resolved by
+/// What a mission is planned with, besides its anchors (defaults: docs/mission-format.md). Unset optionals are resolved by
 /// buildMission and are always set in Mission::settings.
 struct MissionSettings {
     std::optional<int> epsg;          ///< plane CRS; default: defaultEpsgFor(anchors)
@@ -24,7 +24,11 @@ struct MissionSettings {
     FieldParams field;                ///< Table II
     VehicleFootprint vehicle;         ///< Table I (footprint part)
     Timing timing;                    ///< segment times or speeds
-    PathStyle pathStyle = PathStyle::PaperSpline;  ///< the paper's global spline, or straight rows with feasible turns
+    /// Straight rows with turns that fit the headland (the default for every imported field), or
+    /// the paper's global spline (the embedded demo's, which reproduces the paper).
+    PathStyle pathStyle = PathStyle::StraightRows;
+    AnchorOrder anchorOrder = AnchorOrder::Geometry;  ///< how anchors pair into rows
+    RowOrder rowOrder;                                ///< the route through the rows (Auto by default)
 
     friend bool operator==(const MissionSettings&, const MissionSettings&) = default;
 };
@@ -50,5 +54,9 @@ struct Mission {
 /// Fails on invalid parameters, an unknown CRS, unusable rows or a U-turn without solution; a path
 /// that fails its checks is not a failure here (see Mission::report).
 [[nodiscard]] Expected<Mission> buildMission(AnchorSet anchors, const MissionSettings& settings);
+
+/// The settings a mission file of format version 1 was planned with where it does not say:
+/// the paper's spline, anchors in driving order, rows driven as surveyed (what version 1 meant).
+[[nodiscard]] MissionSettings legacyMissionSettings();
 
 }  // namespace sp

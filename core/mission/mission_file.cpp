@@ -266,7 +266,8 @@ QJsonObject settingsToJson(const MissionSettings& s)
                             {QStringLiteral("body_length_m"), s.vehicle.bodyLength},
                             {QStringLiteral("wheelbase_m"), s.vehicle.wheelbase},
                             {QStringLiteral("tyre_width_m"), s.vehicle.tyreWidth},
-                            {QStringLiteral("steer_limit_deg"), s.vehicle.steerLimitRad * kDegPerRad}});
+                            {QStringLiteral("steer_limit_deg"), s.vehicle.steerLimitRad * kDegPerRad},
+                            {QStringLiteral("can_reverse"), s.vehicle.canReverse}});
     QJsonObject timing;
     if (s.timing.segmentTimeS)
         timing.insert(QStringLiteral("segment_time_s"), *s.timing.segmentTimeS);
@@ -275,6 +276,8 @@ QJsonObject settingsToJson(const MissionSettings& s)
                              {QStringLiteral("turn_speed_mps"), s.timing.turnSpeedMps}};
     json.insert(QStringLiteral("timing"), timing);
     json.insert(QStringLiteral("path_style"), toString(s.pathStyle));
+    json.insert(QStringLiteral("anchor_order"), toString(s.anchorOrder));
+    json.insert(QStringLiteral("row_order"), toString(s.rowOrder));
     return json;
 }
 
@@ -282,7 +285,7 @@ Expected<MissionSettings> settingsFromJson(const QJsonObject& json, const Missio
 {
     const JsonReader r(source);
     MissionSettings s = base;
-    SP_TRY(r.onlyKeys(json, {}, {"crs", "origin", "field", "vehicle", "timing", "path_style"}));
+    SP_TRY(r.onlyKeys(json, {}, {"crs", "origin", "field", "vehicle", "timing", "path_style", "anchor_order", "row_order"}));
 
     if (json.contains(QStringLiteral("crs"))) {
         auto crs = r.object(json, {}, "crs");
@@ -330,7 +333,14 @@ Expected<MissionSettings> settingsFromJson(const QJsonObject& json, const Missio
             return std::unexpected(v.error());
         const QString p = QStringLiteral("vehicle");
         const QString m = QStringLiteral("metres");
-        SP_TRY(r.onlyKeys(*v, p, {"track_m", "body_length_m", "wheelbase_m", "tyre_width_m", "steer_limit_deg"}));
+        SP_TRY(r.onlyKeys(*v, p, {"track_m", "body_length_m", "wheelbase_m", "tyre_width_m", "steer_limit_deg", "can_reverse"}));
+        if (v->contains(QStringLiteral("can_reverse"))) {
+            const QJsonValue b = v->value(QStringLiteral("can_reverse"));
+            if (!b.isBool())
+                return std::unexpected(r.error(QStringLiteral("vehicle.can_reverse"),
+                                               QCoreApplication::translate("sp::MissionFile", "expected true or false")));
+            s.vehicle.canReverse = b.toBool();
+        }
         SP_TRY(r.optionalNumber(*v, p, "track_m", m, &s.vehicle.track));
         SP_TRY(r.optionalNumber(*v, p, "body_length_m", m, &s.vehicle.bodyLength));
         SP_TRY(r.optionalNumber(*v, p, "wheelbase_m", m, &s.vehicle.wheelbase));
@@ -376,6 +386,29 @@ Expected<MissionSettings> settingsFromJson(const QJsonObject& json, const Missio
                                                               "sp::MissionFile", "a value that is not a string"))));
         s.pathStyle = *style;
     }
+    if (json.contains(QStringLiteral("anchor_order"))) {
+        const QJsonValue v = json.value(QStringLiteral("anchor_order"));
+        const std::optional<AnchorOrder> order = v.isString() ? anchorOrderFromString(v.toString()) : std::nullopt;
+        if (!order)
+            return std::unexpected(r.error(
+                QStringLiteral("anchor_order"),
+                QCoreApplication::translate("sp::MissionFile", "expected \"geometry\" or \"driving\", got %1")
+                    .arg(v.isString() ? QStringLiteral("\"%1\"").arg(v.toString())
+                                      : QCoreApplication::translate("sp::MissionFile", "a value that is not a string"))));
+        s.anchorOrder = *order;
+    }
+    if (json.contains(QStringLiteral("row_order"))) {
+        const QJsonValue v = json.value(QStringLiteral("row_order"));
+        const std::optional<RowOrder> order = v.isString() ? rowOrderFromString(v.toString()) : std::nullopt;
+        if (!order)
+            return std::unexpected(r.error(
+                QStringLiteral("row_order"),
+                QCoreApplication::translate("sp::MissionFile", "expected one of %1, got %2")
+                    .arg(rowOrderNames(), v.isString() ? QStringLiteral("\"%1\"").arg(v.toString())
+                                                       : QCoreApplication::translate(
+                                                             "sp::MissionFile", "a value that is not a string"))));
+        s.rowOrder = *order;
+    }
     return s;
 }
 
@@ -399,7 +432,7 @@ Expected<MissionSettings> loadSettings(const QString& path, const MissionSetting
         return fail(
             Error::Kind::Parse,
             QCoreApplication::translate(
-                "sp::MissionFile", "expected a JSON object with crs, origin, field, vehicle, timing or path_style"),
+                "sp::MissionFile", "expected a JSON object with crs, origin, field, vehicle, timing, path_style, anchor_order or row_order"),
             path);
     return settingsFromJson(doc.object(), base, path);
 }
@@ -520,10 +553,10 @@ Expected<Mission> missionFromJson(const QByteArray& bytes, const QString& source
                     source);
 
     QJsonObject settingsJson;
-    for (const char* key : {"crs", "origin", "field", "vehicle", "timing", "path_style"})
+    for (const char* key : {"crs", "origin", "field", "vehicle", "timing", "path_style", "anchor_order", "row_order"})
         if (json.contains(QLatin1String(key)))
             settingsJson.insert(QLatin1String(key), json.value(QLatin1String(key)));
-    auto settings = settingsFromJson(settingsJson, MissionSettings{}, source);
+    auto settings = settingsFromJson(settingsJson, legacyMissionSettings(), source);
     if (!settings)
         return std::unexpected(settings.error());
 

@@ -102,12 +102,70 @@ QString pathStyleNames()
     return toString(PathStyle::PaperSpline) + QStringLiteral(", ") + toString(PathStyle::StraightRows);
 }
 
+QString toString(const RowOrder& o)
+{
+    switch (o.kind) {
+    case RowOrder::Kind::Survey:
+        return QStringLiteral("survey");
+    case RowOrder::Kind::Serpentine:
+        return QStringLiteral("serpentine");
+    case RowOrder::Kind::Skip:
+        return QStringLiteral("skip:%1").arg(o.skip);
+    case RowOrder::Kind::Auto:
+        return QStringLiteral("auto");
+    }
+    return QStringLiteral("auto");
+}
+
+std::optional<RowOrder> rowOrderFromString(const QString& name)
+{
+    if (name == QLatin1String("survey"))
+        return RowOrder{RowOrder::Kind::Survey, 1};
+    if (name == QLatin1String("serpentine"))
+        return RowOrder{RowOrder::Kind::Serpentine, 1};
+    if (name == QLatin1String("auto"))
+        return RowOrder{RowOrder::Kind::Auto, 1};
+    if (name == QLatin1String("skip"))
+        return RowOrder{RowOrder::Kind::Skip, 1};
+    if (name.startsWith(QLatin1String("skip:"))) {
+        bool ok = false;
+        const int k = name.mid(5).toInt(&ok);
+        if (ok && k >= 1 && k <= 64)
+            return RowOrder{RowOrder::Kind::Skip, k};
+    }
+    return std::nullopt;
+}
+
+QString rowOrderNames()
+{
+    return QStringLiteral("survey, serpentine, skip:K, auto");
+}
+
+QString toString(TurnType t)
+{
+    switch (t) {
+    case TurnType::U:
+        return QStringLiteral("u");
+    case TurnType::Omega:
+        return QStringLiteral("omega");
+    case TurnType::KTurn:
+        return QStringLiteral("k-turn");
+    }
+    return QStringLiteral("u");
+}
+
 Expected<PlannedPath> planPath(const std::vector<Row>& rows, const FieldParams& field, const Timing& timing,
                                const PlanOptions& options)
 {
-    if (options.style == PathStyle::StraightRows)
-        return planStraightRows(rows, field, timing, options.vehicle, options.straightRows);
-    return planPath(rows, field, timing);
+    auto path = options.style == PathStyle::StraightRows
+                    ? planStraightRows(rows, field, timing, options.vehicle, options.straightRows)
+                    : planPath(rows, field, timing);
+    if (path && path->route.empty()) {
+        for (std::size_t k = 0; k < rows.size(); ++k)
+            path->route.push_back(RouteStep{static_cast<int>(k), true});
+        path->order = RowOrder{RowOrder::Kind::Survey, 1};
+    }
+    return path;
 }
 
 QString toString(PointOrigin o)

@@ -79,23 +79,67 @@ struct StraightRowsParams {
     friend bool operator==(const StraightRowsParams&, const StraightRowsParams&) = default;
 };
 
+
+/// Which order the rows are driven in (docs/row-order.md). Every row is driven once, the
+/// direction alternating from row to row, so that each turn joins a row's end to the next row's
+/// start at the same headland.
+struct RowOrder {
+    enum class Kind {
+        Survey,      ///< the rows as given, each from its start to its end (anchors in driving order)
+        Serpentine,  ///< across the field, each next row in turn (boustrophedon)
+        Skip,        ///< skip:K, turning into row i + K + 1 and coming back later for the rows skipped
+        Auto,        ///< the order of least total time whose every turn fits the headland
+    };
+    Kind kind = Kind::Auto;
+    int skip = 1;  ///< K of Skip, >= 1
+
+    friend bool operator==(const RowOrder&, const RowOrder&) = default;
+};
+
+/// "survey", "serpentine", "skip:K", "auto".
+[[nodiscard]] QString toString(const RowOrder& o);
+/// The order named by `name` (as toString; "skip" alone is skip:1), or nullopt.
+[[nodiscard]] std::optional<RowOrder> rowOrderFromString(const QString& name);
+/// "survey, serpentine, skip:K, auto": the accepted names, for messages and help texts.
+[[nodiscard]] QString rowOrderNames();
+
 /// Everything planPath needs besides rows, field and timing.
 struct PlanOptions {
-    PathStyle style = PathStyle::PaperSpline;
-    VehicleFootprint vehicle;       ///< StraightRows: footprint and steering limit for the turns
+    PathStyle style = PathStyle::StraightRows;
+    VehicleFootprint vehicle;       ///< StraightRows: footprint, steering limit and reversing for the turns
     StraightRowsParams straightRows;
+    RowOrder rowOrder;              ///< Survey keeps the rows' order and directions as given
 
     friend bool operator==(const PlanOptions&, const PlanOptions&) = default;
 };
 
+/// The shape of a headland turn (docs/uturn.md).
+enum class TurnType {
+    U,      ///< straight - quarter bend - (across) - quarter bend - straight
+    Omega,  ///< bulb: bend away - big bend - bend away, for rows closer than two radii
+    KTurn,  ///< three-point turn: forward bend, reverse bend, forward bend (needs VehicleFootprint::canReverse)
+};
+
+/// "u", "omega", "k-turn".
+[[nodiscard]] QString toString(TurnType t);
+
 /// One planned headland turn of the straight-rows style.
 struct TurnSummary {
-    int fromRow = 0;               ///< 0-based row being left
+    int fromRow = 0;               ///< 0-based row being left (index into the field's rows)
+    int toRow = 1;                 ///< 0-based row entered
+    TurnType type = TurnType::U;
     double radiusM = 0.0;          ///< tightest radius of its bends, m (r_m, or the largest that fits)
-    bool omega = false;            ///< omega (bulb) turn rather than a plain U
     bool turnsLeft = false;        ///< the next row lies left of the direction of travel
     double depthM = 0.0;           ///< furthest reach of the footprint beyond the row end along the row, m
     double boundaryClearanceM = 0.0;  ///< smallest clearance of the footprint to the field boundary, m
+    double lengthM = 0.0;          ///< path length of the turn (all legs), m
+    double durationS = 0.0;        ///< time the turn takes, s
+};
+
+/// One row of the route: which field row, and which way it is driven.
+struct RouteStep {
+    int row = 0;           ///< 0-based index into the field's rows
+    bool forward = true;   ///< driven from Row::start to Row::end; false: from end to start
 };
 
 /// A planned path: knots with provenance, the role of each segment, segment times and the spline.
@@ -104,9 +148,18 @@ struct PlannedPath {
     std::vector<SegmentRole> roles;      ///< N segment roles
     std::vector<int> segmentRow;         ///< N: the row a Row segment lies on, or the row a Turn leaves
     std::vector<double> segmentTimes;    ///< N, s
+    /// N, or empty when every segment is driven forwards: true where the robot drives backwards
+    /// (a K-turn's reverse leg), its body heading against the spline's velocity. The spline is at
+    /// rest where the direction changes (a cusp), so the body heading is continuous there.
+    std::vector<bool> reverse;
     CubicSpline spline;                  ///< clamped, v0 = vN = 0 (starts and ends at rest)
     QStringList warnings;                ///< planning remarks, e.g. surveyed spacing != w_f + w_p
     std::vector<TurnSummary> turns;      ///< StraightRows: one per turn; empty for PaperSpline
+    std::vector<RouteStep> route;        ///< the rows in driving order (every row once)
+    RowOrder order;                      ///< the order the route follows (Auto resolved to what it chose)
+
+    /// True if segment i is driven backwards.
+    [[nodiscard]] bool isReverse(std::size_t i) const { return i < reverse.size() && reverse[i]; }
 };
 
 /// Plans the paper's path through rows in driving order: for each row its start, its mid-point

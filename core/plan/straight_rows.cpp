@@ -389,8 +389,10 @@ Expected<PlannedPath> planStraightRows(const std::vector<Row>& rows, const Field
         }
         TurnSummary summary;
         summary.fromRow = static_cast<int>(k);
+        summary.toRow = static_cast<int>(k) + 1;
         summary.radiusM = radius;
-        summary.omega = best.turn->omega;
+        summary.type = best.turn->omega ? TurnType::Omega : TurnType::U;
+        summary.lengthM = best.turn->curve.length();
         summary.turnsLeft = best.turn->turnsLeft;
         summary.depthM = best.fit.depth;
         summary.boundaryClearanceM = best.fit.boundaryMin;

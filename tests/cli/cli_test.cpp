@@ -239,9 +239,10 @@ TEST(Cli, PlanFromAnchorFileWithSpeeds)
 {
     QTemporaryDir dir;
     const QString out = dir.filePath(QStringLiteral("m.json"));
+    // The paper's style (an imported field is planned with straight rows by default).
     const CliRun r = cli({QStringLiteral("plan"), QStringLiteral("--anchors"), data("demo-anchors.csv"), QStringLiteral("--row-speed"),
                        QStringLiteral("0.5"), QStringLiteral("--turn-speed"), QStringLiteral("0.3"), QStringLiteral("--out"), out,
-                       QStringLiteral("--json")});
+                       QStringLiteral("--path-style"), QStringLiteral("paper-spline"), QStringLiteral("--json")});
     ASSERT_EQ(r.exitCode, 0) << r.err.toStdString();
     QFile f(out);
     ASSERT_TRUE(f.open(QIODevice::ReadOnly));

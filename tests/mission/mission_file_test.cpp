@@ -146,7 +146,7 @@ TEST(Settings, RoundTrip)
     EXPECT_EQ(*back, *demo);
 }
 
-TEST(Settings, PathStyleRoundTripsAndDefaultsToThePapers)
+TEST(Settings, PathStyleRoundTripsAndVersionOneMeansThePapers)
 {
     auto demo = demoSettings();
     ASSERT_TRUE(demo);
@@ -159,12 +159,17 @@ TEST(Settings, PathStyleRoundTripsAndDefaultsToThePapers)
     auto back = settingsFromJson(json, MissionSettings{}, QStringLiteral("x"));
     ASSERT_TRUE(back);
     EXPECT_EQ(*back, straight);
-    // A file without the key (written before it existed) keeps the base's style.
+    // A file without the key (written before it existed) keeps the base's style: a version 1
+    // mission file is read over legacyMissionSettings(), the paper's; a new settings file over
+    // the defaults, straight rows.
     QJsonObject old = json;
     old.remove(QStringLiteral("path_style"));
-    auto oldBack = settingsFromJson(old, MissionSettings{}, QStringLiteral("x"));
+    auto oldBack = settingsFromJson(old, legacyMissionSettings(), QStringLiteral("x"));
     ASSERT_TRUE(oldBack);
     EXPECT_EQ(oldBack->pathStyle, PathStyle::PaperSpline);
+    auto fresh = settingsFromJson(old, MissionSettings{}, QStringLiteral("x"));
+    ASSERT_TRUE(fresh);
+    EXPECT_EQ(fresh->pathStyle, PathStyle::StraightRows);
 }
 
 TEST(Settings, UnknownPathStyleNamesTheKeyAndTheChoices)

@@ -138,7 +138,7 @@ QString rowsFile(const Peer& peer, int rows)
     const QString mission = peer.path(QStringLiteral("rows.json"));
     const ProcessRun r = runCli({QStringLiteral("plan"), QStringLiteral("--anchors"), anchors, QStringLiteral("--field"),
                                  QStringLiteral(STRIPPILOT_SOURCE_DIR "/resources/demo/pingtung-demo-settings.json"),
-                                 QStringLiteral("--out"), mission});
+                                 QStringLiteral("--path-style"), QStringLiteral("paper-spline"), QStringLiteral("--out"), mission});
     EXPECT_EQ(r.exitCode, 0) << r.err.toStdString();
     return mission;
 }

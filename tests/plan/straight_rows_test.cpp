@@ -188,7 +188,7 @@ void printFigures(const char* what, const Planned& p)
     std::printf("[figures] straight-rows %s: turn radius %.4f m (%s), min radius %.4f m, row deviation %.2e m, "
                 "lane margin %.4f m, headland clearance %.4f m, depth %.3f m, max accel %.4f m/s^2, "
                 "max curvature step %.2e 1/m, max knot jump %.2e 1/m, %zu segments, %.1f s\n",
-                what, p.path.turns.front().radiusM, p.path.turns.front().omega ? "omega" : "U", p.report.minRadiusM,
+                what, p.path.turns.front().radiusM, toString(p.path.turns.front().type).toStdString().c_str(), p.report.minRadiusM,
                 p.report.rowDeviationMaxM, p.report.minLaneMarginM, p.report.headlandWorstM,
                 p.path.turns.front().depthM, s.maxAccel, s.maxCurvatureStep, s.maxKnotJump,
                 p.path.spline.segmentCount(), p.path.spline.duration());
@@ -210,7 +210,9 @@ TEST(PathStyle, namesRoundTrip)
 TEST(PathStyle, paperSplineOptionIsTheOldPlanner)
 {
     const auto old = planPath(demoRows(), FieldParams{}, fixed(40.0));
-    const auto viaOptions = planPath(demoRows(), FieldParams{}, fixed(40.0), PlanOptions{});
+    PlanOptions paper;
+    paper.style = PathStyle::PaperSpline;
+    const auto viaOptions = planPath(demoRows(), FieldParams{}, fixed(40.0), paper);
     ASSERT_TRUE(old && viaOptions);
     ASSERT_EQ(old->spline.segmentCount(), viaOptions->spline.segmentCount());
     for (std::size_t i = 0; i < old->spline.segmentCount(); ++i) {
@@ -234,7 +236,7 @@ TEST(StraightRows, demoAtThePapersSegmentTime)
     const TurnSummary& t = p.path.turns.front();
     EXPECT_LT(t.radiusM, 2.5);
     EXPECT_GT(t.radiusM, 1.15 * VehicleFootprint{}.physicalMinRadius());
-    EXPECT_TRUE(t.omega);  // (w_f + w_p)/2 = 1.80 m is less than the radius
+    EXPECT_EQ(t.type, TurnType::Omega);  // (w_f + w_p)/2 = 1.80 m is less than the radius
     EXPECT_FALSE(t.turnsLeft);
     EXPECT_LE(t.depthM, 5.0 - 0.1 + 1e-9);
     ASSERT_EQ(p.path.warnings.size(), 1);
@@ -287,7 +289,7 @@ TEST(StraightRows, deepHeadlandUsesRm)
     printFigures("w_b 12 m", p);
     expectGoodPath(p, rows);
     EXPECT_DOUBLE_EQ(p.path.turns.front().radiusM, 2.5);
-    EXPECT_TRUE(p.path.turns.front().omega);
+    EXPECT_EQ(p.path.turns.front().type, TurnType::Omega);
     EXPECT_TRUE(p.path.warnings.isEmpty());
     EXPECT_GE(p.report.minRadiusM, 2.5);
     EXPECT_TRUE(p.report.findings.empty()) << p.report.findings.front().message.toStdString();
@@ -304,7 +306,7 @@ TEST(StraightRows, wideSpacingsGiveAPlainUWithAStraightAcross)
         expectGoodPath(p, rows);
         ASSERT_EQ(p.path.turns.size(), 2u);
         for (const TurnSummary& t : p.path.turns) {
-            EXPECT_FALSE(t.omega) << spacing;
+            EXPECT_NE(t.type, TurnType::Omega) << spacing;
             EXPECT_DOUBLE_EQ(t.radiusM, 2.5) << spacing;
         }
         // Turns alternate: right at the top, left at the bottom.
