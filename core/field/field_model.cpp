@@ -166,6 +166,24 @@ double FieldModel::boundaryClearance(const Eigen::Vector2d& p) const
     return insidePolygon(boundary_, p) ? d : -d;
 }
 
+std::vector<int> FieldModel::bedsNear(const Eigen::AlignedBox2d& box, double margin) const
+{
+    std::vector<int> out;
+    for (std::size_t i = 0; i < beds_.size(); ++i) {
+        const Bed& b = beds_[i];
+        const Eigen::Vector2d u = (b.end - b.start).normalized();
+        const Eigen::Vector2d n = leftNormal(u);
+        const double hw = b.width / 2.0 + margin;
+        Eigen::AlignedBox2d bb;
+        for (const Eigen::Vector2d& c : {Eigen::Vector2d(b.start - margin * u + hw * n), Eigen::Vector2d(b.start - margin * u - hw * n),
+                                         Eigen::Vector2d(b.end + margin * u + hw * n), Eigen::Vector2d(b.end + margin * u - hw * n)})
+            bb.extend(c);
+        if (bb.intersects(box))
+            out.push_back(static_cast<int>(i));
+    }
+    return out;
+}
+
 int FieldModel::bedAt(const Eigen::Vector2d& p, double margin) const
 {
     for (std::size_t i = 0; i < beds_.size(); ++i)

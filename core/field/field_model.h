@@ -5,6 +5,7 @@
 #include "field/row.h"
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include <vector>
 
@@ -48,6 +49,9 @@ public:
     [[nodiscard]] double boundaryClearance(const Eigen::Vector2d& p) const;
     /// Index of the bed containing p (widened by margin), or -1.
     [[nodiscard]] int bedAt(const Eigen::Vector2d& p, double margin = 0.0) const;
+    /// The beds whose rectangle, widened by `margin` on every side, has a bounding box that meets
+    /// `box` (a superset of the beds that meet it), in index order.
+    [[nodiscard]] std::vector<int> bedsNear(const Eigen::AlignedBox2d& box, double margin = 0.0) const;
 
 private:
     FieldParams params_;

@@ -155,10 +155,10 @@ QString toString(TurnType t)
 }
 
 Expected<PlannedPath> planPath(const std::vector<Row>& rows, const FieldParams& field, const Timing& timing,
-                               const PlanOptions& options)
+                               const PlanOptions& options, TurnCache* cache)
 {
     auto path = options.style == PathStyle::StraightRows
-                    ? planStraightRows(rows, field, timing, options.vehicle, options.straightRows)
+                    ? planStraightRows(rows, field, timing, options.vehicle, options.straightRows, options.rowOrder, cache)
                     : planPath(rows, field, timing);
     if (path && path->route.empty()) {
         for (std::size_t k = 0; k < rows.size(); ++k)

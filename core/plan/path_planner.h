@@ -15,6 +15,8 @@
 
 namespace sp {
 
+class TurnCache;
+
 /// Where a path knot came from.
 enum class PointOrigin {
     Anchor,       ///< a surveyed row end point (p1, p3, p7, p9)
@@ -75,6 +77,9 @@ struct StraightRowsParams {
     double speedChangeAccelMps2 = 0.1;
     /// Largest arc length between the turn's spline knots.
     double turnKnotSpacingM = 0.1;
+    /// Length of each clothoid of a K-turn's bends, m: shorter than clothoidM, since a K-turn's
+    /// bends turn less and its legs start and end at rest (docs/uturn.md, "K-turns").
+    double kTurnClothoidM = 0.2;
 
     friend bool operator==(const StraightRowsParams&, const StraightRowsParams&) = default;
 };
@@ -174,7 +179,8 @@ struct PlannedPath {
 /// StraightRows is planStraightRows (plan/straight_rows.h), which fails, naming the rows, the
 /// radius and the headland depth, when no allowed turn fits the headland.
 [[nodiscard]] Expected<PlannedPath> planPath(const std::vector<Row>& rows, const FieldParams& field,
-                                             const Timing& timing, const PlanOptions& options);
+                                             const Timing& timing, const PlanOptions& options,
+                                             TurnCache* cache = nullptr);
 
 /// Builds a PlannedPath from explicit knots (e.g. the paper's nine points of Tables IV/V) with
 /// given roles and segment times, spline clamped with the given end velocities.

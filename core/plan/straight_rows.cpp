@@ -2,7 +2,10 @@
 
 #include "field/field_model.h"
 #include "plan/plan_text.h"
+#include "plan/route_planner.h"
+#include "plan/speed_law.h"
 #include "plan/turn_geometry.h"
+#include "plan/turn_planner.h"
 
 #include <algorithm>
 #include <array>
@@ -21,157 +24,18 @@ using plan_text::metres;
 using plan_text::sentence;
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-
-/// The footprint is tested against the field every this much arc length of a turn, m.
-constexpr double kFitSampleM = 0.02;
 /// A row of the fitted spline further than this off its straight line is a planner bug, m.
 constexpr double kRowStraightToleranceM = 1e-3;
-/// Rows are cut into spline segments of at most this length where they run at constant speed, m.
-constexpr double kRowCruiseKnotM = 2.5;
-/// The bends are drawn this much wider than the chosen radius: the spline through their knots dips
-/// up to about 0.03 % below a clothoid-arc join (docs/uturn.md), and the path must keep the radius.
-constexpr double kSplineRadiusAllowance = 1.001;
+/// Rows are cut into spline segments of at most this length where they run at constant speed, m:
+/// the cubics are exact there (a straight line at constant speed), so the cut only bounds how far
+/// apart the knots the map and the robot link see are.
+constexpr double kRowCruiseKnotM = 10.0;
 /// Knots per speed change: the spline reproduces the smoothstep's quartic distance closely.
 constexpr int kKnotsPerSpeedChange = 4;
+/// At most this many turns are named in one planning remark; the rest are counted.
+constexpr int kTurnsNamed = 4;
 
 Eigen::Vector2d dir(double h) { return {std::cos(h), std::sin(h)}; }
-
-/// A rectangle: centre, unit axis and half extents along and across it.
-struct Box {
-    Eigen::Vector2d centre, axis;
-    double halfLength = 0.0, halfWidth = 0.0;
-};
-
-/// Separating-axis test of two rectangles (strict: touching is not overlapping).
-bool overlaps(const Box& a, const Box& b)
-{
-    const Eigen::Vector2d an(-a.axis.y(), a.axis.x()), bn(-b.axis.y(), b.axis.x());
-    const Eigen::Vector2d d = b.centre - a.centre;
-    for (const Eigen::Vector2d& ax : {a.axis, an, b.axis, bn}) {
-        const double ra = a.halfLength * std::abs(a.axis.dot(ax)) + a.halfWidth * std::abs(an.dot(ax));
-        const double rb = b.halfLength * std::abs(b.axis.dot(ax)) + b.halfWidth * std::abs(bn.dot(ax));
-        if (std::abs(d.dot(ax)) >= ra + rb)
-            return false;
-    }
-    return true;
-}
-
-/// How a candidate turn sits in the field.
-struct TurnFit {
-    double boundaryMin = kInf;  ///< smallest clearance of a footprint corner to the field boundary, m
-    double depth = 0.0;         ///< furthest reach of the footprint beyond the row end along the row, m
-    int bedHit = -1;            ///< a bed the footprint (with margin) crosses while bending, or -1
-    [[nodiscard]] bool fits(const StraightRowsParams& p) const { return bedHit < 0 && boundaryMin >= p.headlandMarginM; }
-};
-
-TurnFit assess(const HeadlandTurn& turn, const Pose2& from, const FieldModel& field, const VehicleFootprint& vehicle,
-               const StraightRowsParams& params)
-{
-    const double hl = vehicle.bodyLength / 2.0;
-    const double hw = (vehicle.track + vehicle.tyreWidth) / 2.0;
-    std::vector<Box> beds;
-    for (const Bed& b : field.beds()) {
-        const double len = b.length();
-        beds.push_back(Box{(b.start + b.end) / 2.0, (b.end - b.start) / len, len / 2.0 + params.bedMarginM,
-                           b.width / 2.0 + params.bedMarginM});
-    }
-    const Eigen::Vector2d u0 = dir(from.heading);
-    TurnFit fit;
-    const double length = turn.curve.length();
-    const int n = std::max(2, static_cast<int>(std::ceil(length / kFitSampleM)));
-    for (int k = 0; k <= n; ++k) {
-        const double s = length * k / n;
-        const Pose2 p = turn.curve.pose(s);
-        const Eigen::Vector2d u = dir(p.heading), nrm(-u.y(), u.x());
-        for (const Eigen::Vector2d& q : {Eigen::Vector2d(p.position + hl * u + hw * nrm), Eigen::Vector2d(p.position + hl * u - hw * nrm),
-                                         Eigen::Vector2d(p.position - hl * u + hw * nrm), Eigen::Vector2d(p.position - hl * u - hw * nrm)}) {
-            fit.boundaryMin = std::min(fit.boundaryMin, field.boundaryClearance(q));
-            fit.depth = std::max(fit.depth, u0.dot(q - from.position));
-        }
-        // On the straights the robot straddles its bed as on the row; only the bends must keep
-        // the footprint off every bed.
-        if (fit.bedHit < 0 && s > turn.straightOutM && s < length - turn.straightInM) {
-            const Box body{p.position, u, hl, hw};
-            for (std::size_t b = 0; b < beds.size(); ++b)
-                if (overlaps(body, beds[b])) {
-                    fit.bedHit = static_cast<int>(b);
-                    break;
-                }
-        }
-    }
-    return fit;
-}
-
-/// A piece's speed over time: a smoothstep change from vIn to vCruise over tUp, cruise, and a
-/// smoothstep change to vOut over tDown. v = v0 + (v1 - v0) (3x^2 - 2x^3): the acceleration is
-/// continuous and zero at both ends of a change, peaking at 1.5 (v1 - v0) / t_change.
-struct SpeedLaw {
-    double vIn = 0.0, vCruise = 0.0, vOut = 0.0;
-    double tUp = 0.0, tDown = 0.0, duration = 0.0;
-
-    [[nodiscard]] static double ramp(double x) { return x * x * x - 0.5 * x * x * x * x; }  // integral of 3x^2 - 2x^3
-
-    [[nodiscard]] double upDistance() const { return 0.5 * (vIn + vCruise) * tUp; }
-    [[nodiscard]] double downDistance() const { return 0.5 * (vCruise + vOut) * tDown; }
-    [[nodiscard]] double length() const
-    {
-        return upDistance() + vCruise * (duration - tUp - tDown) + downDistance();
-    }
-    [[nodiscard]] double distance(double t) const
-    {
-        t = std::clamp(t, 0.0, duration);
-        if (t < tUp)
-            return vIn * t + (vCruise - vIn) * tUp * ramp(t / tUp);
-        const double downStart = duration - tDown;
-        if (t <= downStart || tDown <= 0.0)
-            return upDistance() + vCruise * (t - tUp);
-        const double y = (t - downStart) / tDown;
-        return upDistance() + vCruise * (t - tUp) + (vOut - vCruise) * tDown * ramp(y);
-    }
-    /// The time at which the distance s is reached (bisection: distance is non-decreasing).
-    [[nodiscard]] double timeAt(double s) const
-    {
-        double lo = 0.0, hi = duration;
-        for (int it = 0; it < 200 && hi - lo > 1e-12 * std::max(1.0, duration); ++it) {
-            const double mid = 0.5 * (lo + hi);
-            (distance(mid) < s ? lo : hi) = mid;
-        }
-        return 0.5 * (lo + hi);
-    }
-};
-
-/// The law for a piece of length `len` at speeds: cruise at `vCruise`, changes of peak
-/// acceleration `accel`; if the changes do not fit in the piece, a lower cruise speed.
-SpeedLaw lawBySpeed(double len, double vIn, double vCruise, double vOut, double accel)
-{
-    const auto make = [&](double vc) {
-        SpeedLaw law{vIn, vc, vOut, 1.5 * std::abs(vc - vIn) / accel, 1.5 * std::abs(vc - vOut) / accel, 0.0};
-        law.duration = law.tUp + law.tDown + (len - law.upDistance() - law.downDistance()) / vc;
-        return law;
-    };
-    const auto fitsIn = [&](const SpeedLaw& l) { return l.upDistance() + l.downDistance() <= len; };
-    SpeedLaw law = make(vCruise);
-    if (fitsIn(law))
-        return law;
-    // Too short for both changes: blend the cruise speed towards the end speeds.
-    const double base = std::max(vIn, vOut);
-    double lo = 0.0, hi = 1.0;
-    for (int it = 0; it < 60; ++it) {
-        const double mid = 0.5 * (lo + hi);
-        (fitsIn(make(base + mid * (vCruise - base))) ? lo : hi) = mid;
-    }
-    const double vc = base + lo * (vCruise - base);
-    return make(vc > 0.0 ? vc : 0.5 * vCruise);
-}
-
-/// The law for a piece of length `len` in the fixed time `duration`: changes over a quarter of
-/// the time each, cruise speed from len = vC (tau - tUp/2 - tDown/2) + (vIn tUp + vOut tDown)/2.
-SpeedLaw lawByTime(double len, double vIn, double vOut, double duration)
-{
-    SpeedLaw law{vIn, 0.0, vOut, duration / 4.0, duration / 4.0, duration};
-    law.vCruise = (len - 0.5 * (vIn * law.tUp + vOut * law.tDown)) / (duration - 0.5 * (law.tUp + law.tDown));
-    return law;
-}
 
 /// Knot times of a row: start and end, the speed changes in kKnotsPerSpeedChange steps, the
 /// cruise in pieces of at most kRowCruiseKnotM (at least two, so the row keeps a mid-point).
@@ -198,21 +62,43 @@ std::vector<double> rowKnotTimes(const SpeedLaw& law, double len)
     return t;
 }
 
+/// One piece of the path, fitted as its own clamped spline: a row driven one way, or one leg of
+/// a turn (a U or omega is one leg; a K-turn three or five, at rest at every cusp).
 struct Piece {
     bool isRow = true;
-    int row = 0;
+    int row = 0;            // field row driven (a row piece) or left (a turn leg)
+    int turn = -1;          // the turn a leg belongs to (index into the route's turns)
+    bool reverse = false;   // a reverse leg
+    bool lastLeg = false;   // the last leg of its turn: it ends at the next row's start
+    bool forward = true;    // a row piece driven from its start to its end
+    const PieceCurve* curve = nullptr;  // a turn leg's curve
+    Eigen::Vector2d entry, exit;        // a row piece's ends in the direction driven
+    double length = 0.0, duration = 0.0;
+    double vIn = 0.0, vOut = 0.0;
     SpeedLaw law;
     std::vector<double> times;             // knot times within the piece, s
     std::vector<Eigen::Vector2d> knots;    // m
     Eigen::Vector2d vStart, vEnd;          // m/s
 };
 
-QString cmText(double m) { return QString::number(m * 100.0, 'f', 1) + QStringLiteral(" cm"); }
+QString turnList(const std::vector<Row>& rows, const std::vector<int>& from, const std::vector<int>& to)
+{
+    QStringList names;
+    for (std::size_t i = 0; i < from.size() && static_cast<int>(i) < kTurnsNamed; ++i)
+        names << QCoreApplication::translate("sp::Planner", "row %1 -> row %2").arg(from[i] + 1).arg(to[i] + 1);
+    QString list = names.join(QStringLiteral(", "));
+    if (static_cast<int>(from.size()) > kTurnsNamed)
+        list += QCoreApplication::translate("sp::Planner", " and %n more", nullptr,
+                                            static_cast<int>(from.size()) - kTurnsNamed);
+    Q_UNUSED(rows);
+    return list;
+}
 
 }  // namespace
 
 Expected<PlannedPath> planStraightRows(const std::vector<Row>& rows, const FieldParams& field, const Timing& timing,
-                                       const VehicleFootprint& vehicle, const StraightRowsParams& params)
+                                       const VehicleFootprint& vehicle, const StraightRowsParams& params,
+                                       const RowOrder& order, TurnCache* cache)
 {
     if (rows.empty())
         return fail(Error::Kind::Invalid,
@@ -241,7 +127,8 @@ Expected<PlannedPath> planStraightRows(const std::vector<Row>& rows, const Field
     for (const auto& [v, name] : {std::pair{params.radiusSafetyFactor, "radius safety factor"},
                                   std::pair{params.clothoidM, "clothoid length (m)"},
                                   std::pair{params.speedChangeAccelMps2, "speed-change acceleration (m/s^2)"},
-                                  std::pair{params.turnKnotSpacingM, "turn knot spacing (m)"}})
+                                  std::pair{params.turnKnotSpacingM, "turn knot spacing (m)"},
+                                  std::pair{params.kTurnClothoidM, "K-turn clothoid length (m)"}})
         if (!std::isfinite(v) || v <= 0.0)
             return fail(Error::Kind::Invalid,
                         QCoreApplication::translate("sp::Planner",
@@ -263,190 +150,89 @@ Expected<PlannedPath> planStraightRows(const std::vector<Row>& rows, const Field
     if (!model)
         return std::unexpected(model.error());
 
+    TurnCache localCache;
+    TurnPlanner planner(*model, vehicle, params, timing, cache ? cache : &localCache);
+    auto choice = planRoute(rows, order, planner);
+    if (!choice)
+        return std::unexpected(choice.error());
+
     PlannedPath path;
+    path.route = choice->route;
+    path.order = choice->order;
 
-    // The turns: r_m if it fits, else the largest radius that fits (bisection; a larger radius
-    // reaches further into the headland), never below the safety factor x the physical minimum.
-    const double rMin = params.radiusSafetyFactor * vehicle.physicalMinRadius();
-    const double rMax = std::max(field.rm, rMin);
-    std::vector<HeadlandTurn> turns;
-    for (std::size_t k = 0; k + 1 < rows.size(); ++k) {
-        const Row& r = rows[k];
-        const Row& next = rows[k + 1];
-        const Pose2 from{r.end, r.heading()};
-        const Pose2 to{next.start, next.heading()};
-        const auto turnName = [&] {
-            return QCoreApplication::translate("sp::Planner", "the turn from %1 to %2")
-                .arg(describeRow(rows, k), describeRow(rows, k + 1));
-        };
-        const auto shapeFor = [&](double radius) {
-            return HeadlandTurnShape{radius * kSplineRadiusAllowance, params.clothoidM,
-                                     std::hypot(vehicle.bodyLength / 2.0, (vehicle.track + vehicle.tyreWidth) / 2.0) +
-                                         params.bedMarginM};
-        };
-        struct Candidate {
-            Expected<HeadlandTurn> turn;
-            TurnFit fit;
-        };
-        const auto candidate = [&](double radius) {
-            Candidate c{planHeadlandTurn(from, to, shapeFor(radius)), {}};
-            if (c.turn)
-                c.fit = assess(*c.turn, from, *model, vehicle, params);
-            return c;
-        };
-        Candidate best = candidate(rMax);
-        double radius = rMax;
-        const Candidate atRm = best;
-        if (!best.turn || !best.fit.fits(params)) {
-            Candidate low = candidate(rMin);
-            if (!low.turn) {
-                Error e = low.turn.error();
-                e.message = sentence(
-                    QCoreApplication::translate("sp::Planner", "Cannot plan %1: %2").arg(turnName(), e.message));
-                e.feature = QCoreApplication::translate("sp::Planner", "row %1 -> row %2").arg(k + 1).arg(k + 2);
-                return std::unexpected(std::move(e));
-            }
-            if (!low.fit.fits(params)) {
-                const TurnFit& f = low.fit;
-                QString why;
-                const double depthNeeded = f.depth + params.headlandMarginM;
-                if (depthNeeded > field.wb)
-                    why = QCoreApplication::translate(
-                              "sp::Planner",
-                              "the robot's footprint reaches %1 beyond the end of %2, %3 with the %4 margin "
-                              "to the field boundary, but the headland is only w_b = %5 deep")
-                              .arg(metres(f.depth), QCoreApplication::translate("sp::Planner", "row %1").arg(k + 1),
-                                   metres(depthNeeded), cmText(params.headlandMarginM), metres(field.wb));
-                else if (f.boundaryMin < params.headlandMarginM)
-                    why = QCoreApplication::translate(
-                              "sp::Planner",
-                              "the robot's footprint comes within %1 of the field boundary (it needs %2 of "
-                              "clearance) although it reaches only %3 beyond the row end of the headland's "
-                              "w_b = %4")
-                              .arg(metres(f.boundaryMin), cmText(params.headlandMarginM), metres(f.depth),
-                                   metres(field.wb));
-                else
-                    why = QCoreApplication::translate(
-                              "sp::Planner",
-                              "the robot's footprint crosses the bed of row %1 (with a %2 margin) while "
-                              "it bends")
-                              .arg(f.bedHit + 1)
-                              .arg(cmText(params.bedMarginM));
-                return fail(Error::Kind::Geometry,
-                            sentence(QCoreApplication::translate(
-                                         "sp::Planner",
-                                         "Cannot fit %1 into the headland: even with the smallest allowed "
-                                         "turn radius, %2 (%3 x the vehicle's physical minimum %4), %5. "
-                                         "A deeper headland (w_b), a smaller steering-limited radius or "
-                                         "another row order is needed.")
-                                         .arg(turnName(), metres(rMin))
-                                         .arg(params.radiusSafetyFactor, 0, 'f', 2)
-                                         .arg(metres(vehicle.physicalMinRadius()), why)),
-                            {}, -1,
-                            QCoreApplication::translate("sp::Planner", "row %1 -> row %2").arg(k + 1).arg(k + 2));
-            }
-            double lo = rMin, hi = rMax;
-            Candidate good = std::move(low);
-            for (int it = 0; it < 40 && hi - lo > 1e-4; ++it) {
-                const double mid = 0.5 * (lo + hi);
-                Candidate c = candidate(mid);
-                if (c.turn && c.fit.fits(params)) {
-                    lo = mid;
-                    good = std::move(c);
-                } else {
-                    hi = mid;
-                }
-            }
-            radius = lo;
-            best = std::move(good);
-            if (radius < field.rm) {
-                QString reason;
-                if (!atRm.turn)
-                    reason = atRm.turn.error().message;
-                else if (atRm.fit.boundaryMin < 0.0)
-                    reason = QCoreApplication::translate(
-                                 "sp::Planner",
-                                 "with r_m its footprint would reach %1 beyond the row end and leave the "
-                                 "field by %2 (w_b = %3)")
-                                 .arg(metres(atRm.fit.depth), metres(-atRm.fit.boundaryMin), metres(field.wb));
-                else if (atRm.fit.boundaryMin < params.headlandMarginM)
-                    reason = QCoreApplication::translate(
-                                 "sp::Planner",
-                                 "with r_m its footprint would reach %1 beyond the row end and come within "
-                                 "%2 of the field boundary, less than the %3 margin (w_b = %4)")
-                                 .arg(metres(atRm.fit.depth), metres(atRm.fit.boundaryMin),
-                                      cmText(params.headlandMarginM), metres(field.wb));
-                else
-                    reason = QCoreApplication::translate(
-                                 "sp::Planner", "with r_m its footprint would cross the bed of row %1 while it bends")
-                                 .arg(atRm.fit.bedHit + 1);
-                path.warnings << sentence(
-                    QCoreApplication::translate("sp::Planner",
-                                                "%1 bends with a radius of %2, less than r_m = %3, because "
-                                                "%4; %2 is the largest radius that fits.")
-                        .arg(turnName(), metres(radius), metres(field.rm), reason));
-            }
+    // The pieces in driving order: a row, then the legs of the turn after it, then the next row.
+    std::vector<Piece> pieces;
+    for (std::size_t k = 0; k < path.route.size(); ++k) {
+        const RouteStep& step = path.route[k];
+        const Row& r = rows[static_cast<std::size_t>(step.row)];
+        Piece row;
+        row.isRow = true;
+        row.row = step.row;
+        row.entry = step.forward ? r.start : r.end;
+        row.exit = step.forward ? r.end : r.start;
+        row.length = r.length();
+        row.forward = step.forward;
+        pieces.push_back(row);
+        if (k + 1 == path.route.size())
+            break;
+        const TurnDesign& turn = choice->turns[k];
+        for (std::size_t l = 0; l < turn.legs.size(); ++l) {
+            Piece leg;
+            leg.isRow = false;
+            leg.row = step.row;
+            leg.turn = static_cast<int>(k);
+            leg.reverse = turn.legs[l].reverse;
+            leg.lastLeg = l + 1 == turn.legs.size();
+            leg.curve = &turn.legs[l].curve;
+            leg.length = turn.legs[l].curve.length();
+            pieces.push_back(leg);
         }
-        TurnSummary summary;
-        summary.fromRow = static_cast<int>(k);
-        summary.toRow = static_cast<int>(k) + 1;
-        summary.radiusM = radius;
-        summary.type = best.turn->omega ? TurnType::Omega : TurnType::U;
-        summary.lengthM = best.turn->curve.length();
-        summary.turnsLeft = best.turn->turnsLeft;
-        summary.depthM = best.fit.depth;
-        summary.boundaryClearanceM = best.fit.boundaryMin;
-        path.turns.push_back(summary);
-        turns.push_back(std::move(*best.turn));
     }
 
-    // Speed laws: rows and turns alternate; the speed where they meet is the row speed (by
-    // speeds) or the slowest piece's mean speed (fixed segment time), so that no piece has to
-    // speed up beyond its mean to keep its time.
-    const std::size_t pieceCount = 2 * rows.size() - 1;
-    std::vector<double> lengths(pieceCount), durations(pieceCount, 0.0);
-    for (std::size_t i = 0; i < pieceCount; ++i)
-        lengths[i] = i % 2 == 0 ? rows[i / 2].length() : turns[i / 2].curve.length();
-    double vJoin = 0.0;
+    // Speed laws. Rows and turns meet at the row speed (by speeds) or at the slowest piece's mean
+    // speed (fixed segment time), so that no piece has to speed up beyond its mean to keep its time;
+    // the legs of a K-turn meet at rest. With a segment time T a row takes 2 T and a turn 4 T, shared
+    // by its legs in proportion to their lengths.
+    double vJoin = timing.rowSpeedMps;
     if (timing.segmentTimeS) {
+        const double T = *timing.segmentTimeS;
+        std::vector<double> turnLength(choice->turns.size(), 0.0);
+        for (const Piece& pc : pieces)
+            if (!pc.isRow)
+                turnLength[static_cast<std::size_t>(pc.turn)] += pc.length;
         vJoin = kInf;
-        for (std::size_t i = 0; i < pieceCount; ++i) {
-            durations[i] = (i % 2 == 0 ? 2.0 : 4.0) * *timing.segmentTimeS;
-            vJoin = std::min(vJoin, lengths[i] / durations[i]);
+        for (Piece& pc : pieces) {
+            pc.duration = pc.isRow ? 2.0 * T : 4.0 * T * pc.length / turnLength[static_cast<std::size_t>(pc.turn)];
+            vJoin = std::min(vJoin, pc.length / pc.duration);
         }
-    } else {
-        vJoin = timing.rowSpeedMps;
     }
-
-    std::vector<Piece> pieces(pieceCount);
-    for (std::size_t i = 0; i < pieceCount; ++i) {
+    for (std::size_t i = 0; i < pieces.size(); ++i) {
         Piece& pc = pieces[i];
-        pc.isRow = i % 2 == 0;
-        pc.row = static_cast<int>(i / 2);
-        const double vIn = i == 0 ? 0.0 : vJoin;
-        const double vOut = i + 1 == pieceCount ? 0.0 : vJoin;
+        const bool atRowStart = pc.isRow || (i > 0 && pieces[i - 1].isRow);
+        const bool atRowEnd = pc.isRow || pc.lastLeg;
+        pc.vIn = i == 0 ? 0.0 : (atRowStart ? vJoin : 0.0);
+        pc.vOut = i + 1 == pieces.size() ? 0.0 : (atRowEnd ? vJoin : 0.0);
         if (timing.segmentTimeS)
-            pc.law = lawByTime(lengths[i], vIn, vOut, durations[i]);
+            pc.law = lawByTime(pc.length, pc.vIn, pc.vOut, pc.duration);
         else
-            pc.law = lawBySpeed(lengths[i], vIn, pc.isRow ? timing.rowSpeedMps : timing.turnSpeedMps, vOut,
+            pc.law = lawBySpeed(pc.length, pc.vIn, pc.isRow ? timing.rowSpeedMps : timing.turnSpeedMps, pc.vOut,
                                 params.speedChangeAccelMps2);
         if (pc.isRow) {
-            const Row& r = rows[static_cast<std::size_t>(pc.row)];
-            const Eigen::Vector2d u = (r.end - r.start) / r.length();
-            pc.times = rowKnotTimes(pc.law, lengths[i]);
+            const Eigen::Vector2d u = (pc.exit - pc.entry) / pc.length;
+            pc.times = rowKnotTimes(pc.law, pc.length);
             for (double t : pc.times)
-                pc.knots.push_back(r.start + pc.law.distance(t) * u);
-            pc.knots.back() = r.end;
-            pc.vStart = vIn * u;
-            pc.vEnd = vOut * u;
+                pc.knots.push_back(pc.entry + pc.law.distance(t) * u);
+            pc.knots.back() = pc.exit;
+            pc.vStart = pc.vIn * u;
+            pc.vEnd = pc.vOut * u;
         } else {
-            const HeadlandTurn& turn = turns[static_cast<std::size_t>(pc.row)];
+            const PieceCurve& curve = *pc.curve;
             // Knots at every piece boundary of the curve (where the curvature's slope jumps) and
             // where the speed changes begin and end (where the jerk jumps): a cubic spline's
             // third derivative may jump at its knots, so there the fit stays close. In between,
             // knots at most turnKnotSpacingM apart.
             std::vector<double> arcs;
-            const std::vector<double>& starts = turn.curve.pieceStarts();
+            const std::vector<double>& starts = curve.pieceStarts();
             for (std::size_t q = 0; q + 1 < starts.size(); ++q) {
                 const double len = starts[q + 1] - starts[q];
                 const int n = std::max(1, static_cast<int>(std::ceil(len / params.turnKnotSpacingM)));
@@ -459,25 +245,31 @@ Expected<PlannedPath> planStraightRows(const std::vector<Row>& rows, const Field
             std::sort(arcs.begin(), arcs.end());
             std::vector<double> kept;
             for (double a : arcs)
-                if (a > 1e-6 && a < lengths[i] - 1e-6 && (kept.empty() || a - kept.back() > 1e-3))
+                if (a > 1e-6 && a < pc.length - 1e-6 && (kept.empty() || a - kept.back() > 1e-3))
                     kept.push_back(a);
             pc.times.push_back(0.0);
-            pc.knots.push_back(turn.curve.pose(0.0).position);
+            pc.knots.push_back(curve.pose(0.0).position);
             for (double a : kept) {
                 pc.times.push_back(pc.law.timeAt(a));
-                pc.knots.push_back(turn.curve.pose(a).position);
+                pc.knots.push_back(curve.pose(a).position);
             }
             pc.times.push_back(pc.law.duration);
-            pc.knots.push_back(turn.curve.end().position);
-            pc.knots.front() = rows[static_cast<std::size_t>(pc.row)].end;
-            pc.knots.back() = rows[static_cast<std::size_t>(pc.row) + 1].start;
-            pc.vStart = vIn * dir(turn.curve.pose(0.0).heading);
-            pc.vEnd = vOut * dir(turn.curve.end().heading);
+            pc.knots.push_back(curve.end().position);
+            pc.vStart = pc.vIn * dir(curve.pose(0.0).heading);
+            pc.vEnd = pc.vOut * dir(curve.end().heading);
         }
     }
+    // Pieces share their end knots exactly: a turn starts at the row's end and ends at the next
+    // row's start, and a K-turn's legs meet at their cusps.
+    for (std::size_t i = 1; i < pieces.size(); ++i)
+        pieces[i].knots.front() = pieces[i - 1].knots.back();
+    for (std::size_t i = 0; i + 1 < pieces.size(); ++i)
+        if (pieces[i + 1].isRow)
+            pieces[i].knots.back() = pieces[i + 1].entry;
 
     std::vector<SplineSegment> segments;
-    for (std::size_t i = 0; i < pieceCount; ++i) {
+    bool anyReverse = false;
+    for (std::size_t i = 0; i < pieces.size(); ++i) {
         Piece& pc = pieces[i];
         std::vector<double> dt;
         for (std::size_t k = 1; k < pc.times.size(); ++k)
@@ -491,16 +283,17 @@ Expected<PlannedPath> planStraightRows(const std::vector<Row>& rows, const Field
             path.roles.push_back(role);
             path.segmentRow.push_back(pc.row);
             path.segmentTimes.push_back(g.T);
+            path.reverse.push_back(pc.reverse);
+            anyReverse = anyReverse || pc.reverse;
         }
         if (pc.isRow) {
             // The row's knots and end velocities lie on its line, so the fitted cubics do too, up
             // to rounding: the lateral offset n . (p(tau) - start) is bounded by its coefficients.
-            const Row& r = rows[static_cast<std::size_t>(pc.row)];
-            const Eigen::Vector2d u = (r.end - r.start) / r.length();
+            const Eigen::Vector2d u = (pc.exit - pc.entry) / pc.length;
             const Eigen::Vector2d nrm(-u.y(), u.x());
             for (const SplineSegment& g : spline->segments()) {
                 const double T = g.T;
-                const double bound = std::abs(nrm.x() * g.x[0] + nrm.y() * g.y[0] - nrm.dot(r.start)) +
+                const double bound = std::abs(nrm.x() * g.x[0] + nrm.y() * g.y[0] - nrm.dot(pc.entry)) +
                                      std::abs(nrm.x() * g.x[1] + nrm.y() * g.y[1]) * T +
                                      std::abs(nrm.x() * g.x[2] + nrm.y() * g.y[2]) * T * T +
                                      std::abs(nrm.x() * g.x[3] + nrm.y() * g.y[3]) * T * T * T;
@@ -515,22 +308,25 @@ Expected<PlannedPath> planStraightRows(const std::vector<Row>& rows, const Field
             }
         }
         // Pieces share their end knots: every piece after the first adds its knots from its second.
+        const Row& r = rows[static_cast<std::size_t>(pc.row)];
         for (std::size_t k = i == 0 ? 0 : 1; k < pc.knots.size(); ++k) {
             const bool first = k == 0, last = k + 1 == pc.knots.size();
-            const Row& r = rows[static_cast<std::size_t>(pc.row)];
             PathPoint p;
             p.position = pc.knots[k];
             p.row = pc.row;
             if (pc.isRow && (first || last)) {
                 p.origin = PointOrigin::Anchor;
-                p.name = first ? r.startName : r.endName;
+                const bool atStart = first == pc.forward;
+                p.name = atStart ? r.startName : r.endName;
             } else if (pc.isRow) {
                 p.origin = PointOrigin::RowMidpoint;
-            } else if (last) {
-                const Row& nextRow = rows[static_cast<std::size_t>(pc.row) + 1];
+            } else if (last && pc.lastLeg) {
+                // The next row's first knot: added here, named by the next row's entry anchor.
+                const RouteStep& next = path.route[static_cast<std::size_t>(pc.turn) + 1];
+                const Row& nr = rows[static_cast<std::size_t>(next.row)];
                 p.origin = PointOrigin::Anchor;
-                p.row = pc.row + 1;
-                p.name = nextRow.startName;
+                p.row = next.row;
+                p.name = next.forward ? nr.startName : nr.endName;
             } else {
                 p.origin = PointOrigin::UTurn;
             }
@@ -538,6 +334,58 @@ Expected<PlannedPath> planStraightRows(const std::vector<Row>& rows, const Field
             path.points.push_back(std::move(p));
         }
     }
+    if (!anyReverse)
+        path.reverse.clear();
+
+    // The turn summaries, with their real durations, and one remark per kind of compromise.
+    std::vector<double> turnDuration(choice->turns.size(), 0.0);
+    for (const Piece& pc : pieces)
+        if (!pc.isRow)
+            turnDuration[static_cast<std::size_t>(pc.turn)] += pc.law.duration;
+    std::vector<int> narrowFrom, narrowTo, kFrom, kTo;
+    double narrowMin = kInf, narrowMax = 0.0;
+    for (std::size_t k = 0; k < choice->turns.size(); ++k) {
+        const TurnDesign& d = choice->turns[k];
+        TurnSummary t;
+        t.fromRow = path.route[k].row;
+        t.toRow = path.route[k + 1].row;
+        t.type = d.type;
+        t.radiusM = d.radiusM;
+        t.turnsLeft = d.turnsLeft;
+        t.depthM = d.fit.depth;
+        t.boundaryClearanceM = d.fit.boundaryMin;
+        t.lengthM = d.lengthM();
+        t.durationS = turnDuration[k];
+        path.turns.push_back(t);
+        if (d.type == TurnType::KTurn) {
+            kFrom.push_back(t.fromRow);
+            kTo.push_back(t.toRow);
+        } else if (d.radiusM < field.rm - 1e-9) {
+            narrowFrom.push_back(t.fromRow);
+            narrowTo.push_back(t.toRow);
+            narrowMin = std::min(narrowMin, d.radiusM);
+            narrowMax = std::max(narrowMax, d.radiusM);
+        }
+    }
+    if (!narrowFrom.empty()) {
+        const QString radius = narrowMax - narrowMin < 5e-4
+                                   ? metres(narrowMin)
+                                   : QCoreApplication::translate("sp::Planner", "%1 to %2").arg(metres(narrowMin), metres(narrowMax));
+        path.warnings << QCoreApplication::translate(
+                             "sp::Planner",
+                             "%n turn(s) bend with a radius of %1, less than r_m = %2: a turn of radius r_m would "
+                             "not fit the headland of w_b = %3, and this is the largest that fits (%4).",
+                             nullptr, static_cast<int>(narrowFrom.size()))
+                             .arg(radius, metres(field.rm), metres(field.wb), turnList(rows, narrowFrom, narrowTo));
+    }
+    if (!kFrom.empty())
+        path.warnings << QCoreApplication::translate(
+                             "sp::Planner",
+                             "%n turn(s) are K-turns with reverse legs, since no forward turn fits the headland of "
+                             "w_b = %1 (%2).",
+                             nullptr, static_cast<int>(kFrom.size()))
+                             .arg(metres(field.wb), turnList(rows, kFrom, kTo));
+
     auto spline = CubicSpline::fromSegments(std::move(segments));
     if (!spline)
         return std::unexpected(spline.error());

@@ -24,8 +24,10 @@ double wrapPi(double a)
 }
 
 /// Position reached after sigma metres of a piece starting at `start`: closed form on lines and
-/// arcs; on clothoids (heading quadratic in arc length, Fresnel integrals) 5-point Gauss-Legendre
-/// on sub-intervals of at most 5 cm, where the heading changes by < 0.04 rad: exact to rounding.
+/// arcs; on clothoids (heading quadratic in arc length, Fresnel integrals) 8-point Gauss-Legendre
+/// on sub-intervals of at most 1 m over which the heading changes by at most 1 rad. The rule's
+/// error term is h^17 (8!)^4 / (17 (16!)^3) |f^(16)| <= 2e-23 h (h |kappa|_max)^16 for
+/// f = cos or sin of the heading: far below rounding (docs/uturn.md, "Curvature-continuous bends").
 Eigen::Vector2d advance(const Pose2& start, const CurvePiece& piece, double sigma)
 {
     const double k0 = piece.kappa0;
@@ -36,12 +38,15 @@ Eigen::Vector2d advance(const Pose2& start, const CurvePiece& piece, double sigm
         return start.position +
                Eigen::Vector2d(std::sin(h1) - std::sin(start.heading), std::cos(start.heading) - std::cos(h1)) / k0;
     }
-    static constexpr std::array<double, 5> x = {0.0, -0.5384693101056831, 0.5384693101056831, -0.9061798459386640,
-                                                0.9061798459386640};
-    static constexpr std::array<double, 5> w = {0.5688888888888889, 0.4786286704993665, 0.4786286704993665,
-                                                0.2369268850561891, 0.2369268850561891};
+    static constexpr std::array<double, 8> x = {-0.9602898564975363, -0.7966664774136267, -0.5255324099163290,
+                                                -0.1834346424956498, 0.1834346424956498,  0.5255324099163290,
+                                                0.7966664774136267,  0.9602898564975363};
+    static constexpr std::array<double, 8> w = {0.1012285362903763, 0.2223810344533745, 0.3137066458778873,
+                                                0.3626837833783620, 0.3626837833783620, 0.3137066458778873,
+                                                0.2223810344533745, 0.1012285362903763};
     const double rate = (piece.kappa1 - k0) / piece.lengthM;
-    const int n = std::max(1, static_cast<int>(std::ceil(sigma / 0.05)));
+    const double kMax = std::max(std::abs(k0), std::abs(k0 + rate * sigma));
+    const int n = std::max({1, static_cast<int>(std::ceil(sigma)), static_cast<int>(std::ceil(kMax * sigma))});
     const double h = sigma / n;
     Eigen::Vector2d sum = Eigen::Vector2d::Zero();
     for (int p = 0; p < n; ++p) {

@@ -424,10 +424,10 @@ TEST(StraightRows, singleRowRunsFromRestToRestOnItsLine)
     }
 }
 
-TEST(StraightRowsErrors, shallowHeadlandNamesTheRowsTheRadiusAndTheDepth)
+TEST(StraightRowsErrors, shallowHeadlandNamesTheRowsTheRadiusAndWhatEachTurnNeeds)
 {
     FieldParams field;
-    field.wb = 3.0;
+    field.wb = 2.5;  // less than even a five-point turn needs (about 2.95 m)
     const auto path = planStraightRows(demoRows(), field, fixed(40.0), VehicleFootprint{});
     ASSERT_FALSE(path.has_value());
     const QString m = path.error().message;
@@ -436,8 +436,19 @@ TEST(StraightRowsErrors, shallowHeadlandNamesTheRowsTheRadiusAndTheDepth)
     EXPECT_TRUE(m.contains(QStringLiteral("row 1 (anchors p1 -> p3)"))) << m.toStdString();
     EXPECT_TRUE(m.contains(QStringLiteral("row 2 (anchors p7 -> p9)"))) << m.toStdString();
     EXPECT_TRUE(m.contains(QStringLiteral("1.593 m"))) << m.toStdString();  // 1.15 x 1.3856 m
-    EXPECT_TRUE(m.contains(QStringLiteral("w_b = 3.000 m"))) << m.toStdString();
-    std::printf("[figures] w_b = 3 m: %s\n", m.toStdString().c_str());
+    EXPECT_TRUE(m.contains(QStringLiteral("w_b = 2.500 m"))) << m.toStdString();
+    for (const char* type : {"a U-turn needs a headland of", "a three-point turn needs a headland of",
+                             "a five-point turn needs a headland of"})
+        EXPECT_TRUE(m.contains(QLatin1String(type))) << type << ": " << m.toStdString();
+    std::printf("[figures] w_b = 2.5 m: %s\n", m.toStdString().c_str());
+
+    // Without reversing, no K-turn is tried at 3 m either.
+    field.wb = 3.0;
+    VehicleFootprint forwardOnly;
+    forwardOnly.canReverse = false;
+    const auto noReverse = planStraightRows(demoRows(), field, fixed(40.0), forwardOnly);
+    ASSERT_FALSE(noReverse.has_value());
+    EXPECT_TRUE(noReverse.error().message.contains(QStringLiteral("may not reverse"))) << noReverse.error().message.toStdString();
 }
 
 TEST(StraightRowsErrors, badInputsAreRejected)
@@ -502,4 +513,20 @@ TEST(TurnGeometry, headlandTurnEndsExactlyOnTheNextRow)
             EXPECT_EQ(t->omega, spacing < 4.0) << spacing;
         }
     }
+}
+
+TEST(Scratch, kturnDepths)
+{
+    for (double lc : {0.3, 0.2})
+        for (double bm : {0.1, 0.05})
+            for (double wb : {4.0, 3.0, 2.9}) {
+                FieldParams field;
+                field.wb = wb;
+                StraightRowsParams p;
+                p.kTurnClothoidM = lc;
+                p.bedMarginM = bm;
+                const auto path = planStraightRows(serpentine(8, 3.597, 60.0), field, fixed(40.0), VehicleFootprint{}, p);
+                std::printf("lc=%.2f bm=%.2f wb=%.1f: %s\n", lc, bm, wb,
+                            path ? "OK" : path.error().message.toStdString().c_str());
+            }
 }

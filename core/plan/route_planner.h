@@ -1,0 +1,39 @@
+#pragma once
+
+#include "common/error.h"
+#include "field/row.h"
+#include "plan/path_planner.h"
+#include "plan/turn_planner.h"
+
+#include <vector>
+
+namespace sp {
+
+/// The route through the rows and the turns between them (docs/row-order.md).
+struct RouteChoice {
+    std::vector<RouteStep> route;    ///< every row once, in driving order
+    std::vector<TurnDesign> turns;   ///< route.size() - 1: the turn after each step
+    RowOrder order;                  ///< the order followed (Auto resolved: what it chose)
+    double turnTimeS = 0.0;          ///< the turns' estimated time, s (TurnPlanner::estimatedDurationS)
+};
+
+/// Rows from one side of the field to the other: field row indices sorted by the position of their
+/// mid-points along the mean row normal, starting with row 0's side (rows that run either way are
+/// aligned first). Ties keep index order.
+[[nodiscard]] std::vector<int> rowsAcrossField(const std::vector<Row>& rows);
+
+/// Plans the route in `order` through `rows` (the field's rows, field indices) and designs its turns
+/// with `turns`:
+/// - Survey: the rows as given, each from its start to its end;
+/// - Serpentine: across the field from row 0, entering row 0 at its start, the rows alternately up
+///   and down;
+/// - Skip (K): every (K+1)-th row across the field, then back for the next class of rows, and so on
+///   (rows i, i + K + 1, ... ), so that most turns span K + 1 row spacings;
+/// - Auto: of all routes that start like Serpentine and whose turns span at most three row
+///   spacings, the one whose turns take the least time and all fit (a dynamic programme over the
+///   rows with a window of look-ahead, exact within that class; docs/row-order.md).
+/// Fails (Error::Kind::Geometry) when a turn of the route does not fit (Auto: when no route of the
+/// class does); the message names the turn and gives, for each turn type, the headland it needs.
+[[nodiscard]] Expected<RouteChoice> planRoute(const std::vector<Row>& rows, const RowOrder& order, TurnPlanner& turns);
+
+}  // namespace sp
