@@ -94,6 +94,47 @@ Expected<std::optional<PathStyle>> readPathStyle(const QCommandLineParser& parse
                 QStringLiteral("--path-style expects one of %1, got '%2'").arg(pathStyleNames(), text));
 }
 
+void addRouteOptions(QCommandLineParser& parser)
+{
+    parser.addOption({QStringLiteral("anchor-order"),
+                      QStringLiteral("How anchors form rows: geometry (the default: each row's start paired with its\n"
+                                     "end from the anchors' positions and names, in any survey order) or driving\n"
+                                     "(consecutive pairs in driving order, driven as listed)."),
+                      QStringLiteral("ORDER")});
+    parser.addOption({QStringLiteral("row-order"),
+                      QStringLiteral("The order the rows are driven in: auto (the default: the quickest order whose\n"
+                                     "turns all fit the headland), serpentine, skip:K (turn into row i + K + 1 and\n"
+                                     "come back later) or survey (as listed); docs/row-order.md."),
+                      QStringLiteral("ORDER")});
+    parser.addOption({QStringLiteral("no-reverse"),
+                      QStringLiteral("The robot may not drive backwards: no K-turns (three- or five-point turns).")});
+}
+
+Expected<void> applyRouteOptions(const QCommandLineParser& parser, MissionSettings& settings)
+{
+    if (parser.isSet(QStringLiteral("anchor-order"))) {
+        const QString text = parser.value(QStringLiteral("anchor-order"));
+        const auto order = anchorOrderFromString(text.trimmed());
+        if (!order)
+            return fail(Error::Kind::Parse,
+                        QStringLiteral("--anchor-order expects geometry or driving, got '%1'").arg(text));
+        settings.anchorOrder = *order;
+        if (*order == AnchorOrder::Driving)
+            settings.rowOrder = RowOrder{RowOrder::Kind::Survey, 1};
+    }
+    if (parser.isSet(QStringLiteral("row-order"))) {
+        const QString text = parser.value(QStringLiteral("row-order"));
+        const auto order = rowOrderFromString(text.trimmed());
+        if (!order)
+            return fail(Error::Kind::Parse,
+                        QStringLiteral("--row-order expects one of %1, got '%2'").arg(rowOrderNames(), text));
+        settings.rowOrder = *order;
+    }
+    if (parser.isSet(QStringLiteral("no-reverse")))
+        settings.vehicle.canReverse = false;
+    return {};
+}
+
 Expected<double> parseNumber(const QString& option, const QString& text, const QString& unit)
 {
     bool ok = false;

@@ -5,6 +5,7 @@
 // process exit code (0 ok, 1 bad input or failed work, 2 bad usage).
 
 #include "common/error.h"
+#include "mission/mission.h"
 #include "plan/path_planner.h"
 
 #include <Eigen/Core>
@@ -56,6 +57,14 @@ void addPathStyleOption(QCommandLineParser& parser, const QString& help);
 /// The style --path-style names, or nullopt when the option is absent; an unknown name is an error
 /// naming the option, the text and the accepted names.
 Expected<std::optional<PathStyle>> readPathStyle(const QCommandLineParser& parser);
+
+/// --anchor-order geometry|driving, --row-order survey|serpentine|skip:K|auto and --no-reverse
+/// (plan, and wherever a mission is planned from anchors).
+void addRouteOptions(QCommandLineParser& parser);
+/// Applies the route options that are set to `settings`. `--anchor-order driving` alone also makes
+/// the row order "survey" (the rows driven as listed, today's meaning); with --row-order both hold.
+/// Unknown names are errors naming the option, the text and the accepted names.
+Expected<void> applyRouteOptions(const QCommandLineParser& parser, MissionSettings& settings);
 
 /// "X,Y" -> vector. The message names the option and what was expected.
 Expected<Eigen::Vector2d> parseVec2(const QString& option, const QString& text, const QString& unit);

@@ -12,6 +12,7 @@
 #include <QFileInfo>
 #include <QJsonArray>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -62,16 +63,91 @@ QString metres(double v, int decimals = 3)
     return std::isfinite(v) ? QStringLiteral("%1 m").arg(v, 0, 'f', decimals) : QStringLiteral("none");
 }
 
+QString turnTypeName(TurnType t, int count)
+{
+    switch (t) {
+    case TurnType::U:
+        return count == 1 ? QStringLiteral("U-turn") : QStringLiteral("U-turns");
+    case TurnType::Omega:
+        return count == 1 ? QStringLiteral("omega turn") : QStringLiteral("omega turns");
+    case TurnType::KTurn:
+        return count == 1 ? QStringLiteral("K-turn (with reverse legs)") : QStringLiteral("K-turns (with reverse legs)");
+    }
+    return {};
+}
+
+/// "serpentine (chosen by auto: the quickest order whose turns all fit)".
+QString orderText(const Mission& m)
+{
+    const QString chosen = toString(m.path.order);
+    if (m.settings.rowOrder.kind == RowOrder::Kind::Auto)
+        return QStringLiteral("%1 (chosen by auto: the quickest order whose turns all fit the headland)").arg(chosen);
+    return chosen;
+}
+
+/// One line per turn type: count, radii and time.
+QStringList turnLines(const PlannedPath& path)
+{
+    QStringList lines;
+    for (TurnType type : {TurnType::U, TurnType::Omega, TurnType::KTurn}) {
+        int count = 0;
+        double rMin = INFINITY, rMax = 0.0, time = 0.0;
+        for (const TurnSummary& t : path.turns)
+            if (t.type == type) {
+                ++count;
+                rMin = std::min(rMin, t.radiusM);
+                rMax = std::max(rMax, t.radiusM);
+                time += t.durationS;
+            }
+        if (count == 0)
+            continue;
+        const QString radius = rMax - rMin < 5e-4 ? metres(rMin) : QStringLiteral("%1 to %2").arg(metres(rMin), metres(rMax));
+        lines << QStringLiteral("%1 %2, radius %3, %4 s in all").arg(count).arg(turnTypeName(type, count), radius)
+                     .arg(time, 0, 'f', 1);
+    }
+    return lines;
+}
+
+QJsonObject routeToJson(const Mission& m)
+{
+    const auto& rows = m.field.rows();
+    QJsonArray route;
+    for (const RouteStep& s : m.path.route) {
+        const Row& r = rows[static_cast<std::size_t>(s.row)];
+        route.append(QJsonObject{{QStringLiteral("row"), s.row + 1},
+                                 {QStringLiteral("direction"), s.forward ? QStringLiteral("forward") : QStringLiteral("backward")},
+                                 {QStringLiteral("from"), s.forward ? r.startName : r.endName},
+                                 {QStringLiteral("to"), s.forward ? r.endName : r.startName}});
+    }
+    QJsonArray turns;
+    for (const TurnSummary& t : m.path.turns)
+        turns.append(QJsonObject{{QStringLiteral("from_row"), t.fromRow + 1},
+                                 {QStringLiteral("to_row"), t.toRow + 1},
+                                 {QStringLiteral("type"), toString(t.type)},
+                                 {QStringLiteral("radius_m"), t.radiusM},
+                                 {QStringLiteral("length_m"), t.lengthM},
+                                 {QStringLiteral("duration_s"), t.durationS},
+                                 {QStringLiteral("depth_m"), t.depthM},
+                                 {QStringLiteral("turns_left"), t.turnsLeft}});
+    return QJsonObject{{QStringLiteral("row_order"), toString(m.path.order)},
+                       {QStringLiteral("row_order_requested"), toString(m.settings.rowOrder)},
+                       {QStringLiteral("route"), route},
+                       {QStringLiteral("turns"), turns}};
+}
+
 void printReport(const Mission& m, const QString& outPath)
 {
     const PathReport& r = m.report;
     const std::size_t rows = m.field.rows().size();
-    printLine(QStringLiteral("Planned %1 row(s) and %2 U-turn(s): %3 points, %4 segments, %5 s in all.")
+    printLine(QStringLiteral("Planned %1 row(s) and %2 turn(s): %3 points, %4 segments, %5 s in all.")
                   .arg(rows)
-                  .arg(rows - 1)
+                  .arg(m.path.route.empty() ? rows - 1 : m.path.route.size() - 1)
                   .arg(m.path.points.size())
                   .arg(m.path.spline.segmentCount())
                   .arg(m.path.spline.duration(), 0, 'f', 1));
+    printLine(QStringLiteral("Path style: %1; row order: %2.").arg(toString(m.settings.pathStyle), orderText(m)));
+    for (const QString& line : turnLines(m.path))
+        printLine(QStringLiteral("  ") + line);
     printLine(QStringLiteral("CRS: EPSG:%1 (%2); local origin E %3 m, N %4 m.")
                   .arg(*m.settings.epsg)
                   .arg(m.crsName)
@@ -122,14 +198,18 @@ int runPlan(const QStringList& args)
     QCommandLineParser parser;
     setUpParser(parser,
                 QStringLiteral("plan (--anchors FILE | --demo) [--crs EPSG:N] [--field FILE.json] [--wf M --wp M --rm M --track M ...]\n"
-                               "       [--segment-time T | --row-speed V --turn-speed V] [--path-style paper-spline|straight-rows]\n"
+                               "       [--segment-time T | --row-speed V --turn-speed V] [--path-style straight-rows|paper-spline]\n"
+                               "       [--anchor-order geometry|driving] [--row-order auto|serpentine|skip:K|survey] [--no-reverse]\n"
                                "       --out mission.json [--json] [--strict]"),
-                QStringLiteral("Plans a mission: projects the anchors, forms rows from consecutive pairs in driving order,\n"
-                               "adds the row mid-points and the Table III U-turn points (or, with --path-style straight-rows,\n"
-                               "keeps the rows straight and plans curvature-continuous headland turns), fits the spline,\n"
-                               "checks the path (row straightness, turning radius, wheel tracks, headland) and writes the\n"
-                               "versioned mission file. Settings come from the demo or Table I/II, then --field, then the\n"
-                               "flags. Exit status: 0 planned, 1 bad input, 2 bad usage, 3 checks failed with --strict."));
+                QStringLiteral("Plans a mission: projects the anchors, pairs them into rows (from their positions and\n"
+                               "names, in any survey order), chooses the order the rows are driven in, keeps every row on\n"
+                               "its straight centre line and plans curvature-continuous headland turns that fit (U, omega,\n"
+                               "or three- and five-point turns with reverse legs), fits the spline, checks the path (row\n"
+                               "straightness, turning radius, wheel tracks, headland) and writes the versioned mission file.\n"
+                               "With --path-style paper-spline it plans the paper's way instead: row mid-points and the\n"
+                               "Table III U-turn points under one global spline (the embedded demo's default). Settings\n"
+                               "come from the demo or the defaults, then --field, then the flags. Exit status: 0 planned,\n"
+                               "1 bad input, 2 bad usage, 3 checks failed with --strict."));
     parser.addOption({QStringLiteral("anchors"), QStringLiteral("Anchor file (.csv, .geojson, .gpx, .kml)."), QStringLiteral("FILE")});
     parser.addOption({QStringLiteral("demo"), QStringLiteral("Use the embedded demo field (the paper's experiment site, T = 40 s).")});
     parser.addOption({QStringLiteral("crs"), QStringLiteral("Mission CRS, e.g. EPSG:3826 (also the CRS of easting/northing CSV columns)."), QStringLiteral("EPSG:N")});
@@ -141,9 +221,11 @@ int runPlan(const QStringList& args)
     parser.addOption({QStringLiteral("row-speed"), QStringLiteral("Speed along rows, m/s (T_i = chord / speed)."), QStringLiteral("V")});
     parser.addOption({QStringLiteral("turn-speed"), QStringLiteral("Speed in U-turns, m/s."), QStringLiteral("V")});
     addPathStyleOption(parser,
-                       QStringLiteral("Path style: paper-spline (the paper's global spline through the Table III points;\n"
-                                      "the default) or straight-rows (rows exactly straight, curvature-continuous turns\n"
-                                      "with the largest radius up to r_m that fits the headland; docs/uturn.md)."));
+                       QStringLiteral("Path style: straight-rows (the default for anchor files: rows exactly straight,\n"
+                                      "curvature-continuous turns with the largest radius up to r_m that fits the\n"
+                                      "headland; docs/uturn.md) or paper-spline (the paper's global spline through the\n"
+                                      "Table III points; the default of --demo)."));
+    addRouteOptions(parser);
     parser.addOption({QStringLiteral("out"), QStringLiteral("Mission file to write (JSON)."), QStringLiteral("mission.json")});
     parser.addOption({QStringLiteral("json"), QStringLiteral("Print the path-check report as JSON.")});
     parser.addOption({QStringLiteral("strict"), QStringLiteral("Exit with status 3 if a path check reports an error.")});
@@ -216,6 +298,8 @@ int runPlan(const QStringList& args)
         return reportError(style.error());
     if (*style)
         settings.pathStyle = **style;
+    if (auto ok = applyRouteOptions(parser, settings); !ok)
+        return reportError(ok.error());
     if (epsg && epsg != settings.epsg) {
         settings.epsg = epsg;
         settings.origin.reset();  // an origin is only meaningful in its own CRS
@@ -236,6 +320,9 @@ int runPlan(const QStringList& args)
     if (parser.isSet(QStringLiteral("json"))) {
         QJsonObject json = reportToJson(mission->report);
         json.insert(QStringLiteral("mission_file"), outPath);
+        const QJsonObject route = routeToJson(*mission);
+        for (auto it = route.begin(); it != route.end(); ++it)
+            json.insert(it.key(), it.value());
         QJsonArray warnings = json.value(QStringLiteral("warnings")).toArray();
         for (const QString& w : mission->anchors.warnings + mission->path.warnings)
             warnings.append(w);

@@ -16,14 +16,37 @@ double SpeedLaw::distance(double t) const
     return upDistance() + vCruise * (t - tUp) + (vOut - vCruise) * tDown * ramp(y);
 }
 
+double SpeedLaw::speed(double t) const
+{
+    t = std::clamp(t, 0.0, duration);
+    const auto blend = [](double x) { return 3.0 * x * x - 2.0 * x * x * x; };  // d/dx of ramp
+    if (t < tUp)
+        return vIn + (vCruise - vIn) * blend(t / tUp);
+    const double downStart = duration - tDown;
+    if (t <= downStart || tDown <= 0.0)
+        return vCruise;
+    return vCruise + (vOut - vCruise) * blend((t - downStart) / tDown);
+}
+
 double SpeedLaw::timeAt(double s) const
 {
     double lo = 0.0, hi = duration;
-    for (int it = 0; it < 200 && hi - lo > 1e-12 * std::max(1.0, duration); ++it) {
-        const double mid = 0.5 * (lo + hi);
-        (distance(mid) < s ? lo : hi) = mid;
+    const double tol = 1e-12 * std::max(1.0, duration);
+    double t = length() > 0.0 ? std::clamp(s / length(), 0.0, 1.0) * duration : 0.0;
+    for (int it = 0; it < 100 && hi - lo > tol; ++it) {
+        const double f = distance(t) - s;
+        if (f == 0.0)
+            return t;
+        (f < 0.0 ? lo : hi) = t;
+        const double v = speed(t);
+        double next = v > 0.0 ? t - f / v : 0.5 * (lo + hi);
+        if (!(next > lo && next < hi))
+            next = 0.5 * (lo + hi);  // Newton left the bracket: bisect
+        if (std::abs(next - t) < tol)
+            return next;
+        t = next;
     }
-    return 0.5 * (lo + hi);
+    return t;
 }
 
 SpeedLaw lawBySpeed(double len, double vIn, double vCruise, double vOut, double accel)

@@ -20,7 +20,10 @@ struct SpeedLaw {
     [[nodiscard]] double length() const { return upDistance() + vCruise * (duration - tUp - tDown) + downDistance(); }
     /// Distance covered after time t (s, clamped to [0, duration]), m.
     [[nodiscard]] double distance(double t) const;
-    /// The time at which the distance s is reached (bisection: distance is non-decreasing), s.
+    /// Speed at time t (s, clamped to [0, duration]), m/s: the derivative of distance().
+    [[nodiscard]] double speed(double t) const;
+    /// The time at which the distance s is reached, s: safeguarded Newton iteration (distance is
+    /// non-decreasing, its derivative the speed), to 1e-12 of the duration.
     [[nodiscard]] double timeAt(double s) const;
 };
 

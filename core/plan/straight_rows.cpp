@@ -32,6 +32,8 @@ constexpr double kRowStraightToleranceM = 1e-3;
 constexpr double kRowCruiseKnotM = 10.0;
 /// Knots per speed change: the spline reproduces the smoothstep's quartic distance closely.
 constexpr int kKnotsPerSpeedChange = 4;
+/// Arc lengths from a cusp at which a K-turn leg gets extra knots, m (geometric, to 8 cm).
+constexpr std::array<double, 7> kRestKnotArcsM = {0.0005, 0.0015, 0.004, 0.01, 0.02, 0.04, 0.08};
 /// At most this many turns are named in one planning remark; the rest are counted.
 constexpr int kTurnsNamed = 4;
 
@@ -233,19 +235,33 @@ Expected<PlannedPath> planStraightRows(const std::vector<Row>& rows, const Field
             // knots at most turnKnotSpacingM apart.
             std::vector<double> arcs;
             const std::vector<double>& starts = curve.pieceStarts();
+            // A K-turn's short clothoids change the curvature four times as fast: knots closer.
+            const double spacing = choice->turns[static_cast<std::size_t>(pc.turn)].type == TurnType::KTurn
+                                       ? std::min(params.turnKnotSpacingM, params.kTurnClothoidM / 4.0)
+                                       : params.turnKnotSpacingM;
             for (std::size_t q = 0; q + 1 < starts.size(); ++q) {
                 const double len = starts[q + 1] - starts[q];
-                const int n = std::max(1, static_cast<int>(std::ceil(len / params.turnKnotSpacingM)));
+                const int n = std::max(1, static_cast<int>(std::ceil(len / spacing)));
                 for (int k = 0; k < n; ++k)
                     arcs.push_back(starts[q] + len * k / n);
             }
             for (double tb : {pc.law.tUp, pc.law.duration - pc.law.tDown})
                 if (tb > 0.0 && tb < pc.law.duration)
                     arcs.push_back(pc.law.distance(tb));
+            // Knots close to a cusp, where the leg starts or ends at rest: there the distance grows
+            // like t^3 (the smoothstep), which a clamped cubic follows only with knots close by;
+            // with the knots every turnKnotSpacingM it would bend the first centimetres of the leg
+            // off its clothoid (docs/uturn.md, "K-turns").
+            for (double a : kRestKnotArcsM) {
+                if (pc.vIn == 0.0 && i > 0)
+                    arcs.push_back(a);
+                if (pc.vOut == 0.0 && i + 1 < pieces.size())
+                    arcs.push_back(pc.length - a);
+            }
             std::sort(arcs.begin(), arcs.end());
             std::vector<double> kept;
             for (double a : arcs)
-                if (a > 1e-6 && a < pc.length - 1e-6 && (kept.empty() || a - kept.back() > 1e-3))
+                if (a > 1e-6 && a < pc.length - 1e-6 && (kept.empty() || a - kept.back() > 2e-4))
                     kept.push_back(a);
             pc.times.push_back(0.0);
             pc.knots.push_back(curve.pose(0.0).position);

@@ -230,8 +230,7 @@ Expected<HeadlandTurn> planHeadlandTurn(const Pose2& from, const Pose2& to, cons
 
     // For a family of bend chains with one parameter (the chain alone, without the straights),
     // the straights are linear in the end position and the parameter is the root of the lateral
-    // residual, found by bisection (the reach across the rows falls monotonically with it:
-    // docs/uturn.md). First with the minimum straight out of the row, else into the next row.
+    // residual (the reach across the rows falls monotonically with it: docs/uturn.md). First with the minimum straight out of the row, else into the next row.
     struct Solved {
         double param, eOut, eIn;
     };
@@ -244,21 +243,38 @@ Expected<HeadlandTurn> planHeadlandTurn(const Pose2& from, const Pose2& to, cons
                 const Eigen::Vector2d r = rest(q);
                 return fixOut ? cross(u2, Eigen::Vector2d(r - eMin * u0)) : cross(u0, Eigen::Vector2d(r - eMin * u2));
             };
-            double lo = lo0, hi = hi0;
-            double flo = residual(lo);
-            if (!(flo * residual(hi) <= 0.0))
+            // The root in [lo0, hi0] by the Illinois variant of regula falsi (Dowell and Jarratt,
+            // BIT 11, 1971): superlinear, and it keeps the bracket, so it cannot leave the family.
+            double a = lo0, b = hi0;
+            double fa = residual(a), fb = residual(b);
+            if (!(fa * fb <= 0.0))
                 continue;
-            for (int it = 0; it < 100 && hi - lo > 1e-13; ++it) {
-                const double mid = 0.5 * (lo + hi);
-                const double fm = residual(mid);
-                if ((fm < 0.0) == (flo < 0.0)) {
-                    lo = mid;
-                    flo = fm;
+            double q = fa == 0.0 ? a : b;
+            int kept = 0;  // which end was kept last: -1 a, +1 b
+            for (int it = 0; it < 100 && fa != 0.0 && fb != 0.0 && std::abs(b - a) > 1e-13; ++it) {
+                double c = (a * fb - b * fa) / (fb - fa);
+                if (!(c > std::min(a, b) && c < std::max(a, b)))
+                    c = 0.5 * (a + b);
+                const double fc = residual(c);
+                q = c;
+                if (fc == 0.0)
+                    break;
+                if ((fc < 0.0) == (fb < 0.0)) {
+                    b = c;
+                    fb = fc;
+                    if (kept == -1)
+                        fa *= 0.5;
+                    kept = -1;
                 } else {
-                    hi = mid;
+                    a = c;
+                    fa = fc;
+                    if (kept == +1)
+                        fb *= 0.5;
+                    kept = +1;
                 }
+                if (std::abs(fc) < 1e-15)
+                    break;
             }
-            const double q = 0.5 * (lo + hi);
             const Eigen::Vector2d r = rest(q);
             const double eOut = fixOut ? eMin : u0.dot(r - eMin * u2);
             const double eIn = fixOut ? u2.dot(r - eMin * u0) : eMin;

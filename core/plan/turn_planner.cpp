@@ -28,8 +28,13 @@ constexpr double kSplineRadiusAllowance = 1.001;
 /// (1 + 1.31 m / r) m per m of path, a 1 cm spacing misses at most a few mm of a violation, which
 /// the margins (10 cm by default) cover; the path checks then measure the fitted spline exactly.
 constexpr double kFineSpacingM = 0.01;
-/// Sample spacing while searching a K-turn's angles, m: coarse, then confirmed at kFineSpacingM.
-constexpr double kCoarseSpacingM = 0.05;
+/// Sample spacing while searching a K-turn's angles and a forward turn's radius, m: coarse, then
+/// confirmed at kFineSpacingM.
+constexpr double kCoarseSpacingM = 0.08;
+/// Grid step of the K-turn search over its first legs' angles, rad (6 degrees), and how many of
+/// the grid's best points are refined.
+constexpr double kGridStepRad = 6.0 * kPi / 180.0;
+constexpr std::size_t kKTurnSeeds = 4;
 /// Smallest heading change of a K-turn leg, rad.
 constexpr double kMinLegTurnRad = 0.03;
 /// The bisection on the forward turn's radius stops at this bracket, m.
@@ -84,6 +89,7 @@ struct LocalBed {
 struct LocalEdge {
     Eigen::Vector2d a, b;
     bool convexA = true, convexB = true;
+    bool cutA = false, cutB = false;  // an end where the edge was cut at the neighbourhood's box, not a vertex
 };
 
 struct Environment {
@@ -105,10 +111,11 @@ double clearance(const Environment& env, const Eigen::Vector2d& p)
         const double d2 = (p - (e.a + t * ab)).squaredNorm();
         if (d2 < best) {
             best = d2;
-            if (t > 0.0 && t < 1.0)
+            const bool atA = t <= 0.0 && !e.cutA, atB = t >= 1.0 && !e.cutB;
+            if (!atA && !atB)
                 sign = cross(ab, p - e.a) >= 0.0 ? 1.0 : -1.0;
             else
-                sign = (t <= 0.0 ? e.convexA : e.convexB) ? -1.0 : 1.0;
+                sign = (atA ? e.convexA : e.convexB) ? -1.0 : 1.0;
         }
     }
     return std::isfinite(best) ? sign * std::sqrt(best) : kInf;
@@ -129,6 +136,7 @@ struct FitOptions {
     double bedMarginM = 0.1;
     bool ignoreBoundary = false;  // "what would it need": depth only
     bool stopAtViolation = true;
+    double depthBound = std::numeric_limits<double>::infinity();  // deeper than this counts as a violation
 };
 
 /// Samples a turn's legs and measures its fit. The wheels are exempt from the bed test on the
@@ -155,6 +163,10 @@ TurnFit assess(const std::vector<TurnLeg>& legs, double exemptOutM, double exemp
                 for (const double b : {body.halfWidth, -body.halfWidth}) {
                     const Eigen::Vector2d q = p.position + a * u + b * nrm;
                     fit.depth = std::max(fit.depth, q.x());
+                    if (fit.depth > opt.depthBound) {
+                        *violated = true;
+                        return fit;
+                    }
                     if (!opt.ignoreBoundary) {
                         const double c = clearance(env, q);
                         fit.boundaryMin = std::min(fit.boundaryMin, c);
@@ -412,8 +424,10 @@ std::expected<TurnDesign, TurnFailure> TurnPlanner::design(const Pose2& from, co
     Frame frame{from.position, from.heading, side >= 0.0 ? 1.0 : -1.0};
 
     // The neighbourhood: everything a turn between these two ends can reach.
-    const double reach = 2.0 * rMax_ + 2.0 * rMin_ + std::hypot(vehicle_.bodyLength / 2.0, vehicle_.track / 2.0) +
-                         params_.headlandMarginM + params_.bedMarginM + 2.0;
+    // A turn reaches at most two radii and the footprint's half-diagonal beyond its two row ends
+    // (an omega's bulb; docs/uturn.md), plus the margins; the box adds a metre to that.
+    const double reach = 2.0 * rMax_ + std::hypot(vehicle_.bodyLength / 2.0, (vehicle_.track + vehicle_.tyreWidth) / 2.0) +
+                         std::max(params_.headlandMarginM, params_.bedMarginM + vehicle_.tyreWidth / 2.0) + 1.0;
     Eigen::AlignedBox2d box(from.position.cwiseMin(to.position), from.position.cwiseMax(to.position));
     box.min() -= Eigen::Vector2d::Constant(reach);
     box.max() += Eigen::Vector2d::Constant(reach);
@@ -463,13 +477,36 @@ std::expected<TurnDesign, TurnFailure> TurnPlanner::design(const Pose2& from, co
         for (std::size_t i = 0; i < n; ++i) {
             const Eigen::Vector2d& a = poly[i];
             const Eigen::Vector2d& b = poly[(i + 1) % n];
-            Eigen::AlignedBox2d eb(a.cwiseMin(b), a.cwiseMax(b));
-            if (!eb.intersects(box))
+            // The part of the edge inside the box (Liang-Barsky), so that the neighbourhood of a
+            // turn does not depend on how far away a long edge ends.
+            double t0 = 0.0, t1 = 1.0;
+            const Eigen::Vector2d d = b - a;
+            bool inside = true;
+            for (int axis = 0; axis < 2 && inside; ++axis) {
+                for (const auto& [p, q] : {std::pair{-d[axis], a[axis] - box.min()[axis]},
+                                           std::pair{d[axis], box.max()[axis] - a[axis]}}) {
+                    if (p == 0.0) {
+                        if (q < 0.0)
+                            inside = false;
+                        continue;
+                    }
+                    const double r = q / p;
+                    if (p < 0.0)
+                        t0 = std::max(t0, r);
+                    else
+                        t1 = std::min(t1, r);
+                }
+                if (t0 > t1)
+                    inside = false;
+            }
+            if (!inside)
                 continue;
-            LocalEdge e{frame.toLocal(a), frame.toLocal(b), convexAt(i), convexAt((i + 1) % n)};
+            LocalEdge e{frame.toLocal(a + t0 * d), frame.toLocal(a + t1 * d), convexAt(i), convexAt((i + 1) % n),
+                        t0 > 0.0, t1 < 1.0};
             if (frame.mirror < 0.0) {  // mirrored: keep the inside on the left
                 std::swap(e.a, e.b);
                 std::swap(e.convexA, e.convexB);
+                std::swap(e.cutA, e.cutB);
             }
             env.edges.push_back(e);
         }
@@ -490,7 +527,8 @@ std::expected<TurnDesign, TurnFailure> TurnPlanner::design(const Pose2& from, co
         for (double v : {b.centre.x(), b.centre.y(), b.axis.x(), b.axis.y(), b.halfLength, b.halfWidth})
             pushKey(key, v);
     for (const LocalEdge& e : env.edges)
-        for (double v : {e.a.x(), e.a.y(), e.b.x(), e.b.y(), e.convexA ? 1.0 : 0.0, e.convexB ? 1.0 : 0.0})
+        for (double v : {e.a.x(), e.a.y(), e.b.x(), e.b.y(), e.convexA ? 1.0 : 0.0, e.convexB ? 1.0 : 0.0,
+                         e.cutA ? 1.0 : 0.0, e.cutB ? 1.0 : 0.0})
             pushKey(key, v);
 
     const auto toWorld = [&](const LocalDesign& local) -> std::expected<TurnDesign, TurnFailure> {
@@ -550,13 +588,13 @@ std::expected<TurnDesign, TurnFailure> TurnPlanner::design(const Pose2& from, co
         TurnFit fit;
         bool ok = false;
     };
-    const auto forward = [&](double radius) {
+    const auto forward = [&](double radius, const FitOptions& opt) {
         Forward f{planHeadlandTurn(fromLocal, toLocal, HeadlandTurnShape{radius * kSplineRadiusAllowance, params_.clothoidM, eMin}),
                   {}, false};
         if (f.turn) {
             bool violated = false;
             std::vector<TurnLeg> legs{TurnLeg{f.turn->curve, false}};
-            f.fit = assess(legs, f.turn->straightOutM, f.turn->straightInM, env, body, fine, &violated);
+            f.fit = assess(legs, f.turn->straightOutM, f.turn->straightInM, env, body, opt, &violated);
             f.ok = fitsWithin(f.fit, violated);
         }
         return f;
@@ -568,25 +606,25 @@ std::expected<TurnDesign, TurnFailure> TurnPlanner::design(const Pose2& from, co
         result.design.legs = {TurnLeg{std::move(f.turn->curve), false}};
         result.design.fit = f.fit;
     };
-    Forward atMax = forward(rMax_);
+    Forward atMax = forward(rMax_, fine);
     if (atMax.ok) {
         accept(std::move(atMax), rMax_);
     } else {
-        Forward atMin = forward(rMin_);
+        Forward atMin = forward(rMin_, fine);
         if (!atMin.turn && !atMax.turn) {
             failure.geometryError = atMin.turn.error().message;
         } else if (atMin.ok) {
+            // Bisection on the coarse test, then the fine test at the radius found, stepping down
+            // where the fine test is stricter.
             double lo = rMin_, hi = rMax_;
-            Forward good = std::move(atMin);
             while (hi - lo > kRadiusToleranceM) {
                 const double mid = 0.5 * (lo + hi);
-                Forward c = forward(mid);
-                if (c.ok) {
-                    lo = mid;
-                    good = std::move(c);
-                } else {
-                    hi = mid;
-                }
+                (forward(mid, coarse).ok ? lo : hi) = mid;
+            }
+            Forward good = forward(lo, fine);
+            while (!good.ok && lo > rMin_) {
+                lo = std::max(rMin_, lo - 4.0 * kRadiusToleranceM);
+                good = lo > rMin_ ? forward(lo, fine) : std::move(atMin);
             }
             accept(std::move(good), lo);
         } else {
@@ -633,12 +671,14 @@ std::expected<TurnDesign, TurnFailure> TurnPlanner::design(const Pose2& from, co
             };
             // The two objectives: the depth the footprint reaches with the wheels off the beds
             // (the boundary ignored), and the duration of a turn that fits (else inf).
+            double depthBound = kInf;  // the shallowest found so far: deeper candidates stop early
             const auto depthOf = [&](const std::array<double, 4>& q) {
                 auto k = buildKTurn(legAngles(legCount, q, theta), targetLocal, theta, r, lc, eMinK);
                 if (!k)
                     return kInf;
                 FitOptions o = coarse;
                 o.ignoreBoundary = true;
+                o.depthBound = depthBound;
                 bool violated = false;
                 const TurnFit fit = assess(k->legs, k->exemptOut, k->exemptIn, env, body, o, &violated);
                 return violated ? kInf : fit.depth;
@@ -655,15 +695,28 @@ std::expected<TurnDesign, TurnFailure> TurnPlanner::design(const Pose2& from, co
                 d.legs = std::move(k->legs);
                 return estimatedDurationS(d);
             };
+            std::vector<std::array<double, 4>> moves;
+            for (int d = 0; d < dims; ++d) {
+                std::array<double, 4> m{};
+                m[static_cast<std::size_t>(d)] = 1.0;
+                moves.push_back(m);
+            }
+            if (legCount == 5) {
+                moves.push_back({1.0, 0.0, 0.0, 1.0});
+                moves.push_back({0.0, 1.0, 1.0, 0.0});
+            }
             const auto refine = [&](Best best, double h, const auto& objective) {
                 for (; h > 2e-3; h /= 2.0) {
                     bool improved = true;
                     while (improved) {
                         improved = false;
-                        for (int d = 0; d < dims; ++d)
+                        // Each angle alone, and (five legs) the mirrored pairs together: the
+                        // depth is the larger of the two ends', which one angle alone cannot lower.
+                        for (const auto& dir : moves)
                             for (const double sgn : {1.0, -1.0}) {
                                 std::array<double, 4> q = best.q;
-                                q[static_cast<std::size_t>(d)] += sgn * h;
+                                for (std::size_t d = 0; d < 4; ++d)
+                                    q[d] += sgn * h * dir[d];
                                 const double c = objective(q);
                                 if (c < best.cost - 1e-9) {
                                     best = {c, q};
@@ -676,18 +729,30 @@ std::expected<TurnDesign, TurnFailure> TurnPlanner::design(const Pose2& from, co
             };
             // Phase 1: the least depth, from a grid over the first legs' angles (five legs: the last
             // two mirroring the first two), refined in every angle.
-            Best shallow;
-            const double step = 4.0 * kPi / 180.0;
+            // The grid's few shallowest points, each refined: the depth has several local minima.
+            const double step = kGridStepRad;
             const double top = legCount == 3 ? theta : theta / 2.0;
+            std::vector<Best> seeds;
             for (double a = step; a < top; a += step)
                 for (double b = step; a + b < top; b += step) {
                     const std::array<double, 4> q{a, b, b, a};
                     const double c = depthOf(q);
-                    if (c < shallow.cost)
-                        shallow = {c, q};
+                    if (!std::isfinite(c))
+                        continue;
+                    seeds.push_back({c, q});
+                    std::sort(seeds.begin(), seeds.end(), [](const Best& x, const Best& y) { return x.cost < y.cost; });
+                    if (seeds.size() > kKTurnSeeds)
+                        seeds.pop_back();
+                    if (seeds.size() == kKTurnSeeds)
+                        depthBound = seeds.back().cost;
                 }
-            if (std::isfinite(shallow.cost))
-                shallow = refine(shallow, step / 2.0, depthOf);
+            depthBound = kInf;
+            Best shallow;
+            for (const Best& seed : seeds) {
+                const Best b = refine(seed, step / 2.0, depthOf);
+                if (b.cost < shallow.cost)
+                    shallow = b;
+            }
             TurnShortfall s;
             s.type = TurnType::KTurn;
             s.legs = legCount;
