@@ -9,6 +9,7 @@ function(strippilot_add_test_binary name)
     add_executable(${name} ${ARG_SOURCES})
     target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gmock GTest::gtest_main
         StripPilot::warnings)
+    target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})  # support/ (generated farm fields)
     target_compile_definitions(${name} PRIVATE
         STRIPPILOT_TEST_DATA_DIR="${STRIPPILOT_TEST_DATA_DIR}"
         STRIPPILOT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -27,7 +28,7 @@ strippilot_add_test_binary(field_tests
 
 strippilot_add_test_binary(plan_tests
     SOURCES plan/cubic_spline_test.cpp plan/uturn_test.cpp plan/path_planner_test.cpp plan/path_check_test.cpp
-            plan/straight_rows_test.cpp
+            plan/straight_rows_test.cpp plan/route_planner_test.cpp
     LIBS sp_plan)
 
 strippilot_add_test_binary(mission_tests

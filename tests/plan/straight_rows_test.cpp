@@ -514,19 +514,3 @@ TEST(TurnGeometry, headlandTurnEndsExactlyOnTheNextRow)
         }
     }
 }
-
-TEST(Scratch, kturnDepths)
-{
-    for (double lc : {0.3, 0.2})
-        for (double bm : {0.1, 0.05})
-            for (double wb : {4.0, 3.0, 2.9}) {
-                FieldParams field;
-                field.wb = wb;
-                StraightRowsParams p;
-                p.kTurnClothoidM = lc;
-                p.bedMarginM = bm;
-                const auto path = planStraightRows(serpentine(8, 3.597, 60.0), field, fixed(40.0), VehicleFootprint{}, p);
-                std::printf("lc=%.2f bm=%.2f wb=%.1f: %s\n", lc, bm, wb,
-                            path ? "OK" : path.error().message.toStdString().c_str());
-            }
-}
