@@ -83,28 +83,27 @@ public:
         return RouteStep{r, layout_.startSide[static_cast<std::size_t>(r)] == entrySide};
     }
 
-    /// The turn at headland `side` from the row at position a (left there) to the row at b.
-    const Entry& get(int a, int b, int side)
+    /// The time of the turn at headland `side` from the row at position a (left there) to the row
+    /// at b, or inf when nothing fits (remembered: the dynamic programme asks again and again).
+    double duration(int a, int b, int side)
     {
         const auto key = std::make_tuple(a, b, side);
-        if (auto it = cache_.find(key); it != cache_.end())
+        if (auto it = durations_.find(key); it != durations_.end())
             return it->second;
-        return cache_.emplace(key, design(step(a, 1 - side), step(b, side))).first->second;
+        const auto [from, to] = poses(step(a, 1 - side), step(b, side));
+        const std::optional<double> d = planner_.duration(from, to);
+        return durations_.emplace(key, d ? *d : kInf).first->second;
     }
+
+    /// The same turn, designed.
+    Entry get(int a, int b, int side) { return design(step(a, 1 - side), step(b, side)); }
 
     /// The turn from one driven row to the next, whatever their positions.
     Entry design(const RouteStep& from, const RouteStep& to)
     {
-        const Row& ra = rows_[static_cast<std::size_t>(from.row)];
-        const Row& rb = rows_[static_cast<std::size_t>(to.row)];
-        const Eigen::Vector2d aExit = from.forward ? ra.end : ra.start;
-        const Eigen::Vector2d aEntry = from.forward ? ra.start : ra.end;
-        const Eigen::Vector2d bEntry = to.forward ? rb.start : rb.end;
-        const Eigen::Vector2d bExit = to.forward ? rb.end : rb.start;
-        const Eigen::Vector2d ua = aExit - aEntry, ub = bExit - bEntry;
+        const auto [a, b] = poses(from, to);
         Entry e;
-        auto d = planner_.design(Pose2{aExit, std::atan2(ua.y(), ua.x())}, Pose2{bEntry, std::atan2(ub.y(), ub.x())},
-                                 from.row, to.row);
+        auto d = planner_.design(a, b, from.row, to.row);
         if (d) {
             e.duration = planner_.estimatedDurationS(*d);
             e.design = std::move(*d);
@@ -117,10 +116,23 @@ public:
     [[nodiscard]] const TurnPlanner& planner() const { return planner_; }
 
 private:
+    /// Where the turn from driving `from` to driving `to` starts and ends.
+    [[nodiscard]] std::pair<Pose2, Pose2> poses(const RouteStep& from, const RouteStep& to) const
+    {
+        const Row& ra = rows_[static_cast<std::size_t>(from.row)];
+        const Row& rb = rows_[static_cast<std::size_t>(to.row)];
+        const Eigen::Vector2d aExit = from.forward ? ra.end : ra.start;
+        const Eigen::Vector2d aEntry = from.forward ? ra.start : ra.end;
+        const Eigen::Vector2d bEntry = to.forward ? rb.start : rb.end;
+        const Eigen::Vector2d bExit = to.forward ? rb.end : rb.start;
+        const Eigen::Vector2d ua = aExit - aEntry, ub = bExit - bEntry;
+        return {Pose2{aExit, std::atan2(ua.y(), ua.x())}, Pose2{bEntry, std::atan2(ub.y(), ub.x())}};
+    }
+
     const std::vector<Row>& rows_;
     const Layout& layout_;
     TurnPlanner& planner_;
-    std::map<std::tuple<int, int, int>, Entry> cache_;
+    std::map<std::tuple<int, int, int>, double> durations_;
 };
 
 std::unexpected<Error> turnError(const std::vector<Row>& rows, const TurnFailure& f, const TurnPlanner& planner)
@@ -153,7 +165,7 @@ Expected<RouteChoice> follow(const std::vector<Row>& rows, const std::vector<int
     for (std::size_t k = 0; k < positions.size(); ++k)
         c.route.push_back(table.step(positions[k], static_cast<int>(k % 2)));
     for (std::size_t k = 0; k + 1 < positions.size(); ++k) {
-        const auto& e = table.get(positions[k], positions[k + 1], static_cast<int>((k + 1) % 2));
+        const auto e = table.get(positions[k], positions[k + 1], static_cast<int>((k + 1) % 2));
         if (!e.design)
             return turnError(rows, *e.failure, table.planner());
         c.turns.push_back(*e.design);
@@ -226,8 +238,8 @@ std::optional<std::vector<int>> bestPositions(int n, TurnTable& table, double* t
                     for (int b = std::max(L, c - kWindow); b <= std::min({c + kWindow, L + kMaskBits, n - 1}); ++b) {
                         if (b == c || visited(L, mask, b))
                             continue;
-                        const auto& e = table.get(c, b, side);
-                        if (!e.design)
+                        const double turn = table.duration(c, b, side);
+                        if (!std::isfinite(turn))
                             continue;
                         int L2 = L, mask2 = mask;
                         if (b == L)
@@ -240,7 +252,7 @@ std::optional<std::vector<int>> bestPositions(int n, TurnTable& table, double* t
                         if (v + 1 < n && L2 > b + kWindow)
                             continue;  // nothing left within reach
                         const std::size_t to = index(L2, mask2, off2);
-                        const double total = here + e.duration;
+                        const double total = here + turn;
                         if (total < cost[to]) {
                             cost[to] = total;
                             parent[to] = static_cast<std::int64_t>(index(L, mask, off));
@@ -344,6 +356,17 @@ Expected<RouteChoice> planRoute(const std::vector<Row>& rows, const RowOrder& or
             std::vector<int> p{0};
             return follow(rows, p, table, RowOrder{RowOrder::Kind::Serpentine, 1});
         }
+        // Optimal by construction: when every turn of the serpentine is a plain U of radius r_m,
+        // any other order only adds turns across more rows, each a longer U.
+        {
+            std::vector<int> p(static_cast<std::size_t>(n));
+            std::iota(p.begin(), p.end(), 0);
+            auto serpentine = follow(rows, p, table, RowOrder{RowOrder::Kind::Serpentine, 1});
+            if (serpentine && std::all_of(serpentine->turns.begin(), serpentine->turns.end(), [&](const TurnDesign& t) {
+                    return t.type == TurnType::U && t.radiusM >= turns.maxRadiusM();
+                }))
+                return serpentine;
+        }
         double turnTime = 0.0;
         auto best = bestPositions(n, table, &turnTime);
         if (!best) {
@@ -352,7 +375,7 @@ Expected<RouteChoice> planRoute(const std::vector<Row>& rows, const RowOrder& or
             for (int b : {1, 2}) {
                 if (b >= n)
                     continue;
-                const auto& e = table.get(0, b, 1);
+                const auto e = table.get(0, b, 1);
                 if (e.failure)
                     why << QCoreApplication::translate("sp::Planner", "for %1, %2")
                                .arg(turnName(rows, e.failure->fromRow, e.failure->toRow), e.failure->describe());

@@ -25,9 +25,10 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 /// up to about 0.03 % below a clothoid-arc join (docs/uturn.md), and the path must keep the radius.
 constexpr double kSplineRadiusAllowance = 1.001;
 /// Sample spacing of the final fit test, m of path: with the footprint's corners moving at most
-/// (1 + 1.31 m / r) m per m of path, a 1 cm spacing misses at most a few mm of a violation, which
-/// the margins (10 cm by default) cover; the path checks then measure the fitted spline exactly.
-constexpr double kFineSpacingM = 0.01;
+/// (1 + 1.31 m / r) <= 1.9 m per m of path, a 2 cm spacing misses at most 2 cm of a violation,
+/// which the margins (10 cm by default) cover; the path checks then measure the fitted spline
+/// exactly.
+constexpr double kFineSpacingM = 0.02;
 /// Sample spacing while searching a K-turn's angles and a forward turn's radius, m: coarse, then
 /// confirmed at kFineSpacingM.
 constexpr double kCoarseSpacingM = 0.08;
@@ -335,13 +336,14 @@ struct KeyHash {
 void pushKey(Key& k, double v) { k.push_back(static_cast<std::int64_t>(std::llround(v / kKeyQuantum))); }
 
 /// A design in the turn frame, as cached.
+}  // namespace
+
 struct LocalDesign {
     bool ok = false;
     TurnDesign design;      // legs in the turn frame
     TurnFailure failure;    // when !ok (rows filled in per request)
+    double durationS = 0.0; // estimatedDurationS of the design
 };
-
-}  // namespace
 
 struct TurnCacheData {
     std::unordered_map<Key, LocalDesign, KeyHash> map;
@@ -393,7 +395,8 @@ QString TurnFailure::describe() const
 
 TurnPlanner::TurnPlanner(const FieldModel& field, const VehicleFootprint& vehicle, const StraightRowsParams& params,
                          const Timing& timing, TurnCache* cache)
-    : field_(field), vehicle_(vehicle), params_(params), timing_(timing), cache_(cache)
+    : field_(field), vehicle_(vehicle), params_(params), timing_(timing),
+      owned_(cache ? nullptr : std::make_unique<TurnCache>()), cache_(cache ? cache : owned_.get())
 {
     rMin_ = params.radiusSafetyFactor * vehicle.physicalMinRadius();
     rMax_ = std::max(field.params().rm, rMin_);
@@ -414,14 +417,44 @@ double TurnPlanner::estimatedDurationS(const TurnDesign& design) const
 
 std::expected<TurnDesign, TurnFailure> TurnPlanner::design(const Pose2& from, const Pose2& to, int fromRow, int toRow)
 {
+    const Eigen::Vector2d u0 = dir(from.heading);
+    const double side = cross(u0, to.position - from.position);
+    const Frame frame{from.position, from.heading, side >= 0.0 ? 1.0 : -1.0};
+    const LocalDesign& local = lookUp(from, to);
+    if (!local.ok) {
+        TurnFailure f = local.failure;
+        f.fromRow = fromRow;
+        f.toRow = toRow;
+        return std::unexpected(std::move(f));
+    }
+    TurnDesign d = local.design;
+    d.turnsLeft = frame.mirror > 0.0;
+    for (TurnLeg& leg : d.legs) {
+        const Pose2 s = leg.curve.pose(0.0);
+        std::vector<CurvePiece> pieces = leg.curve.pieces();
+        for (CurvePiece& p : pieces) {
+            p.kappa0 *= frame.mirror;
+            p.kappa1 *= frame.mirror;
+        }
+        leg.curve = PieceCurve(Pose2{frame.toWorld(s.position), frame.headingToWorld(s.heading)}, std::move(pieces));
+    }
+    return d;
+}
+
+std::optional<double> TurnPlanner::duration(const Pose2& from, const Pose2& to)
+{
+    const LocalDesign& local = lookUp(from, to);
+    return local.ok ? std::optional<double>(local.durationS) : std::nullopt;
+}
+
+const LocalDesign& TurnPlanner::lookUp(const Pose2& from, const Pose2& to)
+{
     TurnFailure failure;
-    failure.fromRow = fromRow;
-    failure.toRow = toRow;
     failure.headlandM = field_.params().wb;
 
     const Eigen::Vector2d u0 = dir(from.heading);
     const double side = cross(u0, to.position - from.position);
-    Frame frame{from.position, from.heading, side >= 0.0 ? 1.0 : -1.0};
+    const Frame frame{from.position, from.heading, side >= 0.0 ? 1.0 : -1.0};
 
     // The neighbourhood: everything a turn between these two ends can reach.
     // A turn reaches at most two radii and the footprint's half-diagonal beyond its two row ends
@@ -531,35 +564,11 @@ std::expected<TurnDesign, TurnFailure> TurnPlanner::design(const Pose2& from, co
                          e.cutA ? 1.0 : 0.0, e.cutB ? 1.0 : 0.0})
             pushKey(key, v);
 
-    const auto toWorld = [&](const LocalDesign& local) -> std::expected<TurnDesign, TurnFailure> {
-        if (!local.ok) {
-            TurnFailure f = local.failure;
-            f.fromRow = fromRow;
-            f.toRow = toRow;
-            return std::unexpected(std::move(f));
-        }
-        TurnDesign d = local.design;
-        d.turnsLeft = frame.mirror > 0.0;
-        for (TurnLeg& leg : d.legs) {
-            const Pose2 s = leg.curve.pose(0.0);
-            std::vector<CurvePiece> pieces = leg.curve.pieces();
-            for (CurvePiece& p : pieces) {
-                p.kappa0 *= frame.mirror;
-                p.kappa1 *= frame.mirror;
-            }
-            leg.curve = PieceCurve(Pose2{frame.toWorld(s.position), frame.headingToWorld(s.heading)}, std::move(pieces));
-        }
-        // Bed indices were recorded in field terms; the fit's lengths do not depend on the frame.
-        return d;
-    };
-
-    if (cache_) {
-        if (auto it = cache_->d_->map.find(key); it != cache_->d_->map.end()) {
-            ++cache_->d_->hits;
-            return toWorld(it->second);
-        }
-        ++cache_->d_->misses;
+    if (auto it = cache_->d_->map.find(key); it != cache_->d_->map.end()) {
+        ++cache_->d_->hits;
+        return it->second;
     }
+    ++cache_->d_->misses;
 
     Body body;
     body.halfLength = vehicle_.bodyLength / 2.0;
@@ -606,11 +615,16 @@ std::expected<TurnDesign, TurnFailure> TurnPlanner::design(const Pose2& from, co
         result.design.legs = {TurnLeg{std::move(f.turn->curve), false}};
         result.design.fit = f.fit;
     };
-    Forward atMax = forward(rMax_, fine);
+    // A violation the coarse test finds is real; only a pass needs the fine test.
+    const auto forwardChecked = [&](double radius) {
+        Forward f = forward(radius, coarse);
+        return f.ok ? forward(radius, fine) : f;
+    };
+    Forward atMax = forwardChecked(rMax_);
     if (atMax.ok) {
         accept(std::move(atMax), rMax_);
     } else {
-        Forward atMin = forward(rMin_, fine);
+        Forward atMin = forwardChecked(rMin_);
         if (!atMin.turn && !atMax.turn) {
             failure.geometryError = atMin.turn.error().message;
         } else if (atMin.ok) {
@@ -790,11 +804,11 @@ std::expected<TurnDesign, TurnFailure> TurnPlanner::design(const Pose2& from, co
         failure.shortfalls.push_back(s);
     }
 
-    if (!result.ok)
+    if (result.ok)
+        result.durationS = estimatedDurationS(result.design);
+    else
         result.failure = failure;
-    if (cache_)
-        cache_->d_->map.emplace(std::move(key), result);
-    return toWorld(result);
+    return cache_->d_->map.emplace(std::move(key), std::move(result)).first->second;
 }
 
 }  // namespace sp

@@ -59,11 +59,13 @@ struct TurnFailure {
 };
 
 struct TurnCacheData;
+struct LocalDesign;
 
 /// Turn designs remembered by their inputs (the two row ends, the beds and boundary edges near them,
 /// in the turn's own frame, and the vehicle and turn parameters), so that a re-plan redesigns only
 /// the turns whose neighbourhood changed, and congruent turns of a regular field are designed once.
-/// Not thread-safe: one per planning thread.
+/// Not thread-safe: one per planning thread. It grows with every distinct turn it sees; clear() it
+/// when it is no longer the same field.
 class TurnCache {
 public:
     TurnCache();
@@ -100,22 +102,31 @@ public:
     /// turn type when nothing fits.
     [[nodiscard]] std::expected<TurnDesign, TurnFailure> design(const Pose2& from, const Pose2& to, int fromRow,
                                                                 int toRow);
+    /// estimatedDurationS() of the turn design() gives, or nullopt when nothing fits; cheaper than
+    /// design() for the same answer (nothing is mapped back into the field's frame).
+    [[nodiscard]] std::optional<double> duration(const Pose2& from, const Pose2& to);
 
     /// Time the design takes at the turn speed, resting at every cusp (s); the same speed law as the
     /// planner's, without the joins to the rows (for comparing turns).
     [[nodiscard]] double estimatedDurationS(const TurnDesign& design) const;
 
     [[nodiscard]] double minRadiusM() const { return rMin_; }
+    /// The largest radius a turn is given, max(r_m, minRadiusM()), m.
+    [[nodiscard]] double maxRadiusM() const { return rMax_; }
     [[nodiscard]] double safetyFactor() const { return params_.radiusSafetyFactor; }
     [[nodiscard]] double physicalMinRadiusM() const { return vehicle_.physicalMinRadius(); }
     /// The field's headland depth w_b, m.
     [[nodiscard]] double headlandDepthM() const { return field_.params().wb; }
 
 private:
+    /// The design in the turn's own frame, from the cache or made and cached.
+    const LocalDesign& lookUp(const Pose2& from, const Pose2& to);
+
     const FieldModel& field_;
     const VehicleFootprint& vehicle_;
     const StraightRowsParams& params_;
     Timing timing_;
+    std::unique_ptr<TurnCache> owned_;  // when no cache was given
     TurnCache* cache_;
     double rMin_ = 0.0;
     double rMax_ = 0.0;
