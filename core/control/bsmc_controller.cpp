@@ -69,7 +69,7 @@ BsmcTerms bsmcLaw(const Reference& ref, const Eigen::Vector3d& pose, const Eigen
 }
 
 BsmcController::BsmcController(const ControllerParams& params, const VehicleParams& model,
-                               const ActuatorLimits& limits, const CubicSpline& path)
+                               const ActuatorLimits& limits, const PathReference& path)
     : gains_(params)
     , inversion_(model, limits, params.lowSpeedStartMps, params.lowSpeedEndMps)
     , rate_(limits.steerRateMaxRadPerS, params.controlPeriodS)
@@ -83,10 +83,11 @@ ControlOutput BsmcController::update(const ControlInput& in)
 {
     if (!finiteInput(in))
         return holdSteering(rate_);
-    const Reference ref = referenceAt(path_, in.t);
+    const Reference ref = path_.at(in.t);
     const BsmcTerms T = bsmcLaw(ref, in.pose, in.nu, gains_);
     ForceInversion::Result inv =
-        inversion_.invert(T.bodyAccel, in.nu, T.nuKinematic, rate_.lastFront(in.deltaF), rate_.lastRear(in.deltaR));
+        inversion_.invert(T.bodyAccel, in.nu, T.nuKinematic, rate_.lastFront(in.deltaF), rate_.lastRear(in.deltaR),
+                          ref.reverse);
     const bool rateLimited = rate_.apply(inv.cmd, in.t, in.deltaF, in.deltaR);
 
     ControlOutput out;
@@ -98,7 +99,7 @@ ControlOutput BsmcController::update(const ControlInput& in)
 }
 
 FeedForwardController::FeedForwardController(const ControllerParams& params, const VehicleParams& model,
-                                             const ActuatorLimits& limits, const CubicSpline& path)
+                                             const ActuatorLimits& limits, const PathReference& path)
     : gains_(params)
     , inversion_(model, limits, params.lowSpeedStartMps, params.lowSpeedEndMps)
     , rate_(limits.steerRateMaxRadPerS, params.controlPeriodS)
@@ -112,14 +113,15 @@ ControlOutput FeedForwardController::update(const ControlInput& in)
 {
     if (!finiteInput(in))
         return holdSteering(rate_);
-    const Reference ref = referenceAt(path_, in.t);
+    const Reference ref = path_.at(in.t);
     // The nominal state of the reference: body aligned with the velocity (psi_ref = atan2(y', x'),
-    // so v_y = 0), v_x = |p_ref'|, r = psi_ref'.
+    // or that + pi on a reverse leg, so v_y = 0), v_x = +-|p_ref'|, r = psi_ref'.
     const double c = std::cos(ref.p.z()), s = std::sin(ref.p.z());
     const Eigen::Vector3d nuRef(c * ref.dp.x() + s * ref.dp.y(), -s * ref.dp.x() + c * ref.dp.y(), ref.dp.z());
     const BsmcTerms T = bsmcLaw(ref, ref.p, nuRef, gains_, false);
     ForceInversion::Result inv =
-        inversion_.invert(T.bodyAccel, nuRef, nuRef, rate_.lastFront(in.deltaF), rate_.lastRear(in.deltaR));
+        inversion_.invert(T.bodyAccel, nuRef, nuRef, rate_.lastFront(in.deltaF), rate_.lastRear(in.deltaR),
+                          ref.reverse);
     const bool rateLimited = rate_.apply(inv.cmd, in.t, in.deltaF, in.deltaR);
 
     ControlOutput out;

@@ -27,7 +27,7 @@ struct BsmcTerms {
 class BsmcController final : public Controller {
 public:
     BsmcController(const ControllerParams& params, const VehicleParams& model, const ActuatorLimits& limits,
-                   const CubicSpline& path);
+                   const PathReference& path);
     void reset() override;
     ControlOutput update(const ControlInput& in) override;
 
@@ -35,16 +35,16 @@ private:
     ControllerParams gains_;
     ForceInversion inversion_;
     SteeringRateLimiter rate_;
-    const CubicSpline& path_;
+    PathReference path_;
 };
 
 /// The reference's nominal inputs without any feedback: the BSMC inversion evaluated on the
-/// reference itself (pose p_ref, nu_ref = R(psi_ref)^T p_ref', so e1 = e1' = S = 0). The paper's
-/// "without BSMC" case (Fig. 7).
+/// reference itself (pose p_ref, nu_ref = R(psi_ref)^T p_ref', so e1 = e1' = S = 0; v_x < 0 on a
+/// reverse leg). The paper's "without BSMC" case (Fig. 7).
 class FeedForwardController final : public Controller {
 public:
     FeedForwardController(const ControllerParams& params, const VehicleParams& model, const ActuatorLimits& limits,
-                          const CubicSpline& path);
+                          const PathReference& path);
     void reset() override;
     ControlOutput update(const ControlInput& in) override;
 
@@ -52,7 +52,7 @@ private:
     ControllerParams gains_;
     ForceInversion inversion_;
     SteeringRateLimiter rate_;
-    const CubicSpline& path_;
+    PathReference path_;
 };
 
 }  // namespace sp

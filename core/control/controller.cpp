@@ -101,6 +101,13 @@ std::unique_ptr<Controller> makeController(ControllerKind kind, const Controller
                                            const VehicleParams& model, const ActuatorLimits& limits,
                                            const CubicSpline& path)
 {
+    return makeController(kind, params, model, limits, PathReference(path));
+}
+
+std::unique_ptr<Controller> makeController(ControllerKind kind, const ControllerParams& params,
+                                           const VehicleParams& model, const ActuatorLimits& limits,
+                                           const PathReference& path)
+{
     switch (kind) {
     case ControllerKind::Bsmc:
         return std::make_unique<BsmcController>(params, model, limits, path);

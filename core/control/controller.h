@@ -1,6 +1,7 @@
 #pragma once
 
 #include "common/error.h"
+#include "control/reference.h"
 #include "plan/cubic_spline.h"
 #include "vehicle/vehicle_model.h"
 #include "vehicle/vehicle_params.h"
@@ -97,8 +98,13 @@ struct ControllerParams {
 [[nodiscard]] Expected<ControllerKind> parseControllerKind(QStringView name);
 
 /// Builds a controller. `model` is the controller's model of the vehicle (it may differ from the
-/// plant's), `limits` the actuator limits it must respect. `path` must outlive the controller.
+/// plant's), `limits` the actuator limits it must respect. `path`'s spline must outlive the
+/// controller; its reverse legs are driven backwards (docs/controllers.md, "Reverse legs").
 /// All parameters must be valid (validate() them first); building allocates, updating does not.
+[[nodiscard]] std::unique_ptr<Controller> makeController(ControllerKind kind, const ControllerParams& params,
+                                                         const VehicleParams& model, const ActuatorLimits& limits,
+                                                         const PathReference& path);
+/// The same for a path driven forwards throughout.
 [[nodiscard]] std::unique_ptr<Controller> makeController(ControllerKind kind, const ControllerParams& params,
                                                          const VehicleParams& model, const ActuatorLimits& limits,
                                                          const CubicSpline& path);

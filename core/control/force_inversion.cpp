@@ -73,7 +73,7 @@ double ForceInversion::dynamicWeight(double vx) const
 
 ForceInversion::Result ForceInversion::invert(const Eigen::Vector3d& bodyAccel, const Eigen::Vector3d& nu,
                                               const Eigen::Vector3d& nuKinematic, double holdDeltaF,
-                                              double holdDeltaR) const
+                                              double holdDeltaR, bool reverse) const
 {
     Result res;
     const double dMax = lim_.steerMaxRad;
@@ -104,10 +104,14 @@ ForceInversion::Result ForceInversion::invert(const Eigen::Vector3d& bodyAccel, 
     }
     if (w < 1.0) {
         // No-slip inversion: v_y + l_f r = v_x tan(delta_f), v_y - l_r r = v_x tan(delta_r), for the
-        // wanted velocity, with v_x floored at the end of the low-speed range so that the ratio
-        // stays bounded at rest. Both tangents are scaled together into the limit, which keeps the
-        // position of the instantaneous centre's direction and the sign of the yaw rate.
-        const double vx = std::max(nuKinematic.x(), kStandstillMps);
+        // wanted velocity, with v_x floored at the standstill speed in the leg's direction of
+        // travel so that the ratio stays bounded at rest (and keeps the sign the robot is about to
+        // move with). The relations hold for either sign of v_x: on a reverse leg
+        // (docs/controllers.md, "Reverse legs") the same formulas steer with v_x <= -standstill.
+        // Both tangents are scaled together into the limit, which keeps the position of the
+        // instantaneous centre's direction and the sign of the yaw rate.
+        const double dir = reverse ? -1.0 : 1.0;
+        const double vx = dir * std::max(dir * nuKinematic.x(), kStandstillMps);
         double tF = (nuKinematic.y() + p_.lf * nuKinematic.z()) / vx;
         double tR = (nuKinematic.y() - p_.lr * nuKinematic.z()) / vx;
         const double tMax = std::tan(dMax);

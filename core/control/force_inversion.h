@@ -37,7 +37,10 @@ struct AxleForces {
 /// angles, delta = slip-geometry term - alpha (eqs. (18)-(19)), and the angle limit with the
 /// yaw-moment-preserving saturation. Below the low-speed range the slip geometry divides by a
 /// vanishing v_x, so the steering comes from the kinematic no-slip inversion of a desired body
-/// velocity instead (docs/controllers.md); between the two ranges the angles are blended.
+/// velocity instead (docs/controllers.md); between the two ranges the angles are blended. Driving
+/// backwards (v_x < 0, a reverse leg) lies below the low-speed range: there the plant is the
+/// kinematic model too (docs/vehicle.md), and the kinematic inversion, whose relations hold for
+/// either sign of v_x, steers alone.
 class ForceInversion {
 public:
     ForceInversion(const VehicleParams& model, const ActuatorLimits& limits, double lowSpeedStartMps,
@@ -52,10 +55,12 @@ public:
     /// bodyAccel = [a_x (m/s^2), a_y = (Fyf + Fyr)/m (m/s^2), r' (rad/s^2)] = B u, the demanded
     /// body-frame accelerations; nu = [v_x, v_y, r], the state the slip geometry is evaluated at;
     /// nuKinematic = the body velocity wanted in the low-speed range; holdDeltaF/R (rad) = the angles
-    /// to hold at a standstill (the previous command), where steering cannot correct anything.
-    /// Never allocates.
+    /// to hold at a standstill (the previous command), where steering cannot correct anything;
+    /// reverse = the reference drives backwards (the kinematic inversion then floors v_x at minus
+    /// the standstill speed instead of plus). Never allocates.
     [[nodiscard]] Result invert(const Eigen::Vector3d& bodyAccel, const Eigen::Vector3d& nu,
-                                const Eigen::Vector3d& nuKinematic, double holdDeltaF, double holdDeltaR) const;
+                                const Eigen::Vector3d& nuKinematic, double holdDeltaF, double holdDeltaR,
+                                bool reverse = false) const;
 
     /// Weight of the force inversion at v_x (m/s): 0 below the low-speed start, 1 above its end.
     [[nodiscard]] double dynamicWeight(double vx) const;

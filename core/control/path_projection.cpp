@@ -16,17 +16,31 @@ constexpr double kTinySegment2 = 1e-18;  // m^2: segments of coincident samples 
 
 PathProjection::PathProjection(const CubicSpline& spline, double spacingM)
 {
+    const PathReference forward(spline);
+    build(spline, forward.legs(), spacingM);
+}
+
+PathProjection::PathProjection(const PathReference& path, double spacingM)
+{
+    build(path.spline(), path.legs(), spacingM);
+}
+
+void PathProjection::build(const CubicSpline& spline, std::span<const PathLeg> legs, double spacingM)
+{
     const auto& segments = spline.segments();
     const auto& knots = spline.knotTimes();
     if (segments.empty()) {
         t_ = {0.0};
         s_ = {0.0};
         p_ = {Eigen::Vector2d::Zero()};
+        legs_ = {Leg{}};
         return;
     }
     t_.push_back(0.0);
     p_.push_back(spline.position(0.0));
     s_.push_back(0.0);
+    std::vector<std::size_t> knotPoint{0};  // polyline point index of each knot
+    knotPoint.reserve(segments.size() + 1);
     for (std::size_t i = 0; i < segments.size(); ++i) {
         const double t0 = knots[i], T = segments[i].T;
         // Length estimate for the sample count; the polyline's own length is what is used after.
@@ -46,17 +60,38 @@ PathProjection::PathProjection(const CubicSpline& spline, double spacingM)
             t_.push_back(t);
             p_.push_back(q);
         }
+        knotPoint.push_back(p_.size() - 1);
     }
-    for (std::size_t j = 0; j + 1 < p_.size(); ++j)
-        if ((p_[j + 1] - p_[j]).squaredNorm() > kTinySegment2) {
-            startTangent_ = (p_[j + 1] - p_[j]).normalized();
-            break;
-        }
-    for (std::size_t j = p_.size() - 1; j > 0; --j)
-        if ((p_[j] - p_[j - 1]).squaredNorm() > kTinySegment2) {
-            endTangent_ = (p_[j] - p_[j - 1]).normalized();
-            break;
-        }
+    // Legs in polyline segments: a leg of spline segments [a, b) spans the points from knot a to
+    // knot b, i.e. the polyline segments knotPoint[a] .. knotPoint[b] - 1.
+    for (const PathLeg& leg : legs) {
+        Leg l;
+        l.first = knotPoint[leg.firstSegment];
+        l.last = knotPoint[leg.endSegment] - 1;
+        for (std::size_t j = l.first; j <= l.last; ++j)
+            if ((p_[j + 1] - p_[j]).squaredNorm() > kTinySegment2) {
+                l.startTangent = (p_[j + 1] - p_[j]).normalized();
+                break;
+            }
+        for (std::size_t j = l.last + 1; j > l.first; --j)
+            if ((p_[j] - p_[j - 1]).squaredNorm() > kTinySegment2) {
+                l.endTangent = (p_[j] - p_[j - 1]).normalized();
+                break;
+            }
+        legs_.push_back(l);
+    }
+    if (legs_.empty())
+        legs_.push_back({0, p_.size() - 2, Eigen::Vector2d::UnitX(), Eigen::Vector2d::UnitX()});
+}
+
+std::size_t PathProjection::legOfIndex(std::size_t index) const
+{
+    if (legs_.size() == 1)
+        return 0;
+    // The last leg whose first segment is <= index.
+    const auto it = std::upper_bound(legs_.begin() + 1, legs_.end(), index,
+                                     [](std::size_t i, const Leg& l) { return i < l.first; });
+    return static_cast<std::size_t>(it - legs_.begin()) - 1;
 }
 
 std::size_t PathProjection::indexAtTime(double t) const
@@ -86,8 +121,9 @@ PathProjection::Projection PathProjection::closest(const Eigen::Vector2d& q, std
         best.point = p_.front();
         return best;
     }
-    const std::size_t last = p_.size() - 2;  // index of the last segment
-    hint = std::min(hint, last);
+    hint = std::min(hint, p_.size() - 2);
+    const Leg& leg = legOf(hint);
+    const std::size_t first = leg.first, last = leg.last;  // the leg's polyline segments
     double bestD2 = std::numeric_limits<double>::infinity();
     double bestU = 0.0;
     const auto test = [&](std::size_t j) {
@@ -102,7 +138,7 @@ PathProjection::Projection PathProjection::closest(const Eigen::Vector2d& q, std
         }
     };
     std::size_t lo = hint, hi = hint;
-    while (lo > 0 && s_[hint] - s_[lo - 1] <= kWindowBackM)
+    while (lo > first && s_[hint] - s_[lo - 1] <= kWindowBackM)
         --lo;
     while (hi < last && s_[hi + 1] - s_[hint] <= kWindowAheadM)
         ++hi;
@@ -114,7 +150,7 @@ PathProjection::Projection PathProjection::closest(const Eigen::Vector2d& q, std
         if (best.index != hi)
             break;
     }
-    while (best.index == lo && lo > 0) {
+    while (best.index == lo && lo > first) {
         test(--lo);
         if (best.index != lo)
             break;
@@ -124,24 +160,24 @@ PathProjection::Projection PathProjection::closest(const Eigen::Vector2d& q, std
     const Eigen::Vector2d a = p_[j], d = p_[j + 1] - a;
     const double len = d.norm();
     best.tangent = len * len > kTinySegment2 ? Eigen::Vector2d(d / len)
-                                             : (j == 0 ? startTangent_ : endTangent_);
+                                             : (j == first ? leg.startTangent : leg.endTangent);
     best.point = a + bestU * d;
     best.t = t_[j] + bestU * (t_[j + 1] - t_[j]);
     best.s = s_[j] + bestU * (s_[j + 1] - s_[j]);
-    // Past the ends the path continues along its end tangents.
+    // Past the leg's ends the path continues along its end tangents.
     if (j == last && bestU >= 1.0) {
-        const double beyond = (q - p_.back()).dot(endTangent_);
+        const double beyond = (q - p_[last + 1]).dot(leg.endTangent);
         if (beyond > 0.0) {
-            best.tangent = endTangent_;
-            best.point = p_.back() + beyond * endTangent_;
-            best.s = s_.back() + beyond;
+            best.tangent = leg.endTangent;
+            best.point = p_[last + 1] + beyond * leg.endTangent;
+            best.s = s_[last + 1] + beyond;
         }
-    } else if (j == 0 && bestU <= 0.0) {
-        const double before = (q - p_.front()).dot(startTangent_);
+    } else if (j == first && bestU <= 0.0) {
+        const double before = (q - p_[first]).dot(leg.startTangent);
         if (before < 0.0) {
-            best.tangent = startTangent_;
-            best.point = p_.front() + before * startTangent_;
-            best.s = before;
+            best.tangent = leg.startTangent;
+            best.point = p_[first] + before * leg.startTangent;
+            best.s = s_[first] + before;
         }
     }
     const Eigen::Vector2d off = q - best.point;
@@ -153,14 +189,16 @@ Eigen::Vector2d PathProjection::pointAtArcLength(double s, std::size_t hint) con
 {
     if (p_.size() < 2)
         return p_.front();
-    if (s <= 0.0)
-        return p_.front() + s * startTangent_;
-    if (s >= s_.back())
-        return p_.back() + (s - s_.back()) * endTangent_;
-    std::size_t j = std::min(hint, p_.size() - 2);
-    while (j > 0 && s_[j] > s)
+    hint = std::min(hint, p_.size() - 2);
+    const Leg& leg = legOf(hint);
+    if (s <= s_[leg.first])
+        return p_[leg.first] + (s - s_[leg.first]) * leg.startTangent;
+    if (s >= s_[leg.last + 1])
+        return p_[leg.last + 1] + (s - s_[leg.last + 1]) * leg.endTangent;
+    std::size_t j = hint;
+    while (j > leg.first && s_[j] > s)
         --j;
-    while (j + 2 < p_.size() && s_[j + 1] < s)
+    while (j < leg.last && s_[j + 1] < s)
         ++j;
     const double ds = s_[j + 1] - s_[j];
     const double u = ds > 0.0 ? (s - s_[j]) / ds : 0.0;

@@ -1,5 +1,6 @@
 #include "control/reference.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -53,6 +54,55 @@ Reference referenceAt(const CubicSpline& spline, double t)
     const double dD = 2.0 * v.dot(a);
     ref.dp.z() = N / D;
     ref.ddp.z() = (dN * D - N * dD) / (D * D);
+    ref.signedSpeed = ref.speed;
+    ref.signedAccel = v.dot(a) / std::sqrt(D);  // d|v|/dt
+    return ref;
+}
+
+PathReference::PathReference(const CubicSpline& spline, const std::vector<bool>& reverse)
+    : spline_(&spline)
+    , reverse_(spline.segmentCount(), false)
+{
+    const std::size_t n = spline.segmentCount();
+    for (std::size_t i = 0; i < n && i < reverse.size(); ++i)
+        reverse_[i] = reverse[i];
+    const std::vector<double>& knots = spline.knotTimes();
+    for (std::size_t i = 0; i < n;) {
+        std::size_t j = i + 1;
+        while (j < n && reverse_[j] == reverse_[i])
+            ++j;
+        legs_.push_back({i, j, knots[i], knots[j], reverse_[i]});
+        i = j;
+    }
+}
+
+bool PathReference::isReverse(std::size_t segment) const
+{
+    return segment < reverse_.size() && reverse_[segment];
+}
+
+std::size_t PathReference::legAt(double t) const
+{
+    if (legs_.size() <= 1 || !(t >= legs_[1].t0))  // NaN too
+        return 0;
+    // The last leg whose start is <= t.
+    const auto it = std::upper_bound(legs_.begin() + 1, legs_.end(), t,
+                                     [](double x, const PathLeg& leg) { return x < leg.t0; });
+    return static_cast<std::size_t>(it - legs_.begin()) - 1;
+}
+
+Reference PathReference::at(double t) const
+{
+    Reference ref = referenceAt(*spline_, t);
+    if (legs_.empty() || !legs_[legAt(t)].reverse)
+        return ref;
+    // Reverse leg: the body heads against the velocity. psi = atan2(y', x') + pi has the same
+    // derivatives; the speed along the body heading is -|v| and its rate -d|v|/dt.
+    constexpr double kPi = std::numbers::pi;
+    ref.reverse = true;
+    ref.p.z() = wrapAngle(ref.p.z() + kPi);
+    ref.signedSpeed = -ref.speed;
+    ref.signedAccel = -ref.signedAccel;
     return ref;
 }
 

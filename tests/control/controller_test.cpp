@@ -1,6 +1,8 @@
 #include "closed_loop.h"
 #include "control/controller.h"
 #include "control/force_inversion.h"
+#include "control/path_projection.h"
+#include "reverse_path.h"
 
 #include <gtest/gtest.h>
 
@@ -229,6 +231,66 @@ TEST_P(EveryController, resetForgetsThePreviousCommand)
     const ControlOutput again = c->update(in);
     EXPECT_DOUBLE_EQ(again.cmd.deltaF, first.cmd.deltaF);
     EXPECT_DOUBLE_EQ(again.cmd.deltaR, first.cmd.deltaR);
+}
+
+// Reverse legs (docs/controllers.md, "Reverse legs"): the forward-reverse-forward path of
+// reverse_path.h at 0.3 m/s, exact state, from rest on the start. Measured at the point each law
+// tracks: the centre, but Stanley's leading axle (front forwards, rear backwards), whose centre
+// runs l^2 / (2 R) inside a curve by design (8 cm on the 4 m reverse arc). At a cusp Stanley
+// hands over from one axle to the other, which is off the path by up to that much, so its bound
+// holds from 3 s after each cusp (and the start, where the centre is put on the path) on, and
+// 10 cm everywhere.
+TEST_P(EveryController, drivesTheReverseLegOfAThreePointTurn)
+{
+    const test::ReversePath rp = test::reversePath(0.3);
+    const PathReference ref(rp.spline, rp.reverse);
+    const PathProjection proj(ref);
+    const VehicleParams p;
+    const ActuatorLimits lim;
+    auto c = makeController(GetParam(), ControllerParams{}, p, lim, ref);
+    const VehicleModel plant(p, lim);
+    PlantState s;
+    s.pose = ref.at(0.0).p;
+    const bool stanley = GetParam() == ControllerKind::Stanley;
+    double worst = 0.0, worstHeading = 0.0, slowestReverse = 0.0, worstHandover = 0.0;
+    std::size_t hint = 0, leg = 0;
+    test::runLoop(*c, plant, s, 0.0, rp.spline.duration() + 3.0, [&](const test::LoopSample& q) {
+        // Offset from the leg of the time-indexed reference.
+        const Reference r = ref.at(q.t);
+        const std::size_t l = ref.legAt(q.t);
+        if (l != leg || q.t == 0.0) {
+            hint = proj.indexAtTime(q.t);
+            leg = l;
+        }
+        const Eigen::Vector2d u(std::cos(q.plant.pose.z()), std::sin(q.plant.pose.z()));
+        const Eigen::Vector2d point =
+            q.plant.pose.head<2>() + (stanley ? (r.reverse ? -p.lr : p.lf) : 0.0) * u;
+        const PathProjection::Projection pr = proj.closest(point, hint);
+        hint = pr.index;
+        ASSERT_EQ(proj.legOfIndex(pr.index), l) << q.t;
+        const bool handover = stanley && q.t < ref.legs()[l].t0 + 3.0;
+        double& bound = handover ? worstHandover : worst;
+        bound = std::max(bound, std::abs(pr.lateral));
+        worstHeading = std::max(worstHeading, std::abs(wrapAngle(q.plant.pose.z() - r.p.z())));
+        if (r.reverse)
+            slowestReverse = std::min(slowestReverse, q.plant.nu.x());
+        ASSERT_TRUE(q.plant.pose.allFinite());
+    });
+    const Eigen::Vector2d end = rp.spline.position(rp.spline.duration());
+    const double endError = (s.pose.head<2>() - end).norm();
+    std::printf("[figures] %s on the reverse path: |cross-track| <= %.4f m (%.4f m in Stanley's axle handover), "
+                "|heading error| <= %.4f rad, end %.4f m off\n",
+                qPrintable(toString(GetParam())), worst, worstHandover, worstHeading, endError);
+    // It really drove backwards, and stayed on the path throughout.
+    EXPECT_LT(slowestReverse, -0.25);
+    EXPECT_LT(worst, 0.03);
+    EXPECT_LT(worstHandover, 0.10);
+    EXPECT_LT(worstHeading, 0.1);
+    // Feed-forward has no feedback to stop it on the end point; the others do.
+    if (GetParam() != ControllerKind::FeedForward)
+        EXPECT_LT(endError, 0.03);
+    ::testing::Test::RecordProperty("worst_cross_track_m", test::sci(worst));
+    ::testing::Test::RecordProperty("worst_heading_rad", test::sci(worstHeading));
 }
 
 INSTANTIATE_TEST_SUITE_P(All, EveryController,

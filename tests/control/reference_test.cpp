@@ -1,5 +1,7 @@
 #include "closed_loop.h"
+#include "control/path_projection.h"
 #include "control/reference.h"
+#include "reverse_path.h"
 
 #include <gtest/gtest.h>
 
@@ -130,6 +132,133 @@ TEST(Reference, wrapAngleMapsIntoMinusPiPi)
     EXPECT_NEAR(wrapAngle(-7.0 * pi / 2.0), pi / 2.0, 1e-14);
     EXPECT_NEAR(wrapAngle(2.0 * pi + 0.1), 0.1, 1e-15);
     EXPECT_TRUE(std::isnan(wrapAngle(std::numeric_limits<double>::quiet_NaN())));
+}
+
+// Reverse legs (docs/controllers.md, "Reverse legs").
+
+TEST(PathReference, legsSplitAtTheDirectionChanges)
+{
+    const test::ReversePath rp = test::reversePath();
+    const PathReference ref(rp.spline, rp.reverse);
+    ASSERT_EQ(ref.legs().size(), 3u);
+    EXPECT_TRUE(ref.hasReverse());
+    EXPECT_FALSE(ref.legs()[0].reverse);
+    EXPECT_TRUE(ref.legs()[1].reverse);
+    EXPECT_FALSE(ref.legs()[2].reverse);
+    EXPECT_EQ(ref.legs()[0].t0, 0.0);
+    EXPECT_EQ(ref.legs()[0].t1, rp.cuspTimes[0]);
+    EXPECT_EQ(ref.legs()[1].t1, rp.cuspTimes[1]);
+    EXPECT_EQ(ref.legs()[2].t1, rp.spline.duration());
+    EXPECT_EQ(ref.legAt(-1.0), 0u);
+    EXPECT_EQ(ref.legAt(rp.cuspTimes[0] - 1e-9), 0u);
+    EXPECT_EQ(ref.legAt(rp.cuspTimes[0]), 1u);  // a cusp belongs to the leg starting there
+    EXPECT_EQ(ref.legAt(rp.cuspTimes[1]), 2u);
+    EXPECT_EQ(ref.legAt(rp.spline.duration() + 5.0), 2u);
+    EXPECT_EQ(ref.legAt(std::numeric_limits<double>::quiet_NaN()), 0u);
+
+    const PathReference forward(rp.spline);
+    ASSERT_EQ(forward.legs().size(), 1u);
+    EXPECT_FALSE(forward.hasReverse());
+}
+
+TEST(PathReference, forwardSegmentsGiveTheSplineReference)
+{
+    const PlannedPath path = test::demoPath(test::speedTiming());
+    const PathReference ref(path.spline, path.reverse);
+    for (double t = -1.0; t < path.spline.duration() + 1.0; t += 0.37) {
+        const Reference a = ref.at(t), b = referenceAt(path.spline, t);
+        ASSERT_EQ(a.p, b.p) << t;
+        ASSERT_EQ(a.dp, b.dp) << t;
+        ASSERT_EQ(a.ddp, b.ddp) << t;
+        ASSERT_FALSE(a.reverse);
+        ASSERT_EQ(a.signedSpeed, b.speed);
+    }
+}
+
+TEST(PathReference, reverseLegHeadsAgainstTheVelocityWithNegativeSpeed)
+{
+    const test::ReversePath rp = test::reversePath();
+    const PathReference ref(rp.spline, rp.reverse);
+    int reverseSamples = 0;
+    constexpr double h = 1e-4;
+    for (double t = 0.05; t < rp.spline.duration() - 0.05; t += 0.05) {
+        const Reference r = ref.at(t);
+        const SplineSample s = rp.spline.sample(t);
+        const bool onReverse = t >= rp.cuspTimes[0] && t < rp.cuspTimes[1];
+        ASSERT_EQ(r.reverse, onReverse) << t;
+        if (s.speed < 1e-3)
+            continue;
+        // The body heading is the velocity's direction, turned by pi on the reverse leg.
+        const double expected = onReverse ? s.heading + std::numbers::pi : s.heading;
+        ASSERT_NEAR(wrapAngle(r.p.z() - expected), 0.0, 1e-12) << t;
+        ASSERT_NEAR(r.signedSpeed, onReverse ? -s.speed : s.speed, 1e-12) << t;
+        // The body velocity along the heading is signedSpeed: R(psi)^T p' = (signedSpeed, 0).
+        const double along = std::cos(r.p.z()) * r.dp.x() + std::sin(r.p.z()) * r.dp.y();
+        const double across = -std::sin(r.p.z()) * r.dp.x() + std::cos(r.p.z()) * r.dp.y();
+        ASSERT_NEAR(along, r.signedSpeed, 1e-12) << t;
+        ASSERT_NEAR(across, 0.0, 1e-12) << t;
+        // Derivatives of the heading and of the signed speed by central differences, away from
+        // the knots (the jerk jumps there).
+        if (!nearKnot(rp.spline, t, 3.0 * h)) {
+            const Reference a = ref.at(t - h), b = ref.at(t + h);
+            ASSERT_NEAR(r.dp.z(), wrapAngle(b.p.z() - a.p.z()) / (2.0 * h), 1e-5 * (1.0 + std::abs(r.dp.z()))) << t;
+            ASSERT_NEAR(r.signedAccel, (b.signedSpeed - a.signedSpeed) / (2.0 * h), 1e-6) << t;
+        }
+        if (onReverse)
+            ++reverseSamples;
+    }
+    EXPECT_GT(reverseSamples, 150);
+}
+
+TEST(PathReference, headingIsContinuousThroughTheCusps)
+{
+    const test::ReversePath rp = test::reversePath();
+    const PathReference ref(rp.spline, rp.reverse);
+    for (const double tc : rp.cuspTimes) {
+        const Reference at = ref.at(tc);
+        EXPECT_EQ(at.speed, 0.0);
+        EXPECT_EQ(at.signedSpeed, 0.0);
+        EXPECT_EQ(at.dp.z(), 0.0);
+        for (const double eps : {1e-2, 1e-3, 1e-4}) {
+            const Reference before = ref.at(tc - eps), after = ref.at(tc + eps);
+            EXPECT_NE(before.reverse, after.reverse) << tc;
+            // The heading turns at most by its rate times eps on either side; no jump by pi.
+            EXPECT_LT(std::abs(wrapAngle(after.p.z() - before.p.z())), 0.05 * eps / 1e-2) << tc << " eps " << eps;
+            EXPECT_LT(std::abs(wrapAngle(at.p.z() - before.p.z())), 0.05 * eps / 1e-2) << tc << " eps " << eps;
+        }
+    }
+}
+
+TEST(PathProjection, closestPointStaysOnTheLegOfItsHint)
+{
+    const test::ReversePath rp = test::reversePath();
+    const PathReference ref(rp.spline, rp.reverse);
+    const PathProjection proj(ref);
+    for (std::size_t leg = 0; leg < 3; ++leg) {
+        const double t0 = ref.legs()[leg].t0, t1 = ref.legs()[leg].t1;
+        std::size_t hint = proj.indexAtTime(t0);
+        ASSERT_EQ(proj.legOfIndex(hint), leg);
+        // Walk a point along the leg, 5 cm to the side: the projection follows it and never
+        // leaves the leg, even where the other leg of the cusp is as close.
+        for (double t = t0; t <= t1; t += 0.02) {
+            const Reference r = ref.at(t);
+            const Eigen::Vector2d q = r.p.head<2>() + 0.05 * Eigen::Vector2d(-std::sin(r.p.z()), std::cos(r.p.z()));
+            const PathProjection::Projection p = proj.closest(q, hint);
+            ASSERT_EQ(proj.legOfIndex(p.index), leg) << "t " << t;
+            ASSERT_GE(p.t, t0 - 1e-12);
+            ASSERT_LE(p.t, t1 + 1e-12);
+            hint = p.index;
+        }
+    }
+    // Past a cusp the look-ahead continues along the leg's end tangent instead of folding back.
+    const std::size_t lastOfLeg0 = proj.indexAtTime(rp.cuspTimes[0]) - 1;
+    const double sCusp = proj.arcLengthAtTime(rp.cuspTimes[0]);
+    const Eigen::Vector2d cusp = rp.spline.position(rp.cuspTimes[0]);
+    const Eigen::Vector2d beyond = proj.pointAtArcLength(sCusp + 0.5, lastOfLeg0);
+    const Reference atCusp = ref.at(rp.cuspTimes[0]);
+    // The forward leg's direction of travel at its end is the body heading there.
+    const Eigen::Vector2d u(std::cos(atCusp.p.z()), std::sin(atCusp.p.z()));
+    EXPECT_NEAR((beyond - cusp).dot(u), 0.5, 1e-3);
 }
 
 }  // namespace
