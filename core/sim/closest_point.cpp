@@ -54,16 +54,33 @@ double slope(const Eval& e, const Eigen::Vector2d& q) { return (e.p - q).dot(e.v
 
 }  // namespace
 
-ClosestPointSearch::ClosestPointSearch(const CubicSpline& spline) : spline_(spline) {}
+ClosestPointSearch::ClosestPointSearch(const CubicSpline& spline) : path_(spline) {}
+
+ClosestPointSearch::ClosestPointSearch(const PathReference& path) : path_(path) {}
 
 ClosestPoint ClosestPointSearch::project(const Eigen::Vector2d& q) { return project(q, tPrev_); }
 
 ClosestPoint ClosestPointSearch::project(const Eigen::Vector2d& q, double tGuess)
 {
+    return search(q, tGuess, path_.legAt(std::isfinite(tGuess) ? tGuess : 0.0));
+}
+
+ClosestPoint ClosestPointSearch::projectOnLeg(const Eigen::Vector2d& q, std::size_t leg)
+{
+    return search(q, tPrev_, leg);
+}
+
+ClosestPoint ClosestPointSearch::search(const Eigen::Vector2d& q, double tGuess, std::size_t leg)
+{
+    const CubicSpline& spline_ = path_.spline();
     if (spline_.segmentCount() == 0)
-        return {0.0, Eigen::Vector2d::Zero(), q.norm(), 0.0};
-    const double T = spline_.duration();
-    const double t0 = std::isfinite(tGuess) ? std::clamp(tGuess, 0.0, T) : 0.0;
+        return {0.0, Eigen::Vector2d::Zero(), q.norm(), 0.0, 0};
+    // The search runs on [tMin, T] of one leg: its ends are treated as the path's ends.
+    const auto legs = path_.legs();
+    leg = std::min(leg, legs.size() - 1);
+    const double tMin = legs[leg].t0;
+    const double T = legs[leg].t1;
+    const double t0 = std::isfinite(tGuess) ? std::clamp(tGuess, tMin, T) : tMin;
 
     Evaluator evaluate(spline_);
     auto distance = [&](double t) { return (evaluate(t).p - q).norm(); };
@@ -72,9 +89,9 @@ ClosestPoint ClosestPointSearch::project(const Eigen::Vector2d& q, double tGuess
     // and decide from there.
     double tFrom = t0;
     double g0 = slope(evaluate(tFrom), q);
-    if (g0 == 0.0 || t0 == 0.0 || t0 == T) {
+    if (g0 == 0.0 || t0 == tMin || t0 == T) {
         const double d0 = distance(tFrom);
-        for (const double cand : {std::min(T, t0 + kFirstStepS), std::max(0.0, t0 - kFirstStepS)})
+        for (const double cand : {std::min(T, t0 + kFirstStepS), std::max(tMin, t0 - kFirstStepS)})
             if (cand != t0 && distance(cand) < d0) {
                 tFrom = cand;
                 g0 = slope(evaluate(tFrom), q);
@@ -90,15 +107,15 @@ ClosestPoint ClosestPointSearch::project(const Eigen::Vector2d& q, double tGuess
         bool bracketed = false;
         double lo = 0.0, hi = 0.0, gLo = 0.0, gHi = 0.0;
         for (int n = 0; n < kMaxIterations; ++n) {
-            double to = std::clamp(from + dir * h, 0.0, T);
-            const bool atEnd = to == 0.0 || to == T;
+            double to = std::clamp(from + dir * h, tMin, T);
+            const bool atEnd = to == tMin || to == T;
             if (atEnd) {
                 // An end may be at rest, where the slope is 0 (or rounding) whatever q is. Read
                 // the sign just inside it instead, and keep the bracket off the end so Newton
                 // cannot settle on that spurious root.
                 to -= dir * kEndOffsetS;
                 if ((dir > 0 && to <= from) || (dir < 0 && to >= from)) {
-                    tStar = dir > 0 ? T : 0.0;
+                    tStar = dir > 0 ? T : tMin;
                     break;
                 }
             }
@@ -116,7 +133,7 @@ ClosestPoint ClosestPointSearch::project(const Eigen::Vector2d& q, double tGuess
                 break;
             }
             if (atEnd) {
-                tStar = dir > 0 ? T : 0.0;
+                tStar = dir > 0 ? T : tMin;
                 break;
             }
             from = to;
@@ -150,11 +167,21 @@ ClosestPoint ClosestPointSearch::project(const Eigen::Vector2d& q, double tGuess
     }
 
     tPrev_ = tStar;
-    const SplineSample s = spline_.sample(tStar);
-    const Eigen::Vector2d d = q - s.position;
-    const Eigen::Vector2d left(-std::sin(s.heading), std::cos(s.heading));
+    // The body heading there (continuous through a cusp, where the leg ending at tStar == T meets
+    // the next leg's start: PathReference::at gives the limiting heading of the leg starting there).
+    const Reference r = path_.at(tStar);
+    const Eigen::Vector2d point = r.p.head<2>();
+    const Eigen::Vector2d d = q - point;
+    const Eigen::Vector2d left(-std::sin(r.p.z()), std::cos(r.p.z()));
+    // At a cusp (a leg end inside the path) the leg is continued along its end tangent, as
+    // PathProjection does: the cross-track error is the lateral offset from that line, so a
+    // robot still short of the cusp when the reference has turned back (or past it) is not
+    // charged its along-track gap.
+    const bool cusp = (tStar == T && T < spline_.duration()) || (tStar == tMin && tMin > 0.0);
+    if (cusp)
+        return {tStar, point, left.dot(d), r.p.z(), leg};
     const double dist = d.norm();
-    return {tStar, s.position, left.dot(d) < 0.0 ? -dist : dist, s.heading};
+    return {tStar, point, left.dot(d) < 0.0 ? -dist : dist, r.p.z(), leg};
 }
 
 }  // namespace sp

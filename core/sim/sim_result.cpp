@@ -7,7 +7,7 @@ namespace sp {
 namespace {
 
 // Captureless lambdas convert to the plain function pointers of SeriesColumn.
-const std::array<SeriesColumn, 40> kColumns = {{
+const std::array<SeriesColumn, 41> kColumns = {{
     {"t_s", [](const SimSample& s) { return s.t; }},
     {"x_ref_m", [](const SimSample& s) { return s.ref.x(); }},
     {"y_ref_m", [](const SimSample& s) { return s.ref.y(); }},
@@ -33,6 +33,7 @@ const std::array<SeriesColumn, 40> kColumns = {{
     {"delta_r_rad", [](const SimSample& s) { return s.deltaR; }},
     {"ax_cmd_mps2", [](const SimSample& s) { return s.axCmd; }},
     {"saturated", [](const SimSample& s) { return s.saturated ? 1.0 : 0.0; }},
+    {"reverse", [](const SimSample& s) { return s.reverse ? 1.0 : 0.0; }},
     {"fyf_n", [](const SimSample& s) { return s.Fyf; }},
     {"fyr_n", [](const SimSample& s) { return s.Fyr; }},
     {"alpha_f_rad", [](const SimSample& s) { return s.alphaF; }},

@@ -17,7 +17,9 @@ namespace sp {
 struct SimSample {
     double t = 0.0;  ///< time since the start of the run (= path time), s
 
-    Eigen::Vector3d ref = Eigen::Vector3d::Zero();       ///< X_ref, Y_ref, psi_ref at t (time-indexed reference)
+    /// X_ref, Y_ref, psi_ref at t (time-indexed reference; psi_ref the body heading, against the
+    /// spline's velocity on a reverse leg: PathReference)
+    Eigen::Vector3d ref = Eigen::Vector3d::Zero();
     Eigen::Vector3d pose = Eigen::Vector3d::Zero();      ///< true X, Y, psi of the plant
     Eigen::Vector3d estimate = Eigen::Vector3d::Zero();  ///< the pose the controller was given
     Eigen::Vector3d nu = Eigen::Vector3d::Zero();        ///< true v_x, v_y (m/s, body), r (rad/s)
@@ -31,6 +33,7 @@ struct SimSample {
     double deltaF = 0.0;     ///< actual front steering angle, rad
     double deltaR = 0.0;     ///< actual rear steering angle, rad
     bool saturated = false;  ///< the controller reported a limit cutting its demand
+    bool reverse = false;    ///< the reference drives backwards at t (a reverse leg)
 
     double Fyf = 0.0;     ///< front lateral tyre force, N (VehicleModel::outputs, incl. the low-speed blend)
     double Fyr = 0.0;     ///< rear lateral tyre force, N
@@ -38,13 +41,14 @@ struct SimSample {
     double alphaR = 0.0;  ///< rear slip angle, rad
 
     /// Signed distance of the true position to the path at its closest point, m, positive to the
-    /// left (ClosestPointSearch; not the time-indexed reference point).
+    /// left of the reference's body heading there (ClosestPointSearch, on the leg of the
+    /// time-indexed reference; not the time-indexed reference point).
     double crossTrack = 0.0;
     double closestT = 0.0;      ///< path time of that closest point, s
     /// (true position - ref position) along the reference's direction of travel at t, m:
-    /// positive = ahead of the reference.
+    /// positive = ahead of the reference (on a reverse leg: further back along the body).
     double alongTrack = 0.0;
-    double headingError = 0.0;  ///< wrap(psi - psi_ref), rad, time-indexed like e1
+    double headingError = 0.0;  ///< wrap(psi - psi_ref), rad, against the body heading, time-indexed like e1
 
     /// Index into FieldModel::beds() of the bed being worked (the row of the Row segment the
     /// closest point lies on), or -1 on a Turn segment (headland).

@@ -79,6 +79,12 @@ Expected<void> checkPath(const PlannedPath& path, const FieldModel& field)
                            .arg(n)
                            .arg(path.roles.size())
                            .arg(path.segmentRow.size()));
+    if (!path.reverse.empty() && path.reverse.size() != n)
+        return invalid(QStringLiteral("path"),
+                       QCoreApplication::translate(
+                           "sp::Simulator", "The path has %1 spline segments but %2 segment directions (reverse flags).")
+                           .arg(n)
+                           .arg(path.reverse.size()));
     for (std::size_t i = 0; i < n; ++i)
         if (path.segmentRow[i] < 0 || static_cast<std::size_t>(path.segmentRow[i]) >= field.beds().size())
             return invalid(QStringLiteral("path"),
@@ -125,17 +131,24 @@ private:
 void annotateSeries(std::span<SimSample> samples, const PlannedPath& path, const FieldModel& field,
                     const VehicleFootprint& footprint, double lfM)
 {
-    ClosestPointSearch search(path.spline);
+    const PathReference reference(path.spline, path.reverse);
+    ClosestPointSearch search(reference);
     const double lrM = footprint.wheelbase - lfM;
     const double half = footprint.track / 2.0;
     const std::size_t nSeg = path.spline.segmentCount();
     for (SimSample& s : samples) {
         const Eigen::Vector2d q = s.pose.head<2>();
-        const ClosestPoint cp = search.project(q);
+        // On the leg of the time-indexed reference: across a cusp the search follows the leg the
+        // robot is meant to drive, never the other branch of the fold.
+        const std::size_t leg = reference.legAt(s.t);
+        s.reverse = !reference.legs().empty() && reference.legs()[leg].reverse;
+        const ClosestPoint cp = search.projectOnLeg(q, leg);
         s.crossTrack = cp.crossTrack;
         s.closestT = cp.t;
-        const double psiRef = s.ref.z();
-        s.alongTrack = (q - s.ref.head<2>()).dot(Eigen::Vector2d(std::cos(psiRef), std::sin(psiRef)));
+        const double psiRef = s.ref.z();  // the body heading
+        const double travel = s.reverse ? -1.0 : 1.0;
+        s.alongTrack =
+            travel * (q - s.ref.head<2>()).dot(Eigen::Vector2d(std::cos(psiRef), std::sin(psiRef)));
         s.headingError = wrapAngle(s.pose.z() - psiRef);
 
         s.bed = -1;
@@ -231,8 +244,9 @@ Expected<SimResult> simulate(const PlannedPath& path, const FieldModel& field, c
     result.samples.reserve(static_cast<std::size_t>(nTicks + 1));
 
     const VehicleModel plant(result.plant, config.limits);
+    const PathReference reference(spline, path.reverse);
     std::unique_ptr<Controller> controller =
-        makeController(kind, params, config.vehicle, config.limits, spline);
+        makeController(kind, params, config.vehicle, config.limits, reference);
     controller->reset();
     const Eigen::Vector2d fExt = slopeForce(config);
     GaussianNoise gnssNoise(config.seed, kGnssStream);
@@ -255,8 +269,9 @@ Expected<SimResult> simulate(const PlannedPath& path, const FieldModel& field, c
                                (1.0 + odo.yawRateScaleError) * s.nu.z() + odo.yawRateBiasRadPerS + nr);
     };
 
-    // Start: at rest on the path's start, heading along its start direction, offset to the left.
-    const Reference ref0 = referenceAt(spline, 0.0);
+    // Start: at rest on the path's start, heading along its start direction (against it if the
+    // path starts backwards), offset to the left.
+    const Reference ref0 = reference.at(0.0);
     PlantState state;
     const double psi0 = ref0.p.z();
     state.pose = Eigen::Vector3d(ref0.p.x() - config.initialOffsetM * std::sin(psi0),
@@ -295,7 +310,7 @@ Expected<SimResult> simulate(const PlannedPath& path, const FieldModel& field, c
         }
         const ControlOutput out = controller->update(in);
 
-        const Reference ref = referenceAt(spline, t);
+        const Reference ref = reference.at(t);
         psiRefCont += wrapAngle(ref.p.z() - psiRefPrevRaw);
         psiRefPrevRaw = ref.p.z();
         const PlantOutputs po = plant.outputs(state, out.cmd.ax);
@@ -313,6 +328,7 @@ Expected<SimResult> simulate(const PlannedPath& path, const FieldModel& field, c
         s.deltaF = state.deltaF;
         s.deltaR = state.deltaR;
         s.saturated = out.saturated;
+        s.reverse = ref.reverse;
         s.Fyf = po.Fyf;
         s.Fyr = po.Fyr;
         s.alphaF = po.alphaF;

@@ -125,3 +125,38 @@ TEST(ClosestPoint, emptySplineProjectsToTheOrigin)
     EXPECT_EQ(c.t, 0.0);
     EXPECT_EQ(c.crossTrack, 5.0);
 }
+
+#include "../control/reverse_path.h"
+
+// Reverse legs (docs/simulator.md, "Reverse legs"): near a cusp the path folds back on itself;
+// the search on the leg of the reference stays there, and the cross-track sign follows the body,
+// so a point held to the body's left is positive on every leg and through both cusps.
+TEST(ClosestPoint, staysOnTheLegAcrossACuspWithTheBodyLeftPositive)
+{
+    const test::ReversePath rp = test::reversePath();
+    const PathReference ref(rp.spline, rp.reverse);
+    ClosestPointSearch search(ref);
+    for (double t = 0.0; t <= rp.spline.duration(); t += 0.01) {
+        const Reference r = ref.at(t);
+        const std::size_t leg = ref.legAt(t);
+        const Eigen::Vector2d left(-std::sin(r.p.z()), std::cos(r.p.z()));
+        const ClosestPoint c = search.projectOnLeg(r.p.head<2>() + 0.04 * left, leg);
+        ASSERT_EQ(c.leg, leg);
+        ASSERT_GE(c.t, ref.legs()[leg].t0) << t;
+        ASSERT_LE(c.t, ref.legs()[leg].t1) << t;
+        ASSERT_NEAR(c.crossTrack, 0.04, 2e-3) << t;  // exact but where the arc bends away from the normal
+        ASSERT_NEAR(wrapAngle(c.heading - r.p.z()), 0.0, 0.05) << t;
+    }
+    // Past the cusp (the robot overshot it), on the leg ending there and on the leg starting
+    // there: the lateral offset from the leg's end tangent, not the distance to the cusp.
+    const double tc = rp.cuspTimes[0];
+    const Reference cusp = ref.at(tc);
+    const Eigen::Vector2d u(std::cos(cusp.p.z()), std::sin(cusp.p.z())), left(-u.y(), u.x());
+    for (const std::size_t leg : {std::size_t{0}, std::size_t{1}}) {
+        ClosestPointSearch s(ref);
+        (void)s.project(cusp.p.head<2>(), tc);
+        const ClosestPoint c = s.projectOnLeg(cusp.p.head<2>() + 0.2 * u + 0.03 * left, leg);
+        EXPECT_EQ(c.t, tc) << leg;
+        EXPECT_NEAR(c.crossTrack, 0.03, 1e-6) << leg;
+    }
+}

@@ -1,5 +1,6 @@
 #include "sim_test_support.h"
 
+#include "../control/reverse_path.h"
 #include "control/reference.h"
 
 #include <gtest/gtest.h>
@@ -286,4 +287,102 @@ TEST(Simulator, seriesColumnsAreUniqueAndStartWithTime)
         if (std::string(c.name) == "cross_track_m")
             found = c.value(s) == -0.02;
     EXPECT_TRUE(found);
+}
+
+// Reverse legs (docs/simulator.md, "Reverse legs"): the forward-reverse-forward path of
+// tests/control/reverse_path.h, placed in the demo field's headland beyond the row ends (all Turn
+// segments), driven by every controller with the default disturbances and with --ideal.
+namespace {
+
+PlannedPath reversePlannedPath()
+{
+    // Heading +X from above the rows' north ends (y = 4.73 m), where the headland is.
+    const test::ReversePath rp = test::reversePath(0.3, Eigen::Vector2d(1.5, 5.6), 0.0);
+    PlannedPath p;
+    p.spline = rp.spline;
+    const std::size_t n = rp.spline.segmentCount();
+    p.roles.assign(n, SegmentRole::Turn);
+    p.segmentRow.assign(n, 0);
+    p.segmentTimes.clear();
+    for (const SplineSegment& g : rp.spline.segments())
+        p.segmentTimes.push_back(g.T);
+    p.reverse = rp.reverse;
+    return p;
+}
+
+}  // namespace
+
+TEST(Simulator, everyControllerDrivesAReverseLeg)
+{
+    const PlannedPath path = reversePlannedPath();
+    const PathReference ref(path.spline, path.reverse);
+    for (const bool ideal : {false, true}) {
+        for (const ControllerKind kind : {ControllerKind::Bsmc, ControllerKind::FeedForward,
+                                          ControllerKind::PurePursuit, ControllerKind::Stanley}) {
+            SimConfig c = ideal ? SimConfig::ideal() : SimConfig{};
+            c.applyFootprint(m().settings.vehicle);
+            auto r = simulateDemo(path, c, kind);
+            ASSERT_TRUE(r.has_value()) << r.error().toString().toStdString();
+            double worst = 0.0, worstHeading = 0.0, slowest = 0.0, settled = 0.0;
+            int reverse = 0;
+            for (const SimSample& s : r->samples) {
+                const std::size_t leg = ref.legAt(s.t);
+                ASSERT_EQ(s.reverse, ref.legs()[leg].reverse) << s.t;
+                ASSERT_GE(s.closestT, ref.legs()[leg].t0) << s.t;  // on the leg the robot drives
+                ASSERT_LE(s.closestT, ref.legs()[leg].t1) << s.t;
+                ASSERT_EQ(s.bed, -1);
+                // Feed-forward has no feedback and lags along the path; where the closest point is
+                // the path's end point that lag counts as cross-track (ClosestPoint), so it is held
+                // to the bound until 3 s before the end.
+                const double until = path.spline.duration() - (kind == ControllerKind::FeedForward ? 3.0 : 0.0);
+                (s.t <= until ? worst : settled) = std::max(s.t <= until ? worst : settled, std::abs(s.crossTrack));
+                worstHeading = std::max(worstHeading, std::abs(s.headingError));
+                slowest = std::min(slowest, s.nu.x());
+                reverse += s.reverse ? 1 : 0;
+            }
+            const SimMetrics metrics = computeMetrics(*r, m().field, m().settings.vehicle);
+            std::printf("[figures] reverse leg, %-12s %-7s ct max %.4f m (%.4f m after) rms %.4f m, "
+                        "heading max %.4f rad, along rms %.4f m\n",
+                        qPrintable(toString(kind)), ideal ? "ideal" : "default", worst, settled,
+                        metrics.crossTrackRmsM, worstHeading, metrics.alongTrackRmsM);
+            EXPECT_GT(reverse, 800);     // the 3 m reverse leg lasts about 10 s
+            EXPECT_LT(slowest, -0.25);   // driven backwards
+            // Stanley steers its leading axle onto the path; its centre runs l^2 / (2 R) = 8 cm
+            // inside the 4 m reverse arc (docs/controllers.md).
+            EXPECT_LT(worst, kind == ControllerKind::Stanley ? 0.10 : 0.04) << qPrintable(toString(kind));
+            EXPECT_LT(worstHeading, 0.1) << qPrintable(toString(kind));
+            EXPECT_NEAR(metrics.headingRmsRad, 0.0, 0.05);
+        }
+    }
+}
+
+TEST(Simulator, alongTrackErrorIsAlongTheDirectionOfTravelOnAReverseLeg)
+{
+    const PlannedPath path = reversePlannedPath();
+    const PathReference ref(path.spline, path.reverse);
+    const double t = 0.5 * (ref.legs()[1].t0 + ref.legs()[1].t1);  // mid reverse leg
+    const Reference r = ref.at(t);
+    const Eigen::Vector2d travel = r.dp.head<2>().normalized();  // backwards from the body
+    std::vector<SimSample> samples(1);
+    samples[0].t = t;
+    samples[0].ref = r.p;
+    samples[0].pose = r.p;
+    samples[0].pose.head<2>() += 0.1 * travel;  // 10 cm further along the path than the reference
+    annotateSeries(samples, path, m().field, m().settings.vehicle, SimConfig{}.vehicle.lf);
+    EXPECT_TRUE(samples[0].reverse);
+    EXPECT_NEAR(samples[0].alongTrack, 0.1, 1e-9);
+    EXPECT_NEAR(samples[0].headingError, 0.0, 1e-12);
+    EXPECT_NEAR(samples[0].crossTrack, 0.0, 2e-3);
+}
+
+TEST(Simulator, refusesReverseFlagsThatDoNotMatchTheSegments)
+{
+    PlannedPath path = reversePlannedPath();
+    path.reverse.pop_back();
+    SimConfig c;
+    c.applyFootprint(m().settings.vehicle);
+    const auto r = simulateDemo(path, c);
+    ASSERT_FALSE(r.has_value());
+    EXPECT_EQ(r.error().field, QStringLiteral("path"));
+    EXPECT_TRUE(r.error().message.contains(QStringLiteral("reverse"))) << r.error().message.toStdString();
 }
