@@ -45,7 +45,7 @@ inline constexpr std::uint8_t kSafetyArmed = 128;
 /// MAV_FRAME (common.xml); the frames mission items use.
 enum class MavFrame : std::uint8_t { Global = 0, Mission = 2, GlobalRelativeAlt = 3, GlobalInt = 5, GlobalRelativeAltInt = 6 };
 /// MAV_CMD (common.xml); the commands StripPilot sends.
-enum class MavCmd : std::uint16_t { NavWaypoint = 16, DoChangeSpeed = 178, MissionStart = 300 };
+enum class MavCmd : std::uint16_t { NavWaypoint = 16, DoChangeSpeed = 178, DoSetReverse = 194, MissionStart = 300 };
 /// SPEED_TYPE (common.xml), param1 of MAV_CMD_DO_CHANGE_SPEED.
 enum class SpeedType : std::uint8_t { Airspeed = 0, Groundspeed = 1, ClimbSpeed = 2, DescentSpeed = 3 };
 /// MAV_MISSION_TYPE (common.xml).
