@@ -43,7 +43,7 @@ struct DrivePoint {
     double latDeg = 0.0;
     double lonDeg = 0.0;
     double headingRad = 0.0;
-    double speedMps = 0.0;
+    double speedMps = 0.0;  ///< along the heading: negative while backing up
 };
 
 /// East/north metres of `latDeg, lonDeg` from `lat0, lon0` (equirectangular: the emulator's
@@ -59,6 +59,7 @@ struct Waypoint {
     double latDeg = 0.0;
     double lonDeg = 0.0;
     double speedMps = kDefaultSpeedMps;  ///< commanded for the leg that ends here
+    bool reverse = false;                ///< the leg that ends here is driven backwards (DO_SET_REVERSE 1)
 };
 
 std::vector<Waypoint> waypointsOf(const std::vector<MissionItemInt>& items)
@@ -71,23 +72,31 @@ std::vector<Waypoint> waypointsOf(const std::vector<MissionItemInt>& items)
         else if (it.command == MavCmd::NavWaypoint)
             wps.push_back({it.seq, it.x / 1e7, it.y / 1e7, speed});
     }
-    // A DO_CHANGE_SPEED after a waypoint sets the speed of the leg that starts there.
+    // A DO_CHANGE_SPEED after a waypoint sets the speed of the leg that starts there, and a
+    // DO_SET_REVERSE its direction (param1 1 = reverse, 0 = forward; common.xml), which holds
+    // until the next one.
     std::vector<Waypoint> out = wps;
     speed = kDefaultSpeedMps;
+    bool reverse = false;
     std::size_t w = 0;
     for (const MissionItemInt& it : items) {
         if (it.command == MavCmd::NavWaypoint) {
-            if (w < out.size())
+            if (w < out.size()) {
                 out[w].speedMps = speed;
+                out[w].reverse = reverse;
+            }
             ++w;
         } else if (it.command == MavCmd::DoChangeSpeed && it.param2 > 0.0F) {
             speed = it.param2;
+        } else if (it.command == MavCmd::DoSetReverse) {
+            reverse = it.param1 >= 0.5F;
         }
     }
     return out;
 }
 
 /// The items' waypoints driven at their commanded speeds, straight legs: item 0 (home) is the start.
+/// On a leg after DO_SET_REVERSE 1 the robot backs up: it heads against its direction of travel.
 std::vector<DrivePoint> kinematicDrive(const std::vector<Waypoint>& wps)
 {
     std::vector<DrivePoint> out;
@@ -102,9 +111,11 @@ std::vector<DrivePoint> kinematicDrive(const std::vector<Waypoint>& wps)
         const Eigen::Vector2d b = toEn(lat0, lon0, wps[i].latDeg, wps[i].lonDeg);
         const double len = (b - a).norm();
         const double v = std::max(0.05, wps[i].speedMps);
-        const double heading = std::atan2(b.x() - a.x(), b.y() - a.y());
+        const double travel = std::atan2(b.x() - a.x(), b.y() - a.y());
+        const double heading = wps[i].reverse ? std::remainder(travel + std::numbers::pi, 2.0 * std::numbers::pi)
+                                              : travel;
         out.back().headingRad = heading;
-        out.back().speedMps = v;
+        out.back().speedMps = wps[i].reverse ? -v : v;
         t += len / v;
         out.push_back({t, wps[i].latDeg, wps[i].lonDeg, heading, 0.0});
     }

@@ -94,12 +94,49 @@ struct Layout {
     int count = 0;
 };
 
-Layout layout(const CubicSpline& spline, double toleranceM, const MissionItemsOptions& o)
+// Whether the leg starting at each sample is driven backwards, and the DO_SET_REVERSE items that
+// follow: after sample i when its leg's direction differs from the one in force (forward at the
+// start), and after the last one if the path ends backwards.
+struct Directions {
+    std::vector<bool> reverse;  // per sample
+    std::vector<int> setAfter;  // per sample: -1 none, 0 forward, 1 reverse
+    int count = 0;
+};
+
+Directions directions(const CubicSpline& spline, const std::vector<double>& t, const std::vector<bool>& reverse)
+{
+    Directions d;
+    d.reverse.assign(t.size(), false);
+    d.setAfter.assign(t.size(), -1);
+    if (reverse.empty())
+        return d;
+    const std::size_t n = spline.segmentCount();
+    bool current = false;
+    for (std::size_t i = 0; i < t.size(); ++i) {
+        const std::size_t seg = spline.segmentAt(t[i]);
+        // The leg that starts here; the last sample has none, so it keeps the previous one's.
+        const bool r = i + 1 < t.size() ? (seg < n && seg < reverse.size() && reverse[seg]) : current;
+        d.reverse[i] = r;
+        if (r != current) {
+            d.setAfter[i] = r ? 1 : 0;
+            current = r;
+            ++d.count;
+        }
+    }
+    if (current && !t.empty()) {
+        d.setAfter.back() = 0;
+        ++d.count;
+    }
+    return d;
+}
+
+Layout layout(const CubicSpline& spline, double toleranceM, const MissionItemsOptions& o,
+              const std::vector<bool>& reverse)
 {
     Layout l;
-    l.sampling = samplePath(spline, toleranceM);
+    l.sampling = samplePath(spline, toleranceM, directionChangeTimes(spline, reverse));
     const auto& t = l.sampling.times;
-    l.count = 1 + static_cast<int>(t.size());
+    l.count = 1 + static_cast<int>(t.size()) + directions(spline, t, reverse).count;
     double last = -1.0;
     for (std::size_t i = 0; i + 1 < t.size(); ++i) {
         const double v = std::max(o.minSpeedMps, arcLength(spline, t[i], t[i + 1]) / (t[i + 1] - t[i]));
@@ -133,12 +170,22 @@ double chordDeviation(const CubicSpline& spline, double t0, double t1, double st
     return deviation(spline, t0, t1, stepM, stopAboveM, std::max(speedBound(spline), 1e-9));
 }
 
-PathSampling samplePath(const CubicSpline& spline, double toleranceM)
+std::vector<double> directionChangeTimes(const CubicSpline& spline, const std::vector<bool>& reverse)
+{
+    std::vector<double> out;
+    const std::size_t n = std::min(spline.segmentCount(), reverse.size());
+    for (std::size_t i = 1; i < n; ++i)
+        if (reverse[i] != reverse[i - 1])
+            out.push_back(spline.knotTimes()[i]);
+    return out;
+}
+
+PathSampling samplePath(const CubicSpline& spline, double toleranceM, const std::vector<double>& breaks)
 {
     PathSampling out;
     out.toleranceM = toleranceM;
-    const double T = spline.duration();
-    if (spline.segmentCount() == 0 || !(T > 0.0))
+    const double duration = spline.duration();
+    if (spline.segmentCount() == 0 || !(duration > 0.0))
         return out;
     const double stepM = toleranceM * kStepFraction;
     const double limitM = toleranceM * kInternalFraction;
@@ -147,51 +194,60 @@ PathSampling samplePath(const CubicSpline& spline, double toleranceM)
     const double timeEps = std::min(1e-3, stepM) / vmax;
     const Sampler s{spline, stepM, limitM, vmax};
 
+    std::vector<double> ends;
+    for (const double b : breaks)
+        if (b > 0.0 && b < duration && (ends.empty() || b > ends.back()))
+            ends.push_back(b);
+    ends.push_back(duration);
+
     double t = 0.0;
     out.times.push_back(0.0);
-    while (t < T) {
-        double next = T;
-        if (!s.admissible(t, T)) {
-            // Exponential search for a bracket [lo admissible, hi not], then bisection.
-            double step = std::min(T - t, 1.0);
-            double lo = t;
-            double hi = T;
-            if (s.admissible(t, t + step)) {
-                lo = t + step;
-                for (step *= 2.0; t + step < T; step *= 2.0) {
-                    if (!s.admissible(t, t + step)) {
-                        hi = t + step;
-                        break;
-                    }
+    // Each piece up to the next break on its own: the break itself is always a sample.
+    for (const double T : ends) {
+        while (t < T) {
+            double next = T;
+            if (!s.admissible(t, T)) {
+                // Exponential search for a bracket [lo admissible, hi not], then bisection.
+                double step = std::min(T - t, 1.0);
+                double lo = t;
+                double hi = T;
+                if (s.admissible(t, t + step)) {
                     lo = t + step;
-                }
-            } else {
-                hi = t + step;
-                while (hi - t > timeEps) {
-                    step /= 2.0;
-                    if (s.admissible(t, t + step)) {
+                    for (step *= 2.0; t + step < T; step *= 2.0) {
+                        if (!s.admissible(t, t + step)) {
+                            hi = t + step;
+                            break;
+                        }
                         lo = t + step;
-                        break;
                     }
+                } else {
                     hi = t + step;
+                    while (hi - t > timeEps) {
+                        step /= 2.0;
+                        if (s.admissible(t, t + step)) {
+                            lo = t + step;
+                            break;
+                        }
+                        hi = t + step;
+                    }
                 }
+                while (hi - lo > timeEps) {
+                    const double mid = 0.5 * (lo + hi);
+                    (s.admissible(t, mid) ? lo : hi) = mid;
+                }
+                // A step is never shorter than timeEps, so the loop ends even on a pathological spline.
+                next = std::max(lo, std::min(T, t + timeEps));
             }
-            while (hi - lo > timeEps) {
-                const double mid = 0.5 * (lo + hi);
-                (s.admissible(t, mid) ? lo : hi) = mid;
-            }
-            // A step is never shorter than timeEps, so the loop ends even on a pathological spline.
-            next = std::max(lo, std::min(T, t + timeEps));
+            out.maxDeviationM = std::max(out.maxDeviationM, deviation(spline, t, next, stepM, 1e300, vmax));
+            out.times.push_back(next);
+            t = next;
         }
-        out.maxDeviationM = std::max(out.maxDeviationM, deviation(spline, t, next, stepM, 1e300, vmax));
-        out.times.push_back(next);
-        t = next;
     }
     return out;
 }
 
 Expected<MissionItems> itemsFromSpline(const CubicSpline& spline, const LocalFrame& frame, int epsg,
-                                       const MissionItemsOptions& o)
+                                       const MissionItemsOptions& o, const std::vector<bool>& reverse)
 {
     if (!(o.chordToleranceM > 0.0) || !std::isfinite(o.chordToleranceM))
         return fail(Error::Kind::Invalid,
@@ -214,7 +270,7 @@ Expected<MissionItems> itemsFromSpline(const CubicSpline& spline, const LocalFra
         return fail(Error::Kind::Invalid,
                     QCoreApplication::translate("sp::RobotLink", "The mission has no path to send to the robot."));
 
-    Layout l = layout(spline, o.chordToleranceM, o);
+    Layout l = layout(spline, o.chordToleranceM, o, reverse);
     if (l.count > o.itemLimit) {
         // Search the tolerance that fits: grow by 25 % until it does, then bisect, then round up
         // to the millimetre and report the count at that rounded tolerance.
@@ -224,23 +280,23 @@ Expected<MissionItems> itemsFromSpline(const CubicSpline& spline, const LocalFra
         for (int i = 0; i < 60 && goodCount > o.itemLimit; ++i) {
             bad = good;
             good *= 1.25;
-            goodCount = layout(spline, good, o).count;
+            goodCount = layout(spline, good, o, reverse).count;
         }
         for (int i = 0; i < 12 && goodCount <= o.itemLimit; ++i) {
             const double mid = 0.5 * (bad + good);
             if (good - bad < 5e-4)
                 break;
-            const int c = layout(spline, mid, o).count;
+            const int c = layout(spline, mid, o, reverse).count;
             if (c <= o.itemLimit)
                 good = mid;
             else
                 bad = mid;
         }
         double suggested = std::ceil(good * 1000.0) / 1000.0;
-        int suggestedCount = layout(spline, suggested, o).count;
+        int suggestedCount = layout(spline, suggested, o, reverse).count;
         while (suggestedCount > o.itemLimit && suggested < 1e3) {
             suggested += 0.001;
-            suggestedCount = layout(spline, suggested, o).count;
+            suggestedCount = layout(spline, suggested, o, reverse).count;
         }
         return fail(Error::Kind::Invalid,
                     QCoreApplication::translate(
@@ -261,6 +317,7 @@ Expected<MissionItems> itemsFromSpline(const CubicSpline& spline, const LocalFra
     MissionItems out;
     out.sampling = l.sampling;
     const auto& t = l.sampling.times;
+    const Directions dirs = directions(spline, t, reverse);
     auto home = latLonE7(*crs, frame, spline.position(0.0));
     if (!home)
         return std::unexpected(home.error());
@@ -277,6 +334,12 @@ Expected<MissionItems> itemsFromSpline(const CubicSpline& spline, const LocalFra
         wp.y = ll->second;
         out.items.push_back(wp);
         ++out.waypoints;
+        if (dirs.setAfter[i] >= 0) {
+            MissionItemInt rev = item(MavCmd::DoSetReverse, MavFrame::Mission);
+            rev.param1 = static_cast<float>(dirs.setAfter[i]);  // 1 = reverse, 0 = forward
+            out.items.push_back(rev);
+            ++out.directionChanges;
+        }
         if (i < l.legSpeed.size() && l.legSpeed[i] >= 0.0F) {
             MissionItemInt sp = item(MavCmd::DoChangeSpeed, MavFrame::Mission);
             sp.param1 = static_cast<float>(SpeedType::Groundspeed);
@@ -296,7 +359,7 @@ Expected<MissionItems> missionToItems(const Mission& mission, const MissionItems
     if (!mission.settings.epsg || !mission.settings.origin)
         return fail(Error::Kind::Invalid,
                     QCoreApplication::translate("sp::RobotLink", "The mission has no resolved CRS or local origin."));
-    return itemsFromSpline(mission.path.spline, mission.frame(), *mission.settings.epsg, options);
+    return itemsFromSpline(mission.path.spline, mission.frame(), *mission.settings.epsg, options, mission.path.reverse);
 }
 
 }  // namespace sp::mavlink

@@ -47,13 +47,23 @@ struct PathSampling {
 /// chord being 1-Lipschitz) bounds the true deviation by the tolerance. Greedy furthest steps are
 /// the minimum number whenever every sub-arc of an admissible arc is admissible, which holds for
 /// arcs that bend one way. An empty spline gives no samples.
-[[nodiscard]] PathSampling samplePath(const CubicSpline& spline, double toleranceM);
+///
+/// `breaks` (s, increasing, inside (0, duration)) are times every sampling must contain: the
+/// cusps where a reverse leg starts or ends, so that the robot changes direction on a waypoint.
+/// Each piece between them is sampled on its own.
+[[nodiscard]] PathSampling samplePath(const CubicSpline& spline, double toleranceM,
+                                      const std::vector<double>& breaks = {});
+
+/// The times where the direction of travel changes: the starts of the segments whose `reverse`
+/// flag (per segment, PlannedPath::reverse; empty = all forward) differs from the previous one's.
+[[nodiscard]] std::vector<double> directionChangeTimes(const CubicSpline& spline, const std::vector<bool>& reverse);
 
 /// The items and what they are made of.
 struct MissionItems {
     std::vector<MissionItemInt> items;  ///< seq 0 home, then waypoints and speed changes
     int waypoints = 0;                  ///< NAV_WAYPOINT items after home
     int speedChanges = 0;               ///< DO_CHANGE_SPEED items
+    int directionChanges = 0;           ///< DO_SET_REVERSE items
     PathSampling sampling;
 };
 
@@ -62,16 +72,24 @@ struct MissionItems {
 ///   (ArduPilot keeps item 0 for home);
 /// - a NAV_WAYPOINT per sample of samplePath, same frame, lat/lon in degE7 (WGS-84 through PROJ),
 ///   altitude 0 m above home, hold 0 s, acceptance radius 0 (the robot's default);
-/// - after a waypoint, a DO_CHANGE_SPEED (MAV_FRAME_MISSION, param1 SPEED_TYPE_GROUNDSPEED,
-///   param2 the next leg's mean speed, param3 -1 = throttle unchanged) for the first leg and
-///   whenever the speed moves by more than options.speedStepMps.
+/// - after a waypoint where the direction of travel changes (per `reverse`, one flag per spline
+///   segment as PlannedPath::reverse; empty = all forward), a DO_SET_REVERSE (MAV_CMD 194,
+///   MAV_FRAME_MISSION, param1 1 = reverse, 0 = forward, the other params 0): the cusps of a
+///   K-turn are always waypoints (samplePath's breaks), and a path that starts backwards gets one
+///   after its first waypoint. A path that ends backwards gets a DO_SET_REVERSE 0 after its last
+///   waypoint, so the robot is left driving forwards;
+/// - after a waypoint (and its DO_SET_REVERSE), a DO_CHANGE_SPEED (MAV_FRAME_MISSION, param1
+///   SPEED_TYPE_GROUNDSPEED, param2 the next leg's mean speed, always positive: the direction is
+///   DO_SET_REVERSE's, param3 -1 = throttle unchanged) for the first leg and whenever the speed
+///   moves by more than options.speedStepMps.
 /// All items: target ids 0 (filled in by the uploader), current 0, autocontinue 1, mission type 0.
 /// Fails on invalid options, an empty spline, a CRS failure, or more items than
 /// options.itemLimit; that error names the count, the tolerance and a tolerance that would fit.
 [[nodiscard]] Expected<MissionItems> itemsFromSpline(const CubicSpline& spline, const LocalFrame& frame, int epsg,
-                                                     const MissionItemsOptions& options = {});
+                                                     const MissionItemsOptions& options = {},
+                                                     const std::vector<bool>& reverse = {});
 
-/// itemsFromSpline for the mission's path, frame and CRS.
+/// itemsFromSpline for the mission's path (with its reverse legs), frame and CRS.
 [[nodiscard]] Expected<MissionItems> missionToItems(const Mission& mission, const MissionItemsOptions& options = {});
 
 }  // namespace sp::mavlink

@@ -3,6 +3,7 @@
 #include "link/mission_server.h"
 #include "link/mission_transfer.h"
 
+#include "../control/reverse_path.h"
 #include "geo/crs.h"
 #include "mission/demo.h"
 
@@ -287,6 +288,149 @@ TEST(MissionItems, DemoMissionUploadsToTheServerAndVerifies)
     ASSERT_EQ(server.mission().size(), items->items.size());
     for (std::size_t i = 0; i < items->items.size(); ++i)
         EXPECT_TRUE(sameMissionItem(server.mission()[i], items->items[i])) << "item " << i;
+}
+
+// Reverse legs (docs/robot-link.md, "Reverse legs"): the forward-reverse-forward path of
+// tests/control/reverse_path.h, 5 m north-east of the demo frame's origin.
+struct ReverseItems {
+    test::ReversePath path;
+    MissionItems items;
+};
+
+ReverseItems reverseItems(const std::vector<bool>& flip = {})
+{
+    ReverseItems r{test::reversePath(0.3, {5.0, 5.0}, 0.3), {}};
+    std::vector<bool> reverse = r.path.reverse;
+    for (std::size_t i = 0; i < flip.size() && i < reverse.size(); ++i)
+        reverse[i] = flip[i];
+    auto items = itemsFromSpline(r.path.spline, kDemoFrame, kEpsgTwd97Tm2, {}, reverse);
+    EXPECT_TRUE(items) << items.error().toString().toStdString();
+    if (items)
+        r.items = *items;
+    return r;
+}
+
+// Each DO_SET_REVERSE: (the sampling time of the waypoint it follows, its param1).
+std::vector<std::pair<double, float>> reverseCommands(const MissionItems& items)
+{
+    std::vector<std::pair<double, float>> out;
+    int waypoint = -1;  // index into the sampling times; item 0 (home) is not one of them
+    for (std::size_t i = 1; i < items.items.size(); ++i) {
+        const MissionItemInt& it = items.items[i];
+        if (it.command == MavCmd::NavWaypoint) {
+            ++waypoint;
+        } else if (it.command == MavCmd::DoSetReverse) {
+            EXPECT_EQ(items.items[i - 1].command, MavCmd::NavWaypoint) << "item " << i;
+            EXPECT_EQ(it.frame, MavFrame::Mission);
+            EXPECT_EQ(it.param2, 0.0F);
+            EXPECT_EQ(it.param3, 0.0F);
+            EXPECT_EQ(it.param4, 0.0F);
+            EXPECT_EQ(it.x, 0);
+            EXPECT_EQ(it.y, 0);
+            EXPECT_EQ(it.z, 0.0F);
+            EXPECT_EQ(it.autocontinue, 1);
+            out.emplace_back(items.sampling.times[static_cast<std::size_t>(waypoint)], it.param1);
+        }
+    }
+    return out;
+}
+
+TEST(MissionItems, ReverseLegStartsAndEndsWithDoSetReverseOnItsCusps)
+{
+    const ReverseItems r = reverseItems();
+    EXPECT_EQ(static_cast<int>(MavCmd::DoSetReverse), 194);  // common.xml MAV_CMD_DO_SET_REVERSE
+    const auto cmds = reverseCommands(r.items);
+    ASSERT_EQ(cmds.size(), 2u);
+    EXPECT_EQ(r.items.directionChanges, 2);
+    // The cusps are waypoints, and the direction changes there: 1 = reverse, then 0 = forward.
+    EXPECT_EQ(cmds[0].first, r.path.cuspTimes[0]);
+    EXPECT_EQ(cmds[0].second, 1.0F);
+    EXPECT_EQ(cmds[1].first, r.path.cuspTimes[1]);
+    EXPECT_EQ(cmds[1].second, 0.0F);
+    expectWithinTolerance(r.path.spline, r.items.sampling, 0.02);
+    // Speeds stay positive; the direction is DO_SET_REVERSE's.
+    for (const MissionItemInt& it : r.items.items) {
+        if (it.command == MavCmd::DoChangeSpeed) {
+            EXPECT_GT(it.param2, 0.0F);
+        }
+    }
+    for (std::size_t i = 0; i < r.items.items.size(); ++i)
+        EXPECT_EQ(r.items.items[i].seq, i);
+    EXPECT_EQ(static_cast<int>(r.items.items.size()),
+              1 + r.items.waypoints + r.items.speedChanges + r.items.directionChanges);
+}
+
+TEST(MissionItems, PathStartingOrEndingBackwardsSetsTheDirectionAtItsEnds)
+{
+    // Backwards first: DO_SET_REVERSE 1 after the first waypoint (the start).
+    const ReverseItems first = reverseItems({true, true, true, true, true, true, true, true, true});
+    const auto a = reverseCommands(first.items);
+    ASSERT_FALSE(a.empty());
+    EXPECT_EQ(a.front().first, 0.0);
+    EXPECT_EQ(a.front().second, 1.0F);
+    // Backwards last: the robot is handed back driving forwards after the last waypoint.
+    std::vector<bool> flip = test::reversePath(0.3, {5.0, 5.0}, 0.3).reverse;
+    const std::size_t lastLeg = static_cast<std::size_t>(
+        std::find(flip.rbegin(), flip.rend(), true) - flip.rbegin());  // segments of the last leg
+    for (std::size_t i = flip.size() - lastLeg; i < flip.size(); ++i)
+        flip[i] = true;
+    const ReverseItems last = reverseItems(flip);
+    const auto b = reverseCommands(last.items);
+    ASSERT_FALSE(b.empty());
+    EXPECT_EQ(b.back().first, last.path.spline.duration());
+    EXPECT_EQ(b.back().second, 0.0F);
+    EXPECT_EQ(last.items.items.back().command, MavCmd::DoSetReverse);
+}
+
+TEST(MissionItems, ForwardPathsHaveNoDoSetReverse)
+{
+    auto m = demoMission();
+    ASSERT_TRUE(m);
+    auto items = missionToItems(*m);
+    ASSERT_TRUE(items);
+    EXPECT_EQ(items->directionChanges, 0);
+    EXPECT_TRUE(reverseCommands(*items).empty());
+    const std::vector<bool> allForward(m->path.spline.segmentCount(), false);
+    auto same = itemsFromSpline(m->path.spline, m->frame(), *m->settings.epsg, {}, allForward);
+    ASSERT_TRUE(same);
+    ASSERT_EQ(same->items.size(), items->items.size());
+}
+
+TEST(MissionItems, ReverseItemsUploadToTheServerAndVerify)
+{
+    const ReverseItems r = reverseItems();
+    FrameEncoder groundEnc(255, 190);
+    FrameEncoder robotEnc(1, 1);
+    MavlinkParser groundParser;
+    MavlinkParser robotParser;
+    std::int64_t now = 0;
+    std::unique_ptr<MissionUploader> up;
+    MissionServer server({}, [&](const Message& msg) {
+        groundParser.feed(encodeMessage(robotEnc, msg), [&](const Frame& f) {
+            if (auto d = decodeMessage(f))
+                up->handle(*d, f.sysid, f.compid);
+        });
+    });
+    up = std::make_unique<MissionUploader>(r.items.items, TransferConfig{}, [&](const Message& msg) {
+        robotParser.feed(encodeMessage(groundEnc, msg), [&](const Frame& f) {
+            if (auto d = decodeMessage(f))
+                server.handle(*d, f.sysid, f.compid);
+        });
+    }, [&] { return now; });
+    up->start();
+    while (!up->finished() && now < 100000) {
+        now += 10;
+        up->poll();
+    }
+    ASSERT_TRUE(up->result());
+    EXPECT_TRUE(up->result()->verified) << up->result()->reason.toStdString();
+    ASSERT_EQ(server.mission().size(), r.items.items.size());
+    int reverse = 0;
+    for (std::size_t i = 0; i < r.items.items.size(); ++i) {
+        EXPECT_TRUE(sameMissionItem(server.mission()[i], r.items.items[i])) << "item " << i;
+        reverse += server.mission()[i].command == MavCmd::DoSetReverse ? 1 : 0;
+    }
+    EXPECT_EQ(reverse, 2);
 }
 
 }  // namespace
