@@ -11,9 +11,12 @@
 #include <QCoreApplication>
 #include <QDir>
 #include <QFileInfo>
+#include <QJsonObject>
+#include <QJsonValue>
 #include <QSaveFile>
 
 #include <charconv>
+#include <chrono>
 #include <cmath>
 #include <map>
 
@@ -144,12 +147,23 @@ void appendNumber(QByteArray& out, double v)
 }
 
 /// The time series as CSV: a header of seriesColumns() names (each with its unit as suffix), then
-/// one row per sample. Non-finite values (lane margins in the headland) are written as NaN.
+/// one row per sample. Non-finite values (lane margins in the headland) are written as NaN. The
+/// text goes to the file in blocks of about 1 MiB: a whole farm's run (millions of rows, gigabytes
+/// of text) is never held in memory at once.
 Expected<void> writeCsv(const SimResult& result, const QString& path)
 {
     const auto columns = seriesColumns();
+    QSaveFile file(path);
+    if (!file.open(QIODevice::WriteOnly))
+        return fail(Error::Kind::Io, QStringLiteral("Cannot write the time series: %1.").arg(file.errorString()), path);
+    constexpr qsizetype kBlock = 1 << 20;
     QByteArray out;
-    out.reserve(static_cast<qsizetype>((result.samples.size() + 1) * columns.size() * 12));
+    out.reserve(kBlock + static_cast<qsizetype>(columns.size()) * 32);
+    const auto flush = [&] {
+        const bool ok = file.write(out) == out.size();
+        out.clear();  // keeps the capacity
+        return ok;
+    };
     for (std::size_t c = 0; c < columns.size(); ++c) {
         if (c > 0)
             out += ',';
@@ -163,19 +177,65 @@ Expected<void> writeCsv(const SimResult& result, const QString& path)
             appendNumber(out, columns[c].value(s));
         }
         out += '\n';
+        if (out.size() >= kBlock && !flush())
+            return fail(Error::Kind::Io, QStringLiteral("Cannot write the time series: %1.").arg(file.errorString()),
+                        path);
     }
-    QSaveFile file(path);
-    if (!file.open(QIODevice::WriteOnly))
-        return fail(Error::Kind::Io, QStringLiteral("Cannot write the time series: %1.").arg(file.errorString()), path);
-    if (file.write(out) != out.size() || !file.commit())
+    if (!flush() || !file.commit())
         return fail(Error::Kind::Io, QStringLiteral("Cannot write the time series: %1.").arg(file.errorString()), path);
     return {};
 }
+
+/// Where the command's wall time went, s (docs/simulate-cli.md, "Timing").
+struct CommandTiming {
+    double load = 0.0;      ///< reading the mission (which plans it) or the demo, and re-planning
+    double simulate = 0.0;  ///< simulate(): loop and annotation
+    double loop = 0.0;      ///< of which the closed loop
+    double annotate = 0.0;  ///< of which annotateSeries()
+    double metrics = 0.0;   ///< computeMetrics()
+    double output = 0.0;    ///< the CSV and the plots
+    double total = 0.0;     ///< from the start of the command to the report
+
+    /// Into the report as flat keys (the JSON stays one flat object): timing_load_s, ...
+    void insertInto(QJsonObject& o) const
+    {
+        o.insert(QStringLiteral("timing_load_s"), load);
+        o.insert(QStringLiteral("timing_simulate_s"), simulate);
+        o.insert(QStringLiteral("timing_loop_s"), loop);
+        o.insert(QStringLiteral("timing_annotate_s"), annotate);
+        o.insert(QStringLiteral("timing_metrics_s"), metrics);
+        o.insert(QStringLiteral("timing_output_s"), output);
+        o.insert(QStringLiteral("timing_total_s"), total);
+        o.insert(QStringLiteral("timing_total_over_loop"), loop > 0.0 ? QJsonValue(total / loop) : QJsonValue());
+    }
+};
+
+class Stopwatch {
+public:
+    /// Seconds since the last lap (or the start).
+    double lap()
+    {
+        const auto now = std::chrono::steady_clock::now();
+        const double s = std::chrono::duration<double>(now - last_).count();
+        last_ = now;
+        return s;
+    }
+    [[nodiscard]] double sinceStart() const
+    {
+        return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    }
+
+private:
+    std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+    std::chrono::steady_clock::time_point last_ = start_;
+};
 
 }  // namespace
 
 int runSimulate(const QStringList& args)
 {
+    Stopwatch clock;
+    CommandTiming timingS;
     QCommandLineParser parser;
     setUpSimulationParser(
         parser,
@@ -194,7 +254,8 @@ int runSimulate(const QStringList& args)
     addControllerOptions(parser, true);
     addTimingOptions(parser);
     addDisturbanceOptions(parser);
-    parser.addOption({QStringLiteral("json"), QStringLiteral("Print the metrics as one flat JSON object (keys in docs/simulate-cli.md).")});
+    parser.addOption({QStringLiteral("json"), QStringLiteral("Print the metrics as one flat JSON object (keys in docs/simulate-cli.md), with\n"
+                                                            "where the wall time went (timing_load_s, timing_loop_s, ...).")});
     parser.addOption({QStringLiteral("csv"),
                       QStringLiteral("Write the time series (one row per controller update, units in the column names) to FILE."),
                       QStringLiteral("FILE")});
@@ -223,6 +284,7 @@ int runSimulate(const QStringList& args)
                                  QStringLiteral("--plots needs the GUI application object, which strippilot-cli creates "
                                                 "only when 'simulate' is its first argument.")).error());
 
+    clock.lap();  // parsing the flags is not loading
     auto source = readMission(parser, command);
     if (!source)
         return source.error();
@@ -248,16 +310,22 @@ int runSimulate(const QStringList& args)
     if (!config)
         return config.error();
 
+    timingS.load = clock.lap();
     const Mission& mission = source->mission;
     // A path that fails its checks is still simulated: how the robot copes with it is the point.
     for (const PathFinding& f : mission.report.findings)
         if (f.severity == PathFinding::Severity::Error)
             printWarning(QStringLiteral("simulating a path that fails a check: ") + f.message);
 
+    clock.lap();
     auto result = simulate(mission.path, mission.field, mission.settings.vehicle, *config, *kind, *params);
     if (!result)
         return reportError(result.error());
+    timingS.simulate = clock.lap();
+    timingS.loop = result->loopWallTimeS;
+    timingS.annotate = result->annotateWallTimeS;
     const SimMetrics metrics = computeMetrics(*result, mission.field, mission.settings.vehicle);
+    timingS.metrics = clock.lap();
 
     QStringList written;
     if (parser.isSet(QStringLiteral("csv"))) {
@@ -280,11 +348,14 @@ int runSimulate(const QStringList& args)
         written << *files;
     }
 
+    timingS.output = clock.lap();
+    timingS.total = clock.sinceStart();
     if (parser.isSet(QStringLiteral("json"))) {
         QJsonObject json = toJson(metrics);
         json.insert(QStringLiteral("controller"), toString(*kind));
         json.insert(QStringLiteral("seed"), static_cast<double>(config->seed));
         json.insert(QStringLiteral("path_duration_s"), result->pathDurationS);
+        timingS.insertInto(json);
         printJson(json);
     } else {
         printTable(metrics,
@@ -295,6 +366,16 @@ int runSimulate(const QStringList& args)
                        .arg(config->plantRateHz, 0, 'g', 6)
                        .arg(result->controlPeriodS, 0, 'g', 6),
                    written);
+        printLine(QString());
+        printLine(QStringLiteral("Wall time %1 s: loading %2 s, simulation %3 s (loop %4 s, annotation %5 s), "
+                                 "metrics %6 s, output %7 s.")
+                      .arg(timingS.total, 0, 'f', 3)
+                      .arg(timingS.load, 0, 'f', 3)
+                      .arg(timingS.simulate, 0, 'f', 3)
+                      .arg(timingS.loop, 0, 'f', 3)
+                      .arg(timingS.annotate, 0, 'f', 3)
+                      .arg(timingS.metrics, 0, 'f', 3)
+                      .arg(timingS.output, 0, 'f', 3));
     }
     return kExitOk;
 }

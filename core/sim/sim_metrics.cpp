@@ -35,17 +35,22 @@ double maxAbs(std::span<const double> x)
 }
 
 // p-th quantile (0..1) of |x|, linear between order statistics (type 7, as numpy's default).
+// The two order statistics by selection, O(n): a farm's run has millions of samples.
 double quantileAbs(std::span<const double> x, double p)
 {
     if (x.empty())
         return 0.0;
     std::vector<double> a(x.size());
     std::transform(x.begin(), x.end(), a.begin(), [](double v) { return std::abs(v); });
-    std::sort(a.begin(), a.end());
     const double h = p * static_cast<double>(a.size() - 1);
     const std::size_t lo = static_cast<std::size_t>(std::floor(h));
     const std::size_t hi = std::min(lo + 1, a.size() - 1);
-    return a[lo] + (h - static_cast<double>(lo)) * (a[hi] - a[lo]);
+    const auto at = a.begin() + static_cast<std::ptrdiff_t>(lo);
+    std::nth_element(a.begin(), at, a.end());
+    const double low = *at;
+    // The next order statistic is the smallest of what lies above the lo-th.
+    const double high = hi == lo ? low : *std::min_element(at + 1, a.end());
+    return low + (h - static_cast<double>(lo)) * (high - low);
 }
 
 // In-place iterative radix-2 FFT; a.size() must be a power of two.

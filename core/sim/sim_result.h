@@ -72,6 +72,8 @@ struct SimResult {
     double pathDurationS = 0.0;      ///< duration of the path's spline, s
     double controlPeriodS = 0.0;     ///< time between samples, s
     double wallTimeS = 0.0;          ///< wall-clock time simulate() took, loop and annotation, s
+    double loopWallTimeS = 0.0;      ///< of which the closed loop (controller, estimator, plant), s
+    double annotateWallTimeS = 0.0;  ///< of which annotateSeries(), s
 };
 
 /// A named column of the time series, for CSV writers and plots: name (snake_case, with its unit

@@ -358,9 +358,12 @@ Expected<SimResult> simulate(const PlannedPath& path, const FieldModel& field, c
         }
     }
 
+    const auto loopEnd = std::chrono::steady_clock::now();
     annotateSeries(result.samples, path, field, footprint, config.vehicle.lf);
-    result.wallTimeS =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
+    const auto wallEnd = std::chrono::steady_clock::now();
+    result.wallTimeS = std::chrono::duration<double>(wallEnd - wallStart).count();
+    result.loopWallTimeS = std::chrono::duration<double>(loopEnd - wallStart).count();
+    result.annotateWallTimeS = std::chrono::duration<double>(wallEnd - loopEnd).count();
     return result;
 }
 

@@ -118,6 +118,36 @@ TEST(Simulate, DemoJsonHasEveryKeyAndSaneValues)
     EXPECT_TRUE(converge.isDouble() || converge.isNull());
 }
 
+// Where the command's time goes (docs/simulate-cli.md, "Timing"): the parts add up to no more
+// than the total, the loop and the annotation are simulate()'s, and the ratio is total / loop.
+TEST(Simulate, JsonTellsWhereTheWallTimeWent)
+{
+    const QTemporaryDir dir;
+    ASSERT_TRUE(dir.isValid());
+    const QString csv = dir.filePath(QStringLiteral("series.csv"));
+    const CliRun r = simulate({QStringLiteral("--demo"), QStringLiteral("--json"), QStringLiteral("--csv"), csv});
+    ASSERT_EQ(r.exitCode, 0) << r.err.toStdString();
+    const QJsonObject j = r.json();
+    const double load = number(j, "timing_load_s"), simulateS = number(j, "timing_simulate_s");
+    const double loop = number(j, "timing_loop_s"), annotate = number(j, "timing_annotate_s");
+    const double metrics = number(j, "timing_metrics_s"), output = number(j, "timing_output_s");
+    const double total = number(j, "timing_total_s");
+    for (const double v : {load, simulateS, loop, annotate, metrics, output})
+        EXPECT_GT(v, 0.0);
+    EXPECT_LE(loop + annotate, simulateS * (1.0 + 1e-9) + 1e-6);
+    EXPECT_LE(load + simulateS + metrics + output, total * (1.0 + 1e-9) + 1e-6);
+    EXPECT_NEAR(number(j, "timing_total_over_loop"), total / loop, 1e-9 * total / loop);
+    EXPECT_NEAR(number(j, "sim_wall_time_s"), loop + annotate, 1e-3);
+}
+
+TEST(Simulate, TextReportEndsWithTheWallTimeSplit)
+{
+    const CliRun r = simulate({QStringLiteral("--demo")});
+    ASSERT_EQ(r.exitCode, 0) << r.err.toStdString();
+    EXPECT_TRUE(r.out.contains("Wall time ")) << r.out.toStdString();
+    EXPECT_TRUE(r.out.contains("(loop ")) << r.out.toStdString();
+}
+
 TEST(Simulate, IdealTracksCloserThanTheDefaultDisturbances)
 {
     const CliRun def = simulate({QStringLiteral("--demo"), QStringLiteral("--json")});
