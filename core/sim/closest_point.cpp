@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <vector>
 
 namespace sp {
@@ -167,21 +168,25 @@ ClosestPoint ClosestPointSearch::search(const Eigen::Vector2d& q, double tGuess,
     }
 
     tPrev_ = tStar;
-    // The body heading there (continuous through a cusp, where the leg ending at tStar == T meets
-    // the next leg's start: PathReference::at gives the limiting heading of the leg starting there).
-    const Reference r = path_.at(tStar);
-    const Eigen::Vector2d point = r.p.head<2>();
+    // The body heading there: the spline's, turned by pi on a reverse leg. At a cusp (tStar == T
+    // of a leg ending inside the path) the sample is that of the next leg's start, whose limiting
+    // direction plus its own pi is the body heading continued through the cusp
+    // (PathReference::at).
+    const SplineSample smp = spline_.sample(tStar);
+    const bool backwards = path_.legs()[path_.legAt(tStar)].reverse;
+    const double heading = backwards ? wrapAngle(smp.heading + std::numbers::pi) : smp.heading;
+    const Eigen::Vector2d point = smp.position;
     const Eigen::Vector2d d = q - point;
-    const Eigen::Vector2d left(-std::sin(r.p.z()), std::cos(r.p.z()));
+    const Eigen::Vector2d left(-std::sin(heading), std::cos(heading));
     // At a cusp (a leg end inside the path) the leg is continued along its end tangent, as
     // PathProjection does: the cross-track error is the lateral offset from that line, so a
     // robot still short of the cusp when the reference has turned back (or past it) is not
     // charged its along-track gap.
     const bool cusp = (tStar == T && T < spline_.duration()) || (tStar == tMin && tMin > 0.0);
     if (cusp)
-        return {tStar, point, left.dot(d), r.p.z(), leg};
+        return {tStar, point, left.dot(d), heading, leg};
     const double dist = d.norm();
-    return {tStar, point, left.dot(d) < 0.0 ? -dist : dist, r.p.z(), leg};
+    return {tStar, point, left.dot(d) < 0.0 ? -dist : dist, heading, leg};
 }
 
 }  // namespace sp
