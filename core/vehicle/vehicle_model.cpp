@@ -136,7 +136,8 @@ VehicleModel::VehicleModel(const VehicleParams& params, const ActuatorLimits& li
 double VehicleModel::dynamicWeight(double vx) const
 {
     // Signed v_x: reversing is left to the kinematic model, whose sign conventions hold both ways
-    // (the slip angles of eqs. (18)-(19) assume forward travel). The mission never reverses.
+    // (the slip angles of eqs. (18)-(19) assume forward travel): a K-turn's reverse leg runs on it
+    // throughout (docs/vehicle.md, "Low-speed treatment").
     const double x = std::clamp((vx - p_.lowSpeedBlendStartMps) * invBlendWidth_, 0.0, 1.0);
     return x * x * (3.0 - 2.0 * x);
 }
