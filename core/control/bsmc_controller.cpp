@@ -83,7 +83,7 @@ ControlOutput BsmcController::update(const ControlInput& in)
 {
     if (!finiteInput(in))
         return holdSteering(rate_);
-    const Reference ref = path_.at(in.t);
+    const Reference ref = path_.at(in.t, segment_);
     const BsmcTerms T = bsmcLaw(ref, in.pose, in.nu, gains_);
     ForceInversion::Result inv =
         inversion_.invert(T.bodyAccel, in.nu, T.nuKinematic, rate_.lastFront(in.deltaF), rate_.lastRear(in.deltaR),
@@ -113,7 +113,7 @@ ControlOutput FeedForwardController::update(const ControlInput& in)
 {
     if (!finiteInput(in))
         return holdSteering(rate_);
-    const Reference ref = path_.at(in.t);
+    const Reference ref = path_.at(in.t, segment_);
     // The nominal state of the reference: body aligned with the velocity (psi_ref = atan2(y', x'),
     // or that + pi on a reverse leg, so v_y = 0), v_x = +-|p_ref'|, r = psi_ref'.
     const double c = std::cos(ref.p.z()), s = std::sin(ref.p.z());

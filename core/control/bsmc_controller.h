@@ -36,6 +36,7 @@ private:
     ForceInversion inversion_;
     SteeringRateLimiter rate_;
     PathReference path_;
+    std::size_t segment_ = 0;  // spline segment of the last update (PathReference::at)
 };
 
 /// The reference's nominal inputs without any feedback: the BSMC inversion evaluated on the
@@ -53,6 +54,7 @@ private:
     ForceInversion inversion_;
     SteeringRateLimiter rate_;
     PathReference path_;
+    std::size_t segment_ = 0;  // spline segment of the last update (PathReference::at)
 };
 
 }  // namespace sp

@@ -33,7 +33,7 @@ ControlOutput GeometricController::update(const ControlInput& in)
         out.saturated = true;
         return out;
     }
-    const Reference ref = path_.at(in.t);
+    const Reference ref = path_.at(in.t, segment_);
     const std::size_t leg = path_.legAt(in.t);
     if (!hintValid_ || leg != leg_) {
         // The time-indexed point: never a neighbouring row, and on a new leg (past a cusp) the

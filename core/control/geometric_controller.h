@@ -51,6 +51,7 @@ private:
     SteeringRateLimiter rate_;
     std::size_t hint_ = 0;
     std::size_t leg_ = 0;
+    std::size_t segment_ = 0;  // spline segment of the last update (PathReference::at)
     bool hintValid_ = false;
 };
 

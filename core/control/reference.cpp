@@ -91,6 +91,57 @@ std::size_t PathReference::legAt(double t) const
     return static_cast<std::size_t>(it - legs_.begin()) - 1;
 }
 
+Reference PathReference::at(double t, std::size_t& segmentHint) const
+{
+    const CubicSpline& spline = *spline_;
+    const std::size_t n = spline.segmentCount();
+    if (n == 0 || !(t >= 0.0 && t <= spline.duration()))
+        return at(t);  // empty, outside the path's time span, NaN
+    const std::vector<double>& knots = spline.knotTimes();
+    std::size_t i = segmentHint;
+    // The segment CubicSpline::segmentAt picks: the last one whose start is <= t.
+    if (!(i < n && (i == 0 || knots[i] <= t) && (i + 1 == n || t < knots[i + 1])))
+        i = spline.segmentAt(t);
+    segmentHint = i;
+    const SplineSegment& g = spline.segments()[i];
+    // As CubicSpline::sample and referenceAt, operation for operation.
+    const double tau = t >= knots[i + 1] ? g.T : std::max(0.0, t - knots[i]);
+    const Eigen::Vector2d b(g.x[1], g.y[1]);
+    const Eigen::Vector2d c(g.x[2], g.y[2]);
+    const Eigen::Vector2d d(g.x[3], g.y[3]);
+    const Eigen::Vector2d v = b + tau * (2.0 * c + 3.0 * tau * d);
+    const double speed = v.norm();
+    const double speedScale = b.norm() + tau * (2.0 * c.norm() + 3.0 * tau * d.norm());
+    // At rest, or near enough for the spline's own rounding test to matter, the exact path
+    // decides (the limiting direction): far above both of its thresholds (1e-9 m/s and 64 eps of
+    // the speed scale) the two paths agree.
+    if (speed <= 1e-6 || speed <= 1e-12 * speedScale)
+        return at(t);
+    Reference ref;
+    const Eigen::Vector2d p = Eigen::Vector2d(g.x[0], g.y[0]) + tau * (b + tau * (c + tau * d));
+    const Eigen::Vector2d a = 2.0 * c + 6.0 * tau * d;
+    const Eigen::Vector2d j = 6.0 * d;
+    ref.p = {p.x(), p.y(), std::atan2(v.y(), v.x())};
+    ref.dp = {v.x(), v.y(), 0.0};
+    ref.ddp = {a.x(), a.y(), 0.0};
+    ref.speed = speed;
+    const double N = v.x() * a.y() - v.y() * a.x();
+    const double D = v.squaredNorm();
+    const double dN = v.x() * j.y() - v.y() * j.x();
+    const double dD = 2.0 * v.dot(a);
+    ref.dp.z() = N / D;
+    ref.ddp.z() = (dN * D - N * dD) / (D * D);
+    ref.signedSpeed = ref.speed;
+    ref.signedAccel = v.dot(a) / std::sqrt(D);
+    if (reverse_[i]) {
+        ref.reverse = true;
+        ref.p.z() = wrapAngle(ref.p.z() + std::numbers::pi);
+        ref.signedSpeed = -ref.speed;
+        ref.signedAccel = -ref.signedAccel;
+    }
+    return ref;
+}
+
 Reference PathReference::at(double t) const
 {
     Reference ref = referenceAt(*spline_, t);

@@ -75,6 +75,11 @@ public:
     /// legs meet with opposite tangents (the spline's acceleration does not jump there), the body
     /// heading is continuous through it.
     [[nodiscard]] Reference at(double t) const;
+    /// The same, with the spline segment found from `segmentHint` (the caller's, updated here)
+    /// instead of a binary search whenever t lies in the hinted segment, as it does for the next
+    /// update of a loop: the per-step cost then does not grow with the path. Bit for bit equal to
+    /// at(t). Any hint value is valid.
+    [[nodiscard]] Reference at(double t, std::size_t& segmentHint) const;
 
 private:
     const CubicSpline* spline_;

@@ -27,7 +27,9 @@ struct Eval {
 // binary search. Picks the same segment as segmentAt() (the last one whose start is <= t).
 class Evaluator {
 public:
-    explicit Evaluator(const CubicSpline& s) : s_(s) {}
+    /// `segment`: where the previous search ended, kept by the caller across searches, so that a
+    /// search next to the last one needs no binary search at all.
+    Evaluator(const CubicSpline& s, std::size_t& segment) : s_(s), seg_(segment) {}
 
     Eval operator()(double t)
     {
@@ -47,7 +49,7 @@ public:
 
 private:
     const CubicSpline& s_;
-    std::size_t seg_ = 0;
+    std::size_t& seg_;
 };
 
 // d/dt of half the squared distance, (p - q) . p'.
@@ -83,7 +85,8 @@ ClosestPoint ClosestPointSearch::search(const Eigen::Vector2d& q, double tGuess,
     const double T = legs[leg].t1;
     const double t0 = std::isfinite(tGuess) ? std::clamp(tGuess, tMin, T) : tMin;
 
-    Evaluator evaluate(spline_);
+    segHint_ = std::min(segHint_, spline_.segmentCount() - 1);
+    Evaluator evaluate(spline_, segHint_);
     auto distance = [&](double t) { return (evaluate(t).p - q).norm(); };
     // Which way is downhill? At a point of rest (the clamped ends) the slope is 0 whatever q is, up
     // to the rounding of the end velocity; step off it a little if that brings the path closer,

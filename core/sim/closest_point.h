@@ -61,6 +61,7 @@ private:
 
     PathReference path_;
     double tPrev_ = 0.0;
+    std::size_t segHint_ = 0;  // spline segment of the last evaluation
 };
 
 }  // namespace sp

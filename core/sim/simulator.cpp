@@ -289,6 +289,7 @@ Expected<SimResult> simulate(const PlannedPath& path, const FieldModel& field, c
     double psiRefPrevRaw = psi0;
     double psiRefCont = psi0;
     long long step = 0;
+    std::size_t segment = 0;  // the reference's spline segment, carried from update to update
     for (long long k = 0;; ++k) {
         const double t = static_cast<double>(step) * dt;
         ControlInput in;
@@ -310,7 +311,7 @@ Expected<SimResult> simulate(const PlannedPath& path, const FieldModel& field, c
         }
         const ControlOutput out = controller->update(in);
 
-        const Reference ref = reference.at(t);
+        const Reference ref = reference.at(t, segment);
         psiRefCont += wrapAngle(ref.p.z() - psiRefPrevRaw);
         psiRefPrevRaw = ref.p.z();
         const PlantOutputs po = plant.outputs(state, out.cmd.ax);

@@ -177,6 +177,32 @@ TEST(ForceInversion, kinematicRangeSteersOnTheWantedCurvature)
     EXPECT_FALSE(res.saturated);
 }
 
+TEST(ForceInversion, reverseLegSteersByTheKinematicRelationsWithNegativeSpeed)
+{
+    // Backing up at 0.3 m/s on a circle of radius R, no sideslip, turning left as seen from the
+    // body (r = v_x / R < 0 going backwards along a left-hand arc): the dynamic weight is 0 for
+    // v_x < 0, and v_y + l_f r = v_x tan(delta_f), v_y - l_r r = v_x tan(delta_r) give the same
+    // opposite-phase angles as forwards on that circle.
+    const VehicleParams p;
+    const ForceInversion inv(p, ActuatorLimits{}, 0.05, 0.1);
+    EXPECT_EQ(inv.dynamicWeight(-0.3), 0.0);
+    const double vx = -0.3, R = 2.0;
+    const Eigen::Vector3d nu(vx, 0.0, vx / R);
+    const auto res = inv.invert(Eigen::Vector3d::Zero(), nu, nu, 0.0, 0.0, true);
+    EXPECT_NEAR(std::tan(res.cmd.deltaF), p.wheelbase() / (2.0 * R), 1e-12);
+    EXPECT_NEAR(res.cmd.deltaR, -res.cmd.deltaF, 1e-12);
+    EXPECT_NEAR(vx * std::tan(res.cmd.deltaF), nu.y() + p.lf * nu.z(), 1e-12);
+    EXPECT_NEAR(vx * std::tan(res.cmd.deltaR), nu.y() - p.lr * nu.z(), 1e-12);
+    // Near the cusp the wanted v_x passes through zero: it is floored in the leg's direction, so a
+    // small forward wish on a reverse leg steers as for backing up at the standstill speed, and
+    // the same wish on a forward leg as before (floored at +0.02 m/s).
+    const Eigen::Vector3d tiny(0.001, 0.0, 0.002);
+    const auto back = inv.invert(Eigen::Vector3d::Zero(), Eigen::Vector3d(0.03, 0.0, 0.0), tiny, 0.0, 0.0, true);
+    const auto fwd = inv.invert(Eigen::Vector3d::Zero(), Eigen::Vector3d(0.03, 0.0, 0.0), tiny, 0.0, 0.0, false);
+    EXPECT_NEAR(std::tan(back.cmd.deltaF), p.lf * tiny.z() / -0.02, 1e-12);
+    EXPECT_NEAR(std::tan(fwd.cmd.deltaF), p.lf * tiny.z() / 0.02, 1e-12);
+}
+
 class EveryController : public ::testing::TestWithParam<ControllerKind> {};
 
 TEST_P(EveryController, nonFiniteInputGivesAFiniteCommand)
@@ -287,8 +313,9 @@ TEST_P(EveryController, drivesTheReverseLegOfAThreePointTurn)
     EXPECT_LT(worstHandover, 0.10);
     EXPECT_LT(worstHeading, 0.1);
     // Feed-forward has no feedback to stop it on the end point; the others do.
-    if (GetParam() != ControllerKind::FeedForward)
+    if (GetParam() != ControllerKind::FeedForward) {
         EXPECT_LT(endError, 0.03);
+    }
     ::testing::Test::RecordProperty("worst_cross_track_m", test::sci(worst));
     ::testing::Test::RecordProperty("worst_heading_rad", test::sci(worstHeading));
 }

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <random>
 
 namespace sp {
 namespace {
@@ -226,6 +227,33 @@ TEST(PathReference, headingIsContinuousThroughTheCusps)
             EXPECT_LT(std::abs(wrapAngle(after.p.z() - before.p.z())), 0.05 * eps / 1e-2) << tc << " eps " << eps;
             EXPECT_LT(std::abs(wrapAngle(at.p.z() - before.p.z())), 0.05 * eps / 1e-2) << tc << " eps " << eps;
         }
+    }
+}
+
+TEST(PathReference, hintedLookupIsBitForBitTheSame)
+{
+    const test::ReversePath rp = test::reversePath();
+    const PlannedPath demo = test::demoPath(test::speedTiming());
+    for (const PathReference& ref : {PathReference(rp.spline, rp.reverse), PathReference(demo.spline)}) {
+        const double T = ref.spline().duration();
+        std::size_t hint = 0;
+        std::mt19937 rng(7);
+        std::uniform_real_distribution<double> anywhere(-1.0, T + 1.0);
+        auto same = [](const Reference& a, const Reference& b) {
+            return a.p == b.p && a.dp == b.dp && a.ddp == b.ddp && a.speed == b.speed &&
+                   a.reverse == b.reverse && a.signedSpeed == b.signedSpeed && a.signedAccel == b.signedAccel;
+        };
+        // In order, as a loop asks (knots and cusps included), then anywhere with a stale hint.
+        for (double t = -0.5; t <= T + 0.5; t += 0.01)
+            ASSERT_TRUE(same(ref.at(t, hint), ref.at(t))) << t;
+        for (const double k : ref.spline().knotTimes())
+            ASSERT_TRUE(same(ref.at(k, hint), ref.at(k))) << k;
+        for (int i = 0; i < 2000; ++i) {
+            const double t = anywhere(rng);
+            ASSERT_TRUE(same(ref.at(t, hint), ref.at(t))) << t;
+        }
+        hint = 1u << 30;  // out of range: still valid
+        ASSERT_TRUE(same(ref.at(0.5 * T, hint), ref.at(0.5 * T)));
     }
 }
 
