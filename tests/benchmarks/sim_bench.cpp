@@ -19,6 +19,7 @@
 //                                 same run (simulate() stopped there), for fields whose whole run
 //                                 is too long for a benchmark (300 rows: about 20 simulated hours)
 //   BM_PostProcess/<rows>         annotateSeries + computeMetrics of the run, per sample
+//   BM_Annotate/<rows>, BM_Metrics/<rows>   the two halves of it
 //   BM_SimulateDemo...            the issue-3 figures, whole runs
 //   BM_PlantStep                  one plant step at two speeds, for reference
 #include "../support/farm_field.h"
@@ -201,6 +202,43 @@ void BM_PostProcess(benchmark::State& state)
                            benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_PostProcess)->Arg(0)->Arg(8)->Arg(50)->Unit(benchmark::kMillisecond);
+
+// The two halves of BM_PostProcess: annotateSeries alone (closest point, lane margins), and
+// computeMetrics alone (whose on-bed and headland checks ask FieldModel::bedAt and
+// boundaryClearance for every sample).
+void BM_Annotate(benchmark::State& state)
+{
+    const Farm& f = farm(static_cast<int>(state.range(0)));
+    const sp::SimConfig config = configFor(f);
+    auto r = sp::simulate(f.path, f.field, f.footprint, config, sp::ControllerKind::Bsmc, {});
+    if (!r)
+        die(r.error());
+    for (auto _ : state) {
+        sp::annotateSeries(r->samples, f.path, f.field, f.footprint, config.vehicle.lf);
+        benchmark::DoNotOptimize(r->samples.data());
+    }
+    state.counters["s_per_sample"] =
+        benchmark::Counter(static_cast<double>(r->samples.size()),
+                           benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_Annotate)->Arg(0)->Arg(8)->Arg(50)->Unit(benchmark::kMillisecond);
+
+void BM_Metrics(benchmark::State& state)
+{
+    const Farm& f = farm(static_cast<int>(state.range(0)));
+    const sp::SimConfig config = configFor(f);
+    auto r = sp::simulate(f.path, f.field, f.footprint, config, sp::ControllerKind::Bsmc, {});
+    if (!r)
+        die(r.error());
+    for (auto _ : state) {
+        const sp::SimMetrics m = sp::computeMetrics(*r, f.field, f.footprint);
+        benchmark::DoNotOptimize(m);
+    }
+    state.counters["s_per_sample"] =
+        benchmark::Counter(static_cast<double>(r->samples.size()),
+                           benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_Metrics)->Arg(0)->Arg(8)->Arg(50)->Unit(benchmark::kMillisecond);
 
 void BM_SimulateDemo(benchmark::State& state)
 {
