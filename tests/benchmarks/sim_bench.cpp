@@ -113,6 +113,20 @@ sp::SimConfig configFor(const Farm& f)
     return c;
 }
 
+/// The BSMC run of a field with the default disturbances, simulated once per process (the
+/// post-processing benchmarks time what comes after it).
+const sp::SimResult& farmRun(int rows)
+{
+    static std::map<int, std::unique_ptr<sp::SimResult>> cache;
+    if (auto it = cache.find(rows); it != cache.end())
+        return *it->second;
+    const Farm& f = farm(rows);
+    auto r = sp::simulate(f.path, f.field, f.footprint, configFor(f), sp::ControllerKind::Bsmc, {});
+    if (!r)
+        die(r.error());
+    return *cache.emplace(rows, std::make_unique<sp::SimResult>(std::move(*r))).first->second;
+}
+
 benchmark::Counter perSimSecond(double simS)
 {
     return benchmark::Counter(simS, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
@@ -188,9 +202,7 @@ void BM_PostProcess(benchmark::State& state)
 {
     const Farm& f = farm(static_cast<int>(state.range(0)));
     const sp::SimConfig config = configFor(f);
-    auto r = sp::simulate(f.path, f.field, f.footprint, config, sp::ControllerKind::Bsmc, {});
-    if (!r)
-        die(r.error());
+    auto r = std::make_unique<sp::SimResult>(farmRun(static_cast<int>(state.range(0))));
     for (auto _ : state) {
         sp::annotateSeries(r->samples, f.path, f.field, f.footprint, config.vehicle.lf);
         const sp::SimMetrics m = sp::computeMetrics(*r, f.field, f.footprint);
@@ -210,9 +222,7 @@ void BM_Annotate(benchmark::State& state)
 {
     const Farm& f = farm(static_cast<int>(state.range(0)));
     const sp::SimConfig config = configFor(f);
-    auto r = sp::simulate(f.path, f.field, f.footprint, config, sp::ControllerKind::Bsmc, {});
-    if (!r)
-        die(r.error());
+    auto r = std::make_unique<sp::SimResult>(farmRun(static_cast<int>(state.range(0))));
     for (auto _ : state) {
         sp::annotateSeries(r->samples, f.path, f.field, f.footprint, config.vehicle.lf);
         benchmark::DoNotOptimize(r->samples.data());
@@ -226,16 +236,13 @@ BENCHMARK(BM_Annotate)->Arg(0)->Arg(8)->Arg(50)->Unit(benchmark::kMillisecond);
 void BM_Metrics(benchmark::State& state)
 {
     const Farm& f = farm(static_cast<int>(state.range(0)));
-    const sp::SimConfig config = configFor(f);
-    auto r = sp::simulate(f.path, f.field, f.footprint, config, sp::ControllerKind::Bsmc, {});
-    if (!r)
-        die(r.error());
+    const sp::SimResult& r = farmRun(static_cast<int>(state.range(0)));
     for (auto _ : state) {
-        const sp::SimMetrics m = sp::computeMetrics(*r, f.field, f.footprint);
+        const sp::SimMetrics m = sp::computeMetrics(r, f.field, f.footprint);
         benchmark::DoNotOptimize(m);
     }
     state.counters["s_per_sample"] =
-        benchmark::Counter(static_cast<double>(r->samples.size()),
+        benchmark::Counter(static_cast<double>(r.samples.size()),
                            benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_Metrics)->Arg(0)->Arg(8)->Arg(50)->Unit(benchmark::kMillisecond);
