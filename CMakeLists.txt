@@ -32,6 +32,7 @@ add_library(StripPilot::warnings ALIAS strippilot_warnings)
 add_subdirectory(core)
 add_subdirectory(widgets)
 add_subdirectory(app)
+add_subdirectory(docs/tools)  # the programs behind docs/ figures
 add_subdirectory(translations)  # after app/: links its resource into strippilot
 
 if(STRIPPILOT_BUILD_TESTS)

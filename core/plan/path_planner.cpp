@@ -155,7 +155,7 @@ QString toString(TurnType t)
 }
 
 Expected<PlannedPath> planPath(const std::vector<Row>& rows, const FieldParams& field, const Timing& timing,
-                               const PlanOptions& options, TurnCache* cache)
+                               const PlanOptions& options, PlanCache* cache)
 {
     auto path = options.style == PathStyle::StraightRows
                     ? planStraightRows(rows, field, timing, options.vehicle, options.straightRows, options.rowOrder, cache)

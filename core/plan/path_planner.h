@@ -15,7 +15,7 @@
 
 namespace sp {
 
-class TurnCache;
+struct PlanCache;
 
 /// Where a path knot came from.
 enum class PointOrigin {
@@ -180,7 +180,7 @@ struct PlannedPath {
 /// radius and the headland depth, when no allowed turn fits the headland.
 [[nodiscard]] Expected<PlannedPath> planPath(const std::vector<Row>& rows, const FieldParams& field,
                                              const Timing& timing, const PlanOptions& options,
-                                             TurnCache* cache = nullptr);
+                                             PlanCache* cache = nullptr);
 
 /// Builds a PlannedPath from explicit knots (e.g. the paper's nine points of Tables IV/V) with
 /// given roles and segment times, spline clamped with the given end velocities.

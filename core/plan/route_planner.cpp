@@ -12,6 +12,7 @@
 #include <numeric>
 #include <optional>
 #include <tuple>
+#include <unordered_map>
 
 namespace sp {
 
@@ -62,11 +63,88 @@ QString turnName(const std::vector<Row>& rows, int a, int b)
              plan_text::describeRow(rows, static_cast<std::size_t>(b)));
 }
 
+}  // namespace
+
+struct RouteCacheData {
+    struct Entry {
+        double duration = kInf;
+        Eigen::AlignedBox2d box;  // the turn's neighbourhood when it was computed
+    };
+    std::vector<Row> rows;
+    std::vector<Eigen::Vector2d> boundary;
+    std::uint64_t fingerprint = 0;
+    std::unordered_map<std::uint64_t, Entry> durations;  // key: (row a, row b, headland)
+    std::size_t recomputed = 0;
+
+    static std::uint64_t key(int a, int b, int side)
+    {
+        return (static_cast<std::uint64_t>(a) << 33) | (static_cast<std::uint64_t>(b) << 1) | static_cast<std::uint64_t>(side);
+    }
+
+    /// Forgets the turn times an edit may have changed: those of turns from or to a changed row, and
+    /// those whose neighbourhood meets a changed bed or boundary edge (old or new).
+    void update(const std::vector<Row>& newRows, const FieldModel& field, std::uint64_t newFingerprint)
+    {
+        recomputed = 0;
+        if (newRows.size() != rows.size() || newFingerprint != fingerprint) {
+            durations.clear();
+        } else {
+            std::vector<Eigen::AlignedBox2d> changed;
+            std::vector<bool> rowChanged(rows.size(), false);
+            const double halfWidth = field.params().wf / 2.0 + 1.0;
+            const auto bedBox = [&](const Row& r) {
+                Eigen::AlignedBox2d b(r.start.cwiseMin(r.end), r.start.cwiseMax(r.end));
+                b.min() -= Eigen::Vector2d::Constant(halfWidth);
+                b.max() += Eigen::Vector2d::Constant(halfWidth);
+                return b;
+            };
+            for (std::size_t i = 0; i < rows.size(); ++i)
+                if (rows[i].start != newRows[i].start || rows[i].end != newRows[i].end) {
+                    rowChanged[i] = true;
+                    changed.push_back(bedBox(rows[i]));
+                    changed.push_back(bedBox(newRows[i]));
+                }
+            // Boundary edges in one polygon and not the other.
+            const auto edgeBoxes = [&](const std::vector<Eigen::Vector2d>& a, const std::vector<Eigen::Vector2d>& b) {
+                const auto same = [](const Eigen::Vector2d& p, const Eigen::Vector2d& q) { return p == q; };
+                for (std::size_t i = 0; i < a.size(); ++i) {
+                    const Eigen::Vector2d& p = a[i];
+                    const Eigen::Vector2d& q = a[(i + 1) % a.size()];
+                    bool found = false;
+                    for (std::size_t j = 0; j < b.size() && !found; ++j)
+                        found = same(b[j], p) && same(b[(j + 1) % b.size()], q);
+                    if (!found)
+                        changed.emplace_back(p.cwiseMin(q), p.cwiseMax(q));
+                }
+            };
+            if (boundary != field.boundary()) {
+                edgeBoxes(boundary, field.boundary());
+                edgeBoxes(field.boundary(), boundary);
+            }
+            if (!changed.empty()) {
+                for (auto it = durations.begin(); it != durations.end();) {
+                    const int a = static_cast<int>(it->first >> 33);
+                    const int b = static_cast<int>((it->first >> 1) & 0xffffffffu);
+                    bool stale = rowChanged[static_cast<std::size_t>(a)] || rowChanged[static_cast<std::size_t>(b)];
+                    for (std::size_t c = 0; c < changed.size() && !stale; ++c)
+                        stale = changed[c].intersects(it->second.box);
+                    it = stale ? durations.erase(it) : std::next(it);
+                }
+            }
+        }
+        rows = newRows;
+        boundary = field.boundary();
+        fingerprint = newFingerprint;
+    }
+};
+
+namespace {
+
 /// Designs and remembers the turns between rows, by route positions and headland side.
 class TurnTable {
 public:
-    TurnTable(const std::vector<Row>& rows, const Layout& layout, TurnPlanner& planner)
-        : rows_(rows), layout_(layout), planner_(planner)
+    TurnTable(const std::vector<Row>& rows, const Layout& layout, TurnPlanner& planner, RouteCacheData* cache)
+        : rows_(rows), layout_(layout), planner_(planner), cache_(cache)
     {
     }
 
@@ -90,9 +168,19 @@ public:
         const auto key = std::make_tuple(a, b, side);
         if (auto it = durations_.find(key); it != durations_.end())
             return it->second;
-        const auto [from, to] = poses(step(a, 1 - side), step(b, side));
+        const RouteStep sa = step(a, 1 - side), sb = step(b, side);
+        const std::uint64_t rowKey = RouteCacheData::key(sa.row, sb.row, side);
+        if (cache_)
+            if (auto it = cache_->durations.find(rowKey); it != cache_->durations.end())
+                return durations_.emplace(key, it->second.duration).first->second;
+        const auto [from, to] = poses(sa, sb);
         const std::optional<double> d = planner_.duration(from, to);
-        return durations_.emplace(key, d ? *d : kInf).first->second;
+        const double value = d ? *d : kInf;
+        if (cache_) {
+            cache_->durations.emplace(rowKey, RouteCacheData::Entry{value, planner_.neighbourhood(from, to)});
+            ++cache_->recomputed;
+        }
+        return durations_.emplace(key, value).first->second;
     }
 
     /// The same turn, designed.
@@ -132,6 +220,7 @@ private:
     const std::vector<Row>& rows_;
     const Layout& layout_;
     TurnPlanner& planner_;
+    RouteCacheData* cache_;
     std::map<std::tuple<int, int, int>, double> durations_;
 };
 
@@ -301,6 +390,16 @@ RowOrder classify(const std::vector<int>& positions)
 
 }  // namespace
 
+RouteCache::RouteCache() : d_(std::make_unique<RouteCacheData>()) {}
+RouteCache::~RouteCache() = default;
+void RouteCache::clear()
+{
+    d_->durations.clear();
+    d_->rows.clear();
+}
+std::size_t RouteCache::size() const { return d_->durations.size(); }
+std::size_t RouteCache::recomputed() const { return d_->recomputed; }
+
 std::vector<int> rowsAcrossField(const std::vector<Row>& rows)
 {
     std::vector<int> order(rows.size());
@@ -319,14 +418,17 @@ std::vector<int> rowsAcrossField(const std::vector<Row>& rows)
     return order;
 }
 
-Expected<RouteChoice> planRoute(const std::vector<Row>& rows, const RowOrder& order, TurnPlanner& turns)
+Expected<RouteChoice> planRoute(const std::vector<Row>& rows, const RowOrder& order, TurnPlanner& turns, RouteCache* cache)
 {
     if (rows.empty())
         return fail(Error::Kind::Invalid,
                     QCoreApplication::translate("sp::Planner", "There are no rows to plan a path through."));
     const double wb = turns.headlandDepthM();
     Layout layout = layoutOf(rows);
-    TurnTable table(rows, layout, turns);
+    RouteCacheData* data = cache ? cache->d_.get() : nullptr;
+    if (data)
+        data->update(rows, turns.field(), turns.fingerprint());
+    TurnTable table(rows, layout, turns, data);
     const int n = static_cast<int>(rows.size());
 
     switch (order.kind) {

@@ -5,6 +5,7 @@
 #include "plan/path_planner.h"
 #include "plan/turn_planner.h"
 
+#include <memory>
 #include <vector>
 
 namespace sp {
@@ -15,6 +16,28 @@ struct RouteChoice {
     std::vector<TurnDesign> turns;   ///< route.size() - 1: the turn after each step
     RowOrder order;                  ///< the order followed (Auto resolved: what it chose)
     double turnTimeS = 0.0;          ///< the turns' estimated time, s (TurnPlanner::estimatedDurationS)
+};
+
+struct RouteCacheData;
+
+/// The route search's turn times between rows, kept from one search over a field to the next: a
+/// search after an edit recomputes only the times of turns whose neighbourhood (the beds and
+/// boundary edges a turn between those rows can reach) changed. Not thread-safe.
+class RouteCache {
+public:
+    RouteCache();
+    ~RouteCache();
+    RouteCache(const RouteCache&) = delete;
+    RouteCache& operator=(const RouteCache&) = delete;
+
+    void clear();
+    /// Turn times kept, and those the last search had to compute anew.
+    [[nodiscard]] std::size_t size() const;
+    [[nodiscard]] std::size_t recomputed() const;
+
+private:
+    friend Expected<RouteChoice> planRoute(const std::vector<Row>&, const RowOrder&, TurnPlanner&, RouteCache*);
+    std::unique_ptr<RouteCacheData> d_;
 };
 
 /// Rows from one side of the field to the other: field row indices sorted by the position of their
@@ -34,6 +57,8 @@ struct RouteChoice {
 ///   rows with a window of look-ahead, exact within that class; docs/row-order.md).
 /// Fails (Error::Kind::Geometry) when a turn of the route does not fit (Auto: when no route of the
 /// class does); the message names the turn and gives, for each turn type, the headland it needs.
-[[nodiscard]] Expected<RouteChoice> planRoute(const std::vector<Row>& rows, const RowOrder& order, TurnPlanner& turns);
+/// `cache`, if given, carries the turn times from the previous search over the same field.
+[[nodiscard]] Expected<RouteChoice> planRoute(const std::vector<Row>& rows, const RowOrder& order, TurnPlanner& turns,
+                                              RouteCache* cache = nullptr);
 
 }  // namespace sp

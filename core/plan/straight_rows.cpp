@@ -100,7 +100,7 @@ QString turnList(const std::vector<Row>& rows, const std::vector<int>& from, con
 
 Expected<PlannedPath> planStraightRows(const std::vector<Row>& rows, const FieldParams& field, const Timing& timing,
                                        const VehicleFootprint& vehicle, const StraightRowsParams& params,
-                                       const RowOrder& order, TurnCache* cache)
+                                       const RowOrder& order, PlanCache* cache)
 {
     if (rows.empty())
         return fail(Error::Kind::Invalid,
@@ -152,9 +152,8 @@ Expected<PlannedPath> planStraightRows(const std::vector<Row>& rows, const Field
     if (!model)
         return std::unexpected(model.error());
 
-    TurnCache localCache;
-    TurnPlanner planner(*model, vehicle, params, timing, cache ? cache : &localCache);
-    auto choice = planRoute(rows, order, planner);
+    TurnPlanner planner(*model, vehicle, params, timing, cache ? &cache->turns : nullptr);
+    auto choice = planRoute(rows, order, planner, cache ? &cache->routes : nullptr);
     if (!choice)
         return std::unexpected(choice.error());
 

@@ -4,7 +4,7 @@
 #include "field/field_params.h"
 #include "field/row.h"
 #include "plan/path_planner.h"
-#include "plan/turn_planner.h"
+#include "plan/plan_cache.h"
 
 #include <vector>
 
@@ -18,7 +18,8 @@ namespace sp {
 /// every bed (with the margins of `params`), otherwise the largest radius that does, but never below
 /// params.radiusSafetyFactor x vehicle.physicalMinRadius(); where no forward turn fits and the
 /// vehicle may reverse, a three- or five-point K-turn (plan/turn_planner.h), its reverse legs marked
-/// in PlannedPath::reverse. `cache`, if given, keeps the turn designs for the next re-plan.
+/// in PlannedPath::reverse. `cache`, if given, carries the turn designs and the route search's
+/// turn times from the plans before (of the same field) to this one and on to the next.
 ///
 /// Timing: by speeds, rows at timing.rowSpeedMps and turns at timing.turnSpeedMps, with smooth
 /// (C1 speed) changes of peak acceleration params.speedChangeAccelMps2; with a segment time T,
@@ -32,6 +33,6 @@ namespace sp {
                                                      const Timing& timing, const VehicleFootprint& vehicle,
                                                      const StraightRowsParams& params = {},
                                                      const RowOrder& order = RowOrder{RowOrder::Kind::Survey, 1},
-                                                     TurnCache* cache = nullptr);
+                                                     PlanCache* cache = nullptr);
 
 }  // namespace sp

@@ -36,8 +36,9 @@ constexpr double kCoarseSpacingM = 0.08;
 /// the grid's best points are refined.
 constexpr double kGridStepRad = 6.0 * kPi / 180.0;
 constexpr std::size_t kKTurnSeeds = 4;
-/// Smallest heading change of a K-turn leg, rad.
-constexpr double kMinLegTurnRad = 0.03;
+/// Smallest heading change of a K-turn leg, rad (10 degrees): a leg that turns less is no
+/// manoeuvre, only a way of using the K-turn's short clothoids in what is really a U.
+constexpr double kMinLegTurnRad = 10.0 * kPi / 180.0;
 /// The bisection on the forward turn's radius stops at this bracket, m.
 constexpr double kRadiusToleranceM = 1e-4;
 /// Key rounding: inputs equal to this (m, rad) share a cache entry.
@@ -441,6 +442,29 @@ std::expected<TurnDesign, TurnFailure> TurnPlanner::design(const Pose2& from, co
     return d;
 }
 
+Eigen::AlignedBox2d TurnPlanner::neighbourhood(const Pose2& from, const Pose2& to) const
+{
+    // A turn reaches at most two radii and the footprint's half-diagonal beyond its two row ends
+    // (an omega's bulb; docs/uturn.md), plus the margins; the box adds a metre to that.
+    const double reach = 2.0 * rMax_ + std::hypot(vehicle_.bodyLength / 2.0, (vehicle_.track + vehicle_.tyreWidth) / 2.0) +
+                         std::max(params_.headlandMarginM, params_.bedMarginM + vehicle_.tyreWidth / 2.0) + 1.0;
+    Eigen::AlignedBox2d box(from.position.cwiseMin(to.position), from.position.cwiseMax(to.position));
+    box.min() -= Eigen::Vector2d::Constant(reach);
+    box.max() += Eigen::Vector2d::Constant(reach);
+    return box;
+}
+
+std::uint64_t TurnPlanner::fingerprint() const
+{
+    Key key;
+    for (double v : {rMin_, rMax_, params_.clothoidM, params_.kTurnClothoidM, params_.headlandMarginM, params_.bedMarginM,
+                     params_.speedChangeAccelMps2, vehicle_.bodyLength, vehicle_.track, vehicle_.wheelbase, vehicle_.tyreWidth,
+                     vehicle_.canReverse ? 1.0 : 0.0, timing_.rowSpeedMps, timing_.turnSpeedMps, field_.params().wb,
+                     field_.params().wf})
+        pushKey(key, v);
+    return KeyHash{}(key);
+}
+
 std::optional<double> TurnPlanner::duration(const Pose2& from, const Pose2& to)
 {
     const LocalDesign& local = lookUp(from, to);
@@ -456,14 +480,7 @@ const LocalDesign& TurnPlanner::lookUp(const Pose2& from, const Pose2& to)
     const double side = cross(u0, to.position - from.position);
     const Frame frame{from.position, from.heading, side >= 0.0 ? 1.0 : -1.0};
 
-    // The neighbourhood: everything a turn between these two ends can reach.
-    // A turn reaches at most two radii and the footprint's half-diagonal beyond its two row ends
-    // (an omega's bulb; docs/uturn.md), plus the margins; the box adds a metre to that.
-    const double reach = 2.0 * rMax_ + std::hypot(vehicle_.bodyLength / 2.0, (vehicle_.track + vehicle_.tyreWidth) / 2.0) +
-                         std::max(params_.headlandMarginM, params_.bedMarginM + vehicle_.tyreWidth / 2.0) + 1.0;
-    Eigen::AlignedBox2d box(from.position.cwiseMin(to.position), from.position.cwiseMax(to.position));
-    box.min() -= Eigen::Vector2d::Constant(reach);
-    box.max() += Eigen::Vector2d::Constant(reach);
+    const Eigen::AlignedBox2d box = neighbourhood(from, to);
 
     Environment env;
     for (int b : field_.bedsNear(box, params_.bedMarginM)) {

@@ -6,8 +6,11 @@
 #include "plan/path_planner.h"
 #include "plan/turn_geometry.h"
 
+#include <Eigen/Geometry>
+
 #include <QString>
 
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -115,6 +118,14 @@ public:
     [[nodiscard]] double maxRadiusM() const { return rMax_; }
     [[nodiscard]] double safetyFactor() const { return params_.radiusSafetyFactor; }
     [[nodiscard]] double physicalMinRadiusM() const { return vehicle_.physicalMinRadius(); }
+    /// The box (field frame) holding everything a turn between these two row ends can reach: the
+    /// beds and boundary edges a design depends on.
+    [[nodiscard]] Eigen::AlignedBox2d neighbourhood(const Pose2& from, const Pose2& to) const;
+    /// A hash of everything besides the two row ends and their neighbourhood that a design
+    /// depends on (vehicle, turn parameters, timing, w_b, r_m).
+    [[nodiscard]] std::uint64_t fingerprint() const;
+    [[nodiscard]] const FieldModel& field() const { return field_; }
+
     /// The field's headland depth w_b, m.
     [[nodiscard]] double headlandDepthM() const { return field_.params().wb; }
 

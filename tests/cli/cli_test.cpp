@@ -318,12 +318,19 @@ TEST(Cli, PlanStraightRowsInAShallowHeadlandSaysWhatIsMissing)
     QTemporaryDir dir;
     const QString out = dir.filePath(QStringLiteral("m.json"));
     const CliRun r = cli({QStringLiteral("plan"), QStringLiteral("--demo"), QStringLiteral("--path-style"),
-                          QStringLiteral("straight-rows"), QStringLiteral("--wb"), QStringLiteral("3"),
+                          QStringLiteral("straight-rows"), QStringLiteral("--wb"), QStringLiteral("2.5"),
                           QStringLiteral("--out"), out});
     EXPECT_EQ(r.exitCode, 1);
-    EXPECT_TRUE(r.err.contains("w_b = 3.000 m")) << r.err.toStdString();
+    EXPECT_TRUE(r.err.contains("w_b = 2.500 m")) << r.err.toStdString();
     EXPECT_TRUE(r.err.contains("1.593 m")) << r.err.toStdString();
+    EXPECT_TRUE(r.err.contains("a five-point turn needs a headland of")) << r.err.toStdString();
     EXPECT_FALSE(QFile::exists(out));
+    // At 3 m it plans, with K-turns.
+    const CliRun k = cli({QStringLiteral("plan"), QStringLiteral("--demo"), QStringLiteral("--path-style"),
+                          QStringLiteral("straight-rows"), QStringLiteral("--wb"), QStringLiteral("3"),
+                          QStringLiteral("--out"), out});
+    EXPECT_EQ(k.exitCode, 0) << k.err.toStdString();
+    EXPECT_TRUE(k.out.contains("K-turn")) << k.out.toStdString();
 }
 
 TEST(Cli, PlanUnknownPathStyleNamesTheChoices)
