@@ -1,0 +1,191 @@
+// Performance of planning and checking at farm scale (issue 10, "Whole farms at interactive
+// speed"): plan plus every path check of a 300-row field (100 m rows, 3.597 m apart) in at most
+// 100 ms of core time, a 50-row field in at most 20 ms; of that budget the checks aim at <= 35 ms
+// on 300 rows and <= 7 ms on 50 rows (straight-rows style, 0.5 / 0.3 m/s), linear in the field.
+//
+// Cases (the name after the slash):
+//  - demo-paper, demo-straight: the embedded demo's two rows (the paper's surveyed p1 -> p3,
+//    p7 -> p9; READING-NOTES §1) at its T = 40 s, in the paper's style and in straight rows;
+//  - 8, 50, 300: generated farm fields (tests/support/farm_field.h) of that many rows, 60 m long
+//    for 8 rows and 100 m otherwise, anchors in driving order paired by rowsFromAnchors, straight
+//    rows at 0.5 m/s on the rows and 0.3 m/s in the turns, driven in survey order.
+// Benchmarks:
+//  - BM_FieldModel: FieldModel::fromRows (beds, boundary, spatial indexes);
+//  - BM_Plan: planPath;
+//  - BM_Check: checkPath on a path planned once, outside the timing;
+//  - BM_PlanAndCheck: the three together, the issue's "plan plus every path check".
+#include "field/field_model.h"
+#include "field/row.h"
+#include "plan/path_check.h"
+#include "plan/path_planner.h"
+
+#include "../support/farm_field.h"
+
+#include <benchmark/benchmark.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace {
+
+struct Case {
+    std::string name;
+    std::vector<sp::Row> rows;
+    sp::FieldParams field;
+    sp::Timing timing;
+    sp::PlanOptions options;
+    bool slowPlan = false;  // planning takes seconds: one iteration per repetition
+};
+
+[[noreturn]] void die(const char* what, const sp::Error& e)
+{
+    std::fprintf(stderr, "%s: %s\n", what, qPrintable(e.toString()));
+    std::abort();
+}
+
+sp::Row demoRow(Eigen::Vector2d a, Eigen::Vector2d b, const char* an, const char* bn)
+{
+    sp::Row r;
+    r.start = a;
+    r.end = b;
+    r.startName = QString::fromLatin1(an);
+    r.endName = QString::fromLatin1(bn);
+    return r;
+}
+
+Case demoCase(sp::PathStyle style)
+{
+    Case c;
+    c.name = style == sp::PathStyle::PaperSpline ? "demo-paper" : "demo-straight";
+    // The demo's surveyed row ends in its local frame (READING-NOTES §1: p1, p3, p7, p9).
+    c.rows = {demoRow({4.2990, 0.2982}, {4.2990, 4.7273}, "p1", "p3"),
+              demoRow({7.8963, 4.7178}, {7.8963, 0.2886}, "p7", "p9")};
+    c.timing.segmentTimeS = 40.0;
+    c.options.style = style;
+    c.options.rowOrder = sp::RowOrder{sp::RowOrder::Kind::Survey, 1};
+    return c;
+}
+
+Case farmCase(int rows)
+{
+    sp::testing::FarmFieldSpec spec;
+    spec.rows = rows;
+    spec.rowLengthM = rows == 8 ? 60.0 : 100.0;
+    const std::vector<sp::LocalAnchor> anchors = sp::testing::farmLocalAnchors(spec);
+    auto paired = sp::rowsFromAnchors(anchors);
+    if (!paired)
+        die("rowsFromAnchors", paired.error());
+    Case c;
+    c.name = std::to_string(rows);
+    c.rows = std::move(*paired);
+    c.timing.rowSpeedMps = 0.5;
+    c.timing.turnSpeedMps = 0.3;
+    c.options.style = sp::PathStyle::StraightRows;
+    c.options.rowOrder = sp::RowOrder{sp::RowOrder::Kind::Survey, 1};
+    c.slowPlan = rows >= 300;
+    return c;
+}
+
+sp::FieldModel fieldOf(const Case& c)
+{
+    auto f = sp::FieldModel::fromRows(c.rows, c.field);
+    if (!f)
+        die("FieldModel::fromRows", f.error());
+    return std::move(*f);
+}
+
+sp::PlannedPath planOf(const Case& c)
+{
+    auto p = sp::planPath(c.rows, c.field, c.timing, c.options);
+    if (!p)
+        die("planPath", p.error());
+    return std::move(*p);
+}
+
+// Planned once per case, on first use, outside any timing.
+const sp::PlannedPath& cachedPlan(const Case& c)
+{
+    static std::map<std::string, sp::PlannedPath> plans;
+    auto it = plans.find(c.name);
+    if (it == plans.end())
+        it = plans.emplace(c.name, planOf(c)).first;
+    return it->second;
+}
+
+void BM_FieldModel(benchmark::State& state, const Case& c)
+{
+    for (auto _ : state) {
+        auto f = sp::FieldModel::fromRows(c.rows, c.field);
+        benchmark::DoNotOptimize(f);
+    }
+    state.counters["rows"] = static_cast<double>(c.rows.size());
+}
+
+void BM_Plan(benchmark::State& state, const Case& c)
+{
+    for (auto _ : state) {
+        auto p = sp::planPath(c.rows, c.field, c.timing, c.options);
+        benchmark::DoNotOptimize(p);
+        if (!p)
+            state.SkipWithError("planPath failed");
+    }
+    state.counters["rows"] = static_cast<double>(c.rows.size());
+}
+
+void BM_Check(benchmark::State& state, const Case& c)
+{
+    const sp::FieldModel field = fieldOf(c);
+    const sp::PlannedPath& path = cachedPlan(c);
+    for (auto _ : state) {
+        sp::PathReport r = sp::checkPath(path, field, c.options.vehicle);
+        benchmark::DoNotOptimize(r);
+    }
+    state.counters["rows"] = static_cast<double>(c.rows.size());
+    state.counters["segments"] = static_cast<double>(path.spline.segmentCount());
+}
+
+void BM_PlanAndCheck(benchmark::State& state, const Case& c)
+{
+    for (auto _ : state) {
+        auto f = sp::FieldModel::fromRows(c.rows, c.field);
+        auto p = sp::planPath(c.rows, c.field, c.timing, c.options);
+        if (!f || !p) {
+            state.SkipWithError("fromRows or planPath failed");
+            break;
+        }
+        sp::PathReport r = sp::checkPath(*p, *f, c.options.vehicle);
+        benchmark::DoNotOptimize(r);
+    }
+    state.counters["rows"] = static_cast<double>(c.rows.size());
+}
+
+}  // namespace
+
+int main(int argc, char** argv)
+{
+    static const std::vector<Case> cases = {demoCase(sp::PathStyle::PaperSpline),
+                                            demoCase(sp::PathStyle::StraightRows), farmCase(8), farmCase(50),
+                                            farmCase(300)};
+    for (const Case& c : cases) {
+        benchmark::RegisterBenchmark(("BM_FieldModel/" + c.name).c_str(), BM_FieldModel, c)
+            ->Unit(benchmark::kMicrosecond);
+        auto* plan = benchmark::RegisterBenchmark(("BM_Plan/" + c.name).c_str(), BM_Plan, c)
+                         ->Unit(benchmark::kMillisecond);
+        benchmark::RegisterBenchmark(("BM_Check/" + c.name).c_str(), BM_Check, c)->Unit(benchmark::kMillisecond);
+        auto* both = benchmark::RegisterBenchmark(("BM_PlanAndCheck/" + c.name).c_str(), BM_PlanAndCheck, c)
+                         ->Unit(benchmark::kMillisecond);
+        if (c.slowPlan) {
+            plan->Iterations(1);
+            both->Iterations(1);
+        }
+    }
+    benchmark::Initialize(&argc, argv);
+    if (benchmark::ReportUnrecognizedArguments(argc, argv))
+        return 1;
+    benchmark::RunSpecifiedBenchmarks();
+    benchmark::Shutdown();
+    return 0;
+}
