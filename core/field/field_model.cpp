@@ -15,6 +15,7 @@
 #include <boost/geometry/geometries/polygon.hpp>
 #include <boost/geometry/index/rtree.hpp>
 #include <boost/geometry/strategies/strategies.hpp>
+#include <boost/iterator/function_output_iterator.hpp>
 
 namespace sp {
 
@@ -42,14 +43,6 @@ BBox toBBox(const Eigen::AlignedBox2d& b)
 Eigen::AlignedBox2d widened(const Eigen::AlignedBox2d& b, double m)
 {
     return Eigen::AlignedBox2d(b.min() - Eigen::Vector2d(m, m), b.max() + Eigen::Vector2d(m, m));
-}
-
-// Squared distance from p to a box (0 inside).
-double boxDistance2(const BBox& b, const Eigen::Vector2d& p)
-{
-    const double dx = std::max({b.min_corner().get<0>() - p.x(), 0.0, p.x() - b.max_corner().get<0>()});
-    const double dy = std::max({b.min_corner().get<1>() - p.y(), 0.0, p.y() - b.max_corner().get<1>()});
-    return dx * dx + dy * dy;
 }
 
 // Nearest point of segment a -> b to p: its parameter s in [0, 1] and the squared distance.
@@ -454,7 +447,10 @@ double FieldModel::signedFromNearest(const Eigen::Vector2d& p, int e, double s, 
     if (d == 0.0)
         return 0.0;
     const auto n = static_cast<int>(boundary_.size());
-    auto vertex = [&](int i) -> const Eigen::Vector2d& { return boundary_[static_cast<std::size_t>(((i % n) + n) % n)]; };
+    // Indices within one lap of [0, n).
+    auto vertex = [&](int i) -> const Eigen::Vector2d& {
+        return boundary_[static_cast<std::size_t>(i < 0 ? i + n : (i >= n ? i - n : i))];
+    };
     if (s > 0.0 && s < 1.0) {
         // The nearest point is inside the edge: the polygon is counter-clockwise, inside on its left.
         const Eigen::Vector2d& a = vertex(e);
@@ -474,25 +470,44 @@ double FieldModel::signedFromNearest(const Eigen::Vector2d& p, int e, double s, 
     return inside ? d : -d;
 }
 
+namespace {
+
+// Calls f(index) for every item whose box meets the query box. The visitor recurses; unlike the
+// query iterators it allocates nothing.
+template <typename F>
+void forEachMeeting(const Tree& tree, const BBox& query, F&& f)
+{
+    tree.query(bgi::intersects(query), boost::make_function_output_iterator([&](const Item& item) { f(item.second); }));
+}
+
+}  // namespace
+
 double FieldModel::boundaryClearance(const Eigen::Vector2d& p) const
 {
     if (!index_ || boundary_.size() < 3)
         return -kInf;
-    // Edges in order of their boxes' distance; none after the first box further than the best edge.
+    // The nearest edge: the edges whose boxes meet a square about p, grown until the nearest of them
+    // lies within it (then no edge outside can be nearer).
     const auto nv = boundary_.size();
     double best2 = kInf, bestS = 0.0;
     int bestE = -1;
-    const BPoint q(p.x(), p.y());
-    for (auto it = index_->edges.qbegin(bgi::nearest(q, static_cast<unsigned>(nv))); it != index_->edges.qend(); ++it) {
-        if (boxDistance2(it->first, p) > best2)
+    const BBox all = index_->edges.bounds();
+    // A square of this half-size about p holds every edge.
+    const double whole = std::max({p.x() - all.min_corner().get<0>(), all.max_corner().get<0>() - p.x(),
+                                   p.y() - all.min_corner().get<1>(), all.max_corner().get<1>() - p.y()});
+    for (double r = std::max(params_.wb, 1.0);; r *= 4.0) {
+        const BBox query(BPoint(p.x() - r, p.y() - r), BPoint(p.x() + r, p.y() + r));
+        forEachMeeting(index_->edges, query, [&](int e) {
+            const auto i = static_cast<std::size_t>(e);
+            const auto [s, d2] = nearestOnSegment(p, boundary_[i], boundary_[i + 1 == nv ? 0 : i + 1]);
+            if (d2 < best2 || (d2 == best2 && e < bestE)) {
+                best2 = d2;
+                bestS = s;
+                bestE = e;
+            }
+        });
+        if ((bestE >= 0 && best2 <= r * r) || r >= whole)
             break;
-        const auto i = static_cast<std::size_t>(it->second);
-        const auto [s, d2] = nearestOnSegment(p, boundary_[i], boundary_[(i + 1) % nv]);
-        if (d2 < best2 || (d2 == best2 && it->second < bestE)) {
-            best2 = d2;
-            bestS = s;
-            bestE = it->second;
-        }
     }
     return signedFromNearest(p, bestE, bestS, std::sqrt(best2));
 }
@@ -504,11 +519,10 @@ int FieldModel::bedAt(const Eigen::Vector2d& p, double margin) const
     const double m = std::max(margin, 0.0);
     const BBox query(BPoint(p.x() - m, p.y() - m), BPoint(p.x() + m, p.y() + m));
     int found = -1;
-    for (auto it = index_->beds.qbegin(bgi::intersects(query)); it != index_->beds.qend(); ++it) {
-        const int i = it->second;
+    forEachMeeting(index_->beds, query, [&](int i) {
         if ((found < 0 || i < found) && beds_[static_cast<std::size_t>(i)].contains(p, margin))
             found = i;
-    }
+    });
     return found;
 }
 
@@ -518,12 +532,12 @@ std::vector<int> FieldModel::bedsNear(const Eigen::AlignedBox2d& box, double mar
     if (!index_ || box.isEmpty())
         return out;
     const double m = std::max(margin, 0.0);
-    for (auto it = index_->beds.qbegin(bgi::intersects(toBBox(widened(box, m)))); it != index_->beds.qend(); ++it) {
-        const Bed& b = beds_[static_cast<std::size_t>(it->second)];
+    forEachMeeting(index_->beds, toBBox(widened(box, m)), [&](int i) {
+        const Bed& b = beds_[static_cast<std::size_t>(i)];
         const double len = b.length();
         if (rectangleMeetsBox((b.start + b.end) / 2.0, (b.end - b.start) / len, len / 2.0 + m, b.width / 2.0 + m, box))
-            out.push_back(it->second);
-    }
+            out.push_back(i);
+    });
     std::sort(out.begin(), out.end());
     return out;
 }
@@ -535,8 +549,7 @@ BoundaryPatch FieldModel::boundaryNear(const Eigen::AlignedBox2d& box, double re
     if (!index_ || box.isEmpty())
         return patch;
     patch.covered_ = widened(box, std::max(reach, 0.0));
-    for (auto it = index_->edges.qbegin(bgi::intersects(toBBox(patch.covered_))); it != index_->edges.qend(); ++it)
-        patch.edges_.push_back(it->second);
+    forEachMeeting(index_->edges, toBBox(patch.covered_), [&](int e) { patch.edges_.push_back(e); });
     std::sort(patch.edges_.begin(), patch.edges_.end());
     return patch;
 }
@@ -551,7 +564,7 @@ double BoundaryPatch::clearance(const Eigen::Vector2d& p) const
     int bestE = -1;
     for (int e : edges_) {
         const auto i = static_cast<std::size_t>(e);
-        const auto [s, d2] = nearestOnSegment(p, poly[i], poly[(i + 1) % nv]);
+        const auto [s, d2] = nearestOnSegment(p, poly[i], poly[i + 1 == nv ? 0 : i + 1]);
         if (d2 < best2) {
             best2 = d2;
             bestS = s;
@@ -564,10 +577,43 @@ double BoundaryPatch::clearance(const Eigen::Vector2d& p) const
         const Eigen::Vector2d lo = p - covered_.min(), hi = covered_.max() - p;
         const double room = std::min({lo.x(), lo.y(), hi.x(), hi.y()});
         const double d = std::sqrt(best2);
-        if (d <= room)
+        if (d <= room) {
+            if (bestS > 0.0 && bestS < 1.0 && d > 0.0) {  // inside the edge: its side (signedFromNearest)
+                const auto i = static_cast<std::size_t>(bestE);
+                const Eigen::Vector2d& a = poly[i];
+                const Eigen::Vector2d& b = poly[i + 1 == nv ? 0 : i + 1];
+                return cross(b - a, p - a) >= 0.0 ? d : -d;
+            }
             return field_->signedFromNearest(p, bestE, bestS, d);
+        }
     }
     return field_->boundaryClearance(p);
+}
+
+double BoundaryPatch::distanceBound(const Eigen::Vector2d& a, const Eigen::Vector2d& b) const
+{
+    if (!field_ || covered_.isEmpty())
+        return 0.0;
+    // Room: from the segment's box to the outside of the covered box; none if it sticks out.
+    const Eigen::Vector2d lo = a.cwiseMin(b) - covered_.min(), hi = covered_.max() - a.cwiseMax(b);
+    const double room = std::max(0.0, std::min({lo.x(), lo.y(), hi.x(), hi.y()}));
+    const auto& poly = field_->boundary_;
+    const auto nv = poly.size();
+    double best2 = room * room;
+    for (int e : edges_) {
+        const auto i = static_cast<std::size_t>(e);
+        const Eigen::Vector2d& c = poly[i];
+        const Eigen::Vector2d& d = poly[i + 1 == nv ? 0 : i + 1];
+        // Segments that cross are 0 apart; otherwise the nearest pair involves an end point.
+        const double o1 = cross(b - a, c - a), o2 = cross(b - a, d - a);
+        const double o3 = cross(d - c, a - c), o4 = cross(d - c, b - c);
+        if (((o1 > 0.0) != (o2 > 0.0)) && ((o3 > 0.0) != (o4 > 0.0)) && o1 != 0.0 && o2 != 0.0 && o3 != 0.0 &&
+            o4 != 0.0)
+            return 0.0;
+        best2 = std::min({best2, nearestOnSegment(a, c, d).second, nearestOnSegment(b, c, d).second,
+                          nearestOnSegment(c, a, b).second, nearestOnSegment(d, a, b).second});
+    }
+    return std::sqrt(best2);
 }
 
 }  // namespace sp

@@ -39,8 +39,14 @@ class BoundaryPatch {
 public:
     /// Signed distance from p to the field boundary, m: positive inside, negative outside (local frame).
     [[nodiscard]] double clearance(const Eigen::Vector2d& p) const;
+    /// A lower bound on the distance from the segment a-b to the field boundary (m, >= 0; 0 where it
+    /// meets it): exact while no larger than the room between the segment and the edge of the
+    /// widened window, and that room otherwise (an edge outside the patch might be nearer).
+    [[nodiscard]] double distanceBound(const Eigen::Vector2d& a, const Eigen::Vector2d& b) const;
     /// Indices of the edges it holds (edge i joins boundary()[i] to boundary()[(i + 1) % n]).
     [[nodiscard]] const std::vector<int>& edges() const { return edges_; }
+    /// The box it covers: the window widened by the reach. Every boundary edge that meets it is held.
+    [[nodiscard]] const Eigen::AlignedBox2d& covered() const { return covered_; }
 
 private:
     friend class FieldModel;

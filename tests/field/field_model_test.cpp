@@ -629,8 +629,9 @@ TEST(FieldIndex, bedAtAndClearanceAgreeWithBruteForce)
                 const double c = f->boundaryClearance(p);
                 const double d = refDistance(poly, p);
                 ASSERT_NEAR(std::abs(c), d, 1e-12) << count << " " << p.transpose();
-                if (d > 1e-9)
+                if (d > 1e-9) {
                     ASSERT_EQ(c > 0.0, refInside(poly, p)) << count << " " << p.transpose();
+                }
                 ASSERT_EQ(f->insideField(p), c >= 0.0);
             }
         }
@@ -679,8 +680,9 @@ TEST(FieldIndex, bedsNearIsExactForTheWidenedRectangle)
         for (int k = 0; k < 5; ++k) {
             const Eigen::Vector2d p = box.min() + Eigen::Vector2d(unit(rng), unit(rng)).cwiseProduct(box.sizes());
             const int at = f->bedAt(p, m * unit(rng));
-            if (at >= 0)
+            if (at >= 0) {
                 ASSERT_EQ(nearSet.count(at), 1u);
+            }
         }
     }
 }
