@@ -26,6 +26,11 @@ struct PathFinding {
     QString message;           ///< user-facing sentence with units, e.g. "Row 2 bulges 10.3 cm off its centre line at t = 7.4 s"
     double tS = 0.0;           ///< time on the path where it is worst, s
     Eigen::Vector2d position;  ///< local frame, m
+    /// 0-based field row it concerns, for grouping a report by row: the row whose centre line
+    /// bulges (RowDeviation), whose bed a wheel's longest stretch starts on (WheelOnBed), or the
+    /// segment's row where it is worst, that is the row being driven or the row a turn leaves
+    /// (RadiusBelowPhysical, RadiusBelowRm, OutsideHeadland). -1 only if none applies.
+    int row = -1;
 };
 
 /// Per-row straightness.
@@ -68,24 +73,38 @@ struct PathCheckOptions {
     /// A Row segment further than this from its row's straight centre line is reported (warning), m.
     double rowDeviationToleranceM = 0.02;
     /// Arc length left out of the radius check on either side of every instant where the path is
-    /// at rest (its clamped ends), m. Leaving rest the curvature of a cubic diverges like 1/t
-    /// (radius ~ sqrt(arc length)), a mathematical artefact the robot never drives.
+    /// at rest (its clamped ends, the cusps between forward and reverse legs, any stop), m. Leaving
+    /// rest the curvature of a cubic diverges like 1/t (radius ~ sqrt(arc length)), a mathematical
+    /// artefact the robot never drives.
     double restEndExclusionM = 0.01;
-    /// Dense sampling: at most this arc length between samples, m, ...
+    /// Sampling, where the checks sample: at most this arc length between grid samples, m, ...
     double sampleSpacingM = 0.01;
     /// ... and at least this many samples per segment.
     int minSamplesPerSegment = 64;
 };
 
 /// Runs every check on a planned path over its field (docs/field-and-checks.md): row deviation
-/// from the cubic's exact extrema; minimum radius, lane margins and headland clearance by dense
-/// sampling refined with Brent's method (values exact to rounding, their times to about 1e-6 s);
-/// wheel-track crossings of bed edges located by bisection to 1e-10 s, with the arc length of the
-/// offset curve integrated by Gauss-Legendre quadrature in between.
+/// from the cubic's exact extrema; the minimum radius from the exact extrema of each segment's
+/// curvature (roots of the derivative of kappa^2); lane margins and lengths over beds in closed form
+/// on Row segments that run parallel to their bed (every Row segment of the straight-rows style),
+/// by dense sampling refined with Brent's method on other Row segments; lengths over beds on the
+/// rest of the path only near the beds (FieldModel::bedsNear), sampled only where a bound on the
+/// wheel's speed cannot rule a bed out, with crossings of bed edges located by bisection to 1e-10 s
+/// and the arc length of the offset curve integrated by Gauss-Legendre quadrature in between; the
+/// headland clearance by branch and bound over the turns with certified bounds (first order and
+/// capsule), sampled where those cannot exclude a new minimum and refined with Brent's method.
+/// Values are exact to rounding, their times to about 1e-6 s. The work is linear in the path and,
+/// through the field's spatial indexes, logarithmic in the field.
+///
+/// On segments driven backwards (PlannedPath::isReverse) the body heads against the spline's
+/// velocity: a wheel or corner l_x ahead and l_y left of the centre is at p - l_x u - l_y n. The
+/// radius check leaves out restEndExclusionM of arc around every instant at rest: the clamped
+/// ends, the cusps where the direction of driving changes, any stop inside a segment.
 ///
 /// Preconditions (broken ones throw std::invalid_argument, since they are programming errors, not
-/// input errors): the path's roles and segmentRow have one entry per spline segment, and every
-/// segmentRow indexes field.rows(). Field and vehicle are expected to be validated.
+/// input errors): the path's roles and segmentRow have one entry per spline segment, its reverse
+/// flags none or one per segment, and every segmentRow indexes field.rows(). Field and vehicle are
+/// expected to be validated.
 ///
 /// Values with nothing to measure are +infinity: minRadiusM on a straight path, the wheel margins
 /// of a path without Row segments, headlandWorstM of a path without Turn segments.
