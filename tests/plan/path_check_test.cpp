@@ -4,7 +4,12 @@
 #include "plan/cubic_spline.h"
 #include "plan/path_planner.h"
 
+#include "../support/farm_field.h"
+
 #include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
 
 #include <cmath>
 #include <iostream>
@@ -512,6 +517,411 @@ TEST(PathCheck, inconsistentPathIsAProgrammingError)
     p = paperPath();
     p.roles.pop_back();
     EXPECT_THROW((void)checkPath(p, f, VehicleFootprint{}), std::invalid_argument);
+}
+
+// --- Reference scans with the checks' body geometry ------------------------------------------------
+
+// The body at time t: at the path point, heading along the spline's velocity, or against it on a
+// reverse segment.
+struct Body {
+    Eigen::Vector2d p, u;
+    [[nodiscard]] Eigen::Vector2d at(double lx, double ly) const { return p + lx * u + ly * Eigen::Vector2d(-u.y(), u.x()); }
+};
+
+Body bodyAt(const PlannedPath& path, double t)
+{
+    const SplineSample s = path.spline.sample(t);
+    const double h = s.heading + (path.isReverse(path.spline.segmentAt(t)) ? std::numbers::pi : 0.0);
+    return {s.position, Eigen::Vector2d(std::cos(h), std::sin(h))};
+}
+
+// Every knot (where a spline's curvature may have a kink) and every dt between, but none within
+// dt / 10 of a knot: right next to a stop the spline's velocity is rounding noise, and so would be
+// the heading sampled from it.
+std::vector<double> scanTimes(const PlannedPath& path, double dt)
+{
+    const std::vector<double>& knots = path.spline.knotTimes();
+    std::vector<double> ts(knots.begin(), knots.end());
+    const double T = path.spline.duration();
+    for (long k = 1; k * dt < T; ++k) {
+        const double t = static_cast<double>(k) * dt;
+        const auto next = std::lower_bound(knots.begin(), knots.end(), t);
+        const bool nearKnot = (next != knots.end() && *next - t < dt / 10.0) ||
+                              (next != knots.begin() && t - *(next - 1) < dt / 10.0);
+        if (!nearKnot)
+            ts.push_back(t);
+    }
+    std::sort(ts.begin(), ts.end());
+    return ts;
+}
+
+// Length over any bed of the body point (lx, ly), as a fine polyline.
+double scanOnBed(const PlannedPath& path, const FieldModel& f, double lx, double ly, double margin, double dt)
+{
+    double len = 0.0;
+    Eigen::Vector2d prev = Eigen::Vector2d::Zero();
+    bool prevOn = false;
+    bool first = true;
+    for (double t : scanTimes(path, dt)) {
+        const Eigen::Vector2d q = bodyAt(path, t).at(lx, ly);
+        const bool on = f.bedAt(q, margin) >= 0;
+        if (!first && on && prevOn)
+            len += (q - prev).norm();
+        prev = q;
+        prevOn = on;
+        first = false;
+    }
+    return len;
+}
+
+// Smallest clearance of a footprint corner over the Turn segments.
+double scanHeadland(const PlannedPath& path, const FieldModel& f, const VehicleFootprint& v, double dt)
+{
+    const double hl = v.bodyLength / 2.0, hw = (v.track + v.tyreWidth) / 2.0;
+    double worst = std::numeric_limits<double>::infinity();
+    for (double t : scanTimes(path, dt)) {
+        if (path.roles[path.spline.segmentAt(t)] != SegmentRole::Turn)
+            continue;
+        const Body b = bodyAt(path, t);
+        for (double a : {hl, -hl})
+            for (double c : {hw, -hw})
+                worst = std::min(worst, f.boundaryClearance(b.at(a, c)));
+    }
+    return worst;
+}
+
+// Smallest radius of curvature, leaving out `exclusion` metres of arc around every instant at rest
+// (knots where the speed vanishes).
+double scanMinRadius(const PlannedPath& path, double exclusion, double dt)
+{
+    const std::vector<double> ts = scanTimes(path, dt);
+    std::vector<double> arc(ts.size(), 0.0);
+    for (std::size_t k = 1; k < ts.size(); ++k)
+        arc[k] = arc[k - 1] + (path.spline.position(ts[k]) - path.spline.position(ts[k - 1])).norm();
+    std::vector<double> restArc;
+    const auto& kt = path.spline.knotTimes();
+    for (std::size_t k = 0; k < kt.size(); ++k) {
+        const double t = kt[k];
+        const double v = k + 1 < kt.size() ? path.spline.sample(t).speed
+                                           : path.spline.segments().back().T * 0.0 + path.spline.sample(t).speed;
+        if (v < 1e-9) {
+            const auto it = std::lower_bound(ts.begin(), ts.end(), t);
+            restArc.push_back(arc[static_cast<std::size_t>(std::min<std::ptrdiff_t>(it - ts.begin(), ts.size() - 1))]);
+        }
+    }
+    double best = std::numeric_limits<double>::infinity();
+    for (std::size_t k = 0; k < ts.size(); ++k) {
+        bool nearRest = false;
+        for (double r : restArc)
+            nearRest = nearRest || std::abs(arc[k] - r) < exclusion;
+        if (nearRest)
+            continue;
+        const double kappa = std::abs(path.spline.sample(ts[k]).curvature);
+        if (kappa > 0.0)
+            best = std::min(best, 1.0 / kappa);
+    }
+    return best;
+}
+
+// A cubic from its end points and end velocities (Hermite), over T seconds.
+SplineSegment hermite(Eigen::Vector2d p0, Eigen::Vector2d v0, Eigen::Vector2d p1, Eigen::Vector2d v1, double T)
+{
+    const Eigen::Vector2d c = (3.0 * (p1 - p0) / T - 2.0 * v0 - v1) / T;
+    const Eigen::Vector2d d = (2.0 * (p0 - p1) / T + v0 + v1) / (T * T);
+    SplineSegment s;
+    s.T = T;
+    s.x = Eigen::Vector4d(p0.x(), v0.x(), c.x(), d.x());
+    s.y = Eigen::Vector4d(p0.y(), v0.y(), c.y(), d.y());
+    return s;
+}
+
+// A K-turn-like manoeuvre: forward 3 m along +x to rest, reverse 2 m along a curve (two segments,
+// the body still facing +x, its front trailing), and forward again along a straight to rest.
+// The legs meet in true cusps: each leaves rest exactly against the way the last one arrived.
+PlannedPath reverseLegPath()
+{
+    const Eigen::Vector2d zero = Eigen::Vector2d::Zero();
+    const Eigen::Vector2d p0(0.0, 0.0), p1(3.0, 0.0), pm(2.0, 0.4), p2(1.2, 1.0);
+    std::vector<SplineSegment> segs;
+    segs.push_back(hermite(p0, zero, p1, zero, 6.0));
+    // Leaving rest along -x: the c coefficient has no y part, so the middle velocity's y is 3 pm.y / T.
+    const Eigen::Vector2d vm(-0.4, 3.0 * (pm.y() - p1.y()) / 4.0);
+    segs.push_back(hermite(p1, zero, pm, vm, 4.0));
+    segs.push_back(hermite(pm, vm, p2, zero, 4.0));
+    // Arriving at p2 along -a(T); forward again the other way, 2 m.
+    const SplineSegment& last = segs.back();
+    const Eigen::Vector2d aEnd(2.0 * last.x[2] + 6.0 * last.x[3] * last.T, 2.0 * last.y[2] + 6.0 * last.y[3] * last.T);
+    const Eigen::Vector2d arriving = (-aEnd).normalized();
+    segs.push_back(hermite(p2, zero, p2 - 2.0 * arriving, zero, 6.0));
+    PlannedPath p = segmentsPath(segs, SegmentRole::Turn);
+    p.reverse = {false, true, true, false};
+    return p;
+}
+
+TEST(PathCheckReverse, legsMeetInCuspsWithAContinuousHeading)
+{
+    const PlannedPath p = reverseLegPath();
+    const auto& kt = p.spline.knotTimes();
+    for (std::size_t k : {1u, 3u}) {  // the cusps: at rest, the body heading the same on both sides
+        EXPECT_LT(p.spline.sample(kt[k]).speed, 1e-12);
+        const Body before = bodyAt(p, kt[k] - 1e-6), after = bodyAt(p, kt[k] + 1e-6);
+        EXPECT_GT(before.u.dot(after.u), 1.0 - 1e-6) << k;
+    }
+}
+
+TEST(PathCheckReverse, restExclusionCoversTheCusps)
+{
+    const PlannedPath p = reverseLegPath();
+    const FieldModel f = field({row({2.0, 1.6}, {4.5, 1.6})});
+    // Leaving each cusp sideways-curved the curvature diverges: kept in, the "minimum radius" is a
+    // few millimetres, at a cusp.
+    PathCheckOptions tiny;
+    tiny.restEndExclusionM = 1e-6;
+    const PathReport raw = checkPath(p, f, VehicleFootprint{}, tiny);
+    const auto& kt = p.spline.knotTimes();
+    EXPECT_LT(raw.minRadiusM, 0.05);
+    EXPECT_TRUE(std::abs(raw.minRadiusTS - kt[1]) < 0.05 || std::abs(raw.minRadiusTS - kt[3]) < 0.05)
+        << raw.minRadiusTS;
+    // With 1 cm of arc left out around every instant at rest (ends and cusps), the radius is the
+    // curve's, as a scan that leaves the same arc out finds it.
+    const PathReport r = checkPath(p, f, VehicleFootprint{});
+    const double scan = scanMinRadius(p, 0.01, 1e-4);
+    EXPECT_LE(r.minRadiusM, scan + 1e-9);
+    EXPECT_NEAR(r.minRadiusM, scan, 1e-3 * scan);
+    for (std::size_t k : {1u, 3u})
+        EXPECT_GT(std::abs(r.minRadiusTS - kt[k]), 0.01) << "at a cusp";
+}
+
+TEST(PathCheckReverse, wheelsFollowTheBodyNotTheTangent)
+{
+    // Reversing from (3, 0) to (1.2, 1.0), the body turns from facing +x to facing -37 degrees; the
+    // rear-left wheel leads, 0.8 m behind and 0.53 m left of the centre, and crosses a bed along +x
+    // at y = 1.8 (from x = 0 to 1.5); the other wheels stay off it.
+    const PlannedPath p = reverseLegPath();
+    const FieldModel f = field({row({0.0, 1.8}, {1.5, 1.8})});
+    const VehicleFootprint v;
+    const PathReport r = checkPath(p, f, v);
+    const struct {
+        double lx, ly;
+        const WheelTrackReport& w;
+    } wheels[] = {{0.0, 0.53, r.left}, {0.0, -0.53, r.right}, {0.8, 0.53, r.frontLeft}, {0.8, -0.53, r.frontRight},
+                  {-0.8, 0.53, r.rearLeft}, {-0.8, -0.53, r.rearRight}};
+    for (const auto& wh : wheels)
+        EXPECT_NEAR(wh.w.onBedM, scanOnBed(p, f, wh.lx, wh.ly, 0.0, 1e-4), 1e-3) << wh.lx << ", " << wh.ly;
+    EXPECT_GT(r.rearLeft.onBedM, 0.3);
+    EXPECT_DOUBLE_EQ(r.frontLeft.onBedM + r.frontRight.onBedM + r.rearRight.onBedM, 0.0);
+    // Had the body followed the tangent on the reverse leg, the rear-left wheel would have crossed
+    // the bed only when driving forwards again, at the end.
+    PlannedPath forward = p;
+    forward.reverse.clear();
+    const PathReport tangent = checkPath(forward, f, v);
+    std::cout << "reverse leg: rear-left " << r.rearLeft.onBedM << " m over the bed; following the tangent "
+              << tangent.rearLeft.onBedM << " m\n";
+    EXPECT_GT(r.rearLeft.onBedM - tangent.rearLeft.onBedM, 0.3);
+    const PathFinding* onBed = find(r, Kind::WheelOnBed);
+    ASSERT_NE(onBed, nullptr);
+    EXPECT_TRUE(onBed->message.contains(QStringLiteral("rear-left"))) << onBed->message.toStdString();
+    EXPECT_EQ(onBed->row, 0);
+    EXPECT_GT(onBed->tS, 10.0);  // on the reverse leg
+    EXPECT_LT(onBed->tS, 14.0);
+    // The footprint stays in the field, as a scan of the corners finds.
+    EXPECT_TRUE(r.headlandOk);
+    const double scan = scanHeadland(p, f, v, 1e-4);
+    EXPECT_LE(r.headlandWorstM, scan + 1e-9);
+    EXPECT_NEAR(r.headlandWorstM, scan, 1e-5);
+}
+
+TEST(PathCheckReverse, backingOutOfTheHeadlandIsTheRearCorners)
+{
+    // Row along +y ending at y = 20, headland to y = 25. Facing -y, the robot drives forward from
+    // y = 23.5 to 21, then backs up to 24.5: its rear (at +y) leads, 1.2 m behind the centre, and
+    // leaves the field by 0.7 m.
+    const FieldModel f = field({row({0.0, 0.0}, {0.0, 20.0})});
+    const Eigen::Vector2d zero = Eigen::Vector2d::Zero();
+    std::vector<SplineSegment> segs = {hermite({0.0, 23.5}, zero, {0.0, 21.0}, zero, 5.0),
+                                       hermite({0.0, 21.0}, zero, {0.0, 24.5}, zero, 7.0)};
+    PlannedPath p = segmentsPath(segs, SegmentRole::Turn);
+    p.reverse = {false, true};
+    const PathReport r = checkPath(p, f, VehicleFootprint{});
+    EXPECT_FALSE(r.headlandOk);
+    EXPECT_NEAR(r.headlandWorstM, -0.7, 1e-6);
+    const PathFinding* h = find(r, Kind::OutsideHeadland);
+    ASSERT_NE(h, nullptr);
+    EXPECT_TRUE(h->message.contains(QStringLiteral("rear"))) << h->message.toStdString();
+    EXPECT_NEAR(h->position.y(), 25.7, 1e-6);
+    EXPECT_NEAR(h->tS, 12.0, 1e-6);
+    EXPECT_EQ(h->row, 0);
+}
+
+TEST(PathCheck, reverseFlagsOfTheWrongSizeAreAProgrammingError)
+{
+    PlannedPath p = paperPath();
+    p.reverse = {true, false};
+    EXPECT_THROW((void)checkPath(p, field(paperRows()), VehicleFootprint{}), std::invalid_argument);
+}
+
+// --- Findings say which row -------------------------------------------------------------------------
+
+TEST(PathCheck, findingsNameTheirRow)
+{
+    const PathReport r = checkPath(paperPath(), field(paperRows()), VehicleFootprint{});
+    ASSERT_FALSE(r.findings.empty());
+    for (const PathFinding& fd : r.findings) {
+        ASSERT_GE(fd.row, 0) << fd.message.toStdString();
+        ASSERT_LT(fd.row, 2);
+        switch (fd.kind) {
+        case Kind::RowDeviation:  // "Row 2 bulges ..."
+            EXPECT_TRUE(fd.message.startsWith(QStringLiteral("Row %1 ").arg(fd.row + 1))) << fd.message.toStdString();
+            break;
+        case Kind::WheelOnBed:  // "... starts on row 2's bed ..."
+            EXPECT_TRUE(fd.message.contains(QStringLiteral("row %1's bed").arg(fd.row + 1))) << fd.message.toStdString();
+            break;
+        case Kind::RadiusBelowPhysical:
+        case Kind::RadiusBelowRm:  // the turn after row 1 (segments 2-5 leave row 0)
+            EXPECT_EQ(fd.row, paperPath().segmentRow[paperPath().spline.segmentAt(fd.tS)]);
+            break;
+        case Kind::OutsideHeadland:
+            break;
+        }
+    }
+    // The turn pushed out of a single row's headland: "During the turn after row 1".
+    const PathReport out =
+        checkPath(knotsPath({{0.0, 0.0}, {0.0, 10.0}, {0.0, 20.0}, {0.0, 26.0}},
+                            {SegmentRole::Row, SegmentRole::Row, SegmentRole::Turn}, {0, 0, 0}, {10.0, 10.0, 6.0}),
+                  field({row({0.0, 0.0}, {0.0, 20.0})}), VehicleFootprint{});
+    const PathFinding* h = find(out, Kind::OutsideHeadland);
+    ASSERT_NE(h, nullptr);
+    EXPECT_EQ(h->row, 0);
+}
+
+// --- Straight rows in closed form, the rest certified: against brute force ----------------------------
+
+TEST(PathCheck, rowsLaidEndToEndPutTheNextBedUnderAWheel)
+{
+    // Rows 1 (y 0..20) and 2 (y 24..40) on one line; a straight Row segment of row 1 runs 0.3 m to
+    // its left from y = 0 to 30. The right track (0.23 m left of the centre line) lies over bed 1
+    // for 20 m and over bed 2 for 6 m; the own bed's margin is constant, -0.17 m.
+    const FieldModel f = field({row({0.0, 0.0}, {0.0, 20.0}), row({0.0, 24.0}, {0.0, 40.0})});
+    const PlannedPath p = knotsPath({{-0.3, 0.0}, {-0.3, 15.0}, {-0.3, 30.0}}, {SegmentRole::Row, SegmentRole::Row},
+                                    {0, 0}, {15.0, 15.0});
+    const PathReport r = checkPath(p, f, VehicleFootprint{});
+    EXPECT_NEAR(r.right.minMarginM, 0.23 - 0.4, 1e-12);
+    EXPECT_NEAR(r.right.onBedM, 26.0, 1e-8);
+    EXPECT_NEAR(r.frontRight.onBedM, 19.2 + 6.8, 1e-8);  // +0.8 m ahead: bed 1 until y = 19.2, bed 2 from 23.2
+    EXPECT_NEAR(r.rearRight.onBedM, 20.0 + 5.2, 1e-8);   // -0.8 m behind: bed 1 from y = 0.8, bed 2 from 24.8
+    EXPECT_DOUBLE_EQ(r.left.onBedM + r.frontLeft.onBedM + r.rearLeft.onBedM, 0.0);
+    // The longest stretches lie on row 1's bed.
+    for (const PathFinding& fd : r.findings) {
+        if (fd.kind == Kind::WheelOnBed) {
+            EXPECT_EQ(fd.row, 0) << fd.message.toStdString();
+        }
+    }
+}
+
+// The farm fields of the benchmarks, straight rows at 0.5 / 0.3 m/s, against scans of the path.
+void expectFarmPathMatchesScans(const testing::FarmFieldSpec& spec)
+{
+    auto rows = rowsFromAnchors(testing::farmLocalAnchors(spec));
+    ASSERT_TRUE(rows.has_value());
+    Timing timing;
+    timing.rowSpeedMps = 0.5;
+    timing.turnSpeedMps = 0.3;
+    PlanOptions options;
+    options.rowOrder = RowOrder{RowOrder::Kind::Survey, 1};
+    const auto path = planPath(*rows, FieldParams{}, timing, options);
+    ASSERT_TRUE(path.has_value()) << path.error().toString().toStdString();
+    const FieldModel f = field(*rows);
+    const PathReport r = checkPath(*path, f, options.vehicle);
+
+    // Headland: the certified search finds the scan's minimum, never above it.
+    const double headland = scanHeadland(*path, f, options.vehicle, 2e-3);
+    EXPECT_LE(r.headlandWorstM, headland + 1e-12);
+    EXPECT_NEAR(r.headlandWorstM, headland, 1e-6);
+    // Radius: likewise (the path starts and ends at rest).
+    const double radius = scanMinRadius(*path, 0.01, 2e-3);
+    EXPECT_LE(r.minRadiusM, radius + 1e-12);
+    EXPECT_NEAR(r.minRadiusM, radius, 1e-6);
+    // Lane margins on the rows: w/2 - w_f/2 for every track and wheel (the rows are straight).
+    for (const WheelTrackReport* w : {&r.left, &r.right, &r.frontLeft, &r.frontRight, &r.rearLeft, &r.rearRight}) {
+        EXPECT_NEAR(w->minMarginM, 0.13, 1e-9);
+        EXPECT_DOUBLE_EQ(w->onBedM, 0.0);
+    }
+    // Nothing over a bed anywhere, as a scan of the four wheels confirms.
+    for (double lx : {0.8, -0.8})
+        for (double ly : {0.53, -0.53})
+            EXPECT_DOUBLE_EQ(scanOnBed(*path, f, lx, ly, 0.0, 5e-3), 0.0);
+    EXPECT_TRUE(r.headlandOk);
+    EXPECT_FALSE(r.hasErrors());
+}
+
+TEST(PathCheck, farmFieldAgainstScans)
+{
+    testing::FarmFieldSpec spec;
+    spec.rows = 8;
+    spec.rowLengthM = 60.0;
+    expectFarmPathMatchesScans(spec);
+}
+
+TEST(PathCheck, noisyFarmFieldAgainstScans)
+{
+    // Survey noise: rows neither parallel nor of equal length, the boundary following their ends.
+    testing::FarmFieldSpec spec;
+    spec.rows = 8;
+    spec.rowLengthM = 60.0;
+    spec.noiseM = 0.02;
+    spec.seed = 3;
+    expectFarmPathMatchesScans(spec);
+}
+
+TEST(PathCheck, randomTurnsAgainstScans)
+{
+    // Seeded random turns from row 1 to row 2 of a three-row field, some bulging out of the 5 m
+    // headland or cutting over the bed ends, some driven backwards: the certified search must find
+    // what fine scans find, and never report a minimum above theirs.
+    std::mt19937 rng(99);
+    std::uniform_real_distribution<double> jitter(-0.6, 0.6), up(0.0, 3.0), time(1.5, 4.0);
+    std::bernoulli_distribution backwards(0.3);
+    const double s = 3.597;
+    const FieldModel f = field({row({0.0, 0.0}, {0.0, 20.0}), row({s, 20.0}, {s, 0.0}), row({2 * s, 0.0}, {2 * s, 20.0})});
+    const VehicleFootprint v;
+    int outside = 0, overBeds = 0, reversed = 0;
+    for (int trial = 0; trial < 12; ++trial) {
+        using R = SegmentRole;
+        const std::vector<Eigen::Vector2d> knots = {
+            {0.0, 16.0}, {0.0, 20.0}, {-0.4 + jitter(rng), 21.5 + up(rng)}, {s / 2.0 + jitter(rng), 22.0 + up(rng)},
+            {s + 0.4 + jitter(rng), 21.5 + up(rng)}, {s, 20.0}, {s, 16.0}};
+        std::vector<double> times;
+        for (int k = 0; k < 6; ++k)
+            times.push_back(time(rng));
+        PlannedPath p = knotsPath(knots, {R::Row, R::Turn, R::Turn, R::Turn, R::Turn, R::Row}, {0, 0, 0, 0, 0, 1}, times);
+        if (backwards(rng)) {
+            p.reverse = {false, false, true, true, false, false};
+            ++reversed;
+        }
+        const PathReport r = checkPath(p, f, v);
+        outside += r.headlandOk ? 0 : 1;
+        overBeds += r.wheelOnBedM > 0.0 ? 1 : 0;
+        const double headland = scanHeadland(p, f, v, 2e-4);
+        EXPECT_LE(r.headlandWorstM, headland + 1e-9) << "trial " << trial;
+        EXPECT_NEAR(r.headlandWorstM, headland, 5e-4) << "trial " << trial;
+        const struct {
+            double lx, ly;
+            const WheelTrackReport& w;
+        } wheels[] = {{0.0, 0.53, r.left}, {0.0, -0.53, r.right}, {0.8, 0.53, r.frontLeft},
+                      {0.8, -0.53, r.frontRight}, {-0.8, 0.53, r.rearLeft}, {-0.8, -0.53, r.rearRight}};
+        for (const auto& wh : wheels)
+            EXPECT_NEAR(wh.w.onBedM, scanOnBed(p, f, wh.lx, wh.ly, 0.0, 2e-4), 2e-3)
+                << "trial " << trial << " wheel " << wh.lx << ", " << wh.ly;
+        const double radius = scanMinRadius(p, 0.01, 2e-4);
+        EXPECT_LE(r.minRadiusM, radius + 1e-9) << "trial " << trial;
+        EXPECT_NEAR(r.minRadiusM, radius, 1e-4 * radius) << "trial " << trial;
+    }
+    // The seed gives every case: turns leaving the field, wheels over beds, reverse legs.
+    std::cout << "random turns: " << outside << " leave the field, " << overBeds << " put a wheel on a bed, "
+              << reversed << " driven backwards\n";
+    EXPECT_GT(outside, 0);
+    EXPECT_GT(overBeds, 0);
+    EXPECT_GT(reversed, 0);
 }
 
 }  // namespace
