@@ -21,6 +21,7 @@ target_link_libraries(sp_geo
 add_library(sp_field STATIC
     field/field_params.h field/field_params.cpp
     field/row.h field/row.cpp
+    field/row_pairing.h field/row_pairing.cpp
     field/field_model.h field/field_model.cpp
 )
 target_include_directories(sp_field PUBLIC ${STRIPPILOT_CORE_INCLUDE})

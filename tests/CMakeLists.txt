@@ -22,7 +22,7 @@ strippilot_add_test_binary(geo_tests
     LIBS sp_geo GDAL::GDAL)  # GDAL only to check that /vsimem/ is left empty
 
 strippilot_add_test_binary(field_tests
-    SOURCES field/field_params_test.cpp field/row_test.cpp field/field_model_test.cpp
+    SOURCES field/field_params_test.cpp field/row_test.cpp field/row_pairing_test.cpp field/field_model_test.cpp
     LIBS sp_field)
 
 strippilot_add_test_binary(plan_tests

@@ -29,8 +29,7 @@ std::pair<QString, int> splitSource(const QString& source)
 
 std::unexpected<Error> anchorError(const LocalAnchor& a, const QString& message)
 {
-    const auto [file, line] = splitSource(a.source);
-    return fail(Error::Kind::Invalid, message, file, line, a.name);
+    return std::unexpected(anchorInputError(a, message));
 }
 
 QString display(const LocalAnchor& a)
@@ -39,6 +38,12 @@ QString display(const LocalAnchor& a)
 }
 
 }  // namespace
+
+Error anchorInputError(const LocalAnchor& a, const QString& message)
+{
+    const auto [file, line] = splitSource(a.source);
+    return Error{Error::Kind::Invalid, message, file, line, a.name, {}};
+}
 
 QString toString(AnchorOrder o)
 {

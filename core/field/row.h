@@ -48,6 +48,11 @@ enum class AnchorOrder {
 /// The order named by `name` (exact, as toString), or nullopt.
 [[nodiscard]] std::optional<AnchorOrder> anchorOrderFromString(const QString& name);
 
+/// An Error::Kind::Invalid about anchor `a`: Error::file and Error::line from its source
+/// ("anchors.csv:3" -> file "anchors.csv", line 3; other sources whole in file), its name as the
+/// feature.
+[[nodiscard]] Error anchorInputError(const LocalAnchor& a, const QString& message);
+
 /// Groups anchors, in driving order, into rows: (0,1), (2,3), ... Fails if there are fewer than
 /// two anchors, an odd number (the last row lacks its end point, named), or a row of zero length.
 [[nodiscard]] Expected<std::vector<Row>> rowsFromAnchors(std::span<const LocalAnchor> anchors);
