@@ -2,6 +2,7 @@
 
 #include "geo/crs.h"
 
+#include <cpl_conv.h>
 #include <cpl_error.h>
 #include <cpl_vsi.h>
 #include <gdal.h>
@@ -13,12 +14,17 @@
 #include <QFileInfo>
 #include <QHash>
 
+#include <array>
 #include <atomic>
+#include <charconv>
 #include <cmath>
+#include <cstdint>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <numbers>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace sp {
@@ -84,6 +90,31 @@ private:
     std::string dir_;
     std::string path_;
     bool ok_ = false;
+};
+
+/// Sets a GDAL configuration option for the calling thread and restores it on destruction; a null
+/// key does nothing.
+class ThreadConfigOption {
+public:
+    ThreadConfigOption(const char* key, const char* value) : key_(key)
+    {
+        if (key_ == nullptr)
+            return;
+        if (const char* old = CPLGetThreadLocalConfigOption(key_, nullptr))
+            old_ = old;
+        CPLSetThreadLocalConfigOption(key_, value);
+    }
+    ~ThreadConfigOption()
+    {
+        if (key_ != nullptr)
+            CPLSetThreadLocalConfigOption(key_, old_ ? old_->c_str() : nullptr);
+    }
+    ThreadConfigOption(const ThreadConfigOption&) = delete;
+    ThreadConfigOption& operator=(const ThreadConfigOption&) = delete;
+
+private:
+    const char* key_;
+    std::optional<std::string> old_;
 };
 
 struct DatasetDeleter {
@@ -247,6 +278,7 @@ struct Candidate {
     bool hasFix = false;       // the file stated a fix quality for this anchor
     bool gpxFixNone = false;   // GPX <fix>none</fix>: the receiver had no fix at all
     int line = -1;             // CSV line of the record
+    int lineEnd = -1;          // of a row drawn as a line: 0 its first vertex, 1 its last; -1 a point
     QString feature;           // other formats: "waypoint 2 (p3)"
     Projected planar;          // CSV easting/northing, before conversion
 };
@@ -300,22 +332,70 @@ Expected<FieldMap> mapFields(OGRFeatureDefnH defn, const ImportContext& ctx, int
     return map;
 }
 
-QString fieldText(OGRFeatureH f, const FieldRef& ref)
+/// The field's text as GDAL holds it (UTF-8), or nullptr when unset or null.
+const char* rawField(OGRFeatureH f, const FieldRef& ref)
 {
     if (!ref.found() || OGR_F_IsFieldSetAndNotNull(f, ref.index) == 0)
-        return {};
-    return QString::fromUtf8(OGR_F_GetFieldAsString(f, ref.index));
+        return nullptr;
+    return OGR_F_GetFieldAsString(f, ref.index);
+}
+
+QString fieldText(OGRFeatureH f, const FieldRef& ref)
+{
+    const char* raw = rawField(f, ref);
+    return raw == nullptr ? QString() : QString::fromUtf8(raw);
+}
+
+bool isAsciiSpace(char c)
+{
+    return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\v' || c == '\f';
+}
+
+/// True if `raw` is empty or white space only (QString::trimmed's notion, also for non-ASCII).
+bool isBlank(const char* raw)
+{
+    for (const char* p = raw; *p != '\0'; ++p) {
+        if (static_cast<unsigned char>(*p) >= 0x80)
+            return QString::fromUtf8(raw).trimmed().isEmpty();
+        if (!isAsciiSpace(*p))
+            return false;
+    }
+    return true;
+}
+
+/// A finite decimal number in the C locale with optional white space around it, read without a
+/// QString (the per-point cost of a large CSV); nullopt for anything else, which parseNumber then
+/// reads the slow way to say exactly what is wrong.
+std::optional<double> fastDecimal(const char* raw)
+{
+    std::string_view t(raw);
+    while (!t.empty() && isAsciiSpace(t.front()))
+        t.remove_prefix(1);
+    while (!t.empty() && isAsciiSpace(t.back()))
+        t.remove_suffix(1);
+    if (t.size() > 1 && t.front() == '+' && t[1] != '-' && t[1] != '+')
+        t.remove_prefix(1);
+    double v = 0.0;
+    const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
+    if (t.empty() || ec != std::errc{} || end != t.data() + t.size() || !std::isfinite(v))
+        return std::nullopt;
+    return v;
 }
 
 /// Parses a decimal number the way the file wrote it (C locale, no thousands separators).
-Expected<double> parseNumber(const QString& text, const QString& what, const QString& column,
-                             const QString& expected, const ImportContext& ctx, int line, const QString& feature)
+/// `what` is untranslated (QT_TRANSLATE_NOOP), translated only for a message.
+Expected<double> parseNumber(const char* raw, const char* what, const QString& column, const QString& expected,
+                             const ImportContext& ctx, int line, const QString& feature)
 {
-    const QString t = text.trimmed();
+    if (raw != nullptr)
+        if (const auto v = fastDecimal(raw))
+            return *v;
+    const QString whatText = QCoreApplication::translate("sp::AnchorImport", what);
+    const QString t = raw == nullptr ? QString() : QString::fromUtf8(raw).trimmed();
     if (t.isEmpty())
         return failAt(Error::Kind::Parse, ctx,
                       QCoreApplication::translate("sp::AnchorImport", "%1 in column \"%2\" is empty; expected %3")
-                          .arg(what, column, expected),
+                          .arg(whatText, column, expected),
                       line, feature, column);
     bool ok = false;
     const double v = t.toDouble(&ok);
@@ -323,10 +403,29 @@ Expected<double> parseNumber(const QString& text, const QString& what, const QSt
         return failAt(
             Error::Kind::Parse, ctx,
             QCoreApplication::translate("sp::AnchorImport", "%1 \"%2\" in column \"%3\" is not a number; expected %4")
-                .arg(what, t, column, expected),
+                .arg(whatText, t, column, expected),
             line, feature, column);
     return v;
 }
+
+/// Fix-quality cells of one file are nearly always the same few words: each distinct text is
+/// parsed once.
+class FixCache {
+public:
+    template <typename Parse>
+    std::optional<FixQuality> get(const char* raw, Parse parse)
+    {
+        if (raw != lastRaw_) {
+            lastRaw_ = raw;
+            last_ = parse(QString::fromUtf8(raw));
+        }
+        return last_;
+    }
+
+private:
+    std::string lastRaw_ = std::string(1, '\0');  // never equal to a cell's text
+    std::optional<FixQuality> last_;
+};
 
 Expected<void> checkRange(const Geodetic& g, const ImportContext& ctx, int line, const QString& feature,
                           const QString& latField, const QString& lonField, const QString& latSuffix = {},
@@ -345,18 +444,25 @@ Expected<void> checkRange(const Geodetic& g, const ImportContext& ctx, int line,
     return {};
 }
 
-Expected<FixQuality> parseFixCell(const QString& text, const QString& field, const ImportContext& ctx, int line,
-                                  const QString& feature)
+/// Horizontal distance in metres between two nearby positions, on the WGS-84 ellipsoid's local
+/// radii of curvature (exact enough at the 1 mm scale it is used for).
+double nearbyDistanceM(const Geodetic& a, const Geodetic& b)
 {
-    if (const auto q = parseFixQuality(text))
-        return *q;
-    return failAt(Error::Kind::Parse, ctx,
-                  QCoreApplication::translate(
-                      "sp::AnchorImport",
-                      "fix quality \"%1\" in column \"%2\" is not recognised; expected rtk-fixed, rtk-float, "
-                      "dgps or single (or the NMEA GGA numbers 4, 5, 2, 1)")
-                      .arg(text.trimmed(), field),
-                  line, feature, field);
+    constexpr double kA = 6378137.0;
+    constexpr double kE2 = 6.69437999014e-3;
+    const double phi = 0.5 * (a.latDeg + b.latDeg) * std::numbers::pi / 180.0;
+    const double s2 = std::sin(phi) * std::sin(phi);
+    const double w = std::sqrt(1.0 - kE2 * s2);
+    const double meridian = kA * (1.0 - kE2) / (w * w * w);
+    const double primeVertical = kA / w;
+    double dLon = b.lonDeg - a.lonDeg;
+    if (dLon > 180.0)
+        dLon -= 360.0;
+    if (dLon < -180.0)
+        dLon += 360.0;
+    const double dn = (b.latDeg - a.latDeg) * std::numbers::pi / 180.0 * meridian;
+    const double de = dLon * std::numbers::pi / 180.0 * primeVertical * std::cos(phi);
+    return std::hypot(dn, de);
 }
 
 /// Start line (1-based) of every CSV record, header first, following the GDAL CSV reader:
@@ -462,20 +568,24 @@ Expected<std::vector<Candidate>> readCsv(GDALDatasetH ds, const QByteArray& data
     const bool linesKnown = featureCount >= 0 && static_cast<std::size_t>(featureCount) + 1 == lines.size();
 
     std::vector<Candidate> out;
+    if (linesKnown)
+        out.reserve(lines.size() - 1);
     OGR_L_ResetReading(layer);
     long long record = 0;
     const QString latExpect = QCoreApplication::translate("sp::AnchorImport", "decimal degrees between -90 and 90");
     const QString lonExpect = QCoreApplication::translate("sp::AnchorImport", "decimal degrees between -180 and 180");
     const QString altExpect = QCoreApplication::translate("sp::AnchorImport", "a height in metres");
     const QString planeExpect = QCoreApplication::translate("sp::AnchorImport", "metres in %1").arg(crsCode);
+    const QString latSuffix = QCoreApplication::translate("sp::AnchorImport", " in column \"%1\"").arg(map.lat.column);
+    const QString lonSuffix = QCoreApplication::translate("sp::AnchorImport", " in column \"%1\"").arg(map.lon.column);
+    FixCache fixes;
     while (FeaturePtr f{OGR_L_GetNextFeature(layer)}) {
         ++record;
         const int line = linesKnown ? lines[static_cast<std::size_t>(record)] : -1;
         const int fieldCount = OGR_F_GetFieldCount(f.get());
         bool blank = true;
         for (int i = 0; i < fieldCount && blank; ++i)
-            blank = OGR_F_IsFieldSetAndNotNull(f.get(), i) == 0
-                    || QString::fromUtf8(OGR_F_GetFieldAsString(f.get(), i)).trimmed().isEmpty();
+            blank = OGR_F_IsFieldSetAndNotNull(f.get(), i) == 0 || isBlank(OGR_F_GetFieldAsString(f.get(), i));
         if (blank)
             continue;  // a row of empty cells, as spreadsheets leave behind
 
@@ -486,55 +596,52 @@ Expected<std::vector<Candidate>> readCsv(GDALDatasetH ds, const QByteArray& data
         const QString feature =
             linesKnown ? c.anchor.name : QCoreApplication::translate("sp::AnchorImport", "record %1").arg(record);
         c.anchor.source =
-            linesKnown
-                ? QStringLiteral("%1:%2").arg(ctx.shortName).arg(line)
-                : QCoreApplication::translate("sp::AnchorImport", "%1: record %2").arg(ctx.shortName).arg(record);
+            linesKnown ? ctx.shortName + u':' + QString::number(line)
+                       : QCoreApplication::translate("sp::AnchorImport", "%1: record %2").arg(ctx.shortName).arg(record);
 
         if (geodetic) {
-            auto lat =
-                parseNumber(fieldText(f.get(), map.lat), QCoreApplication::translate("sp::AnchorImport", "latitude"),
-                            map.lat.column, latExpect, ctx, line, feature);
+            auto lat = parseNumber(rawField(f.get(), map.lat), QT_TRANSLATE_NOOP("sp::AnchorImport", "latitude"),
+                                   map.lat.column, latExpect, ctx, line, feature);
             if (!lat)
                 return std::unexpected(lat.error());
-            auto lon =
-                parseNumber(fieldText(f.get(), map.lon), QCoreApplication::translate("sp::AnchorImport", "longitude"),
-                            map.lon.column, lonExpect, ctx, line, feature);
+            auto lon = parseNumber(rawField(f.get(), map.lon), QT_TRANSLATE_NOOP("sp::AnchorImport", "longitude"),
+                                   map.lon.column, lonExpect, ctx, line, feature);
             if (!lon)
                 return std::unexpected(lon.error());
             c.anchor.position.latDeg = *lat;
             c.anchor.position.lonDeg = *lon;
-            if (auto r = checkRange(
-                    c.anchor.position, ctx, line, feature, map.lat.column, map.lon.column,
-                    QCoreApplication::translate("sp::AnchorImport", " in column \"%1\"").arg(map.lat.column),
-                    QCoreApplication::translate("sp::AnchorImport", " in column \"%1\"").arg(map.lon.column));
+            if (auto r = checkRange(c.anchor.position, ctx, line, feature, map.lat.column, map.lon.column, latSuffix,
+                                    lonSuffix);
                 !r)
                 return std::unexpected(r.error());
         } else {
-            auto e =
-                parseNumber(fieldText(f.get(), map.east), QCoreApplication::translate("sp::AnchorImport", "easting"),
-                            map.east.column, planeExpect, ctx, line, feature);
+            auto e = parseNumber(rawField(f.get(), map.east), QT_TRANSLATE_NOOP("sp::AnchorImport", "easting"),
+                                 map.east.column, planeExpect, ctx, line, feature);
             if (!e)
                 return std::unexpected(e.error());
-            auto n =
-                parseNumber(fieldText(f.get(), map.north), QCoreApplication::translate("sp::AnchorImport", "northing"),
-                            map.north.column, planeExpect, ctx, line, feature);
+            auto n = parseNumber(rawField(f.get(), map.north), QT_TRANSLATE_NOOP("sp::AnchorImport", "northing"),
+                                 map.north.column, planeExpect, ctx, line, feature);
             if (!n)
                 return std::unexpected(n.error());
             c.planar = {*e, *n};
         }
         if (map.alt.found()) {
-            auto h =
-                parseNumber(fieldText(f.get(), map.alt), QCoreApplication::translate("sp::AnchorImport", "altitude"),
-                            map.alt.column, altExpect, ctx, line, feature);
+            auto h = parseNumber(rawField(f.get(), map.alt), QT_TRANSLATE_NOOP("sp::AnchorImport", "altitude"),
+                                 map.alt.column, altExpect, ctx, line, feature);
             if (!h)
                 return std::unexpected(h.error());
             c.anchor.position.heightM = *h;
         }
-        const QString fixText = fieldText(f.get(), map.fix).trimmed();
-        if (!fixText.isEmpty()) {
-            auto q = parseFixCell(fixText, map.fix.column, ctx, line, feature);
+        if (const char* fixRaw = rawField(f.get(), map.fix); fixRaw != nullptr && !isBlank(fixRaw)) {
+            const auto q = fixes.get(fixRaw, [](const QString& t) { return parseFixQuality(t); });
             if (!q)
-                return std::unexpected(q.error());
+                return failAt(Error::Kind::Parse, ctx,
+                              QCoreApplication::translate(
+                                  "sp::AnchorImport",
+                                  "fix quality \"%1\" in column \"%2\" is not recognised; expected rtk-fixed, "
+                                  "rtk-float, dgps or single (or the NMEA GGA numbers 4, 5, 2, 1)")
+                                  .arg(QString::fromUtf8(fixRaw).trimmed(), map.fix.column),
+                              line, feature, map.fix.column);
             c.anchor.fix = *q;
             c.hasFix = true;
         }
@@ -542,16 +649,30 @@ Expected<std::vector<Candidate>> readCsv(GDALDatasetH ds, const QByteArray& data
     }
 
     if (crs) {
-        for (Candidate& c : out) {
-            const QString feature = c.named ? c.anchor.name : QString();
-            auto g = crs->inverse(c.planar, c.anchor.position.heightM);
-            if (!g)
-                return failAt(Error::Kind::Crs, ctx, g.error().message, c.line, feature, map.east.column);
-            c.anchor.position = *g;
-            const QString converted =
-                QCoreApplication::translate("sp::AnchorImport", " (converted from %1)").arg(crsCode);
-            if (auto r = checkRange(*g, ctx, c.line, feature, map.north.column, map.east.column, converted,
-                                    converted);
+        // One batch through PROJ, then the range check of each converted point.
+        std::vector<Projected> planar;
+        std::vector<double> heights;
+        planar.reserve(out.size());
+        heights.reserve(out.size());
+        for (const Candidate& c : out) {
+            planar.push_back(c.planar);
+            heights.push_back(c.anchor.position.heightM);
+        }
+        std::vector<Geodetic> geodeticOut(out.size());
+        if (auto ok = crs->inverse(planar, geodeticOut, heights); !ok) {
+            // Name the first point that does not convert.
+            for (const Candidate& c : out)
+                if (auto g = crs->inverse(c.planar, c.anchor.position.heightM); !g)
+                    return failAt(Error::Kind::Crs, ctx, g.error().message, c.line,
+                                  c.named ? c.anchor.name : QString(), map.east.column);
+            return failAt(Error::Kind::Crs, ctx, ok.error().message, -1, {}, map.east.column);
+        }
+        const QString converted = QCoreApplication::translate("sp::AnchorImport", " (converted from %1)").arg(crsCode);
+        for (std::size_t k = 0; k < out.size(); ++k) {
+            Candidate& c = out[k];
+            c.anchor.position = geodeticOut[k];
+            if (auto r = checkRange(geodeticOut[k], ctx, c.line, c.named ? c.anchor.name : QString(), map.north.column,
+                                    map.east.column, converted, converted);
                 !r)
                 return std::unexpected(r.error());
         }
@@ -595,24 +716,75 @@ std::optional<FixQuality> gpxFix(const QString& text, bool& none)
     return parseFixQuality(t);
 }
 
+/// Where a feature's height comes from: the geometry's Z, else the altitude property.
+Expected<double> featureHeight(OGRFeatureH f, OGRLayerH layer, OGRGeometryH g, int vertex, const FieldMap& map,
+                               const ImportContext& ctx, const QString& feature)
+{
+    double h = 0.0;
+    if (OGR_G_Is3D(g) != 0) {
+        h = OGR_G_GetZ(g, vertex);
+    } else if (map.alt.found() && OGR_F_IsFieldSetAndNotNull(f, map.alt.index) != 0) {
+        const OGRFieldType type = OGR_Fld_GetType(OGR_FD_GetFieldDefn(OGR_L_GetLayerDefn(layer), map.alt.index));
+        if (type == OFTReal || type == OFTInteger || type == OFTInteger64) {
+            h = OGR_F_GetFieldAsDouble(f, map.alt.index);
+        } else {
+            auto parsed = parseNumber(rawField(f, map.alt), QT_TRANSLATE_NOOP("sp::AnchorImport", "altitude"),
+                                      map.alt.column,
+                                      QCoreApplication::translate("sp::AnchorImport", "a height in metres"), ctx, -1,
+                                      feature);
+            if (!parsed)
+                return std::unexpected(parsed.error());
+            h = *parsed;
+        }
+    }
+    if (!std::isfinite(h))
+        return failAt(Error::Kind::Parse, ctx,
+                      QCoreApplication::translate("sp::AnchorImport", "has an altitude that is not a number"), -1,
+                      feature, map.alt.found() ? map.alt.column : QStringLiteral("geometry"));
+    return h;
+}
+
+/// Vertex `i` of a geometry as a WGS-84 position (OGR keeps these formats' coordinates in file
+/// order: x is longitude, y latitude), checked.
+Expected<Geodetic> vertexPosition(OGRGeometryH g, int i, const ImportContext& ctx, const QString& feature)
+{
+    const Geodetic p{OGR_G_GetY(g, i), OGR_G_GetX(g, i), 0.0};
+    if (!std::isfinite(p.latDeg) || !std::isfinite(p.lonDeg))
+        return failAt(Error::Kind::Parse, ctx,
+                      QCoreApplication::translate("sp::AnchorImport", "has coordinates that are not numbers"), -1,
+                      feature, QStringLiteral("geometry"));
+    if (auto r = checkRange(p, ctx, -1, feature, QStringLiteral("latitude"), QStringLiteral("longitude")); !r)
+        return std::unexpected(r.error());
+    return p;
+}
+
+/// GeoJSON features, KML placemarks, GPX waypoints and routes: a Point is one anchor; a
+/// LineString (a row drawn as a line) is two, its first and last vertex, sharing a rowFeature.
 Expected<std::vector<Candidate>> readFeatures(GDALDatasetH ds, const ImportContext& ctx)
 {
-    const QString noun = ctx.format == Format::Gpx   ? QCoreApplication::translate("sp::AnchorImport", "waypoint")
-                         : ctx.format == Format::Kml ? QCoreApplication::translate("sp::AnchorImport", "placemark")
-                                                     : QCoreApplication::translate("sp::AnchorImport", "feature");
-    std::vector<OGRLayerH> layers;
+    struct Source {
+        OGRLayerH layer;
+        QString noun;
+    };
+    std::vector<Source> sources;
     if (ctx.format == Format::Gpx) {
-        // GPX anchors are waypoints; route and track points are paths, not surveyed marks.
+        // GPX anchors are waypoints, and rows drawn as routes; a track is a recorded walk, not a
+        // surveyed mark (and the points of routes and tracks are no anchors either).
         if (OGRLayerH l = GDALDatasetGetLayerByName(ds, "waypoints"))
-            layers.push_back(l);
+            sources.push_back({l, QCoreApplication::translate("sp::AnchorImport", "waypoint")});
+        if (OGRLayerH l = GDALDatasetGetLayerByName(ds, "routes"))
+            sources.push_back({l, QCoreApplication::translate("sp::AnchorImport", "route")});
     } else {
+        const QString noun = ctx.format == Format::Kml ? QCoreApplication::translate("sp::AnchorImport", "placemark")
+                                                       : QCoreApplication::translate("sp::AnchorImport", "feature");
         for (int i = 0; i < GDALDatasetGetLayerCount(ds); ++i)
-            layers.push_back(GDALDatasetGetLayer(ds, i));
+            sources.push_back({GDALDatasetGetLayer(ds, i), noun});
     }
 
     std::vector<Candidate> out;
-    int ordinal = 0;
-    for (OGRLayerH layer : layers) {
+    std::map<QString, int> ordinals;  // per noun: GPX numbers waypoints and routes apart
+    int lineFeatures = 0;
+    for (const auto& [layer, noun] : sources) {
         if (OGRSpatialReferenceH srs = OGR_L_GetSpatialRef(layer); srs != nullptr && OSRIsProjected(srs) != 0)
             return failAt(Error::Kind::Format, ctx,
                           QCoreApplication::translate("sp::AnchorImport",
@@ -623,66 +795,16 @@ Expected<std::vector<Candidate>> readFeatures(GDALDatasetH ds, const ImportConte
         if (!mapped)
             return std::unexpected(mapped.error());
         const FieldMap& map = *mapped;
+        int& ordinal = ordinals[noun];
         OGR_L_ResetReading(layer);
         while (FeaturePtr f{OGR_L_GetNextFeature(layer)}) {
             ++ordinal;
             Candidate c;
             c.anchor.name = fieldText(f.get(), map.name).trimmed();
             c.named = !c.anchor.name.isEmpty();
-            c.feature = c.named ? QStringLiteral("%1 %2 (%3)").arg(noun).arg(ordinal).arg(c.anchor.name)
-                                : QStringLiteral("%1 %2").arg(noun).arg(ordinal);
+            c.feature = c.named ? noun + u' ' + QString::number(ordinal) + QStringLiteral(" (") + c.anchor.name + u')'
+                                : noun + u' ' + QString::number(ordinal);
             c.anchor.source = ctx.shortName + QStringLiteral(": ") + c.feature;
-
-            OGRGeometryH g = OGR_F_GetGeometryRef(f.get());
-            if (g == nullptr)
-                return failAt(Error::Kind::Invalid, ctx,
-                              QCoreApplication::translate("sp::AnchorImport", "has no geometry; expected a Point"), -1,
-                              c.feature, QStringLiteral("geometry"));
-            if (wkbFlatten(OGR_G_GetGeometryType(g)) != wkbPoint)
-                return failAt(
-                    Error::Kind::Invalid, ctx,
-                    QCoreApplication::translate("sp::AnchorImport",
-                                                "is a %1, not a Point; each anchor must be a single surveyed point")
-                        .arg(geometryName(g)),
-                    -1, c.feature, QStringLiteral("geometry"));
-            if (OGR_G_IsEmpty(g) != 0)
-                return failAt(
-                    Error::Kind::Invalid, ctx,
-                    QCoreApplication::translate("sp::AnchorImport", "has an empty Point; expected coordinates"), -1,
-                    c.feature, QStringLiteral("geometry"));
-            // OGR keeps these formats' coordinates in file order: x is longitude, y latitude.
-            c.anchor.position.lonDeg = OGR_G_GetX(g, 0);
-            c.anchor.position.latDeg = OGR_G_GetY(g, 0);
-            if (!std::isfinite(c.anchor.position.latDeg) || !std::isfinite(c.anchor.position.lonDeg))
-                return failAt(Error::Kind::Parse, ctx,
-                              QCoreApplication::translate("sp::AnchorImport", "has coordinates that are not numbers"),
-                              -1, c.feature, QStringLiteral("geometry"));
-            if (auto r = checkRange(c.anchor.position, ctx, -1, c.feature, QStringLiteral("latitude"),
-                                    QStringLiteral("longitude"));
-                !r)
-                return std::unexpected(r.error());
-
-            if (OGR_G_Is3D(g) != 0) {
-                c.anchor.position.heightM = OGR_G_GetZ(g, 0);
-            } else if (map.alt.found() && OGR_F_IsFieldSetAndNotNull(f.get(), map.alt.index) != 0) {
-                const OGRFieldType type =
-                    OGR_Fld_GetType(OGR_FD_GetFieldDefn(OGR_L_GetLayerDefn(layer), map.alt.index));
-                if (type == OFTReal || type == OFTInteger || type == OFTInteger64) {
-                    c.anchor.position.heightM = OGR_F_GetFieldAsDouble(f.get(), map.alt.index);
-                } else {
-                    auto h = parseNumber(fieldText(f.get(), map.alt),
-                                         QCoreApplication::translate("sp::AnchorImport", "altitude"), map.alt.column,
-                                         QCoreApplication::translate("sp::AnchorImport", "a height in metres"), ctx, -1,
-                                         c.feature);
-                    if (!h)
-                        return std::unexpected(h.error());
-                    c.anchor.position.heightM = *h;
-                }
-            }
-            if (!std::isfinite(c.anchor.position.heightM))
-                return failAt(Error::Kind::Parse, ctx,
-                              QCoreApplication::translate("sp::AnchorImport", "has an altitude that is not a number"),
-                              -1, c.feature, map.alt.found() ? map.alt.column : QStringLiteral("geometry"));
 
             const QString fixText = fieldText(f.get(), map.fix).trimmed();
             if (!fixText.isEmpty()) {
@@ -709,32 +831,213 @@ Expected<std::vector<Candidate>> readFeatures(GDALDatasetH ds, const ImportConte
                 c.anchor.fix = *q;
                 c.hasFix = true;
             }
-            out.push_back(std::move(c));
+
+            OGRGeometryH g = OGR_F_GetGeometryRef(f.get());
+            if (g == nullptr)
+                return failAt(Error::Kind::Invalid, ctx,
+                              QCoreApplication::translate("sp::AnchorImport",
+                                                          "has no geometry; expected a Point, or a LineString for a "
+                                                          "row drawn as a line"),
+                              -1, c.feature, QStringLiteral("geometry"));
+            const OGRwkbGeometryType type = wkbFlatten(OGR_G_GetGeometryType(g));
+            if (type == wkbMultiLineString)
+                return failAt(
+                    Error::Kind::Invalid, ctx,
+                    QCoreApplication::translate("sp::AnchorImport",
+                                                "is a MultiLineString; a row drawn as a line must be one LineString "
+                                                "from one end of the row to the other"),
+                    -1, c.feature, QStringLiteral("geometry"));
+            if (type != wkbPoint && type != wkbLineString)
+                return failAt(
+                    Error::Kind::Invalid, ctx,
+                    QCoreApplication::translate("sp::AnchorImport",
+                                                "is a %1, not a Point or a LineString; each anchor must be a single "
+                                                "surveyed point, and a row drawn as a line one LineString between "
+                                                "its two ends")
+                        .arg(geometryName(g)),
+                    -1, c.feature, QStringLiteral("geometry"));
+            if (OGR_G_IsEmpty(g) != 0)
+                return failAt(Error::Kind::Invalid, ctx,
+                              QCoreApplication::translate("sp::AnchorImport", "has an empty %1; expected coordinates")
+                                  .arg(geometryName(g)),
+                              -1, c.feature, QStringLiteral("geometry"));
+
+            if (type == wkbPoint) {
+                auto p = vertexPosition(g, 0, ctx, c.feature);
+                if (!p)
+                    return std::unexpected(p.error());
+                auto h = featureHeight(f.get(), layer, g, 0, map, ctx, c.feature);
+                if (!h)
+                    return std::unexpected(h.error());
+                c.anchor.position = {p->latDeg, p->lonDeg, *h};
+                out.push_back(std::move(c));
+                continue;
+            }
+
+            // A row drawn as a line: its first and last vertex, which must be distinct.
+            const int n = OGR_G_GetPointCount(g);
+            std::array<Geodetic, 2> ends{};
+            for (int e = 0; e < 2; ++e) {
+                const int vertex = e == 0 ? 0 : n - 1;
+                auto p = vertexPosition(g, vertex, ctx, c.feature);
+                if (!p)
+                    return std::unexpected(p.error());
+                auto h = featureHeight(f.get(), layer, g, vertex, map, ctx, c.feature);
+                if (!h)
+                    return std::unexpected(h.error());
+                ends[static_cast<std::size_t>(e)] = {p->latDeg, p->lonDeg, *h};
+            }
+            if (nearbyDistanceM(ends[0], ends[1]) <= 1e-3) {
+                bool distinct = false;
+                for (int i = 1; i < n && !distinct; ++i)
+                    distinct = nearbyDistanceM(ends[0], Geodetic{OGR_G_GetY(g, i), OGR_G_GetX(g, i), 0.0}) > 1e-3;
+                return failAt(
+                    Error::Kind::Invalid, ctx,
+                    distinct ? QCoreApplication::translate("sp::AnchorImport",
+                                                           "is a closed LineString: its first and last vertices are "
+                                                           "the same point; a row drawn as a line runs from one end of "
+                                                           "the row to the other")
+                             : QCoreApplication::translate("sp::AnchorImport",
+                                                           "is a LineString with fewer than two distinct vertices; a "
+                                                           "row drawn as a line needs its two ends"),
+                    -1, c.feature, QStringLiteral("geometry"));
+            }
+            for (int e = 0; e < 2; ++e) {
+                Candidate end = c;
+                end.lineEnd = e;
+                end.anchor.rowFeature = lineFeatures;
+                end.anchor.position = ends[static_cast<std::size_t>(e)];
+                end.anchor.source += e == 0 ? QCoreApplication::translate("sp::AnchorImport", ", first vertex")
+                                            : QCoreApplication::translate("sp::AnchorImport", ", last vertex");
+                if (end.named)
+                    end.anchor.name += e == 0 ? QStringLiteral(" start") : QStringLiteral(" end");
+                out.push_back(std::move(end));
+            }
+            ++lineFeatures;
         }
     }
     return out;
 }
 
-/// Horizontal distance in metres between two nearby positions, on the WGS-84 ellipsoid's local
-/// radii of curvature (exact enough at the 1 mm scale it is used for).
-double nearbyDistanceM(const Geodetic& a, const Geodetic& b)
-{
-    constexpr double kA = 6378137.0;
-    constexpr double kE2 = 6.69437999014e-3;
-    const double phi = 0.5 * (a.latDeg + b.latDeg) * std::numbers::pi / 180.0;
-    const double s2 = std::sin(phi) * std::sin(phi);
-    const double w = std::sqrt(1.0 - kE2 * s2);
-    const double meridian = kA * (1.0 - kE2) / (w * w * w);
-    const double primeVertical = kA / w;
-    double dLon = b.lonDeg - a.lonDeg;
-    if (dLon > 180.0)
-        dLon -= 360.0;
-    if (dLon < -180.0)
-        dLon += 360.0;
-    const double dn = (b.latDeg - a.latDeg) * std::numbers::pi / 180.0 * meridian;
-    const double de = dLon * std::numbers::pi / 180.0 * primeVertical * std::cos(phi);
-    return std::hypot(dn, de);
-}
+/// Finds, for each anchor in file order, the first earlier anchor within 1 mm (nearbyDistanceM),
+/// in O(1) per anchor: a hash grid of 1 cm cells over the anchors' Earth-centred (ECEF)
+/// coordinates on the ellipsoid. Two anchors within 1 mm of each other are within 1 mm (to a part
+/// in 10^6) in ECEF too, so a partner lies in the anchor's own cell or, on each axis where the
+/// anchor is within kReachM of a cell face, in the neighbour across that face; the exact test is
+/// nearbyDistanceM. Anchors more than 1 mm apart fill a 1 cm cell with at most about a thousand,
+/// so the cost stays linear whatever the file; a survey has one or none per cell.
+class DuplicateGrid {
+public:
+    explicit DuplicateGrid(std::size_t expected)
+    {
+        std::size_t capacity = 16;
+        while (capacity < 2 * expected)
+            capacity *= 2;
+        slots_.assign(capacity, Slot{});
+        next_.reserve(expected);
+        positions_.reserve(expected);
+    }
+
+    /// The first anchor added before within 1 mm of `g` (its index, distance in m), if any; then
+    /// adds `g` as the next anchor.
+    std::optional<std::pair<std::size_t, double>> addAndFindEarlier(const Geodetic& g)
+    {
+        const std::array<double, 3> p = ecef(g);
+        Key cell{};
+        std::array<std::int64_t, 3> step{};  // the neighbour to look into on each axis, or 0
+        for (std::size_t k = 0; k < 3; ++k) {
+            const double u = p[k] / kCellM;
+            const double f = std::floor(u);
+            cell[k] = static_cast<std::int64_t>(f);
+            const double inCellM = (u - f) * kCellM;
+            step[k] = inCellM < kReachM ? -1 : inCellM > kCellM - kReachM ? 1 : 0;
+        }
+        std::optional<std::pair<std::size_t, double>> found;
+        for (int corner = 0; corner < 8; ++corner) {
+            Key key = cell;
+            bool needed = true;
+            for (std::size_t k = 0; k < 3; ++k) {
+                if ((corner & (1 << k)) == 0)
+                    continue;
+                needed = needed && step[k] != 0;
+                key[k] += step[k];
+            }
+            if (!needed)
+                continue;
+            for (std::size_t j = slots_[find(key)].head; j != kNone; j = next_[j]) {
+                if (found && j >= found->first)
+                    continue;
+                const double d = nearbyDistanceM(positions_[j], g);
+                if (d <= 1e-3)
+                    found = std::pair{j, d};
+            }
+        }
+        const std::size_t index = positions_.size();
+        positions_.push_back(g);
+        Slot& own = slots_[find(cell)];
+        if (own.head == kNone)
+            own.key = cell;
+        next_.push_back(own.head);
+        own.head = index;
+        if (++used_ * 2 > slots_.size())
+            grow();
+        return found;
+    }
+
+private:
+    static constexpr double kCellM = 1e-2;
+    static constexpr double kReachM = 1.5e-3;  // 1 mm and a wide margin for ECEF vs nearbyDistanceM
+    static constexpr std::size_t kNone = static_cast<std::size_t>(-1);
+
+    using Key = std::array<std::int64_t, 3>;
+    struct Slot {
+        Key key{};
+        std::size_t head = kNone;  // the last anchor added to this cell; kNone: slot free
+    };
+
+    static std::size_t hash(const Key& k)
+    {
+        std::uint64_t h = static_cast<std::uint64_t>(k[0]) * 0x9E3779B97F4A7C15ULL;
+        h = (h ^ (h >> 29) ^ static_cast<std::uint64_t>(k[1])) * 0xBF58476D1CE4E5B9ULL;
+        h = (h ^ (h >> 32) ^ static_cast<std::uint64_t>(k[2])) * 0x94D049BB133111EBULL;
+        return static_cast<std::size_t>(h ^ (h >> 31));
+    }
+
+    /// The slot holding `key`, or the free slot where it would go (open addressing, linear probing).
+    std::size_t find(const Key& key) const
+    {
+        const std::size_t mask = slots_.size() - 1;
+        for (std::size_t i = hash(key) & mask;; i = (i + 1) & mask)
+            if (slots_[i].head == kNone || slots_[i].key == key)
+                return i;
+    }
+
+    void grow()
+    {
+        std::vector<Slot> old(2 * slots_.size());
+        old.swap(slots_);
+        for (const Slot& s : old)
+            if (s.head != kNone)
+                slots_[find(s.key)] = s;
+    }
+
+    /// WGS-84 Earth-centred coordinates of the point on the ellipsoid below `g`, m.
+    static std::array<double, 3> ecef(const Geodetic& g)
+    {
+        constexpr double kA = 6378137.0;
+        constexpr double kE2 = 6.69437999014e-3;
+        const double phi = g.latDeg * std::numbers::pi / 180.0;
+        const double lambda = g.lonDeg * std::numbers::pi / 180.0;
+        const double n = kA / std::sqrt(1.0 - kE2 * std::sin(phi) * std::sin(phi));
+        return {n * std::cos(phi) * std::cos(lambda), n * std::cos(phi) * std::sin(lambda),
+                n * (1.0 - kE2) * std::sin(phi)};
+    }
+
+    std::vector<Slot> slots_;
+    std::size_t used_ = 0;
+    std::vector<std::size_t> next_;  // anchor -> the one added to its cell before it
+    std::vector<Geodetic> positions_;
+};
 
 /// "anchors.csv:4: p7" or "track.gpx: waypoint 2 (p7)", for warnings.
 QString who(const Candidate& c, const ImportContext& ctx)
@@ -759,24 +1062,42 @@ QString errorFeature(const Candidate& c, const ImportContext& ctx)
 Expected<AnchorSet> finish(std::vector<Candidate> candidates, const ImportContext& ctx, const QString& sourceFile,
                            std::optional<int> sourceEpsg)
 {
+    // The first anchor of each name; firstOfName[i] says which that is for anchor i.
     QHash<QString, std::size_t> byName;
-    for (std::size_t i = 0; i < candidates.size(); ++i)
-        if (candidates[i].named && !byName.contains(candidates[i].anchor.name))
-            byName.insert(candidates[i].anchor.name, i);
-    // Unnamed anchors are called A<n> after their position in the file, skipping names in use.
+    byName.reserve(static_cast<qsizetype>(candidates.size()));
+    std::vector<std::size_t> firstOfName(candidates.size());
     for (std::size_t i = 0; i < candidates.size(); ++i) {
-        if (candidates[i].named)
+        firstOfName[i] = i;
+        if (!candidates[i].named)
             continue;
-        QString name = QStringLiteral("A%1").arg(i + 1);
+        if (const auto it = byName.constFind(candidates[i].anchor.name); it != byName.constEnd())
+            firstOfName[i] = *it;
+        else
+            byName.insert(candidates[i].anchor.name, i);
+    }
+    // Unnamed anchors are called A<n> after their position in the file, unnamed rows drawn as
+    // lines "line<k> start" and "line<k> end" after their place among the file's lines; skipping
+    // names in use.
+    for (std::size_t i = 0; i < candidates.size(); ++i) {
+        Candidate& c = candidates[i];
+        if (c.named)
+            continue;
+        const QString base = c.lineEnd < 0 ? QStringLiteral("A%1").arg(i + 1)
+                                           : QStringLiteral("line%1").arg(c.anchor.rowFeature + 1);
+        const QString suffix = c.lineEnd < 0 ? QString() : c.lineEnd == 0 ? QStringLiteral(" start") : QStringLiteral(" end");
+        QString name = base + suffix;
         for (int k = 2; byName.contains(name); ++k)
-            name = QStringLiteral("A%1_%2").arg(i + 1).arg(k);
-        candidates[i].anchor.name = name;
+            name = base + u'_' + QString::number(k) + suffix;
+        c.anchor.name = name;
         byName.insert(name, i);
     }
 
+    // Duplicates in file order, each against the anchors before it: names by hash, positions by
+    // a hash grid (linear in the file; a pairwise scan took 24 s for 32 000 points).
+    DuplicateGrid grid(candidates.size());
     for (std::size_t i = 0; i < candidates.size(); ++i) {
         const Candidate& c = candidates[i];
-        const std::size_t first = byName.value(c.anchor.name);
+        const std::size_t first = firstOfName[i];
         if (first != i)
             return failAt(
                 Error::Kind::Invalid, ctx,
@@ -785,24 +1106,22 @@ Expected<AnchorSet> finish(std::vector<Candidate> candidates, const ImportContex
                                             "unique")
                     .arg(c.anchor.name, candidates[first].anchor.source),
                 c.line, errorFeature(c, ctx), QStringLiteral("name"));
-        for (std::size_t j = 0; j < i; ++j) {
-            const double d = nearbyDistanceM(candidates[j].anchor.position, c.anchor.position);
-            if (d <= 1e-3)
-                return failAt(
-                    Error::Kind::Invalid, ctx,
-                    QCoreApplication::translate("sp::AnchorImport",
-                                                "%1 lies %2 mm from %3, the same point; each anchor must be a "
-                                                "separate surveyed point more than 1 mm from the others")
-                        .arg(c.anchor.name, QString::number(d * 1e3, 'f', 2), nameAndPlace(candidates[j])),
-                    c.line, errorFeature(c, ctx), QStringLiteral("position"));
-        }
+        if (const auto earlier = grid.addAndFindEarlier(c.anchor.position))
+            return failAt(
+                Error::Kind::Invalid, ctx,
+                QCoreApplication::translate("sp::AnchorImport",
+                                            "%1 lies %2 mm from %3, the same point; each anchor must be a "
+                                            "separate surveyed point more than 1 mm from the others")
+                    .arg(c.anchor.name, QString::number(earlier->second * 1e3, 'f', 2),
+                         nameAndPlace(candidates[earlier->first])),
+                c.line, errorFeature(c, ctx), QStringLiteral("position"));
     }
 
     const QString hint =
         ctx.format == Format::Gpx
             ? QCoreApplication::translate("sp::AnchorImport",
-                                          " (GPX anchors are read from waypoints, <wpt>; routes and tracks are "
-                                          "ignored)")
+                                          " (GPX anchors are read from waypoints, <wpt>, and rows drawn as lines "
+                                          "from routes, <rte>; tracks are ignored)")
             : QString();
     if (candidates.size() < 2)
         return failAt(
@@ -813,17 +1132,8 @@ Expected<AnchorSet> finish(std::vector<Candidate> candidates, const ImportContex
                 .arg(candidates.empty() ? QCoreApplication::translate("sp::AnchorImport", "no anchors")
                                         : QCoreApplication::translate("sp::AnchorImport", "only 1 anchor"),
                      hint));
-    if (candidates.size() % 2 != 0) {
-        const Candidate& last = candidates.back();
-        return failAt(
-            Error::Kind::Invalid, ctx,
-            QCoreApplication::translate("sp::AnchorImport",
-                                        "%1 is the last of %2 anchors, an odd number, so it has no partner; each "
-                                        "row needs its two surveyed end points")
-                .arg(last.anchor.name)
-                .arg(candidates.size()),
-            last.line, errorFeature(last, ctx));
-    }
+    // An odd number of anchors is left to the row pairing (field/row_pairing.h), which can say
+    // which anchor has no partner; the import does not know the survey order.
 
     AnchorSet set;
     set.sourceFile = sourceFile;
@@ -917,6 +1227,9 @@ Expected<AnchorSet> importImpl(const QByteArray& data, const QString& errorFile,
     drivers.push_back(nullptr);
     openOptions.push_back(nullptr);
 
+    // GPX route vertices carry their <ele> as Z only with this (GDAL 3.6 has it as a
+    // configuration option, not an open option); set for this thread and this open only.
+    const ThreadConfigOption eleAsZ(ctx.format == Format::Gpx ? "GPX_ELE_AS_25D" : nullptr, "YES");
     const DatasetPtr ds{GDALOpenEx(file.path(), GDAL_OF_VECTOR | GDAL_OF_READONLY, drivers.data(),
                                    openOptions.data(), nullptr)};
     const auto unreadable = [&] {

@@ -207,13 +207,13 @@ void BM_ImportCsv(benchmark::State& state) { importBench(state, "csv"); }
 BENCHMARK(BM_ImportCsv)->Arg(1000)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond);
 
 void BM_ImportGeoJson(benchmark::State& state) { importBench(state, "geojson"); }
-BENCHMARK(BM_ImportGeoJson)->Arg(10000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ImportGeoJson)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond);
 
 void BM_ImportGpx(benchmark::State& state) { importBench(state, "gpx"); }
-BENCHMARK(BM_ImportGpx)->Arg(10000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ImportGpx)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond);
 
 void BM_ImportKml(benchmark::State& state) { importBench(state, "kml"); }
-BENCHMARK(BM_ImportKml)->Arg(10000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ImportKml)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -7,6 +7,10 @@
 #include <QFile>
 
 #include <array>
+#include <cmath>
+#include <numbers>
+#include <optional>
+#include <random>
 #include <thread>
 
 namespace sp {
@@ -156,7 +160,7 @@ TEST(AnchorImport, bytesInMemoryImportLikeTheFile)
 TEST(AnchorImport, memoryFilesAreAlwaysRemoved)
 {
     for (const char* file : {"demo.csv", "demo.gpx", "demo.kml", "demo.geojson", "bad/truncated.geojson",
-                             "bad/not-a-number.csv", "bad/linestring.kml"})
+                             "bad/not-a-number.csv", "bad/closed-line.kml", "demo-rows-as-lines.kml"})
         (void)import(QString::fromLatin1(file));
     char** left = VSIReadDirRecursive("/vsimem/");
     const int count = CSLCount(left);
@@ -168,7 +172,7 @@ TEST(AnchorImport, gdalStaysQuietOnStderr)
 {
     testing::internal::CaptureStderr();
     const auto broken = import(QStringLiteral("bad/truncated.geojson"));
-    const auto kml = import(QStringLiteral("bad/linestring.kml"));
+    const auto kml = import(QStringLiteral("bad/closed-line.kml"));
     const std::string printed = testing::internal::GetCapturedStderr();
     EXPECT_FALSE(broken.has_value());
     EXPECT_FALSE(kml.has_value());
@@ -252,21 +256,190 @@ INSTANTIATE_TEST_SUITE_P(
         ErrorCase{"duplicate-position.csv", Error::Kind::Invalid, 5, "p9", "position",
                   {"p9 lies 0.44 mm from p7 (duplicate-position.csv:4)"}},
         ErrorCase{"too-few.csv", Error::Kind::Invalid, -1, "", "", {"only 1 anchor", "at least 2"}},
-        ErrorCase{"odd-count.csv", Error::Kind::Invalid, 4, "p7", "",
-                  {"p7 is the last of 3 anchors, an odd number, so it has no partner", "two surveyed end points"}},
         ErrorCase{"empty.csv", Error::Kind::Format, -1, "", "", {"is empty"}},
         ErrorCase{"unknown-format.txt", Error::Kind::Format, -1, "", "",
                   {"unknown format (extension \".txt\")", "GeoJSON (.geojson, .json)"}},
-        ErrorCase{"linestring.geojson", Error::Kind::Invalid, -1, "feature 3 (row 2)", "geometry",
-                  {"is a LineString, not a Point"}},
+        ErrorCase{"multilinestring.geojson", Error::Kind::Invalid, -1, "feature 2 (rows 2 and 3)", "geometry",
+                  {"is a MultiLineString", "one LineString"}},
+        ErrorCase{"line-one-vertex.geojson", Error::Kind::Invalid, -1, "feature 2 (row 2)", "geometry",
+                  {"fewer than two distinct vertices"}},
+        ErrorCase{"polygon.geojson", Error::Kind::Invalid, -1, "feature 1 (field)", "geometry",
+                  {"is a Polygon, not a Point or a LineString"}},
         ErrorCase{"no-geometry.geojson", Error::Kind::Invalid, -1, "feature 2 (p3)", "geometry",
-                  {"has no geometry; expected a Point"}},
+                  {"has no geometry; expected a Point, or a LineString"}},
         ErrorCase{"truncated.geojson", Error::Kind::Format, -1, "", "", {"could not be read as GeoJSON"}},
         ErrorCase{"latitude-range.gpx", Error::Kind::Parse, -1, "waypoint 2 (p3)", "latitude",
                   {"latitude -91.5 is outside [-90, 90] degrees"}},
         ErrorCase{"tracks-only.gpx", Error::Kind::Invalid, -1, "", "", {"no anchors", "waypoints"}},
-        ErrorCase{"linestring.kml", Error::Kind::Invalid, -1, "placemark 2 (row 1)", "geometry",
-                  {"is a LineString, not a Point"}}));
+        ErrorCase{"closed-line.kml", Error::Kind::Invalid, -1, "placemark 2 (bed 2)", "geometry",
+                  {"is a closed LineString"}}));
+
+// --- rows drawn as lines ----------------------------------------------------------------------
+
+/// The demo's four anchors, with the names and sources of a file that drew some rows as lines.
+struct LineExpect {
+    const char* name;
+    int rowFeature;
+    const char* source;
+};
+
+void expectDemoWithLines(const AnchorSet& set, const std::array<LineExpect, 4>& expect)
+{
+    ASSERT_EQ(set.anchors.size(), 4U);
+    for (std::size_t i = 0; i < 4; ++i) {
+        const Anchor& a = set.anchors[i];
+        EXPECT_EQ(a.name, QString::fromLatin1(expect[i].name));
+        EXPECT_EQ(a.rowFeature, expect[i].rowFeature) << expect[i].name;
+        EXPECT_EQ(a.source, QString::fromLatin1(expect[i].source));
+        EXPECT_NEAR(a.position.latDeg, kDemo[i].lat, 1e-9) << expect[i].name;
+        EXPECT_NEAR(a.position.lonDeg, kDemo[i].lon, 1e-9) << expect[i].name;
+    }
+}
+
+TEST(AnchorImport, aGeoJsonLineStringIsARowFromItsFirstToItsLastVertex)
+{
+    const auto set = import(QStringLiteral("demo-row-as-line.geojson"));
+    ASSERT_TRUE(set.has_value()) << set.error().toString().toStdString();
+    expectDemoWithLines(*set, {{{"p1", -1, "demo-row-as-line.geojson: feature 1 (p1)"},
+                                {"p3", -1, "demo-row-as-line.geojson: feature 2 (p3)"},
+                                {"row 2 start", 0, "demo-row-as-line.geojson: feature 3 (row 2), first vertex"},
+                                {"row 2 end", 0, "demo-row-as-line.geojson: feature 3 (row 2), last vertex"}}});
+}
+
+TEST(AnchorImport, kmlLineStringsAreRowsWithTheirVertexHeightsAndFix)
+{
+    const auto set = import(QStringLiteral("demo-rows-as-lines.kml"));
+    ASSERT_TRUE(set.has_value()) << set.error().toString().toStdString();
+    expectDemoWithLines(*set, {{{"row 1 start", 0, "demo-rows-as-lines.kml: placemark 1 (row 1), first vertex"},
+                                {"row 1 end", 0, "demo-rows-as-lines.kml: placemark 1 (row 1), last vertex"},
+                                {"row 2 start", 1, "demo-rows-as-lines.kml: placemark 2 (row 2), first vertex"},
+                                {"row 2 end", 1, "demo-rows-as-lines.kml: placemark 2 (row 2), last vertex"}}});
+    for (std::size_t i = 0; i < 4; ++i) {
+        EXPECT_NEAR(set->anchors[i].position.heightM, kDemo[i].alt, 1e-9);
+        EXPECT_EQ(set->anchors[i].fix, FixQuality::RtkFixed);
+    }
+    EXPECT_TRUE(set->warnings.isEmpty()) << set->warnings.join(u'\n').toStdString();
+}
+
+TEST(AnchorImport, gpxRoutesAreRowsAndTracksAreIgnored)
+{
+    const auto set = import(QStringLiteral("demo-rows-as-routes.gpx"));
+    ASSERT_TRUE(set.has_value()) << set.error().toString().toStdString();
+    // Waypoints first (p7, p9), then the route; GPX numbers waypoints and routes apart.
+    ASSERT_EQ(set->anchors.size(), 4U);
+    EXPECT_EQ(set->anchors[0].name, QStringLiteral("p7"));
+    EXPECT_EQ(set->anchors[2].name, QStringLiteral("row 1 start"));
+    EXPECT_EQ(set->anchors[3].name, QStringLiteral("row 1 end"));
+    EXPECT_EQ(set->anchors[3].source, QStringLiteral("demo-rows-as-routes.gpx: route 1 (row 1), last vertex"));
+    EXPECT_EQ(set->anchors[2].rowFeature, 0);
+    EXPECT_EQ(set->anchors[0].rowFeature, -1);
+    EXPECT_NEAR(set->anchors[2].position.latDeg, kDemo[0].lat, 1e-9);
+    EXPECT_NEAR(set->anchors[3].position.lonDeg, kDemo[1].lon, 1e-9);
+    EXPECT_NEAR(set->anchors[3].position.heightM, kDemo[1].alt, 1e-9);
+}
+
+TEST(AnchorImport, unnamedLinesAreNamedAfterTheirPlaceAmongTheLines)
+{
+    const QByteArray json = R"({"type": "FeatureCollection", "features": [
+        {"type": "Feature", "properties": {}, "geometry": {"type": "Point", "coordinates": [120.6061, 22.6465]}},
+        {"type": "Feature", "properties": {}, "geometry": {"type": "LineString",
+            "coordinates": [[120.6062, 22.6465], [120.6062, 22.6470]]}}]})";
+    const auto set = importAnchorsFromBytes(json, QStringLiteral("lines.geojson"));
+    ASSERT_TRUE(set.has_value()) << set.error().toString().toStdString();
+    ASSERT_EQ(set->anchors.size(), 3U);
+    EXPECT_EQ(set->anchors[0].name, QStringLiteral("A1"));
+    EXPECT_EQ(set->anchors[1].name, QStringLiteral("line1 start"));
+    EXPECT_EQ(set->anchors[2].name, QStringLiteral("line1 end"));
+}
+
+TEST(AnchorImport, anOddNumberOfAnchorsIsLeftToThePairing)
+{
+    // The import cannot tell which anchor lacks its partner; the row pairing can.
+    const auto set = import(QStringLiteral("odd-count.csv"));
+    ASSERT_TRUE(set.has_value()) << set.error().toString().toStdString();
+    EXPECT_EQ(set->anchors.size(), 3U);
+}
+
+// --- duplicates -----------------------------------------------------------------------------
+
+/// A CSV of lat/lon points with nine decimals (0.1 mm).
+QByteArray csvOf(const std::vector<Geodetic>& points)
+{
+    QByteArray csv = "lat,lon\n";
+    for (const Geodetic& g : points)
+        csv += QByteArray::number(g.latDeg, 'f', 10) + ',' + QByteArray::number(g.lonDeg, 'f', 10) + '\n';
+    return csv;
+}
+
+/// The duplicate check's definition, pairwise: the first anchor (in file order) lying within
+/// 1 mm of an earlier one, and the first such earlier one (local radii of curvature).
+std::optional<std::pair<std::size_t, std::size_t>> firstDuplicate(const std::vector<Geodetic>& points)
+{
+    const auto distance = [](const Geodetic& a, const Geodetic& b) {
+        constexpr double kA = 6378137.0, kE2 = 6.69437999014e-3;
+        const double phi = 0.5 * (a.latDeg + b.latDeg) * std::numbers::pi / 180.0;
+        const double w = std::sqrt(1.0 - kE2 * std::sin(phi) * std::sin(phi));
+        double dLon = b.lonDeg - a.lonDeg;
+        dLon += dLon > 180.0 ? -360.0 : dLon < -180.0 ? 360.0 : 0.0;
+        const double dn = (b.latDeg - a.latDeg) * std::numbers::pi / 180.0 * kA * (1.0 - kE2) / (w * w * w);
+        const double de = dLon * std::numbers::pi / 180.0 * kA / w * std::cos(phi);
+        return std::hypot(dn, de);
+    };
+    for (std::size_t i = 0; i < points.size(); ++i)
+        for (std::size_t j = 0; j < i; ++j)
+            if (distance(points[j], points[i]) <= 1e-3)
+                return std::pair{i, j};
+    return std::nullopt;
+}
+
+TEST(AnchorImport, duplicatePositionsAreFoundExactlyAsByAPairwiseScan)
+{
+    // Seeded random clouds of points 0 to 3 mm apart, around grid-cell faces by chance, near
+    // the paper's site and across the antimeridian: the hash grid must find exactly what the
+    // pairwise definition finds, and name the same two anchors.
+    for (unsigned seed = 1; seed <= 60; ++seed) {
+        std::mt19937 rng(seed);
+        const double lat0 = seed % 3 == 0 ? -45.123456 : 22.6465;
+        const double lon0 = seed % 3 == 0 ? 179.9999999 : 120.6061;
+        std::uniform_real_distribution<double> mm(-2.0, 2.0);
+        std::vector<Geodetic> points;
+        for (int k = 0; k < 12; ++k) {
+            const double dn = mm(rng) * 1e-3, de = mm(rng) * 1e-3;
+            double lon = lon0 + de / (111320.0 * std::cos(lat0 * std::numbers::pi / 180.0));
+            if (lon > 180.0)
+                lon -= 360.0;
+            points.push_back({lat0 + dn / 110574.0, lon, 0.0});
+        }
+        // What the CSV's ten decimals hold.
+        for (Geodetic& g : points) {
+            g.latDeg = QByteArray::number(g.latDeg, 'f', 10).toDouble();
+            g.lonDeg = QByteArray::number(g.lonDeg, 'f', 10).toDouble();
+        }
+        const auto expected = firstDuplicate(points);
+        const auto set = importAnchorsFromBytes(csvOf(points), QStringLiteral("cloud.csv"));
+        if (!expected) {
+            EXPECT_TRUE(set.has_value()) << "seed " << seed << ": " << set.error().toString().toStdString();
+            continue;
+        }
+        ASSERT_FALSE(set.has_value()) << "seed " << seed;
+        EXPECT_EQ(set.error().line, static_cast<int>(expected->first) + 2) << "seed " << seed;
+        EXPECT_TRUE(set.error().message.contains(QStringLiteral("(cloud.csv:%1)").arg(expected->second + 2)))
+            << "seed " << seed << ": " << set.error().toString().toStdString();
+    }
+}
+
+TEST(AnchorImport, aLargeFileWithOneDuplicateAtTheEndNamesIt)
+{
+    std::vector<Geodetic> points;
+    for (int k = 0; k < 20000; ++k)
+        points.push_back({22.6465 + (k / 200) * 1e-5, 120.6061 + (k % 200) * 1e-5, 0.0});
+    points.push_back({points[12345].latDeg + 4e-9, points[12345].lonDeg, 0.0});  // 0.44 mm north
+    const auto set = importAnchorsFromBytes(csvOf(points), QStringLiteral("big.csv"));
+    ASSERT_FALSE(set.has_value());
+    EXPECT_EQ(set.error().line, 20002);
+    EXPECT_TRUE(set.error().message.contains(QStringLiteral("A20001 lies 0.44 mm from A12346 (big.csv:12347)")))
+        << set.error().toString().toStdString();
+}
 
 TEST(AnchorImport, errorTextReadsFileLineFeatureMessage)
 {
