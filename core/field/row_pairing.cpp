@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <numbers>
 #include <numeric>
@@ -24,6 +25,39 @@ constexpr double kSplitMargin = 1.05;
 // Two anchors on one edge closer than this fraction of the edge's median spacing are two
 // candidates for one row end.
 constexpr double kCloseFraction = 0.5;
+
+/// A translated message with %1..%3, split once and filled in many times (one line per row).
+class LineTemplate {
+public:
+    explicit LineTemplate(const QString& text)
+    {
+        qsizetype from = 0;
+        for (qsizetype i = 0; i + 1 < text.size(); ++i) {
+            const int arg = text[i] == u'%' ? text[i + 1].digitValue() : -1;
+            if (arg < 1 || arg > 3)
+                continue;
+            pieces_.push_back({text.mid(from, i - from), arg - 1});
+            from = i + 2;
+            ++i;
+        }
+        pieces_.push_back({text.mid(from), -1});
+    }
+
+    [[nodiscard]] QString fill(const std::array<QString, 3>& args) const
+    {
+        QString out;
+        out.reserve(64);
+        for (const auto& [text, arg] : pieces_) {
+            out += text;
+            if (arg >= 0)
+                out += args[static_cast<std::size_t>(arg)];
+        }
+        return out;
+    }
+
+private:
+    std::vector<std::pair<QString, int>> pieces_;  // text, then argument index (or -1)
+};
 
 QString display(const LocalAnchor& a)
 {
@@ -64,6 +98,82 @@ constexpr Marker kMarkers[] = {
     {u"s", 0, true}, {u"start", 0, true}, {u"begin", 0, true}, {u"e", 1, true},
     {u"end", 1, true}, {u"a", 0, false},  {u"b", 1, false},
 };
+
+
+/// a == b ignoring the case of ASCII letters (names are compared often: no QStringView::compare
+/// with Qt::CaseInsensitive, which folds full Unicode case per character); other characters exactly.
+bool equalNoCase(QStringView a, QStringView b)
+{
+    if (a.size() != b.size())
+        return false;
+    for (qsizetype i = 0; i < a.size(); ++i) {
+        char16_t x = a[i].unicode(), y = b[i].unicode();
+        if (x >= u'A' && x <= u'Z')
+            x = static_cast<char16_t>(x + 32);
+        if (y >= u'A' && y <= u'Z')
+            y = static_cast<char16_t>(y + 32);
+        if (x != y)
+            return false;
+    }
+    return true;
+}
+
+/// A row-end name taken apart, without allocating (pairing 300 rows parses 600 names).
+struct ParsedName {
+    QStringView prefix;  // before the row number, trailing separators removed; case as written
+    std::uint64_t number = 0;
+    int end = 0;
+    bool directed = false;
+};
+
+std::optional<ParsedName> parseName(QStringView name)
+{
+    const QStringView s = name.trimmed();
+    qsizetype j = s.size();
+    while (j > 0 && s[j - 1].isLetter())
+        --j;
+    ParsedName out;
+    qsizetype k = j;
+    if (j < s.size()) {
+        const QStringView word = s.mid(j);
+        const Marker* marker = nullptr;
+        for (const Marker& m : kMarkers)
+            if (equalNoCase(word, QStringView(m.word)))
+                marker = &m;
+        if (marker == nullptr)
+            return std::nullopt;
+        out.end = marker->end;
+        out.directed = marker->directed;
+        if (k > 0 && isSeparator(s[k - 1]))
+            --k;
+    } else {
+        // A numeric marker needs its separator: "3-1", "3-2" (not "31").
+        if (s.size() < 3 || (s.back() != u'1' && s.back() != u'2') || !isSeparator(s[s.size() - 2]))
+            return std::nullopt;
+        out.end = s.back() == u'1' ? 0 : 1;
+        k = s.size() - 2;
+    }
+    qsizetype d = k;
+    while (d > 0 && s[d - 1].isDigit())
+        --d;
+    if (d == k)
+        return std::nullopt;  // no row number before the marker
+    QStringView digits = s.mid(d, k - d);
+    while (digits.size() > 1 && digits.front() == u'0')
+        digits = digits.mid(1);
+    if (digits.size() > 18)
+        return std::nullopt;  // not a row number
+    for (const QChar c : digits) {
+        const int v = c.digitValue();
+        if (v < 0)
+            return std::nullopt;
+        out.number = out.number * 10 + static_cast<std::uint64_t>(v);
+    }
+    out.prefix = s.left(d);
+    while (!out.prefix.isEmpty() && isSeparator(out.prefix.back()))
+        out.prefix.chop(1);
+    return out;
+}
 
 // --- geometry helpers ----------------------------------------------------------------------
 
@@ -202,46 +312,64 @@ private:
     }
 
     /// Splits the anchors into the two headland edges at the longest link of their Euclidean
-    /// minimum spanning tree (Prim, O(n^2)): the two chains of row ends are each held together
-    /// by links of about one row spacing, and joined to each other by a row.
+    /// minimum spanning tree: the two chains of row ends are each held together by links of about
+    /// one row spacing, and joined to each other by a row. First by the nearest neighbours
+    /// (splitByNeighbours, O(n log n)), which proves its split is that one; otherwise, or when
+    /// it cannot tell, the whole tree (Prim, O(n^2)).
     Expected<void> splitEdges()
     {
+        if (splitByNeighbours())
+            return {};
         const std::size_t n = ids_.size();
         std::vector<double> best(n, std::numeric_limits<double>::infinity());
         std::vector<int> parent(n, -1);
-        std::vector<char> inTree(n, 0);
         std::vector<int> order;  // insertion order: a node's parent comes before it
         order.reserve(n);
-        std::vector<double> xs(n), ys(n);
+        // The nodes not yet in the tree, packed at the front (swap-remove), with their positions,
+        // squared distance to the tree and nearest tree node alongside: a branch-free inner loop.
+        std::vector<int> rest(n);
+        std::vector<double> rx(n), ry(n), rBest(n, std::numeric_limits<double>::infinity());
+        std::vector<std::int64_t> rParent(n, -1);  // as wide as a double: the update loop vectorises
         for (std::size_t k = 0; k < n; ++k) {
-            xs[k] = pos(ids_[k]).x();
-            ys[k] = pos(ids_[k]).y();
+            rest[k] = static_cast<int>(k);
+            rx[k] = pos(ids_[k]).x();
+            ry[k] = pos(ids_[k]).y();
         }
-        std::size_t u = 0;
+        std::size_t remaining = n;
+        std::size_t pick = 0;  // index into the packed arrays of the node to add next
         best[0] = 0.0;
-        for (std::size_t step = 0; step < n; ++step) {
-            inTree[u] = 1;
-            order.push_back(static_cast<int>(u));
-            std::size_t next = n;
-            double nextD = std::numeric_limits<double>::infinity();
-            for (std::size_t v = 0; v < n; ++v) {
-                if (inTree[v])
-                    continue;
-                const double dx = xs[v] - xs[u], dy = ys[v] - ys[u];
+        while (remaining > 0) {
+            const int u = rest[pick];
+            const double ux = rx[pick], uy = ry[pick];
+            best[static_cast<std::size_t>(u)] = rBest[pick];
+            parent[static_cast<std::size_t>(u)] = static_cast<int>(rParent[pick]);
+            order.push_back(u);
+            --remaining;
+            rest[pick] = rest[remaining];
+            rx[pick] = rx[remaining];
+            ry[pick] = ry[remaining];
+            rBest[pick] = rBest[remaining];
+            rParent[pick] = rParent[remaining];
+            double* const bestOf = rBest.data();
+            std::int64_t* const parentOf = rParent.data();
+            const double* const xOf = rx.data();
+            const double* const yOf = ry.data();
+            for (std::size_t v = 0; v < remaining; ++v) {
+                const double dx = xOf[v] - ux, dy = yOf[v] - uy;
                 const double d2 = dx * dx + dy * dy;
-                if (d2 < best[v]) {
-                    best[v] = d2;
-                    parent[v] = static_cast<int>(u);
-                }
-                if (best[v] < nextD) {
-                    nextD = best[v];
-                    next = v;
-                }
+                const bool closer = d2 < bestOf[v];
+                bestOf[v] = closer ? d2 : bestOf[v];
+                parentOf[v] = closer ? std::int64_t{u} : parentOf[v];
             }
-            if (next == n)
-                break;
-            u = next;
+            double nextD = std::numeric_limits<double>::infinity();
+            for (std::size_t v = 0; v < remaining; ++v)
+                if (bestOf[v] < nextD) {
+                    nextD = bestOf[v];
+                    pick = v;
+                }
         }
+        best[static_cast<std::size_t>(order.front())] = 0.0;
+        parent[static_cast<std::size_t>(order.front())] = -1;
 
         // The longest link (the bridge) and the longest of the others.
         std::size_t bridge = n, runnerUp = n;
@@ -283,6 +411,125 @@ private:
         return {};
     }
 
+    /// The split by each anchor's kNeighbours nearest neighbours (a uniform grid finds them):
+    /// the minimum spanning forest of that graph (Kruskal). It is the spanning tree's split if the
+    /// forest has exactly two trees and every anchor's k-th neighbour is kSplitMargin times
+    /// farther than the forest's longest link: no link between the trees can then be shorter
+    /// than that (neither end has the other among its k nearest), so the longest link of the
+    /// whole tree joins the two trees and is clearly the longest. False (nothing split) when that
+    /// is not shown, e.g. for rows not much longer than k row spacings.
+    bool splitByNeighbours()
+    {
+        constexpr std::size_t kNeighbours = 6;
+        const std::size_t n = ids_.size();
+        if (n < 4 * kNeighbours)
+            return false;
+        Eigen::Vector2d lo = pos(ids_[0]), hi = lo;
+        for (int i : ids_) {
+            lo = lo.cwiseMin(pos(i));
+            hi = hi.cwiseMax(pos(i));
+        }
+        const Eigen::Vector2d extent = hi - lo;
+        // About one anchor per cell over the bounding box (the edges are lines across it, so a
+        // cell holds a few consecutive row ends).
+        const double cell = std::max({std::sqrt(extent.x() * extent.y() / static_cast<double>(n)),
+                                      extent.maxCoeff() / static_cast<double>(n), 1e-6});
+        const auto cols = static_cast<std::size_t>(extent.x() / cell) + 1;
+        const auto rows = static_cast<std::size_t>(extent.y() / cell) + 1;
+        if (cols * rows > 8 * n)
+            return false;
+        const auto cellOf = [&](const Eigen::Vector2d& p) {
+            const auto cx = std::min(cols - 1, static_cast<std::size_t>((p.x() - lo.x()) / cell));
+            const auto cy = std::min(rows - 1, static_cast<std::size_t>((p.y() - lo.y()) / cell));
+            return std::pair{cx, cy};
+        };
+        // Anchors by cell (counting sort).
+        std::vector<std::size_t> start(cols * rows + 1, 0), members(n);
+        for (std::size_t k = 0; k < n; ++k) {
+            const auto [cx, cy] = cellOf(pos(ids_[k]));
+            ++start[cy * cols + cx + 1];
+        }
+        for (std::size_t c = 0; c < cols * rows; ++c)
+            start[c + 1] += start[c];
+        std::vector<std::size_t> fill(start.begin(), start.end() - 1);
+        for (std::size_t k = 0; k < n; ++k) {
+            const auto [cx, cy] = cellOf(pos(ids_[k]));
+            members[fill[cy * cols + cx]++] = k;
+        }
+
+        struct Link {
+            double d;
+            std::uint32_t a, b;
+        };
+        std::vector<Link> links;
+        links.reserve(n * kNeighbours);
+        double minKth = std::numeric_limits<double>::infinity();
+        std::array<std::pair<double, std::size_t>, kNeighbours> nearest{};
+        for (std::size_t k = 0; k < n; ++k) {
+            const Eigen::Vector2d p = pos(ids_[k]);
+            const auto [cx, cy] = cellOf(p);
+            std::size_t found = 0;
+            for (std::size_t r = 0;; ++r) {
+                // The cells r rings out; anything beyond is at least r cells away.
+                const std::size_t x0 = cx >= r ? cx - r : 0, x1 = std::min(cols - 1, cx + r);
+                const std::size_t y0 = cy >= r ? cy - r : 0, y1 = std::min(rows - 1, cy + r);
+                for (std::size_t y = y0; y <= y1; ++y)
+                    for (std::size_t x = x0; x <= x1; ++x) {
+                        if (std::max(x > cx ? x - cx : cx - x, y > cy ? y - cy : cy - y) != r)
+                            continue;  // an inner ring, done before
+                        for (std::size_t m = start[y * cols + x]; m < start[y * cols + x + 1]; ++m) {
+                            const std::size_t j = members[m];
+                            if (j == k)
+                                continue;
+                            const double d = (pos(ids_[j]) - p).norm();
+                            if (found < kNeighbours) {
+                                nearest[found++] = {d, j};
+                                std::push_heap(nearest.begin(), nearest.begin() + static_cast<std::ptrdiff_t>(found));
+                            } else if (d < nearest.front().first) {
+                                std::pop_heap(nearest.begin(), nearest.end());
+                                nearest.back() = {d, j};
+                                std::push_heap(nearest.begin(), nearest.end());
+                            }
+                        }
+                    }
+                const bool whole = x0 == 0 && y0 == 0 && x1 == cols - 1 && y1 == rows - 1;
+                if ((found == kNeighbours && nearest.front().first <= static_cast<double>(r) * cell) || whole)
+                    break;
+            }
+            if (found < kNeighbours)
+                return false;
+            minKth = std::min(minKth, nearest.front().first);
+            for (const auto& [d, j] : nearest)
+                links.push_back({d, static_cast<std::uint32_t>(k), static_cast<std::uint32_t>(j)});
+        }
+
+        // Kruskal over the neighbour links.
+        std::sort(links.begin(), links.end(), [](const Link& x, const Link& y) { return x.d < y.d; });
+        std::vector<std::uint32_t> up(n);
+        std::iota(up.begin(), up.end(), 0u);
+        const auto root = [&up](std::uint32_t v) {
+            while (up[v] != v)
+                v = up[v] = up[up[v]];
+            return v;
+        };
+        std::size_t trees = n;
+        double longest = 0.0;
+        for (const Link& l : links) {
+            const std::uint32_t ra = root(l.a), rb = root(l.b);
+            if (ra == rb)
+                continue;
+            up[ra] = rb;
+            --trees;
+            longest = std::max(longest, l.d);
+        }
+        if (trees != 2 || minKth < kSplitMargin * longest)
+            return false;
+        const std::uint32_t first = root(0);
+        for (std::size_t k = 0; k < n; ++k)
+            (root(static_cast<std::uint32_t>(k)) == first ? edgeA_ : edgeB_).push_back(ids_[k]);
+        return true;
+    }
+
     /// Sorts both edges across the field, the same way. Across is perpendicular to the line
     /// between the two edges' centroids: with as many anchors on each edge, that line is the
     /// rows' mean direction exactly (the mean of the row vectors), whatever the edges' shape
@@ -308,9 +555,11 @@ private:
         }
     }
 
-    /// "from r1s to r8s".
+    /// "from r1s to r8s", or "at r1s" for an edge of one anchor.
     QString edgeText(const std::vector<int>& edge) const
     {
+        if (edge.size() == 1)
+            return QCoreApplication::translate("sp::Field", "at %1").arg(display(anchor(edge.front())));
         return QCoreApplication::translate("sp::Field", "from %1 to %2").arg(display(anchor(edge.front())), display(anchor(edge.back())));
     }
 
@@ -483,24 +732,39 @@ Expected<void> pairLines(std::span<const LocalAnchor> anchors, std::vector<Pair>
 Expected<void> pairNames(std::span<const LocalAnchor> anchors, std::vector<Pair>& pairs, std::vector<char>& used)
 {
     struct Named {
-        QString row;
+        int prefix;  // index into `prefixes`
+        std::uint64_t number;
         int end;
         bool directed;
         int index;
     };
+    // Prefixes compared without (ASCII) case; a file has few, usually one ("r"), so a list with
+    // the last one found tried first is enough.
+    std::vector<QStringView> prefixes;
+    int last = -1;
+    const auto prefixId = [&](QStringView p) {
+        if (last >= 0 && equalNoCase(prefixes[static_cast<std::size_t>(last)], p))
+            return last;
+        for (std::size_t k = 0; k < prefixes.size(); ++k)
+            if (equalNoCase(prefixes[k], p))
+                return last = static_cast<int>(k);
+        prefixes.push_back(p);
+        return last = static_cast<int>(prefixes.size() - 1);
+    };
     std::vector<Named> named;
+    named.reserve(anchors.size());
     for (std::size_t i = 0; i < anchors.size(); ++i) {
         if (used[i])
             continue;
-        if (auto n = parseRowEndName(anchors[i].name))
-            named.push_back(Named{std::move(n->row), n->end, n->marksDirection, static_cast<int>(i)});
+        if (const auto n = parseName(anchors[i].name))
+            named.push_back(Named{prefixId(n->prefix), n->number, n->end, n->directed, static_cast<int>(i)});
     }
     std::sort(named.begin(), named.end(), [](const Named& a, const Named& b) {
-        return std::tie(a.row, a.end, a.index) < std::tie(b.row, b.end, b.index);
+        return std::tie(a.prefix, a.number, a.end, a.index) < std::tie(b.prefix, b.number, b.end, b.index);
     });
     for (std::size_t k = 0; k < named.size();) {
         std::size_t end = k;
-        while (end < named.size() && named[end].row == named[k].row)
+        while (end < named.size() && named[end].prefix == named[k].prefix && named[end].number == named[k].number)
             ++end;
         std::array<std::vector<const Named*>, 2> ends;
         for (std::size_t j = k; j < end; ++j)
@@ -592,12 +856,13 @@ Expected<RowPairing> orderRows(std::span<const LocalAnchor> anchors, std::vector
     out.rows.reserve(ordered.size());
     out.anchorIndex.reserve(ordered.size());
     out.lines.reserve(static_cast<qsizetype>(ordered.size()));
+    const LineTemplate line(QCoreApplication::translate("sp::Field", "row %1: %2 -> %3"));
     for (std::size_t k = 0; k < ordered.size(); ++k) {
         const LocalAnchor& s = at(ordered[k].first);
         const LocalAnchor& e = at(ordered[k].second);
         out.rows.push_back(Row{s.position, e.position, s.name, e.name, s.source, e.source});
         out.anchorIndex.push_back({ordered[k].first, ordered[k].second});
-        out.lines << QCoreApplication::translate("sp::Field", "row %1: %2 -> %3").arg(k + 1).arg(display(s), display(e));
+        out.lines << line.fill({QString::number(k + 1), display(s), display(e)});
     }
 
     // Neighbours: roughly parallel, not crossing.
@@ -627,44 +892,10 @@ Expected<RowPairing> orderRows(std::span<const LocalAnchor> anchors, std::vector
 
 std::optional<RowEndName> parseRowEndName(const QString& name)
 {
-    const QString s = name.trimmed().toLower();
-    qsizetype j = s.size();
-    while (j > 0 && s[j - 1].isLetter())
-        --j;
-    int end = 0;
-    bool directed = false;
-    qsizetype k = j;
-    if (j < s.size()) {
-        const QStringView word = QStringView(s).mid(j);
-        const Marker* marker = nullptr;
-        for (const Marker& m : kMarkers)
-            if (word == QStringView(m.word))
-                marker = &m;
-        if (marker == nullptr)
-            return std::nullopt;
-        end = marker->end;
-        directed = marker->directed;
-        if (k > 0 && isSeparator(s[k - 1]))
-            --k;
-    } else {
-        // A numeric marker needs its separator: "3-1", "3-2" (not "31").
-        if (s.size() < 3 || (s.back() != u'1' && s.back() != u'2') || !isSeparator(s[s.size() - 2]))
-            return std::nullopt;
-        end = s.back() == u'1' ? 0 : 1;
-        k = s.size() - 2;
-    }
-    qsizetype d = k;
-    while (d > 0 && s[d - 1].isDigit())
-        --d;
-    if (d == k)
-        return std::nullopt;  // no row number before the marker
-    QStringView number = QStringView(s).mid(d, k - d);
-    while (number.size() > 1 && number.front() == u'0')
-        number = number.mid(1);
-    QStringView prefix = QStringView(s).left(d);
-    while (!prefix.isEmpty() && isSeparator(prefix.back()))
-        prefix.chop(1);
-    return RowEndName{prefix.toString() + u'#' + number.toString(), end, directed};
+    const auto p = parseName(name);
+    if (!p)
+        return std::nullopt;
+    return RowEndName{p->prefix.toString().toLower() + u'#' + QString::number(p->number), p->end, p->directed};
 }
 
 Expected<RowPairing> pairRows(std::span<const LocalAnchor> anchors, AnchorOrder order)
@@ -675,11 +906,10 @@ Expected<RowPairing> pairRows(std::span<const LocalAnchor> anchors, AnchorOrder 
             return std::unexpected(rows.error());
         RowPairing out;
         out.rows = std::move(*rows);
+        const LineTemplate line(QCoreApplication::translate("sp::Field", "row %1: %2 -> %3"));
         for (std::size_t k = 0; k < out.rows.size(); ++k) {
             out.anchorIndex.push_back({static_cast<int>(2 * k), static_cast<int>(2 * k + 1)});
-            out.lines << QCoreApplication::translate("sp::Field", "row %1: %2 -> %3")
-                             .arg(k + 1)
-                             .arg(display(anchors[2 * k]), display(anchors[2 * k + 1]));
+            out.lines << line.fill({QString::number(k + 1), display(anchors[2 * k]), display(anchors[2 * k + 1])});
         }
         return out;
     }
