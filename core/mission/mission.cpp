@@ -81,20 +81,22 @@ Expected<Mission> buildMission(AnchorSet anchors, const MissionSettings& setting
         local.push_back({frame.toLocal(m.projected[i]), anchors.anchors[i].name, anchors.anchors[i].source,
                          anchors.anchors[i].rowFeature});
 
-    auto rows = rowsFromAnchors(local);
-    if (!rows)
-        return std::unexpected(rows.error());
-    auto field = FieldModel::fromRows(*rows, m.settings.field);
+    auto pairing = pairRows(local, m.settings.anchorOrder);
+    if (!pairing)
+        return std::unexpected(pairing.error());
+    const std::vector<Row>& rows = pairing->rows;
+    auto field = FieldModel::fromRows(rows, m.settings.field);
     if (!field)
         return std::unexpected(field.error());
     PlanOptions options;
     options.style = m.settings.pathStyle;
     options.vehicle = m.settings.vehicle;
     options.rowOrder = m.settings.rowOrder;
-    auto path = planPath(*rows, m.settings.field, m.settings.timing, options);
+    auto path = planPath(rows, m.settings.field, m.settings.timing, options);
     if (!path)
         return std::unexpected(path.error());
 
+    m.pairing = std::move(*pairing);
     m.field = std::move(*field);
     m.path = std::move(*path);
     m.report = checkPath(m.path, m.field, m.settings.vehicle);

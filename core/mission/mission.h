@@ -3,6 +3,7 @@
 #include "common/error.h"
 #include "field/field_model.h"
 #include "field/field_params.h"
+#include "field/row_pairing.h"
 #include "geo/anchor.h"
 #include "geo/coordinates.h"
 #include "plan/path_check.h"
@@ -39,6 +40,9 @@ struct Mission {
     std::vector<Projected> projected;  ///< anchors in the mission CRS, same order
     MissionSettings settings;          ///< with epsg and origin resolved
     QString crsName;                   ///< e.g. "TWD97 / TM2 zone 121"
+    /// Which anchors make which row (settings.anchorOrder): the field's rows in field order, the
+    /// anchors' indices, and the lines "row 3: r3s -> r3e" for display (docs/row-pairing.md).
+    RowPairing pairing;
     FieldModel field;
     PlannedPath path;
     PathReport report;
@@ -48,11 +52,14 @@ struct Mission {
     [[nodiscard]] QStringList allWarnings() const;
 };
 
-/// The whole planning pipeline: project the anchors (PROJ), form rows in driving order, build the
-/// field model, plan the path in settings.pathStyle (the paper's mid-points and Table III U-turn
-/// points, or straight rows with curvature-continuous turns), fit the spline, run the checks.
-/// Fails on invalid parameters, an unknown CRS, unusable rows or a U-turn without solution; a path
-/// that fails its checks is not a failure here (see Mission::report).
+/// The whole planning pipeline: project the anchors (PROJ), pair them into rows
+/// (pairRows(..., settings.anchorOrder): consecutive pairs in driving order, or from their
+/// geometry and names in any survey order), build the field model, plan the path in
+/// settings.pathStyle (the paper's mid-points and Table III U-turn points, or straight rows with
+/// curvature-continuous turns) through the rows in settings.rowOrder, fit the spline, run the
+/// checks. Fails on invalid parameters, an unknown CRS, anchors that do not pair into rows (the
+/// error names them), or a turn without solution; a path that fails its checks is not a failure
+/// here (see Mission::report).
 [[nodiscard]] Expected<Mission> buildMission(AnchorSet anchors, const MissionSettings& settings);
 
 /// The settings a mission file of format version 1 was planned with where it does not say:

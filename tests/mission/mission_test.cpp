@@ -1,7 +1,12 @@
+#include "../support/farm_field.h"
+#include "geo/anchor_import.h"
 #include "mission/demo.h"
 #include "mission/mission.h"
 
 #include <gtest/gtest.h>
+
+#include <algorithm>
+#include <random>
 
 namespace sp {
 namespace {
@@ -63,7 +68,13 @@ TEST(Mission, DefaultCrsAndOriginAreResolved)
 {
     auto anchors = demoAnchors();
     ASSERT_TRUE(anchors);
-    auto m = buildMission(*anchors, MissionSettings{});
+    // Rows as surveyed (the default, geometry pairing, puts every row's start on one headland:
+    // the straight-rows planner drives such rows in Survey order only once the route through
+    // them alternates, which is the route planner's RowOrder::Auto).
+    MissionSettings settings;
+    settings.anchorOrder = AnchorOrder::Driving;
+    settings.rowOrder = RowOrder{RowOrder::Kind::Survey, 1};
+    auto m = buildMission(*anchors, settings);
     ASSERT_TRUE(m) << m.error().toString().toStdString();
     EXPECT_EQ(*m->settings.epsg, 3826);  // the anchors lie in Taiwan
     ASSERT_TRUE(m->settings.origin.has_value());
@@ -137,6 +148,80 @@ TEST(Mission, InvalidParameterIsNamed)
     auto m = buildMission(*anchors, s);
     ASSERT_FALSE(m);
     EXPECT_FALSE(m.error().field.isEmpty());
+}
+
+TEST(Mission, KeepsTheRowPairing)
+{
+    auto m = demoMission();
+    ASSERT_TRUE(m);
+    EXPECT_EQ(m->pairing.lines, (QStringList{QStringLiteral("row 1: p1 -> p3"), QStringLiteral("row 2: p7 -> p9")}));
+    EXPECT_EQ(m->pairing.anchorIndex.size(), 2u);
+    EXPECT_EQ(m->field.rows().size(), 2u);
+}
+
+TEST(Mission, ShuffledAnchorsAndRowsAsLinesGiveTheSamePlan)
+{
+    // The 8-row field (60 m rows), each row's entry end named r<k>s as the robot drives
+    // them (odd rows from the south, even rows from the north). Listed in driving order and
+    // paired in driving order; shuffled (r1s first) and paired by geometry and names; and drawn
+    // as lines, one per row in shuffled order: the same rows, so the same plan.
+    auto driving = importAnchorsFromBytes(testing::farmCsv({.rows = 8, .rowLengthM = 60.0}), QStringLiteral("farm.csv"),
+                                          AnchorImportOptions{3826});
+    ASSERT_TRUE(driving) << driving.error().toString().toStdString();
+    for (Anchor& a : driving->anchors) {
+        const int row = a.name.mid(1).chopped(1).toInt();
+        if (row % 2 == 0)
+            a.name = a.name.chopped(1) + (a.name.endsWith(u's') ? u'e' : u's');
+    }
+    AnchorSet shuffled = *driving;
+    std::mt19937 rng(42);
+    std::shuffle(shuffled.anchors.begin() + 1, shuffled.anchors.end(), rng);
+    AnchorSet lines = shuffled;
+    for (Anchor& a : lines.anchors)
+        a.rowFeature = a.name.mid(1).chopped(1).toInt() - 1;
+    for (std::size_t i = 0; i < lines.anchors.size(); ++i)  // each line from its start to its end
+        for (std::size_t j = i + 1; j < lines.anchors.size(); ++j)
+            if (lines.anchors[j].rowFeature == lines.anchors[i].rowFeature && lines.anchors[i].name.endsWith(u'e'))
+                std::swap(lines.anchors[i], lines.anchors[j]);
+
+    MissionSettings settings;
+    settings.pathStyle = PathStyle::StraightRows;
+    settings.rowOrder = RowOrder{RowOrder::Kind::Survey, 1};
+    settings.anchorOrder = AnchorOrder::Driving;
+    auto expected = buildMission(*driving, settings);
+    ASSERT_TRUE(expected) << expected.error().toString().toStdString();
+    settings.anchorOrder = AnchorOrder::Geometry;
+    for (const AnchorSet* set : {&*driving, &shuffled, &lines}) {
+        auto m = buildMission(*set, settings);
+        ASSERT_TRUE(m) << m.error().toString().toStdString();
+        EXPECT_EQ(m->pairing.lines, expected->pairing.lines);
+        ASSERT_EQ(m->path.spline.segmentCount(), expected->path.spline.segmentCount());
+        for (std::size_t i = 0; i < m->path.spline.segmentCount(); ++i) {
+            EXPECT_EQ(m->path.spline.segments()[i].x, expected->path.spline.segments()[i].x) << "segment " << i;
+            EXPECT_EQ(m->path.spline.segments()[i].y, expected->path.spline.segments()[i].y) << "segment " << i;
+        }
+        EXPECT_EQ(m->report.wheelOnBedM, expected->report.wheelOnBedM);
+    }
+    EXPECT_EQ(expected->pairing.lines[1], QStringLiteral("row 2: r2s -> r2e"));
+}
+
+TEST(Mission, PairingErrorsNameTheAnchors)
+{
+    auto set = importAnchorsFromBytes(QByteArray("name,lat,lon\np1,22.646492796,120.606151819\n"
+                                                 "p3,22.646532795,120.606151705\np7,22.646532795,120.606186706\n"),
+                                      QStringLiteral("odd.csv"));
+    ASSERT_TRUE(set);
+    MissionSettings settings = legacyMissionSettings();
+    auto driving = buildMission(*set, settings);
+    ASSERT_FALSE(driving);
+    EXPECT_TRUE(driving.error().message.contains(QStringLiteral("p7 starts row 2 but no anchor ends it")))
+        << driving.error().toString().toStdString();
+    settings.anchorOrder = AnchorOrder::Geometry;
+    auto geometry = buildMission(*set, settings);
+    ASSERT_FALSE(geometry);
+    EXPECT_TRUE(geometry.error().message.startsWith(QStringLiteral("p7 has no end"))) << geometry.error().toString().toStdString();
+    EXPECT_EQ(geometry.error().file, QStringLiteral("odd.csv"));
+    EXPECT_EQ(geometry.error().line, 4);
 }
 
 TEST(Mission, NoAnchors)
