@@ -7,8 +7,10 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonParseError>
+#include <QLocale>
 #include <QSaveFile>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -17,10 +19,6 @@ namespace sp {
 namespace {
 
 constexpr double kDegPerRad = 180.0 / std::numbers::pi;
-
-QJsonArray toArray(const Eigen::Vector4d& v) { return QJsonArray{v[0], v[1], v[2], v[3]}; }
-
-QString toString(SegmentRole role) { return role == SegmentRole::Row ? QStringLiteral("row") : QStringLiteral("turn"); }
 
 /// Reads JSON with the key path kept for messages: "anchors[2].lat: expected a number".
 class JsonReader {
@@ -150,18 +148,6 @@ QJsonObject wheelToJson(const WheelTrackReport& w)
                        {QStringLiteral("on_bed_m"), w.onBedM}};
 }
 
-QJsonObject anchorToJson(const Anchor& a, const Projected& p)
-{
-    return QJsonObject{{QStringLiteral("name"), a.name},
-                       {QStringLiteral("lat"), a.position.latDeg},
-                       {QStringLiteral("lon"), a.position.lonDeg},
-                       {QStringLiteral("alt"), a.position.heightM},
-                       {QStringLiteral("fix"), toString(a.fix)},
-                       {QStringLiteral("easting"), p.easting},
-                       {QStringLiteral("northing"), p.northing},
-                       {QStringLiteral("source"), a.source}};
-}
-
 Expected<Anchor> anchorFromJson(const JsonReader& r, const QJsonObject& obj, const QString& path)
 {
     SP_TRY(r.onlyKeys(obj, path, {"name", "lat", "lon", "alt", "fix", "easting", "northing", "source"}));
@@ -202,6 +188,387 @@ Expected<Anchor> anchorFromJson(const JsonReader& r, const QJsonObject& obj, con
     }
     a.source = obj.value(QStringLiteral("source")).toString(QStringLiteral("%1: %2").arg(r.source(), path));
     return a;
+}
+
+
+// --- format version 2: columns ------------------------------------------------------------
+
+/// Path numbers are written to 1 nm, 1 nm/s and 1 ns (9 decimals): far below what the planner or
+/// the robot resolve, and what keeps a 300-row file small (docs/mission-format.md, "Numbers").
+constexpr double kPathScale = 1e9;
+
+/// The shortest decimal that reads back as `v`, as QJsonDocument writes it; null if not finite.
+void appendNumber(QByteArray& out, double v)
+{
+    if (!std::isfinite(v)) {
+        out += "null";
+        return;
+    }
+    out += QByteArray::number(v + 0.0, 'g', QLocale::FloatingPointShortest);  // + 0.0: no "-0"
+}
+
+/// `v` rounded to 9 decimals: the double nearest to k / 10^9 (an exact integer divided by an exact
+/// power of ten, correctly rounded), whose shortest decimal is those digits. Values too large for
+/// that (|v| >= 10^6, beyond 15 significant digits) are kept as they are.
+double quantized(double v)
+{
+    if (!std::isfinite(v) || std::abs(v) >= 1e6)
+        return v;
+    return std::round(v * kPathScale) / kPathScale;
+}
+
+template <typename Range, typename Get>
+QByteArray numberColumn(const Range& range, Get get)
+{
+    QByteArray out = "[";
+    bool first = true;
+    for (const auto& item : range) {
+        if (!first)
+            out += ',';
+        first = false;
+        appendNumber(out, get(item));
+    }
+    out += ']';
+    return out;
+}
+
+template <typename Range, typename Get>
+QByteArray intColumn(const Range& range, Get get)
+{
+    QByteArray out = "[";
+    bool first = true;
+    for (const auto& item : range) {
+        if (!first)
+            out += ',';
+        first = false;
+        out += QByteArray::number(static_cast<qlonglong>(get(item)));
+    }
+    out += ']';
+    return out;
+}
+
+template <typename Range, typename Get>
+QByteArray boolColumn(const Range& range, Get get)
+{
+    QByteArray out = "[";
+    bool first = true;
+    for (const auto& item : range) {
+        if (!first)
+            out += ',';
+        first = false;
+        out += get(item) ? "true" : "false";
+    }
+    out += ']';
+    return out;
+}
+
+QByteArray compact(const QJsonValue& v)
+{
+    // QJsonDocument writes only objects and arrays: wrap, then strip the brackets.
+    const QByteArray inArray = QJsonDocument(QJsonArray{v}).toJson(QJsonDocument::Compact);
+    return inArray.mid(1, inArray.size() - 2);
+}
+
+QByteArray stringColumn(const QStringList& strings)
+{
+    return QJsonDocument(QJsonArray::fromStringList(strings)).toJson(QJsonDocument::Compact);
+}
+
+/// A JSON object with one key per line; a value that is itself an object of columns gets one
+/// column per line. Keeps a mission file readable in a text editor and diffable.
+class JsonLines {
+public:
+    void add(const char* key, const QByteArray& json) { entries_.push_back({key, json, {}}); }
+    void add(const char* key, const QJsonValue& value) { add(key, compact(value)); }
+    void addColumns(const char* key, std::vector<std::pair<const char*, QByteArray>> columns)
+    {
+        entries_.push_back({key, {}, std::move(columns)});
+    }
+
+    [[nodiscard]] QByteArray finish() const
+    {
+        QByteArray out = "{\n";
+        for (std::size_t i = 0; i < entries_.size(); ++i) {
+            const Entry& e = entries_[i];
+            out += "  \"";
+            out += e.key;
+            out += "\": ";
+            if (e.columns.empty() && !e.json.isNull()) {
+                out += e.json;
+            } else {
+                out += "{";
+                for (std::size_t k = 0; k < e.columns.size(); ++k) {
+                    out += k == 0 ? "\n    \"" : ",\n    \"";
+                    out += e.columns[k].first;
+                    out += "\": ";
+                    out += e.columns[k].second;
+                }
+                out += e.columns.empty() ? "}" : "\n  }";
+            }
+            out += i + 1 < entries_.size() ? ",\n" : "\n";
+        }
+        out += "}\n";
+        return out;
+    }
+
+private:
+    struct Entry {
+        const char* key;
+        QByteArray json;
+        std::vector<std::pair<const char*, QByteArray>> columns;
+    };
+    std::vector<Entry> entries_;
+};
+
+/// One letter per knot origin / segment role (docs/mission-format.md).
+char originCode(PointOrigin o)
+{
+    switch (o) {
+    case PointOrigin::Anchor:
+        return 'a';
+    case PointOrigin::RowMidpoint:
+        return 'm';
+    case PointOrigin::UTurn:
+        return 'u';
+    }
+    return 'a';
+}
+
+/// Velocity at each knot: the start of each segment, and the end of the last. The spline is C1
+/// (C2 within a fit, C1 where the straight-rows style joins its pieces), so segment i ends with
+/// the velocity segment i + 1 starts with, and knots, velocities and times fix every cubic.
+std::vector<Eigen::Vector2d> knotVelocities(const CubicSpline& spline)
+{
+    const auto& segs = spline.segments();
+    std::vector<Eigen::Vector2d> v;
+    v.reserve(segs.size() + 1);
+    for (const SplineSegment& g : segs)
+        v.emplace_back(g.x[1], g.y[1]);
+    if (!segs.empty()) {
+        const SplineSegment& g = segs.back();
+        const double T = g.T;
+        v.emplace_back(g.x[1] + 2.0 * g.x[2] * T + 3.0 * g.x[3] * T * T, g.y[1] + 2.0 * g.y[2] * T + 3.0 * g.y[3] * T * T);
+    }
+    return v;
+}
+
+/// Knot positions: each segment's start, and the end of the last.
+std::vector<Eigen::Vector2d> knotPositions(const CubicSpline& spline)
+{
+    const auto& segs = spline.segments();
+    std::vector<Eigen::Vector2d> p;
+    p.reserve(segs.size() + 1);
+    for (const SplineSegment& g : segs)
+        p.emplace_back(g.x[0], g.y[0]);
+    if (!segs.empty())
+        p.push_back(spline.position(spline.duration()));
+    return p;
+}
+
+/// Reads a column of a version-2 object: an array of `size` entries (any size if -1).
+Expected<QJsonArray> columnOf(const JsonReader& r, const QJsonObject& obj, const QString& path, const char* key,
+                              qsizetype size)
+{
+    auto a = r.array(obj, path, key);
+    if (!a)
+        return std::unexpected(a.error());
+    if (size >= 0 && a->size() != size)
+        return std::unexpected(r.error(JsonReader::join(path, QLatin1String(key)),
+                                       QCoreApplication::translate("sp::MissionFile", "expected %1 entries, found %2")
+                                           .arg(size)
+                                           .arg(a->size())));
+    return a;
+}
+
+Expected<std::vector<double>> numbersOf(const JsonReader& r, const QJsonObject& obj, const QString& path,
+                                        const char* key, qsizetype size, const QString& unit)
+{
+    auto a = columnOf(r, obj, path, key, size);
+    if (!a)
+        return std::unexpected(a.error());
+    std::vector<double> out;
+    out.reserve(static_cast<std::size_t>(a->size()));
+    for (qsizetype i = 0; i < a->size(); ++i) {
+        const QJsonValue v = a->at(i);
+        if (!v.isDouble() || !std::isfinite(v.toDouble()))
+            return std::unexpected(
+                r.error(QStringLiteral("%1[%2]").arg(JsonReader::join(path, QLatin1String(key))).arg(i),
+                        unit.isEmpty() ? QCoreApplication::translate("sp::MissionFile", "expected a number")
+                                       : QCoreApplication::translate("sp::MissionFile", "expected a number of %1").arg(unit)));
+        out.push_back(v.toDouble());
+    }
+    return out;
+}
+
+Expected<QStringList> stringsOf(const JsonReader& r, const QJsonObject& obj, const QString& path, const char* key,
+                                qsizetype size)
+{
+    auto a = columnOf(r, obj, path, key, size);
+    if (!a)
+        return std::unexpected(a.error());
+    QStringList out;
+    out.reserve(a->size());
+    for (qsizetype i = 0; i < a->size(); ++i) {
+        if (!a->at(i).isString())
+            return std::unexpected(r.error(QStringLiteral("%1[%2]").arg(JsonReader::join(path, QLatin1String(key))).arg(i),
+                                           QCoreApplication::translate("sp::MissionFile", "expected a string")));
+        out << a->at(i).toString();
+    }
+    return out;
+}
+
+/// The anchors of a version-2 file: columns name, lat, lon, alt, fix, source (and row_feature).
+Expected<AnchorSet> anchorsFromColumns(const JsonReader& r, const QJsonObject& json)
+{
+    auto obj = r.object(json, {}, "anchors");
+    if (!obj)
+        return std::unexpected(obj.error());
+    const QString p = QStringLiteral("anchors");
+    SP_TRY(r.onlyKeys(*obj, p, {"name", "lat", "lon", "alt", "fix", "easting", "northing", "source", "row_feature"}));
+    auto names = stringsOf(r, *obj, p, "name", -1);
+    if (!names)
+        return std::unexpected(names.error());
+    const qsizetype n = names->size();
+    const QString degrees = QStringLiteral("degrees");
+    auto lat = numbersOf(r, *obj, p, "lat", n, degrees);
+    if (!lat)
+        return std::unexpected(lat.error());
+    auto lon = numbersOf(r, *obj, p, "lon", n, degrees);
+    if (!lon)
+        return std::unexpected(lon.error());
+    auto alt = numbersOf(r, *obj, p, "alt", n, QStringLiteral("metres"));
+    if (!alt)
+        return std::unexpected(alt.error());
+    auto fix = stringsOf(r, *obj, p, "fix", n);
+    if (!fix)
+        return std::unexpected(fix.error());
+    auto source = stringsOf(r, *obj, p, "source", n);
+    if (!source)
+        return std::unexpected(source.error());
+    std::vector<double> rowFeature(static_cast<std::size_t>(n), -1.0);
+    if (obj->contains(QStringLiteral("row_feature"))) {
+        auto rf = numbersOf(r, *obj, p, "row_feature", n, {});
+        if (!rf)
+            return std::unexpected(rf.error());
+        rowFeature = std::move(*rf);
+    }
+    AnchorSet set;
+    set.anchors.reserve(static_cast<std::size_t>(n));
+    for (qsizetype i = 0; i < n; ++i) {
+        const auto k = static_cast<std::size_t>(i);
+        if (std::abs((*lat)[k]) > 90.0)
+            return std::unexpected(r.error(QStringLiteral("anchors.lat[%1]").arg(i),
+                                           QCoreApplication::translate("sp::MissionFile",
+                                                                       "latitude must lie in [-90, 90] degrees")));
+        if (std::abs((*lon)[k]) > 180.0)
+            return std::unexpected(r.error(QStringLiteral("anchors.lon[%1]").arg(i),
+                                           QCoreApplication::translate("sp::MissionFile",
+                                                                       "longitude must lie in [-180, 180] degrees")));
+        const auto q = parseFixQuality(fix->at(i));
+        if (!q)
+            return std::unexpected(
+                r.error(QStringLiteral("anchors.fix[%1]").arg(i),
+                        QCoreApplication::translate(
+                            "sp::MissionFile",
+                            "'%1' is not a fix quality (expected rtk-fixed, rtk-float, dgps, single or unknown)")
+                            .arg(fix->at(i))));
+        Anchor a;
+        a.name = names->at(i);
+        a.position = {(*lat)[k], (*lon)[k], (*alt)[k]};
+        a.fix = *q;
+        a.source = source->at(i);
+        a.rowFeature = static_cast<int>(rowFeature[k]);
+        set.anchors.push_back(std::move(a));
+    }
+    return set;
+}
+
+/// The stored path of a version-2 file, leniently: anything missing or malformed leaves it
+/// unreadable, which the comparison reports as a difference.
+StoredPath storedPathV2(const QJsonObject& json)
+{
+    StoredPath out;
+    const QJsonObject knots = json.value(QStringLiteral("knots")).toObject();
+    const QJsonObject segments = json.value(QStringLiteral("segments")).toObject();
+    const QJsonArray x = knots.value(QStringLiteral("x_m")).toArray();
+    const QJsonArray y = knots.value(QStringLiteral("y_m")).toArray();
+    const QJsonArray vx = knots.value(QStringLiteral("vx_mps")).toArray();
+    const QJsonArray vy = knots.value(QStringLiteral("vy_mps")).toArray();
+    const QJsonArray T = segments.value(QStringLiteral("T_s")).toArray();
+    const qsizetype n = x.size();
+    if (n < 2 || y.size() != n || vx.size() != n || vy.size() != n || T.size() != n - 1)
+        return out;
+    out.knots.reserve(static_cast<std::size_t>(n));
+    out.velocities.reserve(static_cast<std::size_t>(n));
+    for (qsizetype i = 0; i < n; ++i) {
+        out.knots.emplace_back(x.at(i).toDouble(NAN), y.at(i).toDouble(NAN));
+        out.velocities.emplace_back(vx.at(i).toDouble(NAN), vy.at(i).toDouble(NAN));
+    }
+    for (qsizetype i = 0; i + 1 < n; ++i)
+        out.times.push_back(T.at(i).toDouble(NAN));
+    const QJsonObject rows = json.value(QStringLiteral("rows")).toObject();
+    const QJsonArray start = rows.value(QStringLiteral("start")).toArray();
+    const QJsonArray end = rows.value(QStringLiteral("end")).toArray();
+    for (qsizetype i = 0; i < start.size() && i < end.size(); ++i)
+        out.rows.push_back({start.at(i).toInt(-1), end.at(i).toInt(-1)});
+    if (start.size() != end.size())
+        out.rows.push_back({-1, -1});  // cannot match any pairing
+    out.readable = true;
+    return out;
+}
+
+/// The stored segments of a version-1 file, leniently as above.
+StoredPath storedPathV1(const QJsonObject& json)
+{
+    StoredPath out;
+    const QJsonArray stored = json.value(QStringLiteral("segments")).toArray();
+    for (qsizetype i = 0; i < stored.size(); ++i) {
+        const QJsonObject s = stored.at(i).toObject();
+        const QJsonArray x = s.value(QStringLiteral("x")).toArray();
+        const QJsonArray y = s.value(QStringLiteral("y")).toArray();
+        if (x.size() != 4 || y.size() != 4)
+            return StoredPath{};
+        SplineSegment g;
+        g.T = s.value(QStringLiteral("T")).toDouble();
+        for (int k = 0; k < 4; ++k) {
+            g.x[k] = x.at(k).toDouble();
+            g.y[k] = y.at(k).toDouble();
+        }
+        out.segments.push_back(g);
+    }
+    out.readable = true;
+    return out;
+}
+
+/// The largest difference between the stored path and the re-planned one (INFINITY if their
+/// shapes differ): positions m, velocities m/s, times s, coefficients in their units.
+double pathDifference(const StoredPath& stored, const PlannedPath& path)
+{
+    if (!stored.readable)
+        return INFINITY;
+    const auto& segs = path.spline.segments();
+    double worst = 0.0;
+    if (!stored.segments.empty() || stored.knots.empty()) {  // version 1: the coefficients
+        if (stored.segments.size() != segs.size())
+            return INFINITY;
+        for (std::size_t i = 0; i < segs.size(); ++i) {
+            worst = std::max(worst, std::abs(stored.segments[i].T - segs[i].T));
+            for (int k = 0; k < 4; ++k)
+                worst = std::max({worst, std::abs(stored.segments[i].x[k] - segs[i].x[k]),
+                                  std::abs(stored.segments[i].y[k] - segs[i].y[k])});
+        }
+        return std::isnan(worst) ? INFINITY : worst;
+    }
+    if (stored.times.size() != segs.size())
+        return INFINITY;
+    const std::vector<Eigen::Vector2d> knots = knotPositions(path.spline);
+    const std::vector<Eigen::Vector2d> velocities = knotVelocities(path.spline);
+    for (std::size_t i = 0; i < knots.size(); ++i)
+        worst = std::max({worst, (stored.knots[i] - knots[i]).cwiseAbs().maxCoeff(),
+                          (stored.velocities[i] - velocities[i]).cwiseAbs().maxCoeff()});
+    for (std::size_t i = 0; i < segs.size(); ++i)
+        worst = std::max(worst, std::abs(stored.times[i] - segs[i].T));
+    return std::isnan(worst) ? INFINITY : worst;
 }
 
 }  // namespace
@@ -439,55 +806,115 @@ Expected<MissionSettings> loadSettings(const QString& path, const MissionSetting
 
 QByteArray missionToJson(const Mission& m)
 {
-    const LocalFrame frame = m.frame();
+    JsonLines out;
+    out.add("format", QJsonValue(QString::fromLatin1(kMissionFormatName)));
+    out.add("version", QJsonValue(kMissionFormatVersion));
+    out.add("generator", QJsonValue(QStringLiteral("StripPilot %1").arg(QCoreApplication::applicationVersion().isEmpty()
+                                                                          ? QStringLiteral("core")
+                                                                          : QCoreApplication::applicationVersion())));
+    const QJsonObject settings = settingsToJson(m.settings);
+    out.add("crs", QJsonValue(QJsonObject{{QStringLiteral("epsg"), *m.settings.epsg},
+                                          {QStringLiteral("id"), QStringLiteral("EPSG:%1").arg(*m.settings.epsg)},
+                                          {QStringLiteral("name"), m.crsName}}));
+    out.add("origin", settings.value(QStringLiteral("origin")));
+    out.add("frame", QJsonValue(QStringLiteral(
+                         "local: x = easting - origin.easting_m, y = northing - origin.northing_m, metres")));
+    for (const char* key : {"field", "vehicle", "timing", "path_style", "anchor_order", "row_order"})
+        out.add(key, settings.value(QLatin1String(key)));
 
-    QJsonObject json = settingsToJson(m.settings);
-    json.insert(QStringLiteral("format"), QString::fromLatin1(kMissionFormatName));
-    json.insert(QStringLiteral("version"), kMissionFormatVersion);
-    json.insert(QStringLiteral("generator"),
-                QStringLiteral("StripPilot %1").arg(QCoreApplication::applicationVersion().isEmpty()
-                                                        ? QStringLiteral("core")
-                                                        : QCoreApplication::applicationVersion()));
-    json.insert(QStringLiteral("crs"), QJsonObject{{QStringLiteral("epsg"), *m.settings.epsg},
-                                                   {QStringLiteral("id"), QStringLiteral("EPSG:%1").arg(*m.settings.epsg)},
-                                                   {QStringLiteral("name"), m.crsName}});
-    json.insert(QStringLiteral("frame"),
-                QStringLiteral("local: x = easting - origin.easting_m, y = northing - origin.northing_m, metres"));
-
-    QJsonArray anchors;
-    for (std::size_t i = 0; i < m.anchors.anchors.size(); ++i)
-        anchors.append(anchorToJson(m.anchors.anchors[i], m.projected[i]));
-    json.insert(QStringLiteral("anchors"), anchors);
-    json.insert(QStringLiteral("import_warnings"), QJsonArray::fromStringList(m.anchors.warnings));
-
-    QJsonArray points;
-    for (const PathPoint& p : m.path.points) {
-        const Projected en = frame.toProjected(p.position);
-        QJsonObject o{{QStringLiteral("label"), p.label},
-                      {QStringLiteral("origin"), toString(p.origin)},
-                      {QStringLiteral("row"), p.row + 1},
-                      {QStringLiteral("x_m"), p.position.x()},
-                      {QStringLiteral("y_m"), p.position.y()},
-                      {QStringLiteral("easting"), en.easting},
-                      {QStringLiteral("northing"), en.northing}};
-        if (!p.name.isEmpty())
-            o.insert(QStringLiteral("name"), p.name);
-        points.append(o);
+    // The anchors, as imported.
+    const std::vector<Anchor>& anchors = m.anchors.anchors;
+    QStringList names, fixes, sources;
+    for (const Anchor& a : anchors) {
+        names << a.name;
+        fixes << toString(a.fix);
+        sources << a.source;
     }
-    json.insert(QStringLiteral("points"), points);
+    std::vector<std::pair<const char*, QByteArray>> anchorColumns = {
+        {"name", stringColumn(names)},
+        {"lat", numberColumn(anchors, [](const Anchor& a) { return a.position.latDeg; })},
+        {"lon", numberColumn(anchors, [](const Anchor& a) { return a.position.lonDeg; })},
+        {"alt", numberColumn(anchors, [](const Anchor& a) { return a.position.heightM; })},
+        {"fix", stringColumn(fixes)},
+        {"easting", numberColumn(m.projected, [](const Projected& p) { return p.easting; })},
+        {"northing", numberColumn(m.projected, [](const Projected& p) { return p.northing; })},
+        {"source", stringColumn(sources)},
+    };
+    if (std::any_of(anchors.begin(), anchors.end(), [](const Anchor& a) { return a.rowFeature >= 0; }))
+        anchorColumns.emplace_back("row_feature", intColumn(anchors, [](const Anchor& a) { return a.rowFeature; }));
+    out.addColumns("anchors", std::move(anchorColumns));
+    out.add("import_warnings", QJsonValue(QJsonArray::fromStringList(m.anchors.warnings)));
 
-    QJsonArray segments;
-    const auto& segs = m.path.spline.segments();
-    for (std::size_t i = 0; i < segs.size(); ++i)
-        segments.append(QJsonObject{{QStringLiteral("T"), segs[i].T},
-                                    {QStringLiteral("role"), toString(m.path.roles[i])},
-                                    {QStringLiteral("row"), m.path.segmentRow[i] + 1},
-                                    {QStringLiteral("x"), toArray(segs[i].x)},
-                                    {QStringLiteral("y"), toArray(segs[i].y)}});
-    json.insert(QStringLiteral("segments"), segments);
-    json.insert(QStringLiteral("planning_warnings"), QJsonArray::fromStringList(m.path.warnings));
-    json.insert(QStringLiteral("checks"), reportToJson(m.report));
-    return QJsonDocument(json).toJson(QJsonDocument::Indented);
+    // Which anchors make which row (0-based anchor indices), rows in field order.
+    const auto& pairs = m.pairing.anchorIndex;
+    out.addColumns("rows", {{"start", intColumn(pairs, [](const std::array<int, 2>& p) { return p[0]; })},
+                            {"end", intColumn(pairs, [](const std::array<int, 2>& p) { return p[1]; })}});
+
+    // The route through the rows and the turns between them (rows 1-based).
+    const PlannedPath& path = m.path;
+    out.addColumns("route", {{"order", compact(QJsonValue(toString(path.order)))},
+                             {"row", intColumn(path.route, [](const RouteStep& s) { return s.row + 1; })},
+                             {"forward", boolColumn(path.route, [](const RouteStep& s) { return s.forward; })}});
+    QStringList turnTypes;
+    for (const TurnSummary& t : path.turns)
+        turnTypes << toString(t.type);
+    out.addColumns("turns",
+                   {{"from_row", intColumn(path.turns, [](const TurnSummary& t) { return t.fromRow + 1; })},
+                    {"to_row", intColumn(path.turns, [](const TurnSummary& t) { return t.toRow + 1; })},
+                    {"type", stringColumn(turnTypes)},
+                    {"radius_m", numberColumn(path.turns, [](const TurnSummary& t) { return t.radiusM; })},
+                    {"turns_left", boolColumn(path.turns, [](const TurnSummary& t) { return t.turnsLeft; })},
+                    {"depth_m", numberColumn(path.turns, [](const TurnSummary& t) { return t.depthM; })},
+                    {"boundary_clearance_m",
+                     numberColumn(path.turns, [](const TurnSummary& t) { return t.boundaryClearanceM; })},
+                    {"length_m", numberColumn(path.turns, [](const TurnSummary& t) { return t.lengthM; })},
+                    {"duration_s", numberColumn(path.turns, [](const TurnSummary& t) { return t.durationS; })}});
+
+    // The spline: knots with their velocities, and each segment's time. Segment i is the cubic
+    // Hermite curve from knot i to knot i + 1 over T_s[i] (docs/mission-format.md).
+    const std::vector<Eigen::Vector2d> knots = knotPositions(path.spline);
+    const std::vector<Eigen::Vector2d> velocities = knotVelocities(path.spline);
+    QByteArray origins, roles;
+    origins.reserve(static_cast<qsizetype>(path.points.size()));
+    std::vector<int> named;
+    QStringList knotNames;
+    for (std::size_t i = 0; i < path.points.size(); ++i) {
+        origins += originCode(path.points[i].origin);
+        if (!path.points[i].name.isEmpty()) {
+            named.push_back(static_cast<int>(i));
+            knotNames << path.points[i].name;
+        }
+    }
+    for (const SegmentRole role : path.roles)
+        roles += role == SegmentRole::Row ? 'r' : 't';
+    out.add("spline", QJsonValue(QStringLiteral(
+                          "segment i: the cubic from knot i to knot i+1 over segments.T_s[i] with the knots' "
+                          "velocities at both ends (cubic Hermite), local frame")));
+    out.addColumns(
+        "knots",
+        {{"x_m", numberColumn(knots, [](const Eigen::Vector2d& p) { return quantized(p.x()); })},
+         {"y_m", numberColumn(knots, [](const Eigen::Vector2d& p) { return quantized(p.y()); })},
+         {"vx_mps", numberColumn(velocities, [](const Eigen::Vector2d& v) { return quantized(v.x()); })},
+         {"vy_mps", numberColumn(velocities, [](const Eigen::Vector2d& v) { return quantized(v.y()); })},
+         {"origin", compact(QJsonValue(QString::fromLatin1(origins)))},
+         {"row", intColumn(path.points, [](const PathPoint& p) { return p.row + 1; })},
+         {"named", intColumn(named, [](int i) { return i; })},
+         {"name", stringColumn(knotNames)}});
+    std::vector<std::pair<const char*, QByteArray>> segmentColumns = {
+        {"T_s", numberColumn(path.spline.segments(), [](const SplineSegment& g) { return quantized(g.T); })},
+        {"role", compact(QJsonValue(QString::fromLatin1(roles)))},
+        {"row", intColumn(path.segmentRow, [](int r) { return r + 1; })}};
+    if (!path.reverse.empty() && std::find(path.reverse.begin(), path.reverse.end(), true) != path.reverse.end()) {
+        std::vector<int> reversed;
+        for (std::size_t i = 0; i < path.reverse.size(); ++i)
+            if (path.reverse[i])
+                reversed.push_back(static_cast<int>(i));
+        segmentColumns.emplace_back("reverse", intColumn(reversed, [](int i) { return i; }));
+    }
+    out.addColumns("segments", std::move(segmentColumns));
+    out.add("planning_warnings", QJsonValue(QJsonArray::fromStringList(path.warnings)));
+    out.add("checks", QJsonValue(reportToJson(m.report)));
+    return out.finish();
 }
 
 Expected<void> saveMission(const Mission& mission, const QString& path)
@@ -514,7 +941,7 @@ Expected<void> saveMission(const Mission& mission, const QString& path)
     return {};
 }
 
-Expected<Mission> missionFromJson(const QByteArray& bytes, const QString& source)
+Expected<MissionFileContents> readMissionFile(const QByteArray& bytes, const QString& source)
 {
     QJsonParseError parseError{};
     const QJsonDocument doc = QJsonDocument::fromJson(bytes, &parseError);
@@ -552,60 +979,75 @@ Expected<Mission> missionFromJson(const QByteArray& bytes, const QString& source
                         .arg(kMissionFormatVersion),
                     source);
 
+    MissionFileContents out;
+    out.version = version.toInt();
     QJsonObject settingsJson;
     for (const char* key : {"crs", "origin", "field", "vehicle", "timing", "path_style", "anchor_order", "row_order"})
         if (json.contains(QLatin1String(key)))
             settingsJson.insert(QLatin1String(key), json.value(QLatin1String(key)));
+    // A key left out means what it meant in version 1: the paper's spline, driving order, survey.
     auto settings = settingsFromJson(settingsJson, legacyMissionSettings(), source);
     if (!settings)
         return std::unexpected(settings.error());
+    out.settings = std::move(*settings);
 
-    auto anchorArray = r.array(json, {}, "anchors");
-    if (!anchorArray)
-        return std::unexpected(anchorArray.error());
-    AnchorSet anchors;
-    anchors.sourceFile = source;
-    for (qsizetype i = 0; i < anchorArray->size(); ++i) {
-        const QString path = QStringLiteral("anchors[%1]").arg(i);
-        if (!anchorArray->at(i).isObject())
-            return std::unexpected(r.error(path, QCoreApplication::translate("sp::MissionFile", "expected an object")));
-        auto a = anchorFromJson(r, anchorArray->at(i).toObject(), path);
-        if (!a)
-            return std::unexpected(a.error());
-        anchors.anchors.push_back(std::move(*a));
+    if (out.version >= 2) {
+        auto anchors = anchorsFromColumns(r, json);
+        if (!anchors)
+            return std::unexpected(anchors.error());
+        out.anchors = std::move(*anchors);
+        out.path = storedPathV2(json);
+    } else {
+        auto anchorArray = r.array(json, {}, "anchors");
+        if (!anchorArray)
+            return std::unexpected(anchorArray.error());
+        for (qsizetype i = 0; i < anchorArray->size(); ++i) {
+            const QString path = QStringLiteral("anchors[%1]").arg(i);
+            if (!anchorArray->at(i).isObject())
+                return std::unexpected(r.error(path, QCoreApplication::translate("sp::MissionFile", "expected an object")));
+            auto a = anchorFromJson(r, anchorArray->at(i).toObject(), path);
+            if (!a)
+                return std::unexpected(a.error());
+            out.anchors.anchors.push_back(std::move(*a));
+        }
+        out.path = storedPathV1(json);
     }
-    anchors.warnings = json.value(QStringLiteral("import_warnings")).toVariant().toStringList();
+    out.anchors.sourceFile = source;
+    out.anchors.warnings = json.value(QStringLiteral("import_warnings")).toVariant().toStringList();
+    return out;
+}
 
-    auto mission = buildMission(std::move(anchors), *settings);
+Expected<Mission> replanMission(MissionFileContents contents, const QString& source)
+{
+    auto mission = buildMission(std::move(contents.anchors), contents.settings);
     if (!mission)
         return std::unexpected(mission.error());
 
     // The stored path is the re-planned one unless the file was produced by another planner
     // version or edited; say so rather than silently replacing it.
-    const QJsonArray stored = json.value(QStringLiteral("segments")).toArray();
-    const auto& segs = mission->path.spline.segments();
-    double worst = stored.size() == static_cast<qsizetype>(segs.size()) ? 0.0 : INFINITY;
-    for (qsizetype i = 0; std::isfinite(worst) && i < stored.size(); ++i) {
-        const QJsonObject s = stored.at(i).toObject();
-        const QJsonArray x = s.value(QStringLiteral("x")).toArray();
-        const QJsonArray y = s.value(QStringLiteral("y")).toArray();
-        if (x.size() != 4 || y.size() != 4) {
-            worst = INFINITY;
-            break;
-        }
-        const auto& seg = segs[static_cast<std::size_t>(i)];
-        worst = std::max(worst, std::abs(s.value(QStringLiteral("T")).toDouble() - seg.T));
-        for (int k = 0; k < 4; ++k)
-            worst = std::max({worst, std::abs(x.at(k).toDouble() - seg.x[k]), std::abs(y.at(k).toDouble() - seg.y[k])});
-    }
-    if (worst > 1e-6)
+    if (pathDifference(contents.path, mission->path) > 1e-6)
         mission->path.warnings.append(
             QCoreApplication::translate(
                 "sp::MissionFile",
                 "%1: the stored path differs from the one planned from its anchors and settings; "
                 "the re-planned path is used.")
                 .arg(source));
+    if (contents.version >= 2 && contents.path.readable && contents.path.rows != mission->pairing.anchorIndex)
+        mission->path.warnings.append(
+            QCoreApplication::translate(
+                "sp::MissionFile",
+                "%1: the stored rows (which anchors make which row) differ from those paired from the anchors "
+                "now; the new pairing is used.")
+                .arg(source));
     return mission;
+}
+
+Expected<Mission> missionFromJson(const QByteArray& bytes, const QString& source)
+{
+    auto contents = readMissionFile(bytes, source);
+    if (!contents)
+        return std::unexpected(contents.error());
+    return replanMission(std::move(*contents), source);
 }
 
 Expected<Mission> loadMission(const QString& path)

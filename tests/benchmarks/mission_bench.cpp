@@ -3,18 +3,19 @@
 // rows (100 m), planned once per process in the straight-rows style.
 //
 // - BM_SaveMission/<rows>: missionToJson, the bytes written (counter file_MB: the file's size).
-// - BM_LoadMissionParse/<rows>: loading without the re-plan: the JSON parse and reading the
-//   anchors, the settings and the stored path (the mission file's own share).
+// - BM_LoadMissionParse/<rows>: loading without the re-plan (readMissionFile): the JSON parse and
+//   reading the anchors, the settings and the stored path (the mission file's own share).
 // - BM_LoadMissionReplan/<rows>: the re-plan a load does (buildMission: the planner's and the
 //   checks' share; it gets faster with the planner, not with the file format).
 // - BM_LoadMission/<rows>: the whole load, missionFromJson: parse, re-plan, compare.
+// - BM_PairRows/<rows>/<named>: pairing a field's anchors into rows in any survey order
+//   (pairRows, AnchorOrder::Geometry) from a shuffled list, by names (1) or by geometry alone (0).
+//   Target: well under 1 ms for 300 rows.
 #include "../support/farm_field.h"
 #include "geo/anchor_import.h"
 #include "mission/mission_file.h"
 
 #include <benchmark/benchmark.h>
-
-#include <QJsonDocument>
 
 #include <cstdio>
 #include <cstdlib>
@@ -73,8 +74,12 @@ void BM_LoadMissionParse(benchmark::State& state)
 {
     const Fixture& f = fixture(static_cast<int>(state.range(0)));
     for (auto _ : state) {
-        auto doc = QJsonDocument::fromJson(f.file);
-        benchmark::DoNotOptimize(doc);
+        auto contents = sp::readMissionFile(f.file, QStringLiteral("farm.json"));
+        if (!contents) {
+            state.SkipWithError(qPrintable(contents.error().toString()));
+            return;
+        }
+        benchmark::DoNotOptimize(contents);
     }
     state.counters["file_MB"] = static_cast<double>(f.file.size()) / 1e6;
 }
@@ -108,6 +113,26 @@ void BM_LoadMission(benchmark::State& state)
     state.counters["file_MB"] = static_cast<double>(f.file.size()) / 1e6;
 }
 BENCHMARK(BM_LoadMission)->Arg(8)->Arg(50)->Arg(300)->Unit(benchmark::kMillisecond);
+
+void BM_PairRows(benchmark::State& state)
+{
+    sp::testing::FarmFieldSpec spec;
+    spec.rows = static_cast<int>(state.range(0));
+    spec.order = sp::testing::SurveyOrder::Shuffled;
+    std::vector<sp::LocalAnchor> anchors = sp::testing::farmLocalAnchors(spec);
+    if (state.range(1) == 0)
+        for (std::size_t i = 0; i < anchors.size(); ++i)
+            anchors[i].name = QStringLiteral("q%1").arg(i + 1);
+    for (auto _ : state) {
+        auto p = sp::pairRows(anchors, sp::AnchorOrder::Geometry);
+        if (!p) {
+            state.SkipWithError(qPrintable(p.error().toString()));
+            return;
+        }
+        benchmark::DoNotOptimize(p);
+    }
+}
+BENCHMARK(BM_PairRows)->Args({8, 1})->Args({300, 1})->Args({8, 0})->Args({300, 0})->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 

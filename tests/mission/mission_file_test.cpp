@@ -48,38 +48,148 @@ TEST(MissionFile, RoundTripsThroughAFile)
     EXPECT_TRUE(back->path.warnings.isEmpty()) << back->path.warnings.join(u'\n').toStdString();
 }
 
-TEST(MissionFile, HoldsWhatTheRobotNeeds)
+TEST(MissionFile, HoldsWhatTheRobotNeedsInColumns)
 {
     const QJsonObject j = demoJson();
     EXPECT_EQ(j[QStringLiteral("format")].toString(), QStringLiteral("strippilot-mission"));
-    EXPECT_EQ(j[QStringLiteral("version")].toInt(), kMissionFormatVersion);
+    EXPECT_EQ(j[QStringLiteral("version")].toInt(), 2);
     EXPECT_EQ(j[QStringLiteral("crs")].toObject()[QStringLiteral("epsg")].toInt(), 3826);
-    const QJsonArray points = j[QStringLiteral("points")].toArray();
-    ASSERT_EQ(points.size(), 9);
-    EXPECT_EQ(points[1].toObject()[QStringLiteral("origin")].toString(), QStringLiteral("row-midpoint"));
-    EXPECT_EQ(points[3].toObject()[QStringLiteral("origin")].toString(), QStringLiteral("uturn"));
-    EXPECT_EQ(points[4].toObject()[QStringLiteral("label")].toString(), QStringLiteral("p5"));
-    const QJsonArray segments = j[QStringLiteral("segments")].toArray();
-    ASSERT_EQ(segments.size(), 8);
-    EXPECT_EQ(segments[0].toObject()[QStringLiteral("role")].toString(), QStringLiteral("row"));
-    EXPECT_EQ(segments[2].toObject()[QStringLiteral("role")].toString(), QStringLiteral("turn"));
-    EXPECT_EQ(segments[0].toObject()[QStringLiteral("x")].toArray().size(), 4);
+    const QJsonObject knots = j[QStringLiteral("knots")].toObject();
+    ASSERT_EQ(knots[QStringLiteral("x_m")].toArray().size(), 9);
+    EXPECT_EQ(knots[QStringLiteral("vy_mps")].toArray().size(), 9);
+    // p1 anchor, p2 mid-point, p3 anchor, p4-p6 U-turn points, p7 anchor, p8 mid-point, p9 anchor.
+    EXPECT_EQ(knots[QStringLiteral("origin")].toString(), QStringLiteral("amauuuama"));
+    EXPECT_EQ(knots[QStringLiteral("name")].toArray(), (QJsonArray{QStringLiteral("p1"), QStringLiteral("p3"),
+                                                                   QStringLiteral("p7"), QStringLiteral("p9")}));
+    EXPECT_EQ(knots[QStringLiteral("named")].toArray(), (QJsonArray{0, 2, 6, 8}));
+    const QJsonObject segments = j[QStringLiteral("segments")].toObject();
+    EXPECT_EQ(segments[QStringLiteral("role")].toString(), QStringLiteral("rrttttrr"));
+    ASSERT_EQ(segments[QStringLiteral("T_s")].toArray().size(), 8);
+    EXPECT_EQ(segments[QStringLiteral("T_s")].toArray()[3].toDouble(), 40.0);
+    EXPECT_FALSE(segments.contains(QStringLiteral("reverse")));  // only when a segment is reversed
+    // Derived values are left out: labels, the knots' easting/northing, the coefficients.
+    EXPECT_FALSE(j.contains(QStringLiteral("points")));
+    EXPECT_FALSE(knots.contains(QStringLiteral("label")));
+    EXPECT_FALSE(knots.contains(QStringLiteral("easting")));
+    const QJsonObject rows = j[QStringLiteral("rows")].toObject();
+    EXPECT_EQ(rows[QStringLiteral("start")].toArray(), (QJsonArray{0, 2}));
+    EXPECT_EQ(rows[QStringLiteral("end")].toArray(), (QJsonArray{1, 3}));
+    const QJsonObject route = j[QStringLiteral("route")].toObject();
+    EXPECT_EQ(route[QStringLiteral("order")].toString(), QStringLiteral("survey"));
+    EXPECT_EQ(route[QStringLiteral("row")].toArray(), (QJsonArray{1, 2}));
     EXPECT_TRUE(j[QStringLiteral("checks")].toObject().contains(QStringLiteral("min_radius_m")));
     EXPECT_DOUBLE_EQ(j[QStringLiteral("field")].toObject()[QStringLiteral("w_p_m")].toDouble(), 2.797);
+    EXPECT_EQ(j[QStringLiteral("anchor_order")].toString(), QStringLiteral("driving"));
+    EXPECT_EQ(j[QStringLiteral("anchors")].toObject()[QStringLiteral("lat")].toArray().size(), 4);
+}
+
+/// Segment i from the file's columns alone, as docs/mission-format.md tells a reader to: the cubic
+/// Hermite curve from knot i to knot i+1 with the knots' velocities, over T_s[i].
+SplineSegment segmentFromColumns(const QJsonObject& j, qsizetype i)
+{
+    const QJsonObject knots = j[QStringLiteral("knots")].toObject();
+    const auto at = [&](const char* key, qsizetype k) { return knots[QLatin1String(key)].toArray()[k].toDouble(); };
+    const double T = j[QStringLiteral("segments")].toObject()[QStringLiteral("T_s")].toArray()[i].toDouble();
+    SplineSegment g;
+    g.T = T;
+    for (int axis = 0; axis < 2; ++axis) {
+        const double p0 = at(axis == 0 ? "x_m" : "y_m", i), p1 = at(axis == 0 ? "x_m" : "y_m", i + 1);
+        const double v0 = at(axis == 0 ? "vx_mps" : "vy_mps", i), v1 = at(axis == 0 ? "vx_mps" : "vy_mps", i + 1);
+        const Eigen::Vector4d c(p0, v0, (3.0 * (p1 - p0) / T - 2.0 * v0 - v1) / T, (2.0 * (p0 - p1) / T + v0 + v1) / (T * T));
+        (axis == 0 ? g.x : g.y) = c;
+    }
+    return g;
+}
+
+TEST(MissionFile, theColumnsGiveBackTheSpline)
+{
+    auto anchors = demoAnchors();
+    auto settings = demoSettings();
+    ASSERT_TRUE(anchors && settings);
+    for (const PathStyle style : {PathStyle::PaperSpline, PathStyle::StraightRows}) {
+        settings->pathStyle = style;
+        auto m = buildMission(*anchors, *settings);
+        ASSERT_TRUE(m) << m.error().toString().toStdString();
+        const QJsonObject j = QJsonDocument::fromJson(missionToJson(*m)).object();
+        const auto& segs = m->path.spline.segments();
+        // Positions along every segment agree to 10 nm (the file rounds to 1 nm).
+        double worst = 0.0;
+        for (std::size_t i = 0; i < segs.size(); ++i) {
+            const SplineSegment g = segmentFromColumns(j, static_cast<qsizetype>(i));
+            EXPECT_NEAR(g.T, segs[i].T, 1e-9);
+            for (double s : {0.0, 0.25, 0.5, 0.75, 1.0}) {
+                const double tau = s * segs[i].T;
+                const Eigen::Vector4d powers(1.0, tau, tau * tau, tau * tau * tau);
+                worst = std::max({worst, std::abs(powers.dot(g.x) - powers.dot(segs[i].x)),
+                                  std::abs(powers.dot(g.y) - powers.dot(segs[i].y))});
+            }
+        }
+        EXPECT_LT(worst, 1e-8) << toString(style).toStdString();
+    }
+}
+
+TEST(MissionFile, StraightRowsFileHoldsTheTurnsAndTheRoute)
+{
+    auto anchors = demoAnchors();
+    auto settings = demoSettings();
+    ASSERT_TRUE(anchors && settings);
+    settings->pathStyle = PathStyle::StraightRows;
+    auto m = buildMission(*anchors, *settings);
+    ASSERT_TRUE(m) << m.error().toString().toStdString();
+    const QJsonObject j = QJsonDocument::fromJson(missionToJson(*m)).object();
+    const QJsonObject turns = j[QStringLiteral("turns")].toObject();
+    ASSERT_EQ(turns[QStringLiteral("type")].toArray().size(), 1);
+    EXPECT_EQ(turns[QStringLiteral("type")].toArray()[0].toString(), toString(m->path.turns[0].type));
+    EXPECT_EQ(turns[QStringLiteral("from_row")].toArray()[0].toInt(), 1);
+    EXPECT_EQ(turns[QStringLiteral("to_row")].toArray()[0].toInt(), 2);
+    EXPECT_DOUBLE_EQ(turns[QStringLiteral("radius_m")].toArray()[0].toDouble(), m->path.turns[0].radiusM);
+    EXPECT_DOUBLE_EQ(turns[QStringLiteral("duration_s")].toArray()[0].toDouble(), m->path.turns[0].durationS);
+    EXPECT_DOUBLE_EQ(turns[QStringLiteral("length_m")].toArray()[0].toDouble(), m->path.turns[0].lengthM);
+    EXPECT_EQ(j[QStringLiteral("route")].toObject()[QStringLiteral("forward")].toArray(), (QJsonArray{true, true}));
+}
+
+TEST(MissionFile, ReversedSegmentsAreListedOnlyWhenThereAreAny)
+{
+    auto m = demoMission();
+    ASSERT_TRUE(m);
+    m->path.reverse.assign(m->path.spline.segmentCount(), false);
+    EXPECT_FALSE(QJsonDocument::fromJson(missionToJson(*m)).object()[QStringLiteral("segments")].toObject().contains(
+        QStringLiteral("reverse")));
+    m->path.reverse[3] = m->path.reverse[4] = true;
+    const QJsonObject segments =
+        QJsonDocument::fromJson(missionToJson(*m)).object()[QStringLiteral("segments")].toObject();
+    EXPECT_EQ(segments[QStringLiteral("reverse")].toArray(), (QJsonArray{3, 4}));
 }
 
 TEST(MissionFile, EditedPathIsReportedAndReplanned)
 {
     QJsonObject j = demoJson();
-    QJsonArray segments = j[QStringLiteral("segments")].toArray();
-    QJsonObject s0 = segments[0].toObject();
-    s0[QStringLiteral("x")] = QJsonArray{4.2990, 0.0, 0.5, 0.0};
-    segments[0] = s0;
-    j[QStringLiteral("segments")] = segments;
+    QJsonObject knots = j[QStringLiteral("knots")].toObject();
+    QJsonArray x = knots[QStringLiteral("x_m")].toArray();
+    x[0] = x[0].toDouble() + 1e-5;  // 10 um
+    knots[QStringLiteral("x_m")] = x;
+    j[QStringLiteral("knots")] = knots;
     auto m = missionFromJson(bytes(j), QStringLiteral("edited.json"));
     ASSERT_TRUE(m);
     ASSERT_EQ(m->path.warnings.size(), 1);
     EXPECT_TRUE(m->path.warnings[0].contains(QStringLiteral("edited.json")));
+    EXPECT_TRUE(m->path.warnings[0].contains(QStringLiteral("stored path differs")));
+
+    // A broken path column is a difference too, not an error: the path is planned again anyway.
+    QJsonObject broken = demoJson();
+    broken.remove(QStringLiteral("segments"));
+    auto b = missionFromJson(bytes(broken), QStringLiteral("broken.json"));
+    ASSERT_TRUE(b) << b.error().toString().toStdString();
+    EXPECT_EQ(b->path.warnings.size(), 1);
+
+    // Other stored rows than the anchors pair into now are reported.
+    QJsonObject swapped = demoJson();
+    swapped[QStringLiteral("rows")] = QJsonObject{{QStringLiteral("start"), QJsonArray{2, 0}},
+                                                  {QStringLiteral("end"), QJsonArray{3, 1}}};
+    auto s = missionFromJson(bytes(swapped), QStringLiteral("swapped.json"));
+    ASSERT_TRUE(s);
+    ASSERT_EQ(s->path.warnings.size(), 1);
+    EXPECT_TRUE(s->path.warnings[0].contains(QStringLiteral("stored rows"))) << s->path.warnings[0].toStdString();
 }
 
 TEST(MissionFile, ErrorsNameTheFileAndKey)
@@ -98,17 +208,114 @@ TEST(MissionFile, ErrorsNameTheFileAndKey)
     auto tooNew = missionFromJson(bytes(future), QStringLiteral("future.json"));
     ASSERT_FALSE(tooNew);
     EXPECT_TRUE(tooNew.error().message.contains(QStringLiteral("version %1").arg(kMissionFormatVersion + 1)));
+    EXPECT_TRUE(tooNew.error().message.contains(QStringLiteral("versions 1 to 2")));
 
     QJsonObject badLat = demoJson();
-    QJsonArray anchors = badLat[QStringLiteral("anchors")].toArray();
-    QJsonObject a1 = anchors[1].toObject();
-    a1[QStringLiteral("lat")] = QStringLiteral("north");
-    anchors[1] = a1;
+    QJsonObject anchors = badLat[QStringLiteral("anchors")].toObject();
+    QJsonArray lat = anchors[QStringLiteral("lat")].toArray();
+    lat[1] = QStringLiteral("north");
+    anchors[QStringLiteral("lat")] = lat;
     badLat[QStringLiteral("anchors")] = anchors;
     auto e = missionFromJson(bytes(badLat), QStringLiteral("m.json"));
     ASSERT_FALSE(e);
-    EXPECT_EQ(e.error().field, QStringLiteral("anchors[1].lat"));
+    EXPECT_EQ(e.error().field, QStringLiteral("anchors.lat[1]"));
     EXPECT_TRUE(e.error().toString().startsWith(QStringLiteral("m.json: ")));
+
+    QJsonObject shortColumn = demoJson();
+    anchors = shortColumn[QStringLiteral("anchors")].toObject();
+    QJsonArray fix = anchors[QStringLiteral("fix")].toArray();
+    fix.removeLast();
+    anchors[QStringLiteral("fix")] = fix;
+    shortColumn[QStringLiteral("anchors")] = anchors;
+    auto s = missionFromJson(bytes(shortColumn), QStringLiteral("m.json"));
+    ASSERT_FALSE(s);
+    EXPECT_EQ(s.error().field, QStringLiteral("anchors.fix"));
+    EXPECT_TRUE(s.error().message.contains(QStringLiteral("expected 4 entries, found 3")));
+}
+
+// --- version 1 ----------------------------------------------------------------------------------
+
+QByteArray readData(const char* name)
+{
+    QFile f(QStringLiteral(STRIPPILOT_TEST_DATA_DIR "/mission/") + QLatin1String(name));
+    EXPECT_TRUE(f.open(QIODevice::ReadOnly)) << name;
+    return f.readAll();
+}
+
+void expectSameSpline(const PlannedPath& a, const PlannedPath& b)
+{
+    ASSERT_EQ(a.spline.segmentCount(), b.spline.segmentCount());
+    for (std::size_t i = 0; i < a.spline.segmentCount(); ++i) {
+        EXPECT_EQ(a.spline.segments()[i].T, b.spline.segments()[i].T) << "segment " << i;
+        EXPECT_EQ(a.spline.segments()[i].x, b.spline.segments()[i].x) << "segment " << i;
+        EXPECT_EQ(a.spline.segments()[i].y, b.spline.segments()[i].y) << "segment " << i;
+    }
+}
+
+TEST(MissionFile, VersionOneFilesLoadWithTheSamePlan)
+{
+    // Written by the build before format 2 (strippilot-cli plan --demo [--path-style straight-rows]).
+    auto demo = demoMission();
+    ASSERT_TRUE(demo);
+    auto v1 = missionFromJson(readData("demo-v1.json"), QStringLiteral("demo-v1.json"));
+    ASSERT_TRUE(v1) << v1.error().toString().toStdString();
+    EXPECT_EQ(v1->settings, demo->settings);
+    expectSameSpline(v1->path, demo->path);
+    EXPECT_TRUE(v1->path.warnings.isEmpty()) << v1->path.warnings.join(u'\n').toStdString();
+    EXPECT_EQ(v1->pairing.lines, (QStringList{QStringLiteral("row 1: p1 -> p3"), QStringLiteral("row 2: p7 -> p9")}));
+
+    auto straight = missionFromJson(readData("demo-straight-rows-v1.json"), QStringLiteral("s.json"));
+    ASSERT_TRUE(straight) << straight.error().toString().toStdString();
+    EXPECT_EQ(straight->settings.pathStyle, PathStyle::StraightRows);
+    auto anchors = demoAnchors();
+    auto settings = demoSettings();
+    ASSERT_TRUE(anchors && settings);
+    settings->pathStyle = PathStyle::StraightRows;
+    auto planned = buildMission(*anchors, *settings);
+    ASSERT_TRUE(planned);
+    expectSameSpline(straight->path, planned->path);
+    EXPECT_EQ(straight->path.warnings, planned->path.warnings);  // the planner's own remarks only
+}
+
+TEST(MissionFile, VersionOneFilesWithoutTheNewKeysMeanDrivingOrderAsSurveyed)
+{
+    // Files written before this session's keys: no anchor_order, row_order or can_reverse.
+    QJsonObject old = QJsonDocument::fromJson(readData("demo-v1.json")).object();
+    old.remove(QStringLiteral("anchor_order"));
+    old.remove(QStringLiteral("row_order"));
+    QJsonObject vehicle = old[QStringLiteral("vehicle")].toObject();
+    vehicle.remove(QStringLiteral("can_reverse"));
+    old[QStringLiteral("vehicle")] = vehicle;
+    auto m = missionFromJson(bytes(old), QStringLiteral("old.json"));
+    ASSERT_TRUE(m) << m.error().toString().toStdString();
+    EXPECT_EQ(m->settings.anchorOrder, AnchorOrder::Driving);
+    EXPECT_EQ(m->settings.rowOrder.kind, RowOrder::Kind::Survey);
+    EXPECT_TRUE(m->path.warnings.isEmpty()) << m->path.warnings.join(u'\n').toStdString();
+
+    // An edited version-1 segment still says so.
+    QJsonArray segments = old[QStringLiteral("segments")].toArray();
+    QJsonObject s0 = segments[0].toObject();
+    s0[QStringLiteral("x")] = QJsonArray{4.2990, 0.0, 0.5, 0.0};
+    segments[0] = s0;
+    old[QStringLiteral("segments")] = segments;
+    auto edited = missionFromJson(bytes(old), QStringLiteral("edited-v1.json"));
+    ASSERT_TRUE(edited);
+    ASSERT_EQ(edited->path.warnings.size(), 1);
+    EXPECT_TRUE(edited->path.warnings[0].contains(QStringLiteral("edited-v1.json")));
+}
+
+TEST(MissionFile, ReadingAndReplanningAreSeparate)
+{
+    auto contents = readMissionFile(missionToJson(*demoMission()), QStringLiteral("m.json"));
+    ASSERT_TRUE(contents) << contents.error().toString().toStdString();
+    EXPECT_EQ(contents->version, 2);
+    EXPECT_EQ(contents->anchors.anchors.size(), 4u);
+    EXPECT_EQ(contents->path.knots.size(), 9u);
+    EXPECT_EQ(contents->path.times.size(), 8u);
+    EXPECT_EQ(contents->path.rows.size(), 2u);
+    auto m = replanMission(std::move(*contents), QStringLiteral("m.json"));
+    ASSERT_TRUE(m);
+    EXPECT_TRUE(m->path.warnings.isEmpty()) << m->path.warnings.join(u'\n').toStdString();
 }
 
 TEST(Settings, MergeOverBaseAndRejectTypos)
@@ -202,9 +409,12 @@ TEST(MissionFile, StraightRowsMissionRoundTripsAndOldFilesLoadAsThePapers)
     for (const QString& w : back->allWarnings())
         EXPECT_FALSE(w.contains(QStringLiteral("differs"))) << w.toStdString();
 
-    // The same file without "path_style" is an old file: it loads as the paper's path.
+    // The same file without "path_style" (nor the keys added with it) loads as the paper's path,
+    // as a version 1 file would.
     QJsonObject json = QJsonDocument::fromJson(missionToJson(*m)).object();
     json.remove(QStringLiteral("path_style"));
+    json.remove(QStringLiteral("anchor_order"));
+    json.remove(QStringLiteral("row_order"));
     auto old = missionFromJson(bytes(json), QStringLiteral("old.json"));
     ASSERT_TRUE(old) << old.error().toString().toStdString();
     EXPECT_EQ(old->settings.pathStyle, PathStyle::PaperSpline);
