@@ -163,6 +163,25 @@ TEST(Cli, ImportProjectsDemoAnchorsToTwd97)
     EXPECT_TRUE(j[QStringLiteral("warnings")].toArray().isEmpty());
 }
 
+TEST(Cli, ImportShowsTheRowPairing)
+{
+    const CliRun r = cli({QStringLiteral("import"), data("demo-anchors.csv")});
+    ASSERT_EQ(r.exitCode, 0) << r.err.toStdString();
+    // By geometry, row 2's start on the headland of row 1's start; in driving order, as listed.
+    EXPECT_TRUE(r.out.contains("2 rows (geometry pairing):\n  row 1: p1 -> p3\n  row 2: p9 -> p7")) << r.out.toStdString();
+    const CliRun driving = cli({QStringLiteral("import"), data("demo-anchors.csv"), QStringLiteral("--anchor-order"),
+                                QStringLiteral("driving"), QStringLiteral("--json")});
+    ASSERT_EQ(driving.exitCode, 0) << driving.err.toStdString();
+    const QJsonArray rows = driving.json()[QStringLiteral("rows")].toArray();
+    ASSERT_EQ(rows.size(), 2);
+    EXPECT_EQ(rows[1].toObject()[QStringLiteral("start")].toString(), QStringLiteral("p7"));
+    EXPECT_EQ(rows[1].toObject()[QStringLiteral("end")].toString(), QStringLiteral("p9"));
+    EXPECT_EQ(cli({QStringLiteral("import"), data("demo-anchors.csv"), QStringLiteral("--anchor-order"),
+                   QStringLiteral("zigzag")})
+                  .exitCode,
+              2);
+}
+
 TEST(Cli, ImportWithStatedUtmCrs)
 {
     const CliRun r = cli({QStringLiteral("import"), data("demo-anchors.csv"), QStringLiteral("--crs"),
@@ -215,14 +234,14 @@ TEST(Cli, PlanDemoWritesMissionAndReport)
     ASSERT_TRUE(f.open(QIODevice::ReadOnly));
     const QJsonObject mission = QJsonDocument::fromJson(f.readAll()).object();
     EXPECT_EQ(mission[QStringLiteral("format")].toString(), QStringLiteral("strippilot-mission"));
-    EXPECT_EQ(mission[QStringLiteral("version")].toInt(), 1);
+    EXPECT_EQ(mission[QStringLiteral("version")].toInt(), 2);
     EXPECT_EQ(mission[QStringLiteral("crs")].toObject()[QStringLiteral("id")].toString(), QStringLiteral("EPSG:3826"));
-    EXPECT_EQ(mission[QStringLiteral("anchors")].toArray().size(), 4);
-    EXPECT_EQ(mission[QStringLiteral("points")].toArray().size(), 9);
-    const QJsonArray segments = mission[QStringLiteral("segments")].toArray();
-    ASSERT_EQ(segments.size(), 8);
-    for (const QJsonValue& s : segments)
-        EXPECT_DOUBLE_EQ(s.toObject()[QStringLiteral("T")].toDouble(), 40.0);
+    EXPECT_EQ(mission[QStringLiteral("anchors")].toObject()[QStringLiteral("name")].toArray().size(), 4);
+    EXPECT_EQ(mission[QStringLiteral("knots")].toObject()[QStringLiteral("x_m")].toArray().size(), 9);
+    const QJsonArray times = mission[QStringLiteral("segments")].toObject()[QStringLiteral("T_s")].toArray();
+    ASSERT_EQ(times.size(), 8);
+    for (const QJsonValue& T : times)
+        EXPECT_DOUBLE_EQ(T.toDouble(), 40.0);
 }
 
 TEST(Cli, PlanHumanReportSaysWhereTheMissionIs)
@@ -247,10 +266,10 @@ TEST(Cli, PlanFromAnchorFileWithSpeeds)
     QFile f(out);
     ASSERT_TRUE(f.open(QIODevice::ReadOnly));
     const QJsonObject mission = QJsonDocument::fromJson(f.readAll()).object();
-    const QJsonArray segments = mission[QStringLiteral("segments")].toArray();
-    ASSERT_EQ(segments.size(), 8);
+    const QJsonArray times = mission[QStringLiteral("segments")].toObject()[QStringLiteral("T_s")].toArray();
+    ASSERT_EQ(times.size(), 8);
     // Row 1 halves are 2.2146 m long at 0.5 m/s.
-    EXPECT_NEAR(segments[0].toObject()[QStringLiteral("T")].toDouble(), 2.21455 / 0.5, 1e-2);
+    EXPECT_NEAR(times[0].toDouble(), 2.21455 / 0.5, 1e-2);
 }
 
 TEST(Cli, PlanImpossibleTurnFailsWithoutWritingAMission)
@@ -303,7 +322,7 @@ TEST(Cli, PlanStraightRowsPassesItsChecksAndIsSaved)
     ASSERT_TRUE(f.open(QIODevice::ReadOnly));
     const QJsonObject mission = QJsonDocument::fromJson(f.readAll()).object();
     EXPECT_EQ(mission[QStringLiteral("path_style")].toString(), QStringLiteral("straight-rows"));
-    EXPECT_GT(mission[QStringLiteral("segments")].toArray().size(), 8);
+    EXPECT_GT(mission[QStringLiteral("segments")].toObject()[QStringLiteral("T_s")].toArray().size(), 8);
     // The paper's style stays the default, and says so in the file.
     const QString paper = dir.filePath(QStringLiteral("p.json"));
     ASSERT_EQ(cli({QStringLiteral("plan"), QStringLiteral("--demo"), QStringLiteral("--out"), paper}).exitCode, 0);
