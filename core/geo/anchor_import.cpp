@@ -925,30 +925,31 @@ Expected<std::vector<Candidate>> readFeatures(GDALDatasetH ds, const ImportConte
 /// in 10^6) in ECEF too, so a partner lies in the anchor's own cell or, on each axis where the
 /// anchor is within kReachM of a cell face, in the neighbour across that face; the exact test is
 /// nearbyDistanceM. Anchors more than 1 mm apart fill a 1 cm cell with at most about a thousand,
-/// so the cost stays linear whatever the file; a survey has one or none per cell.
+/// so the cost stays linear whatever the file; a survey has one or none per cell. 20 bytes per
+/// anchor: the positions stay where they are (`positionOf(index)`).
+template <typename PositionOf>
 class DuplicateGrid {
 public:
-    explicit DuplicateGrid(std::size_t expected)
+    DuplicateGrid(std::size_t expected, PositionOf positionOf) : positionOf_(std::move(positionOf))
     {
         std::size_t capacity = 16;
         while (capacity < 2 * expected)
             capacity *= 2;
         slots_.assign(capacity, Slot{});
         next_.reserve(expected);
-        positions_.reserve(expected);
     }
 
     /// The first anchor added before within 1 mm of `g` (its index, distance in m), if any; then
-    /// adds `g` as the next anchor.
+    /// adds `g` as the next anchor (whose position positionOf must give from now on).
     std::optional<std::pair<std::size_t, double>> addAndFindEarlier(const Geodetic& g)
     {
         const std::array<double, 3> p = ecef(g);
         Key cell{};
-        std::array<std::int64_t, 3> step{};  // the neighbour to look into on each axis, or 0
+        std::array<std::int32_t, 3> step{};  // the neighbour to look into on each axis, or 0
         for (std::size_t k = 0; k < 3; ++k) {
             const double u = p[k] / kCellM;
             const double f = std::floor(u);
-            cell[k] = static_cast<std::int64_t>(f);
+            cell[k] = static_cast<std::int32_t>(f);  // |ECEF| < 6.4e6 m: < 6.4e8 cells
             const double inCellM = (u - f) * kCellM;
             step[k] = inCellM < kReachM ? -1 : inCellM > kCellM - kReachM ? 1 : 0;
         }
@@ -964,16 +965,15 @@ public:
             }
             if (!needed)
                 continue;
-            for (std::size_t j = slots_[find(key)].head; j != kNone; j = next_[j]) {
+            for (std::uint32_t j = slots_[find(key)].head; j != kNone; j = next_[j]) {
                 if (found && j >= found->first)
                     continue;
-                const double d = nearbyDistanceM(positions_[j], g);
+                const double d = nearbyDistanceM(positionOf_(j), g);
                 if (d <= 1e-3)
-                    found = std::pair{j, d};
+                    found = std::pair{std::size_t{j}, d};
             }
         }
-        const std::size_t index = positions_.size();
-        positions_.push_back(g);
+        const auto index = static_cast<std::uint32_t>(next_.size());
         Slot& own = slots_[find(cell)];
         if (own.head == kNone)
             own.key = cell;
@@ -987,19 +987,19 @@ public:
 private:
     static constexpr double kCellM = 1e-2;
     static constexpr double kReachM = 1.5e-3;  // 1 mm and a wide margin for ECEF vs nearbyDistanceM
-    static constexpr std::size_t kNone = static_cast<std::size_t>(-1);
+    static constexpr std::uint32_t kNone = static_cast<std::uint32_t>(-1);
 
-    using Key = std::array<std::int64_t, 3>;
+    using Key = std::array<std::int32_t, 3>;
     struct Slot {
         Key key{};
-        std::size_t head = kNone;  // the last anchor added to this cell; kNone: slot free
+        std::uint32_t head = kNone;  // the last anchor added to this cell; kNone: slot free
     };
 
     static std::size_t hash(const Key& k)
     {
-        std::uint64_t h = static_cast<std::uint64_t>(k[0]) * 0x9E3779B97F4A7C15ULL;
-        h = (h ^ (h >> 29) ^ static_cast<std::uint64_t>(k[1])) * 0xBF58476D1CE4E5B9ULL;
-        h = (h ^ (h >> 32) ^ static_cast<std::uint64_t>(k[2])) * 0x94D049BB133111EBULL;
+        std::uint64_t h = static_cast<std::uint64_t>(static_cast<std::uint32_t>(k[0])) * 0x9E3779B97F4A7C15ULL;
+        h = (h ^ (h >> 29) ^ static_cast<std::uint32_t>(k[1])) * 0xBF58476D1CE4E5B9ULL;
+        h = (h ^ (h >> 32) ^ static_cast<std::uint32_t>(k[2])) * 0x94D049BB133111EBULL;
         return static_cast<std::size_t>(h ^ (h >> 31));
     }
 
@@ -1033,10 +1033,10 @@ private:
                 n * (1.0 - kE2) * std::sin(phi)};
     }
 
+    PositionOf positionOf_;
     std::vector<Slot> slots_;
     std::size_t used_ = 0;
-    std::vector<std::size_t> next_;  // anchor -> the one added to its cell before it
-    std::vector<Geodetic> positions_;
+    std::vector<std::uint32_t> next_;  // anchor -> the one added to its cell before it
 };
 
 /// "anchors.csv:4: p7" or "track.gpx: waypoint 2 (p7)", for warnings.
@@ -1062,59 +1062,64 @@ QString errorFeature(const Candidate& c, const ImportContext& ctx)
 Expected<AnchorSet> finish(std::vector<Candidate> candidates, const ImportContext& ctx, const QString& sourceFile,
                            std::optional<int> sourceEpsg)
 {
-    // The first anchor of each name; firstOfName[i] says which that is for anchor i.
-    QHash<QString, std::size_t> byName;
-    byName.reserve(static_cast<qsizetype>(candidates.size()));
-    std::vector<std::size_t> firstOfName(candidates.size());
-    for (std::size_t i = 0; i < candidates.size(); ++i) {
-        firstOfName[i] = i;
-        if (!candidates[i].named)
-            continue;
-        if (const auto it = byName.constFind(candidates[i].anchor.name); it != byName.constEnd())
-            firstOfName[i] = *it;
-        else
-            byName.insert(candidates[i].anchor.name, i);
-    }
-    // Unnamed anchors are called A<n> after their position in the file, unnamed rows drawn as
-    // lines "line<k> start" and "line<k> end" after their place among the file's lines; skipping
-    // names in use.
-    for (std::size_t i = 0; i < candidates.size(); ++i) {
-        Candidate& c = candidates[i];
-        if (c.named)
-            continue;
-        const QString base = c.lineEnd < 0 ? QStringLiteral("A%1").arg(i + 1)
-                                           : QStringLiteral("line%1").arg(c.anchor.rowFeature + 1);
-        const QString suffix = c.lineEnd < 0 ? QString() : c.lineEnd == 0 ? QStringLiteral(" start") : QStringLiteral(" end");
-        QString name = base + suffix;
-        for (int k = 2; byName.contains(name); ++k)
-            name = base + u'_' + QString::number(k) + suffix;
-        c.anchor.name = name;
-        byName.insert(name, i);
-    }
+    // The checks in a scope of their own: their hash tables are gone before the result is built.
+    {
+        // The first anchor of each name; firstOfName[i] says which that is for anchor i.
+        QHash<QString, std::size_t> byName;
+        byName.reserve(static_cast<qsizetype>(candidates.size()));
+        std::vector<std::size_t> firstOfName(candidates.size());
+        for (std::size_t i = 0; i < candidates.size(); ++i) {
+            firstOfName[i] = i;
+            if (!candidates[i].named)
+                continue;
+            if (const auto it = byName.constFind(candidates[i].anchor.name); it != byName.constEnd())
+                firstOfName[i] = *it;
+            else
+                byName.insert(candidates[i].anchor.name, i);
+        }
+        // Unnamed anchors are called A<n> after their position in the file, unnamed rows drawn as
+        // lines "line<k> start" and "line<k> end" after their place among the file's lines; skipping
+        // names in use.
+        for (std::size_t i = 0; i < candidates.size(); ++i) {
+            Candidate& c = candidates[i];
+            if (c.named)
+                continue;
+            const QString base = c.lineEnd < 0 ? QStringLiteral("A%1").arg(i + 1)
+                                               : QStringLiteral("line%1").arg(c.anchor.rowFeature + 1);
+            const QString suffix = c.lineEnd < 0 ? QString() : c.lineEnd == 0 ? QStringLiteral(" start") : QStringLiteral(" end");
+            QString name = base + suffix;
+            for (int k = 2; byName.contains(name); ++k)
+                name = base + u'_' + QString::number(k) + suffix;
+            c.anchor.name = name;
+            byName.insert(name, i);
+        }
 
-    // Duplicates in file order, each against the anchors before it: names by hash, positions by
-    // a hash grid (linear in the file; a pairwise scan took 24 s for 32 000 points).
-    DuplicateGrid grid(candidates.size());
-    for (std::size_t i = 0; i < candidates.size(); ++i) {
-        const Candidate& c = candidates[i];
-        const std::size_t first = firstOfName[i];
-        if (first != i)
-            return failAt(
-                Error::Kind::Invalid, ctx,
-                QCoreApplication::translate("sp::AnchorImport",
-                                            "anchor name \"%1\" is used twice, here and at %2; anchor names must be "
-                                            "unique")
-                    .arg(c.anchor.name, candidates[first].anchor.source),
-                c.line, errorFeature(c, ctx), QStringLiteral("name"));
-        if (const auto earlier = grid.addAndFindEarlier(c.anchor.position))
-            return failAt(
-                Error::Kind::Invalid, ctx,
-                QCoreApplication::translate("sp::AnchorImport",
-                                            "%1 lies %2 mm from %3, the same point; each anchor must be a "
-                                            "separate surveyed point more than 1 mm from the others")
-                    .arg(c.anchor.name, QString::number(earlier->second * 1e3, 'f', 2),
-                         nameAndPlace(candidates[earlier->first])),
-                c.line, errorFeature(c, ctx), QStringLiteral("position"));
+        // Duplicates in file order, each against the anchors before it: names by hash, positions by
+        // a hash grid (linear in the file; a pairwise scan took 24 s for 32 000 points).
+        DuplicateGrid grid(candidates.size(), [&candidates](std::size_t j) -> const Geodetic& {
+            return candidates[j].anchor.position;
+        });
+        for (std::size_t i = 0; i < candidates.size(); ++i) {
+            const Candidate& c = candidates[i];
+            const std::size_t first = firstOfName[i];
+            if (first != i)
+                return failAt(
+                    Error::Kind::Invalid, ctx,
+                    QCoreApplication::translate("sp::AnchorImport",
+                                                "anchor name \"%1\" is used twice, here and at %2; anchor names must be "
+                                                "unique")
+                        .arg(c.anchor.name, candidates[first].anchor.source),
+                    c.line, errorFeature(c, ctx), QStringLiteral("name"));
+            if (const auto earlier = grid.addAndFindEarlier(c.anchor.position))
+                return failAt(
+                    Error::Kind::Invalid, ctx,
+                    QCoreApplication::translate("sp::AnchorImport",
+                                                "%1 lies %2 mm from %3, the same point; each anchor must be a "
+                                                "separate surveyed point more than 1 mm from the others")
+                        .arg(c.anchor.name, QString::number(earlier->second * 1e3, 'f', 2),
+                             nameAndPlace(candidates[earlier->first])),
+                    c.line, errorFeature(c, ctx), QStringLiteral("position"));
+        }
     }
 
     const QString hint =
