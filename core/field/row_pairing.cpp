@@ -76,7 +76,7 @@ std::unexpected<Error> failAt(const LocalAnchor& a, const QString& message)
 
 /// Two anchors that make a row, before the rows are ordered and directed.
 struct Pair {
-    int first = -1;   // the start if `directed`, else either end
+    int first = -1;  // the start if `directed`, else either end
     int second = -1;
     bool directed = false;  // the names or the line say which end is the start
 };
@@ -95,10 +95,9 @@ struct Marker {
 };
 
 constexpr Marker kMarkers[] = {
-    {u"s", 0, true}, {u"start", 0, true}, {u"begin", 0, true}, {u"e", 1, true},
-    {u"end", 1, true}, {u"a", 0, false},  {u"b", 1, false},
+    {u"s", 0, true},   {u"start", 0, true}, {u"begin", 0, true}, {u"e", 1, true},
+    {u"end", 1, true}, {u"a", 0, false},    {u"b", 1, false},
 };
-
 
 /// a == b ignoring the case of ASCII letters (names are compared often: no QStringView::compare
 /// with Qt::CaseInsensitive, which folds full Unicode case per character); other characters exactly.
@@ -301,13 +300,15 @@ private:
                     otherD = std::min(otherD, (anchors_[k].position - pos(nearest)).norm());
             const std::optional<int> partner = partnerOf(nearest);
             if (partner && nearestD < kCloseFraction * otherD)
-                return failAt(a, QCoreApplication::translate("sp::Field", "%1 and %2 are both candidates for the end of the row starting at %3 "
-                                    "(%4 apart): remove one of them or name them apart.")
-                                     .arg(display(anchor(nearest)), display(a), display(anchor(*partner)),
-                                          metres(nearestD)));
+                return failAt(
+                    a, QCoreApplication::translate(
+                           "sp::Field", "%1 and %2 are both candidates for the end of the row starting at %3 "
+                                        "(%4 apart): remove one of them or name them apart.")
+                           .arg(display(anchor(nearest)), display(a), display(anchor(*partner)), metres(nearestD)));
         }
-        return failAt(a, QCoreApplication::translate("sp::Field", "%1 has no end: no anchor lies across the field from it (every other anchor "
-                            "already belongs to a row, by its names or its line).")
+        return failAt(a, QCoreApplication::translate(
+                             "sp::Field", "%1 has no end: no anchor lies across the field from it (every other anchor "
+                                          "already belongs to a row, by its names or its line).")
                              .arg(display(a)));
     }
 
@@ -390,12 +391,13 @@ private:
             const LocalAnchor& b = anchor(ids_[bridge]);
             const LocalAnchor& c = anchor(ids_[static_cast<std::size_t>(parent[runnerUp])]);
             const LocalAnchor& d = anchor(ids_[runnerUp]);
-            return failAt(a, QCoreApplication::translate("sp::Field", "The anchors do not fall into two headland edges: %1 to %2 (%3) and %4 to %5 (%6) "
-                                "are about as far apart, so it is not clear which joins the two ends of a row. "
-                                "Name the row ends (e.g. r3s and r3e) or list the anchors in driving order "
-                                "(--anchor-order driving).")
-                                 .arg(display(a), display(b), metres(bridgeM), display(c), display(d),
-                                      metres(runnerUpM)));
+            return failAt(
+                a, QCoreApplication::translate(
+                       "sp::Field", "The anchors do not fall into two headland edges: %1 to %2 (%3) and %4 to %5 (%6) "
+                                    "are about as far apart, so it is not clear which joins the two ends of a row. "
+                                    "Name the row ends (e.g. r3s and r3e) or list the anchors in driving order "
+                                    "(--anchor-order driving).")
+                       .arg(display(a), display(b), metres(bridgeM), display(c), display(d), metres(runnerUpM)));
         }
         // Everything below the bridge's child is edge B: one pass in insertion order.
         std::vector<char> side(n, 0);
@@ -560,7 +562,8 @@ private:
     {
         if (edge.size() == 1)
             return QCoreApplication::translate("sp::Field", "at %1").arg(display(anchor(edge.front())));
-        return QCoreApplication::translate("sp::Field", "from %1 to %2").arg(display(anchor(edge.front())), display(anchor(edge.back())));
+        return QCoreApplication::translate("sp::Field", "from %1 to %2")
+            .arg(display(anchor(edge.front())), display(anchor(edge.back())));
     }
 
     /// Two anchors on one edge much closer together across the field than its other neighbours
@@ -595,11 +598,13 @@ private:
                         partner = o;
                     }
             }
-            return failAt(anchor(y), QCoreApplication::translate("sp::Field", "%1 and %2 are both candidates for the end of the row starting at %3 "
-                                        "(%4 apart, where the row ends on this headland are %5 apart across the "
-                                        "field): remove one of them or name the row ends.")
-                                         .arg(display(anchor(x)), display(anchor(y)), display(anchor(partner)),
-                                              metres((pos(y) - pos(x)).norm()), metres(typical)));
+            return failAt(anchor(y),
+                          QCoreApplication::translate(
+                              "sp::Field", "%1 and %2 are both candidates for the end of the row starting at %3 "
+                                           "(%4 apart, where the row ends on this headland are %5 apart across the "
+                                           "field): remove one of them or name the row ends.")
+                              .arg(display(anchor(x)), display(anchor(y)), display(anchor(partner)),
+                                   metres((pos(y) - pos(x)).norm()), metres(typical)));
         }
         return {};
     }
@@ -642,16 +647,20 @@ private:
             for (int c : culprits)
                 names << display(anchor(c));
             return failAt(anchor(culprits.front()),
-                          QCoreApplication::translate("sp::Field", "%1 has no end: no anchor lies across the field from it (the headland edge %2 has %3 "
-                             "anchors, the one %4 has %5).")
+                          QCoreApplication::translate(
+                              "sp::Field",
+                              "%1 has no end: no anchor lies across the field from it (the headland edge %2 has %3 "
+                              "anchors, the one %4 has %5).")
                               .arg(names.join(QCoreApplication::translate("sp::Field", " or ")), edgeText(longer))
                               .arg(longer.size())
                               .arg(edgeText(shorter))
                               .arg(shorter.size()));
         }
         return failAt(anchor(longer.front()),
-                      QCoreApplication::translate("sp::Field", "The two headland edges hold different numbers of anchors: %1 %2, %3 %4; %5 row ends have "
-                         "no partner. Check the survey, or name the row ends (e.g. r3s and r3e).")
+                      QCoreApplication::translate(
+                          "sp::Field",
+                          "The two headland edges hold different numbers of anchors: %1 %2, %3 %4; %5 row ends have "
+                          "no partner. Check the survey, or name the row ends (e.g. r3s and r3e).")
                           .arg(longer.size())
                           .arg(edgeText(longer))
                           .arg(shorter.size())
@@ -679,10 +688,12 @@ private:
                     continue;
                 const Pair& p = pairs[shortestRow];
                 return failAt(anchor((*edge)[k + 1]),
-                              QCoreApplication::translate("sp::Field", "The anchors do not lie on two headland edges with the rows between them: %1 and "
-                                 "%2, neighbours along one edge, are %3 apart, farther than the shortest row "
-                                 "(%4 to %5, %6) is long. Name the row ends (e.g. r3s and r3e) or list the anchors "
-                                 "in driving order (--anchor-order driving).")
+                              QCoreApplication::translate(
+                                  "sp::Field",
+                                  "The anchors do not lie on two headland edges with the rows between them: %1 and "
+                                  "%2, neighbours along one edge, are %3 apart, farther than the shortest row "
+                                  "(%4 to %5, %6) is long. Name the row ends (e.g. r3s and r3e) or list the anchors "
+                                  "in driving order (--anchor-order driving).")
                                   .arg(display(anchor((*edge)[k])), display(anchor((*edge)[k + 1])), metres(gap),
                                        display(anchor(p.first)), display(anchor(p.second)), metres(shortest)));
             }
@@ -895,7 +906,11 @@ std::optional<RowEndName> parseRowEndName(const QString& name)
     const auto p = parseName(name);
     if (!p)
         return std::nullopt;
-    return RowEndName{p->prefix.toString().toLower() + u'#' + QString::number(p->number), p->end, p->directed};
+    QString prefix = p->prefix.toString();
+    for (QChar& c : prefix)  // ASCII only, as the pairing compares them
+        if (c >= u'A' && c <= u'Z')
+            c = QChar(c.unicode() + 32);
+    return RowEndName{prefix + u'#' + QString::number(p->number), p->end, p->directed};
 }
 
 Expected<RowPairing> pairRows(std::span<const LocalAnchor> anchors, AnchorOrder order)
@@ -915,8 +930,8 @@ Expected<RowPairing> pairRows(std::span<const LocalAnchor> anchors, AnchorOrder 
     }
     for (const LocalAnchor& a : anchors)
         if (!a.position.allFinite())
-            return failAt(a, QCoreApplication::translate("sp::Field", "Anchor %1 has no finite local position.")
-                                 .arg(display(a)));
+            return failAt(
+                a, QCoreApplication::translate("sp::Field", "Anchor %1 has no finite local position.").arg(display(a)));
 
     std::vector<Pair> pairs;
     pairs.reserve(anchors.size() / 2);

@@ -6,6 +6,7 @@
 #include <QStringList>
 
 #include <array>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -39,14 +40,16 @@ struct RowPairing {
 /// Errors (Error::Kind::Invalid) name the anchors involved, with the file and line of the first
 /// in Error::file/line/feature: a missing end, two candidates for one end, two anchors marking the
 /// same end of a row, rows that cross or are far from parallel, a row of zero length.
-/// O(n log n) for named anchors, O(n^2) (a spanning tree) for anchors paired by geometry.
+/// O(n log n), for anchors paired by geometry too (a nearest-neighbour forest; the O(n^2) spanning
+/// tree only when that cannot prove its split: small or unusual fields).
 [[nodiscard]] Expected<RowPairing> pairRows(std::span<const LocalAnchor> anchors, AnchorOrder order);
 
 /// What a row-end name says (docs/row-pairing.md, "Names"): the row it belongs to and which end.
 struct RowEndName {
-    QString row;          ///< the row's key: the name before the end marker, lower case, leading zeros
-                          ///< dropped, trailing separators removed ("r3s" and "R03 S" -> "r 3")
-    int end = 0;          ///< 0: the first end (s, start, begin, a, 1), 1: the second (e, end, b, 2)
+    /// The row's key: the text before the row number with its ASCII letters in lower case and
+    /// trailing separators removed, '#', the number without leading zeros ("r3s", "R03 S" -> "r#3").
+    QString row;
+    int end = 0;                  ///< 0: the first end (s, start, begin, a, 1), 1: the second (e, end, b, 2)
     bool marksDirection = false;  ///< s/start/begin or e/end: the name says which end is the start
 };
 

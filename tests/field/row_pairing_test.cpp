@@ -19,7 +19,10 @@ using testing::FarmFieldSpec;
 using testing::farmLocalAnchors;
 using testing::SurveyOrder;
 
-std::string text(const Error& e) { return e.toString().toStdString(); }
+std::string text(const Error& e)
+{
+    return e.toString().toStdString();
+}
 
 LocalAnchor at(double x, double y, const QString& name, int rowFeature = -1)
 {
@@ -105,10 +108,18 @@ TEST(RowEndName, recognisesTheDocumentedMarkers)
         bool directed;
     };
     const Case cases[] = {
-        {"r3s", "r#3", 0, true},          {"r3e", "r#3", 1, true},         {"R03 S", "r#3", 0, true},
-        {"R03 E", "r#3", 1, true},        {"row3-start", "row#3", 0, true}, {"row3-end", "row#3", 1, true},
-        {"Row 12 begin", "row#12", 0, true}, {"3a", "#3", 0, false},         {"3b", "#3", 1, false},
-        {"3-1", "#3", 0, false},          {"3-2", "#3", 1, false},         {"B2R7_e", "b2r#7", 1, true},
+        {"r3s", "r#3", 0, true},
+        {"r3e", "r#3", 1, true},
+        {"R03 S", "r#3", 0, true},
+        {"R03 E", "r#3", 1, true},
+        {"row3-start", "row#3", 0, true},
+        {"row3-end", "row#3", 1, true},
+        {"Row 12 begin", "row#12", 0, true},
+        {"3a", "#3", 0, false},
+        {"3b", "#3", 1, false},
+        {"3-1", "#3", 0, false},
+        {"3-2", "#3", 1, false},
+        {"B2R7_e", "b2r#7", 1, true},
         {"r10.end", "r#10", 1, true},
     };
     for (const Case& c : cases) {
@@ -163,7 +174,7 @@ struct FarmCase {
     SurveyOrder order;
 };
 
-class FarmOrders : public ::testing::TestWithParam<FarmCase> {};
+class FarmOrders : public ::testing::TestWithParam<FarmCase> { };
 
 TEST_P(FarmOrders, namedAnchorsGiveTheSameRowsInEveryOrder)
 {
@@ -242,9 +253,12 @@ TEST(PairRows, seededRandomPermutationsWithSurveyNoise)
         std::mt19937 rng(seed);
         const int rows = std::uniform_int_distribution<int>(2, 40)(rng);
         // Rows stay at least 22 m long: 30 m and more, staggered by at most 0.2 m per row shorter.
-        FarmFieldSpec spec{.rows = rows, .rowLengthM = std::uniform_real_distribution<double>(30.0, 150.0)(rng),
-                           .order = SurveyOrder::Shuffled, .noiseM = 0.02,
-                           .staggerM = std::uniform_real_distribution<double>(-0.2, 0.5)(rng), .seed = seed};
+        FarmFieldSpec spec{.rows = rows,
+                           .rowLengthM = std::uniform_real_distribution<double>(30.0, 150.0)(rng),
+                           .order = SurveyOrder::Shuffled,
+                           .noiseM = 0.02,
+                           .staggerM = std::uniform_real_distribution<double>(-0.2, 0.5)(rng),
+                           .seed = seed};
         const auto original = farmLocalAnchors(spec);
         const auto anchors = anonymous(original);
         auto p = pairRows(anchors, AnchorOrder::Geometry);
@@ -274,8 +288,8 @@ TEST(PairRows, namesInAnyStyleAndOrderPairAndDirectTheRows)
     ASSERT_TRUE(p) << text(p.error());
     ASSERT_EQ(p->rows.size(), 3u);
     // Row 1 is the outer row nearest the first anchor (row3-end); its names give its direction.
-    EXPECT_EQ(p->lines, (QStringList{QStringLiteral("row 1: row3-start -> row3-end"),
-                                     QStringLiteral("row 2: 2b -> 2a"), QStringLiteral("row 3: R01 S -> R01 E")}));
+    EXPECT_EQ(p->lines, (QStringList{QStringLiteral("row 1: row3-start -> row3-end"), QStringLiteral("row 2: 2b -> 2a"),
+                                     QStringLiteral("row 3: R01 S -> R01 E")}));
     // "2a"/"2b" only pair: row 2's start is on the headland of row 1's start.
     EXPECT_EQ(p->anchorIndex[1], (std::array<int, 2>{2, 4}));
 }
@@ -285,7 +299,8 @@ TEST(PairRows, namesThatMarkStartFollowTheNamesEvenWhenAlternating)
     auto anchors = farmLocalAnchors(FarmFieldSpec{.rows = 4, .rowLengthM = 60.0});
     // Name the row ends in driving order: the start of row 2 is in the north.
     for (std::size_t i = 0; i < anchors.size(); ++i)
-        anchors[i].name = QStringLiteral("r%1%2").arg(i / 2 + 1).arg(i % 2 == 0 ? QStringLiteral("s") : QStringLiteral("e"));
+        anchors[i].name =
+            QStringLiteral("r%1%2").arg(i / 2 + 1).arg(i % 2 == 0 ? QStringLiteral("s") : QStringLiteral("e"));
     auto p = pairRows(anchors, AnchorOrder::Geometry);
     ASSERT_TRUE(p) << text(p.error());
     for (std::size_t k = 0; k < 4; ++k) {
@@ -320,7 +335,8 @@ TEST(PairRows, aNamedStartWithoutItsEndIsNamed)
 TEST(PairRows, anExtraAnchorNearANamedEndIsASecondCandidate)
 {
     auto anchors = farmLocalAnchors(FarmFieldSpec{.rows = 20, .order = SurveyOrder::Edges});
-    const auto r12e = std::find_if(anchors.begin(), anchors.end(), [](const LocalAnchor& a) { return a.name == u"r12e"; });
+    const auto r12e =
+        std::find_if(anchors.begin(), anchors.end(), [](const LocalAnchor& a) { return a.name == u"r12e"; });
     ASSERT_NE(r12e, anchors.end());
     LocalAnchor extra = *r12e;
     extra.name = QStringLiteral("r12x");
@@ -340,17 +356,18 @@ TEST(PairRows, lineFeaturesAreRowsFromFirstToLastVertex)
     // Three rows drawn as lines, listed in no order, the west one drawn north to south; and a
     // fourth row of two points paired by geometry only.
     std::vector<LocalAnchor> anchors = {
-        at(3.6, 0.0, QStringLiteral("b start"), 1), at(3.6, 50.0, QStringLiteral("b end"), 1),
+        at(3.6, 0.0, QStringLiteral("b start"), 1),  at(3.6, 50.0, QStringLiteral("b end"), 1),
         at(0.0, 50.0, QStringLiteral("a start"), 0), at(0.0, 0.0, QStringLiteral("a end"), 0),
-        at(7.2, 0.0, QStringLiteral("c start"), 2), at(7.2, 50.0, QStringLiteral("c end"), 2),
-        at(10.8, 50.0, QStringLiteral("p1")),          at(10.8, 0.0, QStringLiteral("p2")),
+        at(7.2, 0.0, QStringLiteral("c start"), 2),  at(7.2, 50.0, QStringLiteral("c end"), 2),
+        at(10.8, 50.0, QStringLiteral("p1")),        at(10.8, 0.0, QStringLiteral("p2")),
     };
     auto p = pairRows(anchors, AnchorOrder::Geometry);
     ASSERT_TRUE(p) << text(p.error());
     // Row 1 is the west row, the outer one nearest the first anchor (b start); the lines give
     // their rows' directions, and p1/p2's start is on the headland of row 1's start (north).
-    EXPECT_EQ(p->lines, (QStringList{QStringLiteral("row 1: a start -> a end"), QStringLiteral("row 2: b start -> b end"),
-                                     QStringLiteral("row 3: c start -> c end"), QStringLiteral("row 4: p1 -> p2")}))
+    EXPECT_EQ(p->lines,
+              (QStringList{QStringLiteral("row 1: a start -> a end"), QStringLiteral("row 2: b start -> b end"),
+                           QStringLiteral("row 3: c start -> c end"), QStringLiteral("row 4: p1 -> p2")}))
         << p->lines.join(u"; ").toStdString();
     EXPECT_EQ(p->anchorIndex[0], (std::array<int, 2>{2, 3}));
 }
@@ -425,7 +442,8 @@ TEST(PairRows, fanShapedRows)
 
 TEST(PairRows, namesForSomeRowsAndGeometryForTheRest)
 {
-    const auto original = farmLocalAnchors(FarmFieldSpec{.rows = 10, .rowLengthM = 60.0, .order = SurveyOrder::Shuffled});
+    const auto original =
+        farmLocalAnchors(FarmFieldSpec{.rows = 10, .rowLengthM = 60.0, .order = SurveyOrder::Shuffled});
     auto anchors = original;
     for (std::size_t i = 0; i < anchors.size(); ++i)
         if (anchors[i].name.mid(1).chopped(1).toInt() > 4)
@@ -447,8 +465,9 @@ TEST(PairRows, oneRow)
 TEST(PairRows, thePapersTwoRowsPairByGeometry)
 {
     // The demo's anchors (local frame, READING-NOTES §1): rows 4.43 m long, 3.597 m apart.
-    const std::vector<LocalAnchor> anchors = {at(4.2990, 0.2982, QStringLiteral("p1")), at(4.2990, 4.7273, QStringLiteral("p3")),
-                                              at(7.8963, 4.7178, QStringLiteral("p7")), at(7.8963, 0.2886, QStringLiteral("p9"))};
+    const std::vector<LocalAnchor> anchors = {
+        at(4.2990, 0.2982, QStringLiteral("p1")), at(4.2990, 4.7273, QStringLiteral("p3")),
+        at(7.8963, 4.7178, QStringLiteral("p7")), at(7.8963, 0.2886, QStringLiteral("p9"))};
     auto p = pairRows(anchors, AnchorOrder::Geometry);
     ASSERT_TRUE(p) << text(p.error());
     EXPECT_EQ(p->lines, (QStringList{QStringLiteral("row 1: p1 -> p3"), QStringLiteral("row 2: p9 -> p7")}));
@@ -461,13 +480,16 @@ TEST(PairRows, aMissingEndIsNamedFromTheGeometry)
     const auto original = farmLocalAnchors(FarmFieldSpec{.rows = 12, .rowLengthM = 60.0, .order = SurveyOrder::Edges});
     auto anchors = anonymous(original);
     // Remove row 5's north end (r5e, listed after the 12 south ends).
-    const auto r5e = std::find_if(original.begin(), original.end(), [](const LocalAnchor& a) { return a.name == u"r5e"; });
-    const auto r5s = std::find_if(original.begin(), original.end(), [](const LocalAnchor& a) { return a.name == u"r5s"; });
+    const auto r5e =
+        std::find_if(original.begin(), original.end(), [](const LocalAnchor& a) { return a.name == u"r5e"; });
+    const auto r5s =
+        std::find_if(original.begin(), original.end(), [](const LocalAnchor& a) { return a.name == u"r5s"; });
     const QString startName = anchors[static_cast<std::size_t>(r5s - original.begin())].name;
     anchors.erase(anchors.begin() + (r5e - original.begin()));
     auto p = pairRows(anchors, AnchorOrder::Geometry);
     ASSERT_FALSE(p);
-    EXPECT_TRUE(p.error().message.startsWith(startName + QStringLiteral(" has no end: no anchor lies across the field")))
+    EXPECT_TRUE(
+        p.error().message.startsWith(startName + QStringLiteral(" has no end: no anchor lies across the field")))
         << text(p.error());
     EXPECT_TRUE(p.error().message.contains(QStringLiteral("has 12 anchors"))) << text(p.error());
     EXPECT_EQ(p.error().feature, startName);
@@ -477,7 +499,8 @@ TEST(PairRows, aMissingOuterEndIsTheOneWithNoAnchorAcross)
 {
     // With row 8's end missing, leaving out r1s and pairing the rest one row over is just as
     // smooth as leaving out r8s, but its rows are slanted and longer: r8s (q8) is named.
-    auto anchors = anonymous(farmLocalAnchors(FarmFieldSpec{.rows = 8, .rowLengthM = 60.0, .order = SurveyOrder::Edges}));
+    auto anchors =
+        anonymous(farmLocalAnchors(FarmFieldSpec{.rows = 8, .rowLengthM = 60.0, .order = SurveyOrder::Edges}));
     anchors.pop_back();  // r8e
     auto p = pairRows(anchors, AnchorOrder::Geometry);
     ASSERT_FALSE(p);
