@@ -336,7 +336,8 @@ char originCode(PointOrigin o)
 
 /// Velocity at each knot: the start of each segment, and the end of the last. The spline is C1
 /// (C2 within a fit, C1 where the straight-rows style joins its pieces), so segment i ends with
-/// the velocity segment i + 1 starts with, and knots, velocities and times fix every cubic.
+/// the velocity segment i + 1 starts with, and knots, velocities and times fix every cubic:
+/// a_i = p_i, b_i = v_i, c_i and d_i by eqs. (7)-(8).
 std::vector<Eigen::Vector2d> knotVelocities(const CubicSpline& spline)
 {
     const auto& segs = spline.segments();
@@ -870,8 +871,8 @@ QByteArray missionToJson(const Mission& m)
                     {"length_m", numberColumn(path.turns, [](const TurnSummary& t) { return t.lengthM; })},
                     {"duration_s", numberColumn(path.turns, [](const TurnSummary& t) { return t.durationS; })}});
 
-    // The spline: knots with their velocities, and each segment's time. Segment i is the cubic
-    // Hermite curve from knot i to knot i + 1 over T_s[i] (docs/mission-format.md).
+    // The spline: knots with their velocities, and each segment's time; a segment's coefficients
+    // follow from its two knots by eqs. (7)-(8) (docs/spline.md), so they are left out.
     const std::vector<Eigen::Vector2d> knots = knotPositions(path.spline);
     const std::vector<Eigen::Vector2d> velocities = knotVelocities(path.spline);
     QByteArray origins, roles;
@@ -888,8 +889,9 @@ QByteArray missionToJson(const Mission& m)
     for (const SegmentRole role : path.roles)
         roles += role == SegmentRole::Row ? 'r' : 't';
     out.add("spline", QJsonValue(QStringLiteral(
-                          "segment i: the cubic from knot i to knot i+1 over segments.T_s[i] with the knots' "
-                          "velocities at both ends (cubic Hermite), local frame")));
+                          "segment i: p(tau) = a + b tau + c tau^2 + d tau^3, tau in [0, segments.T_s[i]], a and b "
+                          "knot i's position and velocity, c and d from knots i and i+1 by eqs. (7)-(8) "
+                          "(docs/spline.md); local frame")));
     out.addColumns(
         "knots",
         {{"x_m", numberColumn(knots, [](const Eigen::Vector2d& p) { return quantized(p.x()); })},

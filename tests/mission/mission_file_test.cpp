@@ -83,8 +83,8 @@ TEST(MissionFile, HoldsWhatTheRobotNeedsInColumns)
     EXPECT_EQ(j[QStringLiteral("anchors")].toObject()[QStringLiteral("lat")].toArray().size(), 4);
 }
 
-/// Segment i from the file's columns alone, as docs/mission-format.md tells a reader to: the cubic
-/// Hermite curve from knot i to knot i+1 with the knots' velocities, over T_s[i].
+/// Segment i from the file's columns alone, as docs/mission-format.md tells a reader to: a and b
+/// knot i's position and velocity, c and d by eqs. (7)-(8) from knots i and i+1, over T_s[i].
 SplineSegment segmentFromColumns(const QJsonObject& j, qsizetype i)
 {
     const QJsonObject knots = j[QStringLiteral("knots")].toObject();
@@ -95,7 +95,8 @@ SplineSegment segmentFromColumns(const QJsonObject& j, qsizetype i)
     for (int axis = 0; axis < 2; ++axis) {
         const double p0 = at(axis == 0 ? "x_m" : "y_m", i), p1 = at(axis == 0 ? "x_m" : "y_m", i + 1);
         const double v0 = at(axis == 0 ? "vx_mps" : "vy_mps", i), v1 = at(axis == 0 ? "vx_mps" : "vy_mps", i + 1);
-        const Eigen::Vector4d c(p0, v0, (3.0 * (p1 - p0) / T - 2.0 * v0 - v1) / T, (2.0 * (p0 - p1) / T + v0 + v1) / (T * T));
+        const Eigen::Vector4d c(p0, v0, (3.0 * (p1 - p0) / T - 2.0 * v0 - v1) / T,  // eq. (7)
+                                (2.0 * (p0 - p1) / T + v0 + v1) / (T * T));       // eq. (8)
         (axis == 0 ? g.x : g.y) = c;
     }
     return g;
