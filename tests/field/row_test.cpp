@@ -96,5 +96,20 @@ TEST(RowsFromAnchors, nonFiniteAnchorFails)
     EXPECT_EQ(r.error().feature, QStringLiteral("p3"));
 }
 
+TEST(AnchorInputError, namesTheAnchorAndSplitsItsSource)
+{
+    const Error e = anchorInputError(anchor(1.0, 2.0, "r3s", "farm.csv:7"), QStringLiteral("r3s has no end."));
+    EXPECT_EQ(e.kind, Error::Kind::Invalid);
+    EXPECT_EQ(e.file, QStringLiteral("farm.csv"));
+    EXPECT_EQ(e.line, 7);
+    EXPECT_EQ(e.feature, QStringLiteral("r3s"));
+    EXPECT_EQ(e.toString(), QStringLiteral("farm.csv:7: r3s: r3s has no end."));
+    // A source without a line number stays whole.
+    const Error f = anchorInputError(anchor(1.0, 2.0, "row 1 end", "rows.kml: placemark 1 (row 1), last vertex"),
+                                     QStringLiteral("x"));
+    EXPECT_EQ(f.file, QStringLiteral("rows.kml: placemark 1 (row 1), last vertex"));
+    EXPECT_EQ(f.line, -1);
+}
+
 }  // namespace
 }  // namespace sp
