@@ -451,6 +451,12 @@ Expected<AnchorSet> anchorsFromColumns(const JsonReader& r, const QJsonObject& j
         auto rf = numbersOf(r, *obj, p, "row_feature", n, {});
         if (!rf)
             return std::unexpected(rf.error());
+        for (std::size_t k = 0; k < rf->size(); ++k)
+            if ((*rf)[k] < -1.0 || (*rf)[k] != std::floor((*rf)[k]) || (*rf)[k] > 1e9)
+                return std::unexpected(r.error(
+                    QStringLiteral("anchors.row_feature[%1]").arg(k),
+                    QCoreApplication::translate("sp::MissionFile",
+                                                "expected a line feature's number (0, 1, ...) or -1 for a point")));
         rowFeature = std::move(*rf);
     }
     AnchorSet set;

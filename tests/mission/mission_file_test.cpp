@@ -1,3 +1,4 @@
+#include "geo/anchor_import.h"
 #include "mission/demo.h"
 #include "mission/mission_file.h"
 
@@ -232,6 +233,36 @@ TEST(MissionFile, ErrorsNameTheFileAndKey)
     ASSERT_FALSE(s);
     EXPECT_EQ(s.error().field, QStringLiteral("anchors.fix"));
     EXPECT_TRUE(s.error().message.contains(QStringLiteral("expected 4 entries, found 3")));
+}
+
+TEST(MissionFile, RowsDrawnAsLinesKeepTheirFeature)
+{
+    auto set = importAnchors(QStringLiteral(STRIPPILOT_TEST_DATA_DIR "/anchors/demo-rows-as-lines.kml"));
+    ASSERT_TRUE(set) << set.error().toString().toStdString();
+    auto settings = demoSettings();
+    ASSERT_TRUE(settings);
+    settings->anchorOrder = AnchorOrder::Geometry;
+    settings->pathStyle = PathStyle::StraightRows;
+    settings->rowOrder = RowOrder{RowOrder::Kind::Survey, 1};
+    // Row 2 is drawn from its north end: with Survey order the robot drives it that way.
+    auto m = buildMission(*set, *settings);
+    ASSERT_TRUE(m) << m.error().toString().toStdString();
+    const QJsonObject j = QJsonDocument::fromJson(missionToJson(*m)).object();
+    EXPECT_EQ(j[QStringLiteral("anchors")].toObject()[QStringLiteral("row_feature")].toArray(), (QJsonArray{0, 0, 1, 1}));
+    auto back = missionFromJson(missionToJson(*m), QStringLiteral("lines.json"));
+    ASSERT_TRUE(back) << back.error().toString().toStdString();
+    EXPECT_EQ(back->anchors.anchors[2].rowFeature, 1);
+    EXPECT_EQ(back->pairing.lines, m->pairing.lines);
+    for (const QString& w : back->path.warnings)
+        EXPECT_FALSE(w.contains(QStringLiteral("differ"))) << w.toStdString();
+
+    QJsonObject bad = j;
+    QJsonObject anchors = bad[QStringLiteral("anchors")].toObject();
+    anchors[QStringLiteral("row_feature")] = QJsonArray{0, 0, 1.5, 1};
+    bad[QStringLiteral("anchors")] = anchors;
+    auto e = missionFromJson(bytes(bad), QStringLiteral("bad.json"));
+    ASSERT_FALSE(e);
+    EXPECT_EQ(e.error().field, QStringLiteral("anchors.row_feature[2]"));
 }
 
 // --- version 1 ----------------------------------------------------------------------------------
