@@ -10,6 +10,8 @@
 #include <QJsonObject>
 #include <QTemporaryDir>
 
+#include <cmath>
+
 namespace sp {
 namespace {
 
@@ -296,7 +298,10 @@ TEST(MissionFile, VersionOneFilesLoadWithTheSamePlan)
     EXPECT_TRUE(v1->path.warnings.isEmpty()) << v1->path.warnings.join(u'\n').toStdString();
     EXPECT_EQ(v1->pairing.lines, (QStringList{QStringLiteral("row 1: p1 -> p3"), QStringLiteral("row 2: p7 -> p9")}));
 
-    auto straight = missionFromJson(readData("demo-straight-rows-v1.json"), QStringLiteral("s.json"));
+    // The straight-rows file is re-planned by today's planner, which may lay the turn out
+    // differently from the build that wrote it: then, and only then, the load says so.
+    const QByteArray straightBytes = readData("demo-straight-rows-v1.json");
+    auto straight = missionFromJson(straightBytes, QStringLiteral("s.json"));
     ASSERT_TRUE(straight) << straight.error().toString().toStdString();
     EXPECT_EQ(straight->settings.pathStyle, PathStyle::StraightRows);
     auto anchors = demoAnchors();
@@ -306,7 +311,21 @@ TEST(MissionFile, VersionOneFilesLoadWithTheSamePlan)
     auto planned = buildMission(*anchors, *settings);
     ASSERT_TRUE(planned);
     expectSameSpline(straight->path, planned->path);
-    EXPECT_EQ(straight->path.warnings, planned->path.warnings);  // the planner's own remarks only
+    const QJsonArray stored = QJsonDocument::fromJson(straightBytes).object()[QStringLiteral("segments")].toArray();
+    bool same = stored.size() == static_cast<qsizetype>(planned->path.spline.segmentCount());
+    for (qsizetype i = 0; same && i < stored.size(); ++i) {
+        const auto& g = planned->path.spline.segments()[static_cast<std::size_t>(i)];
+        const QJsonObject s = stored[i].toObject();
+        same = std::abs(s[QStringLiteral("T")].toDouble() - g.T) <= 1e-6;
+        for (int k = 0; k < 4 && same; ++k)
+            same = std::abs(s[QStringLiteral("x")].toArray()[k].toDouble() - g.x[k]) <= 1e-6 &&
+                   std::abs(s[QStringLiteral("y")].toArray()[k].toDouble() - g.y[k]) <= 1e-6;
+    }
+    QStringList expected = planned->path.warnings;
+    if (!same)
+        expected << QStringLiteral("s.json: the stored path differs from the one planned from its anchors and "
+                                   "settings; the re-planned path is used.");
+    EXPECT_EQ(straight->path.warnings, expected);
 }
 
 TEST(MissionFile, VersionOneFilesWithoutTheNewKeysMeanDrivingOrderAsSurveyed)

@@ -132,11 +132,12 @@ TEST(Mission, StraightRowsInAShallowHeadlandIsAGeometryError)
     auto s = demoSettings();
     ASSERT_TRUE(anchors && s);
     s->pathStyle = PathStyle::StraightRows;
-    s->field.wb = 3.0;
+    // 2 m: shallower than any turn of the robot needs, three- and five-point turns included.
+    s->field.wb = 2.0;
     auto m = buildMission(*anchors, *s);
     ASSERT_FALSE(m);
     EXPECT_EQ(m.error().kind, Error::Kind::Geometry);
-    EXPECT_TRUE(m.error().message.contains(QStringLiteral("w_b = 3.000 m"))) << m.error().message.toStdString();
+    EXPECT_TRUE(m.error().message.contains(QStringLiteral("w_b = 2.000 m"))) << m.error().message.toStdString();
 }
 
 TEST(Mission, InvalidParameterIsNamed)
