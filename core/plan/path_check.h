@@ -26,6 +26,7 @@ struct PathFinding {
     QString message;           ///< user-facing sentence with units, e.g. "Row 2 bulges 10.3 cm off its centre line at t = 7.4 s"
     double tS = 0.0;           ///< time on the path where it is worst, s
     Eigen::Vector2d position;  ///< local frame, m
+    int row = -1;              ///< 0-based row the finding is on (a turn: the row it leaves), -1 when none
 };
 
 /// Per-row straightness.
