@@ -1,7 +1,7 @@
 // strippilot: the desktop mission planner. With no file it opens the embedded demo field.
-//   strippilot [FILE]                       open a mission file or import an anchor file
-//   strippilot --screenshot FILE [--view plan|simulation] [--lang zh_TW]
-//                                           render the main window on the demo to a PNG and exit
+//   strippilot [FILE] [--crs EPSG:N]        open a mission file or import an anchor file (easting/northing in EPSG:N)
+//   strippilot --screenshot PNG [MISSION-OR-ANCHORS] [--view plan|simulation] [--lang zh_TW]
+//                                           render the main window on the demo (or the file) to a PNG and exit
 //   strippilot --resume FILE [--resume-original PATH] [--resume-dirty] [--view V]
 //                                           what File > Language > Restart Now starts (restart_session.h)
 
@@ -11,6 +11,8 @@
 #include "map_view.h"
 #include "mission_document.h"
 #include "autosave.h"
+#include "geo/crs.h"
+#include "plan_wait.h"
 #include "recovery_prompt.h"
 #include "restart_session.h"
 #include "simulation_view.h"
@@ -20,12 +22,15 @@
 #include <QDir>
 #include <QElapsedTimer>
 #include <QFile>
+#include <QFileInfo>
 #include <QLocale>
 #include <QMessageBox>
 #include <QProcess>
 #include <QStatusBar>
 #include <QTextStream>
 #include <QTimer>
+
+#include <optional>
 
 int main(int argc, char** argv)
 {
@@ -40,7 +45,7 @@ int main(int argc, char** argv)
     parser.addHelpOption();
     parser.addVersionOption();
     const QCommandLineOption screenshot(QStringLiteral("screenshot"),
-                                        QCoreApplication::translate("main", "Render the main window on the demo to the PNG <file> and exit."),
+                                        QCoreApplication::translate("main", "Render the main window on the demo (or on the file given) to the PNG <file> and exit."),
                                         QStringLiteral("file"));
     const QCommandLineOption view(QStringLiteral("view"), QCoreApplication::translate("main", "View to show: plan or simulation."),
                                   QStringLiteral("view"), QStringLiteral("plan"));
@@ -51,6 +56,9 @@ int main(int argc, char** argv)
     const QCommandLineOption style(QStringLiteral("path-style"),
                                    QCoreApplication::translate("main", "Path style of the demo: paper-spline or straight-rows."),
                                    QStringLiteral("style"));
+    const QCommandLineOption crs(QStringLiteral("crs"),
+                                 QCoreApplication::translate("main", "CRS of the easting/northing columns of an anchor CSV file, e.g. EPSG:3826."),
+                                 QStringLiteral("crs"));
     // Written by a restart (File > Language > Restart Now), not by people: hidden from --help.
     QCommandLineOption resume(QStringLiteral("resume"), QCoreApplication::translate("main", "Reopen the mission a restart left in <file>, then delete it."),
                               QStringLiteral("file"));
@@ -61,7 +69,7 @@ int main(int argc, char** argv)
                                    QCoreApplication::translate("main", "The resumed mission has unsaved changes."));
     for (QCommandLineOption* o : {&resume, &resumeOriginal, &resumeDirty})
         o->setFlags(QCommandLineOption::HiddenFromHelp);
-    parser.addOptions({screenshot, view, lang, size, style, resume, resumeOriginal, resumeDirty});
+    parser.addOptions({screenshot, view, lang, size, style, crs, resume, resumeOriginal, resumeDirty});
     parser.addPositionalArgument(QStringLiteral("file"), QCoreApplication::translate("main", "Mission or anchor file to open."));
     parser.process(app);
 
@@ -76,6 +84,16 @@ int main(int argc, char** argv)
         return 2;
     }
 
+    sp::AnchorImportOptions importOptions;
+    if (parser.isSet(crs)) {
+        auto code = sp::parseEpsg(parser.value(crs));
+        if (!code) {
+            err << code.error().toString() << '\n';
+            return 2;
+        }
+        importOptions.csvEpsg = *code;
+    }
+
     sp::MissionDocument doc;
     const QStringList files = parser.positionalArguments();
     const bool shot = parser.isSet(screenshot);
@@ -86,24 +104,30 @@ int main(int argc, char** argv)
         else
             err << QCoreApplication::translate("main", "The mission of the restart could not be reopened: %1\n").arg(ok.error().toString());
     }
-    if (!resumed && (shot || files.isEmpty())) {
+    if (!resumed && files.isEmpty()) {
         if (auto ok = doc.loadDemo(); !ok) {
             err << QCoreApplication::translate("main", "The embedded demo could not be planned: %1\n").arg(ok.error().toString());
             return 1;
         }
     }
 
+    std::optional<sp::PathStyle> chosenStyle;
     if (parser.isSet(style)) {
-        const auto chosen = sp::pathStyleFromString(parser.value(style));
-        if (!chosen) {
+        chosenStyle = sp::pathStyleFromString(parser.value(style));
+        if (!chosenStyle) {
             err << QCoreApplication::translate("main", "Unknown path style \"%1\"; use %2.\n")
                        .arg(parser.value(style), sp::pathStyleNames());
             return 2;
         }
-        (void)sp::commands::setPathStyle(doc, *chosen);
     }
+    // The style applies to what is shown: the demo, or the file opened.
+    auto applyStyle = [&doc, &chosenStyle] {
+        if (chosenStyle)
+            (void)sp::commands::setPathStyle(doc, *chosenStyle);
+    };
 
     sp::MainWindow window(&doc);
+    window.setImportOptions(importOptions);
     if (!shot) {
         window.restoreLayout();
         window.show();
@@ -111,10 +135,14 @@ int main(int argc, char** argv)
             // Nothing to show: fall back to the demo so the window is not empty.
             (void)doc.loadDemo();
         }
+        applyStyle();
         window.enableAutosave();
         if (viewName == QLatin1String("simulation"))
             window.showView(sp::MainWindow::View::Simulation);
         sp::setLanguageRestartHandler([&window, &doc] {
+            // The restarted StripPilot gets the plan of the current edits, not an earlier one.
+            if (!sp::waitForCurrentPlan(doc, &window, QCoreApplication::translate("main", "restarting")))
+                return;
             auto args = sp::restartArguments(doc, sp::Autosave::defaultDirectory());
             if (!args) {
                 QMessageBox::warning(&window, QCoreApplication::translate("main", "Restart"), args.error().toString());
@@ -153,10 +181,17 @@ int main(int argc, char** argv)
         return 2;
     }
     window.resize(w, h);
+    if (!resumed && !files.isEmpty() && !window.openPath(files.first(), true)) {
+        err << QCoreApplication::translate("main", "Could not open %1 for the screenshot: %2\n")
+                   .arg(files.first(), window.statusBar()->currentMessage());
+        return 1;
+    }
+    applyStyle();
     const bool simulation = viewName == QLatin1String("simulation");
     if (simulation)
         window.showView(sp::MainWindow::View::Simulation);
     window.show();
+    doc.waitForPlan();  // a screenshot shows the plan, not the moment before it is in
     for (int i = 0; i < 5; ++i)
         QCoreApplication::processEvents();
     window.map()->fitToField();
@@ -178,9 +213,14 @@ int main(int argc, char** argv)
                                             .arg(sim->currentRun()->result->samples.back().t, 0, 'f', 1)
                                             .arg(sim->currentRun()->result->wallTimeS * 1000.0, 0, 'f', 0));
     } else {
-        window.statusBar()->showMessage(QCoreApplication::translate("main", "Demo field: %1 anchors, %2 path points.")
-                                            .arg(doc.anchors().anchors.size())
-                                            .arg(doc.mission() ? doc.mission()->path.points.size() : 0));
+        const int points = doc.mission() ? static_cast<int>(doc.mission()->path.points.size()) : 0;
+        window.statusBar()->showMessage(files.isEmpty() ? QCoreApplication::translate("main", "Demo field: %1 anchors, %2 path points.")
+                                                              .arg(doc.anchors().anchors.size())
+                                                              .arg(points)
+                                                        : QCoreApplication::translate("main", "%1: %2 anchors, %3 path points.")
+                                                              .arg(QFileInfo(files.first()).fileName())
+                                                              .arg(doc.anchors().anchors.size())
+                                                              .arg(points));
     }
     for (int i = 0; i < 5; ++i)
         QCoreApplication::processEvents();

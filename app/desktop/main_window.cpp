@@ -9,6 +9,7 @@
 #include "map_view.h"
 #include "mission_document.h"
 #include "parameter_dock.h"
+#include "plan_wait.h"
 #include "robot_menu.h"
 #include "simulation_view.h"
 
@@ -25,11 +26,13 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QMimeData>
+#include <QProgressBar>
 #include <QSettings>
 #include <QStatusBar>
 #include <QTabWidget>
 #include <QStyle>
 #include <QTime>
+#include <QTimer>
 #include <QToolBar>
 #include <QScreen>
 #include <QSignalBlocker>
@@ -68,6 +71,8 @@ MainWindow::MainWindow(MissionDocument* doc, QWidget* parent)
     , cursorLabel_(new QLabel)
     , crsLabel_(new QLabel)
     , planLabel_(new QLabel)
+    , planBusy_(new QProgressBar)
+    , planBusyTimer_(new QTimer(this))
 {
     views_->setObjectName(QStringLiteral("views"));
     views_->addTab(map_, tr("Plan"));
@@ -90,6 +95,13 @@ MainWindow::MainWindow(MissionDocument* doc, QWidget* parent)
     robotMenu_ = new RobotMenu(doc_, map_, this);
     connect(robotMenu_, &RobotMenu::message, statusBar(), &QStatusBar::showMessage);
     statusBar()->addPermanentWidget(robotMenu_->statusLabel());
+    planBusy_->setRange(0, 0);  // busy: a plan's length is not known in advance
+    planBusy_->setMaximumWidth(120);
+    planBusy_->setMaximumHeight(14);
+    planBusy_->setTextVisible(false);
+    planBusy_->setToolTip(tr("The path of the current edits is being planned; the map shows the previous plan faded until it is in."));
+    planBusy_->hide();
+    statusBar()->addPermanentWidget(planBusy_);
     statusBar()->addPermanentWidget(planLabel_);
     statusBar()->addPermanentWidget(crsLabel_);
     statusBar()->addPermanentWidget(cursorLabel_);
@@ -107,19 +119,24 @@ MainWindow::MainWindow(MissionDocument* doc, QWidget* parent)
         connect(source, SIGNAL(message(QString)), statusBar(), SLOT(showMessage(QString)));
     connect(doc_, &MissionDocument::dirtyChanged, this, &MainWindow::updateTitle);
     connect(doc_, &MissionDocument::filePathChanged, this, &MainWindow::updateTitle);
-    connect(doc_, &MissionDocument::changed, this, [this] {
-        crsLabel_->setText(doc_->crsDisplayName());
-        if (doc_->planError()) {
-            planLabel_->setText(tr("<b style='color:#c00000'>not planned</b>"));
-        } else if (const Mission* m = doc_->mission()) {
-            planLabel_->setText(m->report.hasErrors() ? tr("<b style='color:#c00000'>checks failed</b>") : tr("checks passed"));
-        }
+    connect(doc_, &MissionDocument::stateChanged, this, [this] { crsLabel_->setText(doc_->crsDisplayName()); });
+    connect(doc_, &MissionDocument::planChanged, this, &MainWindow::updatePlanStatus);
+    // Planning runs off the GUI thread; one that takes more than half a second gets the busy bar.
+    planBusyTimer_->setSingleShot(true);
+    planBusyTimer_->setInterval(500);
+    connect(planBusyTimer_, &QTimer::timeout, this, &MainWindow::updatePlanStatus);
+    connect(doc_, &MissionDocument::planningChanged, this, [this](bool planning) {
+        if (planning)
+            planBusyTimer_->start();
+        else
+            planBusyTimer_->stop();
+        updatePlanStatus();
     });
 
     createActions();
     updateTitle();
     crsLabel_->setText(doc_->crsDisplayName());
-    emit doc_->changed();
+    updatePlanStatus();
     statusBar()->showMessage(tr("Drag an anchor to move it; Ctrl+click adds one; the wheel zooms."), 8000);
 }
 
@@ -196,7 +213,7 @@ void MainWindow::createActions()
     QMenu* layers = view->addMenu(tr("&Layers"));
     for (int i = 0; i < MapView::kLayerCount; ++i) {
         const auto layer = static_cast<MapView::Layer>(i);
-        QAction* a = layers->addAction(MapView::layerName(layer));
+        QAction* a = layers->addAction(map_->layerName(layer));
         a->setCheckable(true);
         a->setChecked(map_->isLayerVisible(layer));
         // Each view's map keeps its own layers; the menu shows and switches the current one's.
@@ -333,6 +350,20 @@ void MainWindow::showCursor(const CursorPosition& c)
     cursorLabel_->setMinimumWidth(std::max(cursorLabel_->minimumWidth(), cursorLabel_->sizeHint().width()));
 }
 
+void MainWindow::updatePlanStatus()
+{
+    const bool slow = !doc_->planIsCurrent() && !planBusyTimer_->isActive();
+    planBusy_->setVisible(slow);
+    if (slow)
+        planLabel_->setText(tr("planning…"));
+    else if (!doc_->planIsCurrent())
+        return;  // a quick plan: the label keeps the last verdict until the new one is in
+    else if (doc_->planError())
+        planLabel_->setText(tr("<b style='color:#c00000'>not planned</b>"));
+    else if (const Mission* m = doc_->mission())
+        planLabel_->setText(m->report.hasErrors() ? tr("<b style='color:#c00000'>checks failed</b>") : tr("checks passed"));
+}
+
 void MainWindow::showError(const QString& title, const QString& text)
 {
     statusBar()->showMessage(text, 10000);
@@ -343,10 +374,10 @@ bool MainWindow::openPath(const QString& path, bool quiet)
 {
     Expected<void> result = isMissionFile(path) || path.endsWith(QLatin1String(".json"), Qt::CaseInsensitive)
                                 ? doc_->open(path)
-                                : doc_->importAnchors(path);
+                                : doc_->importAnchors(path, importOptions_);
     // A .json that is not a mission may be GeoJSON anchors.
     if (!result && !isMissionFile(path) && path.endsWith(QLatin1String(".json"), Qt::CaseInsensitive)) {
-        if (auto imported = doc_->importAnchors(path))
+        if (auto imported = doc_->importAnchors(path, importOptions_))
             result = imported;
     }
     if (!result) {
@@ -377,6 +408,8 @@ bool MainWindow::save()
 {
     if (doc_->filePath().isEmpty())
         return saveAs();
+    if (!waitForCurrentPlan(*doc_, this, tr("saving")))
+        return false;
     if (auto ok = doc_->save(); !ok) {
         showError(tr("Save"), ok.error().toString());
         return false;
@@ -394,6 +427,8 @@ bool MainWindow::saveAs()
         return false;
     if (!path.endsWith(QLatin1String(".json"), Qt::CaseInsensitive))
         path += QStringLiteral(".strippilot.json");
+    if (!waitForCurrentPlan(*doc_, this, tr("saving")))
+        return false;
     if (auto ok = doc_->saveAs(path); !ok) {
         showError(tr("Save"), ok.error().toString());
         return false;
@@ -411,7 +446,7 @@ void MainWindow::importAnchors()
                                                       tr("Survey files (*.csv *.geojson *.json *.gpx *.kml);;All files (*)"));
     if (path.isEmpty())
         return;
-    if (auto ok = doc_->importAnchors(path); !ok) {
+    if (auto ok = doc_->importAnchors(path, importOptions_); !ok) {
         showError(tr("Import anchors"), ok.error().toString());
         return;
     }
@@ -471,6 +506,9 @@ void MainWindow::enableAutosave(const QString& dir)
 
 void MainWindow::exportMission()
 {
+    // The dialog checks and writes the plan of what the map shows, not one of an earlier edit.
+    if (!waitForCurrentPlan(*doc_, this, tr("exporting")))
+        return;
     ExportDialog dialog(doc_, this);
     if (dialog.exec() == QDialog::Accepted)
         statusBar()->showMessage(tr("Exported the robot mission."), 6000);

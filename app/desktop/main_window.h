@@ -1,12 +1,16 @@
 #pragma once
 
+#include "geo/anchor_import.h"
+
 #include <QMainWindow>
 #include <QStringList>
 
 class QAction;
 class QLabel;
 class QMenu;
+class QProgressBar;
 class QTabWidget;
+class QTimer;
 
 namespace sp {
 
@@ -35,6 +39,8 @@ public:
     /// Opens a mission file (.json) or imports an anchor file (anything else); reports failures
     /// in a dialog unless `quiet`.
     bool openPath(const QString& path, bool quiet = false);
+    /// How anchor files are imported (the CRS of easting/northing columns: `strippilot --crs`).
+    void setImportOptions(const AnchorImportOptions& options) { importOptions_ = options; }
     /// Restores the dock layout and geometry from QSettings.
     void restoreLayout();
     [[nodiscard]] MapView* map() const { return map_; }
@@ -69,6 +75,7 @@ private:
     void updateRecentMenu();
     void updateTitle();
     void showCursor(const CursorPosition& c);
+    void updatePlanStatus();
     void showError(const QString& title, const QString& text);
 
     MissionDocument* doc_;
@@ -87,6 +94,9 @@ private:
     QLabel* cursorLabel_;
     QLabel* crsLabel_;
     QLabel* planLabel_;
+    QProgressBar* planBusy_;  // shown while a plan has taken more than half a second
+    QTimer* planBusyTimer_;
+    AnchorImportOptions importOptions_;
 };
 
 }  // namespace sp

@@ -3,6 +3,7 @@
 #include "main_window.h"
 #include "map_view.h"
 #include "mission_document.h"
+#include "plan_wait.h"
 #include "simulation_view.h"
 
 #include <QAction>
@@ -45,6 +46,7 @@ TEST(MainWindow, menusCarryStandardShortcutsAndUndoFollowsTheStack)
     QStandardPaths::setTestModeEnabled(true);  // QSettings stay out of the user's files
     MissionDocument doc;
     ASSERT_TRUE(doc.loadDemo().has_value());
+    ASSERT_TRUE(testing::waitForPlan(doc));
     MainWindow w(&doc);
     QAction* open = findAction(&w, QStringLiteral("Open..."));
     ASSERT_NE(open, nullptr);
@@ -59,7 +61,7 @@ TEST(MainWindow, menusCarryStandardShortcutsAndUndoFollowsTheStack)
     ASSERT_NE(undo, nullptr);
     EXPECT_FALSE(undo->isEnabled());
     w.map()->dragAnchorTo(0, QPointF(0.0, 0.0));
-    EXPECT_TRUE(undo->isEnabled());
+    EXPECT_TRUE(undo->isEnabled());  // at once: the plan follows
     EXPECT_TRUE(w.isWindowModified());
     undo->trigger();
     EXPECT_FALSE(w.isWindowModified());
@@ -81,8 +83,9 @@ TEST(MainWindow, droppingAnAnchorFileImportsIt)
     QDropEvent drop(QPointF(100, 100), Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
     QApplication::sendEvent(&w, &drop);
     EXPECT_EQ(doc.anchors().anchors.size(), 4u);
+    ASSERT_TRUE(testing::waitForPlan(doc));
     EXPECT_NE(doc.mission(), nullptr);
-    EXPECT_EQ(w.map()->itemCount(MapView::Layer::Anchors), 4);
+    EXPECT_EQ(w.map()->featureCount(MapView::Layer::Anchors), 4);
 }
 
 TEST(MainWindow, openPathOpensASavedMission)
@@ -133,6 +136,7 @@ TEST(MainWindow, ctrl1AndCtrl2SwitchViewsAndThePlanDocksComeBack)
     QStandardPaths::setTestModeEnabled(true);
     MissionDocument doc;
     ASSERT_TRUE(doc.loadDemo().has_value());
+    ASSERT_TRUE(testing::waitForPlan(doc));
     MainWindow w(&doc);
     w.resize(1280, 800);
     w.show();
@@ -200,6 +204,7 @@ TEST(MainWindow, exportActionOpensTheDialogWithExportDisabledOnFailedChecks)
     QStandardPaths::setTestModeEnabled(true);
     MissionDocument doc;
     ASSERT_TRUE(doc.loadDemo().has_value());
+    ASSERT_TRUE(testing::waitForPlan(doc));
     MainWindow w(&doc);
     QAction* exportAct = findAction(&w, QStringLiteral("Export Robot Mission..."));
     ASSERT_NE(exportAct, nullptr);
@@ -229,10 +234,12 @@ TEST(MainWindow, autosaveWritesEditsAndAPurposefulCloseRemovesThem)
     QTemporaryDir dir;
     MissionDocument doc;
     ASSERT_TRUE(doc.loadDemo().has_value());
+    ASSERT_TRUE(testing::waitForPlan(doc));
     MainWindow w(&doc);
     w.enableAutosave(dir.path());
     ASSERT_NE(w.autosave(), nullptr);
     w.map()->dragAnchorTo(0, QPointF(0.5, 0.0));
+    ASSERT_TRUE(testing::waitForPlan(doc));
     ASSERT_TRUE(w.autosave()->saveNow());
     EXPECT_TRUE(QFile::exists(w.autosave()->recoveryFilePath()));
     // Close, and answer "Discard" to the unsaved-changes question: a purposeful close.

@@ -4,9 +4,10 @@
 #include "map_view.h"
 #include "mission_document.h"
 #include "parameter_dock.h"
+#include "plan_wait.h"
 
 #include <QDoubleSpinBox>
-#include <QListWidget>
+#include <QTreeWidget>
 #include <QSignalSpy>
 #include <QTableWidget>
 #include <QTest>
@@ -27,6 +28,7 @@ struct Fixture {
     Fixture()
     {
         EXPECT_TRUE(doc.loadDemo().has_value());
+        EXPECT_TRUE(testing::waitForPlan(doc));
         map = std::make_unique<MapView>(&doc);
         map->resize(900, 700);
         map->show();
@@ -38,16 +40,16 @@ struct Fixture {
 TEST(MapView, demoShowsAnchorsGeneratedPointsAndFindings)
 {
     Fixture f;
-    EXPECT_EQ(f.map->itemCount(MapView::Layer::Anchors), 4);
+    EXPECT_EQ(f.map->featureCount(MapView::Layer::Anchors), 4);
     // p2, p4, p5, p6, p8: two row mid-points and three U-turn points.
-    EXPECT_EQ(f.map->itemCount(MapView::Layer::Generated), 5);
-    EXPECT_EQ(f.map->itemCount(MapView::Layer::Beds), 2);
-    EXPECT_EQ(f.map->itemCount(MapView::Layer::Path), 1);
-    EXPECT_EQ(f.map->itemCount(MapView::Layer::WheelTracks), 2);
-    EXPECT_EQ(f.map->itemCount(MapView::Layer::Wheels), 4);
-    EXPECT_EQ(f.map->itemCount(MapView::Layer::Boundary), 1);
-    EXPECT_EQ(f.map->itemCount(MapView::Layer::Violations), static_cast<int>(f.doc.mission()->report.findings.size()));
-    EXPECT_GT(f.map->itemCount(MapView::Layer::Violations), 0);
+    EXPECT_EQ(f.map->featureCount(MapView::Layer::Generated), 5);
+    EXPECT_EQ(f.map->featureCount(MapView::Layer::Beds), 2);
+    EXPECT_EQ(f.map->featureCount(MapView::Layer::Path), 1);
+    EXPECT_EQ(f.map->featureCount(MapView::Layer::WheelTracks), 2);
+    EXPECT_EQ(f.map->featureCount(MapView::Layer::Wheels), 4);
+    EXPECT_EQ(f.map->featureCount(MapView::Layer::Boundary), 1);
+    EXPECT_EQ(f.map->featureCount(MapView::Layer::Violations), static_cast<int>(f.doc.mission()->report.findings.size()));
+    EXPECT_GT(f.map->featureCount(MapView::Layer::Violations), 0);
 }
 
 TEST(MapView, fitToFieldPutsEveryAnchorInsideTheView)
@@ -74,8 +76,11 @@ TEST(MapView, mouseDragMovesAnAnchorReplansAndUndoRestoresIt)
     QTest::mouseMove(f.map->viewport(), end);
     QTest::mouseRelease(f.map->viewport(), Qt::LeftButton, {}, end);
 
-    EXPECT_GE(planned.count(), 1);
+    // The anchor moved at once, on the map too; the plan follows.
     EXPECT_GT(f.doc.anchors().anchors[1].position.latDeg, before.latDeg);
+    EXPECT_LE((f.map->anchorViewportPos(1) - end).manhattanLength(), 2);
+    ASSERT_TRUE(testing::waitForPlan(f.doc));
+    EXPECT_GE(planned.count(), 1);
     ASSERT_NE(f.doc.mission(), nullptr);
     EXPECT_GT(f.doc.mission()->path.points[3].position.y(), p4Before.y() + 0.1);  // the U-turn moved north too
     EXPECT_EQ(f.doc.undoStack()->count(), 1);  // the whole drag is one step
@@ -83,6 +88,7 @@ TEST(MapView, mouseDragMovesAnAnchorReplansAndUndoRestoresIt)
 
     f.doc.undoStack()->undo();
     EXPECT_EQ(f.doc.anchors().anchors[1].position, before);
+    ASSERT_TRUE(testing::waitForPlan(f.doc));
     EXPECT_EQ(f.doc.mission()->path.points[3].position, p4Before);
     EXPECT_FALSE(f.doc.isDirty());
     EXPECT_EQ(f.map->anchorViewportPos(1), start);
@@ -114,6 +120,7 @@ TEST(MapView, dragApiMovesTheAnchorToTheLocalPosition)
     Fixture f;
     const Eigen::Vector2d target = f.doc.mission()->path.points[0].position + Eigen::Vector2d(0.3, -0.2);
     f.map->dragAnchorTo(0, QPointF(target.x(), target.y()));
+    ASSERT_TRUE(testing::waitForPlan(f.doc));
     ASSERT_NE(f.doc.mission(), nullptr);
     EXPECT_LT((f.doc.mission()->path.points[0].position - target).norm(), 1e-6);
 }
@@ -125,13 +132,14 @@ TEST(MapView, deleteKeyRemovesTheSelectedAnchorAndCtrlClickAddsOne)
     EXPECT_EQ(f.map->selectedAnchor(), 3);
     QTest::keyClick(f.map.get(), Qt::Key_Delete);
     EXPECT_EQ(f.doc.anchors().anchors.size(), 3u);
-    EXPECT_EQ(f.map->itemCount(MapView::Layer::Anchors), 3);
+    EXPECT_EQ(f.map->featureCount(MapView::Layer::Anchors), 3);
+    ASSERT_TRUE(testing::waitForPlan(f.doc));
     EXPECT_TRUE(f.doc.planError().has_value());  // odd count: the map still shows the anchors
 
     const QPoint where = f.map->viewport()->rect().center() + QPoint(40, 60);
     QTest::mouseClick(f.map->viewport(), Qt::LeftButton, Qt::ControlModifier, where);
     EXPECT_EQ(f.doc.anchors().anchors.size(), 4u);
-    EXPECT_EQ(f.map->itemCount(MapView::Layer::Anchors), 4);
+    EXPECT_EQ(f.map->featureCount(MapView::Layer::Anchors), 4);
     EXPECT_LE((f.map->anchorViewportPos(3) - where).manhattanLength(), 2);
 
     f.doc.undoStack()->undo();
@@ -199,16 +207,18 @@ TEST(Docks, parameterDockEditsAreUndoableAndFailuresReported)
     Fixture f;
     ParameterDock dock(&f.doc);
     CheckReportDock report(&f.doc);
-    const int findings = report.list()->count();
-    EXPECT_GT(findings, 0);
+    const int groups = report.tree()->topLevelItemCount();
+    EXPECT_GT(groups, 0);
     dock.spinBox(QStringLiteral("w_p"))->setValue(10.0);  // Table III has no solution
+    ASSERT_TRUE(testing::waitForPlan(f.doc));
     EXPECT_EQ(f.doc.mission(), nullptr);
-    EXPECT_EQ(report.list()->count(), 1);  // the planning error
-    EXPECT_EQ(f.map->itemCount(MapView::Layer::Path), 0);
+    EXPECT_EQ(report.tree()->topLevelItemCount(), 1);  // the planning error
+    EXPECT_EQ(f.map->featureCount(MapView::Layer::Path), 0);
     f.doc.undoStack()->undo();
+    EXPECT_DOUBLE_EQ(dock.spinBox(QStringLiteral("w_p"))->value(), 2.797);  // at once
+    ASSERT_TRUE(testing::waitForPlan(f.doc));
     EXPECT_NE(f.doc.mission(), nullptr);
-    EXPECT_DOUBLE_EQ(dock.spinBox(QStringLiteral("w_p"))->value(), 2.797);
-    EXPECT_EQ(report.list()->count(), findings);
+    EXPECT_EQ(report.tree()->topLevelItemCount(), groups);
 
     dock.spinBox(QStringLiteral("track"))->setValue(1.2);
     EXPECT_DOUBLE_EQ(f.doc.settings().vehicle.track, 1.2);
@@ -225,8 +235,10 @@ TEST(Docks, clickingAFindingGivesItsPositionAndTheMapCentresOnIt)
     ASSERT_FALSE(findings.empty());
     QSignalSpy spy(&report, &CheckReportDock::findingActivated);
     QObject::connect(&report, &CheckReportDock::findingActivated, f.map.get(), &MapView::centreOn);
-    QListWidgetItem* first = report.list()->item(0);
-    emit report.list()->itemClicked(first);
+    ASSERT_GT(report.tree()->topLevelItemCount(), 0);
+    QTreeWidgetItem* first = report.tree()->topLevelItem(0)->childCount() > 0 ? report.tree()->topLevelItem(0)->child(0)
+                                                                              : report.tree()->topLevelItem(0);
+    emit report.tree()->itemClicked(first, 0);
     ASSERT_EQ(spy.count(), 1);
     const QPointF p = spy.last().at(0).toPointF();
     bool known = false;

@@ -9,6 +9,7 @@
 #include "map_view.h"
 #include "mission/demo.h"
 #include "mission_document.h"
+#include "plan_wait.h"
 #include "robot_connection.h"
 #include "robot_menu.h"
 #include "upload_dialog.h"
@@ -58,6 +59,7 @@ protected:
         QStandardPaths::setTestModeEnabled(true);
         QSettings().remove(QStringLiteral("robot"));
         ASSERT_TRUE(loadStraightRowsDemo(doc_).has_value());
+        ASSERT_TRUE(testing::waitForPlan(doc_));
         ASSERT_NE(doc_.mission(), nullptr);
         ASSERT_FALSE(doc_.mission()->report.hasErrors());
         window_ = std::make_unique<MainWindow>(&doc_);
@@ -134,8 +136,8 @@ TEST_F(RobotMenuTest, theMenuIsInTheMenuBarAndItsActionsWaitForARobot)
     EXPECT_FALSE(menu_->disconnectAction()->isEnabled());
     EXPECT_TRUE(menu_->connectAction()->isEnabled());
     EXPECT_TRUE(menu_->statusLabel()->text().contains(QStringLiteral("not connected")));
-    EXPECT_EQ(MapView::layerName(MapView::Layer::LiveRobot), QStringLiteral("Robot (live)"));
-    EXPECT_EQ(window_->map()->itemCount(MapView::Layer::LiveRobot), 0);
+    EXPECT_EQ(window_->map()->layerName(MapView::Layer::LiveRobot), QStringLiteral("Robot (live)"));
+    EXPECT_EQ(window_->map()->featureCount(MapView::Layer::LiveRobot), 0);
 }
 
 TEST_F(RobotMenuTest, aPortThatCannotBeOpenedIsNamed)
@@ -271,6 +273,7 @@ TEST_F(RobotMenuTest, failedChecksNeedTheOverride)
     s.pathStyle = PathStyle::PaperSpline;
     s.vehicle.track = 1.5;
     doc_.applyState(doc_.anchors(), s);
+    ASSERT_TRUE(testing::waitForPlan(doc_));
     ASSERT_NE(doc_.mission(), nullptr);
     if (!doc_.mission()->report.hasErrors())
         GTEST_SKIP() << "this variant of the demo passes its checks";
@@ -317,7 +320,7 @@ TEST_F(RobotMenuTest, startDrivesTheLiveRobotOnTheMap)
 
     MapView* map = window_->map();
     ASSERT_TRUE(spinUntil([&] { return map->liveRobotPosition().has_value(); }, 3000));
-    EXPECT_EQ(map->itemCount(MapView::Layer::LiveRobot), 1);
+    EXPECT_EQ(map->featureCount(MapView::Layer::LiveRobot), 1);
     // The first fix is home, the start of the planned path, in the map's local frame.
     const Eigen::Vector2d start = doc_.mission()->path.spline.sample(0.0).position;
     const QPointF first = *map->liveRobotPosition();

@@ -166,9 +166,9 @@ TEST(SimulationView, theRunBeforeStaysAsAGhostAndTheMetricsTableFills)
     ASSERT_TRUE(f.settle());
     EXPECT_EQ(f.view->previousRun(), first);
     EXPECT_GT(f.view->plot(SimPlotKind::Heading)->plottedSeries(QStringLiteral("psi_deg"), true).size(), 100);
-    EXPECT_EQ(f.view->map()->itemCount(MapView::Layer::SimPath), 2);  // the run and its ghost
-    EXPECT_EQ(f.view->map()->itemCount(MapView::Layer::SimWheelTracks), 4);
-    EXPECT_EQ(f.view->map()->itemCount(MapView::Layer::Robot), 1);
+    EXPECT_EQ(f.view->map()->featureCount(MapView::Layer::SimPath), 2);  // the run and its ghost
+    EXPECT_EQ(f.view->map()->featureCount(MapView::Layer::SimWheelTracks), 4);
+    EXPECT_EQ(f.view->map()->featureCount(MapView::Layer::Robot), 1);
 
     ASSERT_NE(f.view->baselineRun(), nullptr);
     EXPECT_EQ(f.view->baselineRun()->result->controller, ControllerKind::FeedForward);
@@ -242,12 +242,12 @@ TEST(SimulationView, saysSoWhenThereIsNoPlanToSimulate)
     SimFixture f(false);
     EXPECT_TRUE(f.view->bannerText().contains(QStringLiteral("Nothing to simulate")));
     EXPECT_EQ(f.view->currentRun(), nullptr);
-    EXPECT_EQ(f.view->map()->itemCount(MapView::Layer::Robot), 0);
+    EXPECT_EQ(f.view->map()->featureCount(MapView::Layer::Robot), 0);
 
     ASSERT_TRUE(f.doc.loadDemo().has_value());
     ASSERT_TRUE(f.settle());
     EXPECT_TRUE(f.view->bannerText().isEmpty());
-    EXPECT_EQ(f.view->map()->itemCount(MapView::Layer::Robot), 1);
+    EXPECT_EQ(f.view->map()->featureCount(MapView::Layer::Robot), 1);
 }
 
 TEST(SimulationView, aDisturbanceChangeRerunsTheCurrentAndTheBaselineRun)

@@ -2,7 +2,9 @@
 #include "recovery_prompt.h"
 
 #include "commands.h"
+#include "mission/mission_file.h"
 #include "mission_document.h"
+#include "../desktop/plan_wait.h"
 
 #include <QAbstractButton>
 #include <QApplication>
@@ -23,6 +25,7 @@ void editDemo(MissionDocument& doc)
     Geodetic g = doc.anchors().anchors.front().position;
     g.lonDeg += 4.9e-6;
     ASSERT_TRUE(commands::moveAnchor(doc, 0, g));
+    ASSERT_TRUE(testing::waitForPlan(doc));
 }
 
 // Pretends the recovery files were left by a process that has died: pid_max on Linux is at most
@@ -38,6 +41,7 @@ TEST(Autosave, writesOnlyUnsavedPlannedChanges)
     QTemporaryDir dir;
     MissionDocument doc;
     ASSERT_TRUE(doc.loadDemo());
+    ASSERT_TRUE(testing::waitForPlan(doc));
     Autosave autosave(&doc, dir.path());
     EXPECT_FALSE(autosave.saveNow());  // a clean document has nothing to recover
     EXPECT_FALSE(QFile::exists(autosave.recoveryFilePath()));
@@ -56,6 +60,28 @@ TEST(Autosave, writesOnlyUnsavedPlannedChanges)
     EXPECT_FALSE(QFile::exists(autosave.recoveryFilePath()));
 }
 
+// A recovery file holds a planned mission: while the plan of the last edit is in flight there is
+// nothing to write, and the edit is written once its plan is in.
+TEST(Autosave, anEditIsWrittenOnceItsPlanIsIn)
+{
+    QTemporaryDir dir;
+    MissionDocument doc;
+    ASSERT_TRUE(doc.loadDemo());
+    ASSERT_TRUE(testing::waitForPlan(doc));
+    Autosave autosave(&doc, dir.path());
+    Geodetic g = doc.anchors().anchors.front().position;
+    g.lonDeg += 4.9e-6;
+    ASSERT_TRUE(commands::moveAnchor(doc, 0, g));
+    ASSERT_FALSE(doc.planIsCurrent());
+    EXPECT_FALSE(autosave.saveNow());
+    EXPECT_FALSE(QFile::exists(autosave.recoveryFilePath()));
+    ASSERT_TRUE(testing::waitForPlan(doc));
+    EXPECT_TRUE(autosave.saveNow());
+    auto written = loadMission(autosave.recoveryFilePath());
+    ASSERT_TRUE(written) << written.error().toString().toStdString();
+    EXPECT_EQ(written->anchors.anchors.front().position, g);
+}
+
 TEST(Autosave, theTimerWritesAndAnOrphanRecoversTheEdits)
 {
     QTemporaryDir dir;
@@ -66,6 +92,7 @@ TEST(Autosave, theTimerWritesAndAnOrphanRecoversTheEdits)
         MissionDocument doc;
         ASSERT_TRUE(doc.loadDemo());
         ASSERT_TRUE(doc.saveAs(original));
+        ASSERT_TRUE(testing::waitForPlan(doc));
         Autosave autosave(&doc, dir.path());
         autosave.setIntervalMs(20);
         QSignalSpy spy(&autosave, &Autosave::autosaved);
@@ -96,6 +123,7 @@ TEST(Autosave, savingTheDocumentRemovesTheRecoveryFile)
     QTemporaryDir dir, work;
     MissionDocument doc;
     ASSERT_TRUE(doc.loadDemo());
+    ASSERT_TRUE(testing::waitForPlan(doc));
     Autosave autosave(&doc, dir.path());
     editDemo(doc);
     ASSERT_TRUE(autosave.saveNow());
@@ -152,6 +180,7 @@ void leaveOrphan(const QString& dir, Geodetic* moved)
 {
     MissionDocument doc;
     ASSERT_TRUE(doc.loadDemo());
+    ASSERT_TRUE(testing::waitForPlan(doc));
     Autosave autosave(&doc, dir);
     editDemo(doc);
     *moved = doc.anchors().anchors.front().position;

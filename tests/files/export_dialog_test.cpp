@@ -2,6 +2,7 @@
 
 #include "mission/mission_file.h"
 #include "mission_document.h"
+#include "../desktop/plan_wait.h"
 
 #include <QCheckBox>
 #include <QDialogButtonBox>
@@ -30,6 +31,7 @@ TEST(ExportDialog, aFailedCheckDisablesExportUntilTheUserOverrides)
 {
     MissionDocument doc;
     ASSERT_TRUE(doc.loadDemo());
+    ASSERT_TRUE(testing::waitForPlan(doc));
     ASSERT_NE(doc.mission(), nullptr);
     ASSERT_TRUE(doc.mission()->report.hasErrors());
 
@@ -71,6 +73,7 @@ TEST(ExportDialog, aFailedWriteLeavesTheExistingFilesAlone)
 {
     MissionDocument doc;
     ASSERT_TRUE(doc.loadDemo());
+    ASSERT_TRUE(testing::waitForPlan(doc));
     QTemporaryDir dir;
     const QString json = dir.filePath(QStringLiteral("m.json"));
     {
@@ -94,6 +97,7 @@ TEST(ExportDialog, missionAndTrajectoryMustBeDifferentFiles)
 {
     MissionDocument doc;
     ASSERT_TRUE(doc.loadDemo());
+    ASSERT_TRUE(testing::waitForPlan(doc));
     QTemporaryDir dir;
     ExportDialog dialog(&doc);
     dialog.setOverride(true);

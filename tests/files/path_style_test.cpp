@@ -2,6 +2,7 @@
 // path fails its checks, the straight-rows path of the same field passes them.
 #include "export_dialog.h"
 #include "mission_document.h"
+#include "../desktop/plan_wait.h"
 #include "parameter_dock.h"
 
 #include <QComboBox>
@@ -16,6 +17,7 @@ TEST(PathStyle, theDockSwitchesTheStyleUndoablyAndTheStraightRowsDemoPassesItsCh
 {
     MissionDocument doc;
     ASSERT_TRUE(doc.loadDemo());
+    ASSERT_TRUE(testing::waitForPlan(doc));
     ASSERT_EQ(doc.settings().pathStyle, PathStyle::PaperSpline);
     ASSERT_TRUE(doc.mission()->report.hasErrors());
 
@@ -25,6 +27,7 @@ TEST(PathStyle, theDockSwitchesTheStyleUndoablyAndTheStraightRowsDemoPassesItsCh
     EXPECT_EQ(static_cast<PathStyle>(box->currentData().toInt()), PathStyle::PaperSpline);
     box->setCurrentIndex(box->findData(static_cast<int>(PathStyle::StraightRows)));
     EXPECT_EQ(doc.settings().pathStyle, PathStyle::StraightRows);
+    ASSERT_TRUE(testing::waitForPlan(doc));
     ASSERT_NE(doc.mission(), nullptr) << (doc.planError() ? doc.planError()->toString().toStdString() : "");
     EXPECT_FALSE(doc.mission()->report.hasErrors());
     EXPECT_LT(doc.mission()->report.rowDeviationMaxM, 1e-3);

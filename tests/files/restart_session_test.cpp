@@ -2,6 +2,7 @@
 
 #include "commands.h"
 #include "mission_document.h"
+#include "../desktop/plan_wait.h"
 
 #include <QFile>
 #include <QTemporaryDir>
@@ -17,6 +18,7 @@ Geodetic moveFirstAnchor(MissionDocument& doc, double dLonDeg = 4.9e-6)
     Geodetic g = doc.anchors().anchors.front().position;
     g.lonDeg += dLonDeg;
     EXPECT_TRUE(commands::moveAnchor(doc, 0, g));
+    EXPECT_TRUE(testing::waitForPlan(doc));
     return g;
 }
 
@@ -59,6 +61,7 @@ TEST(RestartSession, unsavedEditsComeAlongAndStayUnsaved)
 
     MissionDocument next;  // the restarted app's document
     ASSERT_TRUE(resumeSession(next, resume, original, true));
+    ASSERT_TRUE(testing::waitForPlan(next));
     EXPECT_TRUE(next.isDirty());
     EXPECT_EQ(next.filePath(), original);
     ASSERT_EQ(next.anchors().anchors.size(), doc.anchors().anchors.size());
@@ -73,6 +76,7 @@ TEST(RestartSession, theUntouchedDemoStaysClean)
     QTemporaryDir dir;
     MissionDocument doc;
     ASSERT_TRUE(doc.loadDemo());
+    ASSERT_TRUE(testing::waitForPlan(doc));
     ASSERT_FALSE(doc.isDirty());
     const auto args = restartArguments(doc, dir.path());
     ASSERT_TRUE(args);
@@ -90,15 +94,37 @@ TEST(RestartSession, editsThatCannotBePlannedAreRefusedAndNothingIsWritten)
     QTemporaryDir dir;
     MissionDocument doc;
     ASSERT_TRUE(doc.loadDemo());
+    ASSERT_TRUE(testing::waitForPlan(doc));
     // Drag the first anchor onto the second: row 1 has no length, so nothing can be planned.
     const Geodetic second = doc.anchors().anchors[1].position;
     ASSERT_TRUE(commands::moveAnchor(doc, 0, second));
+    ASSERT_TRUE(testing::waitForPlan(doc));
     ASSERT_EQ(doc.mission(), nullptr);
     const QString restartDir = dir.filePath(QStringLiteral("restart"));
     const auto args = restartArguments(doc, restartDir);
     ASSERT_FALSE(args);
     EXPECT_TRUE(args.error().message.contains(QStringLiteral("cannot be planned"))) << args.error().message.toStdString();
     EXPECT_FALSE(QFile::exists(restartDir));
+}
+
+// The restarted app must get the plan of the current edits: while it is being made, a restart is
+// refused (the app waits for it first, waitForCurrentPlan) rather than carrying an older plan.
+TEST(RestartSession, editsStillBeingPlannedAreNotCarriedOverWithAnOlderPlan)
+{
+    QTemporaryDir dir;
+    MissionDocument doc;
+    ASSERT_TRUE(doc.loadDemo());
+    ASSERT_TRUE(testing::waitForPlan(doc));
+    Geodetic g = doc.anchors().anchors.front().position;
+    g.lonDeg += 4.9e-6;
+    ASSERT_TRUE(commands::moveAnchor(doc, 0, g));
+    ASSERT_FALSE(doc.planIsCurrent());
+    const auto refused = restartArguments(doc, dir.path());
+    ASSERT_FALSE(refused);
+    EXPECT_TRUE(refused.error().message.contains(QStringLiteral("still being planned"))) << refused.error().message.toStdString();
+    ASSERT_TRUE(testing::waitForPlan(doc));
+    const auto args = restartArguments(doc, dir.path());
+    ASSERT_TRUE(args) << args.error().toString().toStdString();
 }
 
 TEST(RestartSession, aMissingResumeFileLeavesTheDocumentAsItWas)

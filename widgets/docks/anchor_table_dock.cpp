@@ -34,7 +34,7 @@ AnchorTableDock::AnchorTableDock(MissionDocument* doc, QWidget* parent)
     table_->horizontalHeader()->setStretchLastSection(true);
     setWidget(table_);
 
-    connect(doc_, &MissionDocument::changed, this, &AnchorTableDock::refresh);
+    connect(doc_, &MissionDocument::stateChanged, this, &AnchorTableDock::refresh);
     connect(table_, &QTableWidget::cellChanged, this, &AnchorTableDock::onItemChanged);
     connect(table_, &QTableWidget::currentCellChanged, this, [this](int row, int, int previousRow, int) {
         if (!refreshing_ && row != previousRow)
@@ -49,35 +49,50 @@ void AnchorTableDock::refresh()
     const QSignalBlocker block(table_);
     const int current = table_->currentRow();
     const auto& anchors = doc_->anchors().anchors;
-    const Mission* mission = doc_->mission();
+    // E and N are in the document's frame: a new CRS rewrites every row.
+    const bool newFrame = doc_->settings().epsg != shownEpsg_ || doc_->settings().origin != shownOrigin_;
+    shownEpsg_ = doc_->settings().epsg;
+    shownOrigin_ = doc_->settings().origin;
     table_->setRowCount(static_cast<int>(anchors.size()));
     for (std::size_t i = 0; i < anchors.size(); ++i) {
         const Anchor& a = anchors[i];
-        const int row = static_cast<int>(i);
-        std::optional<Projected> p;
-        if (mission && mission->projected.size() == anchors.size())
-            p = mission->projected[i];
-        else if (auto l = doc_->geodeticToLocal(a.position))
-            p = doc_->localToProjected(*l);
-        auto set = [&](int column, const QString& text, bool editable) {
-            auto* item = new QTableWidgetItem(text);
+        const bool same = !newFrame && i < shown_.size() && shown_[i].name == a.name && shown_[i].position == a.position
+                          && shown_[i].fix == a.fix && shown_[i].source == a.source;
+        if (!same)
+            fillRow(static_cast<int>(i), a);
+    }
+    shown_ = anchors;
+    if (current >= 0 && current < table_->rowCount())
+        table_->selectRow(current);
+    refreshing_ = false;
+}
+
+void AnchorTableDock::fillRow(int row, const Anchor& a)
+{
+    std::optional<Projected> p;
+    if (auto l = doc_->geodeticToLocal(a.position))
+        p = doc_->localToProjected(*l);
+    auto set = [&](int column, const QString& text, bool editable) {
+        QTableWidgetItem* item = table_->item(row, column);
+        if (!item) {
+            item = new QTableWidgetItem;
             if (!editable)
                 item->setFlags(item->flags() & ~Qt::ItemIsEditable);
             if (column != kName && column != kFix)
                 item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
-            item->setToolTip(a.source);
             table_->setItem(row, column, item);
-        };
-        set(kName, a.name, true);
-        set(kLat, QString::number(a.position.latDeg, 'f', 8), true);
-        set(kLon, QString::number(a.position.lonDeg, 'f', 8), true);
-        set(kEasting, p ? QString::number(p->easting, 'f', 3) : tr("n/a"), false);
-        set(kNorthing, p ? QString::number(p->northing, 'f', 3) : tr("n/a"), false);
-        set(kFix, toString(a.fix), false);
-    }
-    if (current >= 0 && current < table_->rowCount())
-        table_->selectRow(current);
-    refreshing_ = false;
+        }
+        if (item->text() != text)
+            item->setText(text);
+        if (item->toolTip() != a.source)
+            item->setToolTip(a.source);
+    };
+    set(kName, a.name, true);
+    set(kLat, QString::number(a.position.latDeg, 'f', 8), true);
+    set(kLon, QString::number(a.position.lonDeg, 'f', 8), true);
+    set(kEasting, p ? QString::number(p->easting, 'f', 3) : tr("n/a"), false);
+    set(kNorthing, p ? QString::number(p->northing, 'f', 3) : tr("n/a"), false);
+    set(kFix, toString(a.fix), false);
 }
 
 void AnchorTableDock::selectAnchor(int index)
@@ -112,7 +127,13 @@ void AnchorTableDock::onItemChanged(int row, int column)
     }
     if (!result) {
         emit message(tr("Anchor %1: %2").arg(row + 1).arg(result.error().toString()));
-        refresh();
+        // The cell shows the refused text: the row again as the anchor is.
+        refreshing_ = true;
+        {
+            const QSignalBlocker block(table_);
+            fillRow(row, doc_->anchors().anchors[static_cast<std::size_t>(row)]);
+        }
+        refreshing_ = false;
     }
 }
 

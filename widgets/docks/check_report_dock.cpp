@@ -3,12 +3,16 @@
 #include "mission_document.h"
 
 #include <QApplication>
+#include <QHeaderView>
 #include <QLabel>
-#include <QListWidget>
 #include <QStyle>
+#include <QTreeWidget>
 #include <QVBoxLayout>
 
+#include <algorithm>
 #include <cmath>
+#include <map>
+#include <vector>
 
 namespace sp {
 
@@ -26,13 +30,39 @@ QString metres(double m)
 
 enum Role { kPositionRole = Qt::UserRole + 1 };
 
+/// What a kind of finding is, as a group's title says it after its count.
+QString kindText(PathFinding::Kind kind)
+{
+    switch (kind) {
+    case PathFinding::Kind::RowDeviation: return CheckReportDock::tr("row off its centre line");
+    case PathFinding::Kind::RadiusBelowPhysical: return CheckReportDock::tr("turn tighter than the robot can steer");
+    case PathFinding::Kind::RadiusBelowRm: return CheckReportDock::tr("turn radius below r_m");
+    case PathFinding::Kind::WheelOnBed: return CheckReportDock::tr("wheel on a bed");
+    case PathFinding::Kind::OutsideHeadland: return CheckReportDock::tr("footprint outside the headland");
+    }
+    return {};
+}
+
+QVariant positionOf(const PathFinding& f)
+{
+    return QPointF(f.position.x(), f.position.y());
+}
+
+QString findingToolTip(const PathFinding& f)
+{
+    return CheckReportDock::tr("t = %1 s, local x %2 m, y %3 m; click to show it on the map")
+        .arg(f.tS, 0, 'f', 1)
+        .arg(f.position.x(), 0, 'f', 2)
+        .arg(f.position.y(), 0, 'f', 2);
+}
+
 }  // namespace
 
 CheckReportDock::CheckReportDock(MissionDocument* doc, QWidget* parent)
     : QDockWidget(tr("Path checks"), parent)
     , doc_(doc)
     , summary_(new QLabel)
-    , list_(new QListWidget)
+    , tree_(new QTreeWidget)
 {
     setObjectName(QStringLiteral("checkDock"));
     auto* page = new QWidget;
@@ -40,32 +70,36 @@ CheckReportDock::CheckReportDock(MissionDocument* doc, QWidget* parent)
     summary_->setWordWrap(true);
     summary_->setTextFormat(Qt::RichText);
     layout->addWidget(summary_);
-    list_->setWordWrap(true);
-    list_->setToolTip(tr("Click a finding to show it on the map"));
-    layout->addWidget(list_, 1);
+    tree_->setHeaderHidden(true);
+    tree_->setColumnCount(1);
+    tree_->setWordWrap(true);
+    tree_->setUniformRowHeights(false);
+    tree_->setToolTip(tr("Click a finding to show it on the map"));
+    layout->addWidget(tree_, 1);
     setWidget(page);
-    connect(doc_, &MissionDocument::changed, this, &CheckReportDock::refresh);
-    connect(list_, &QListWidget::itemClicked, this, [this](QListWidgetItem* item) {
-        const QVariant p = item->data(kPositionRole);
-        if (p.isValid())
-            emit findingActivated(p.toPointF());
-    });
-    connect(list_, &QListWidget::itemActivated, this, [this](QListWidgetItem* item) {
-        const QVariant p = item->data(kPositionRole);
-        if (p.isValid())
-            emit findingActivated(p.toPointF());
-    });
+    connect(doc_, &MissionDocument::planChanged, this, &CheckReportDock::refresh);
+    connect(tree_, &QTreeWidget::itemClicked, this, [this](QTreeWidgetItem* item) { activate(item); });
+    connect(tree_, &QTreeWidget::itemActivated, this, [this](QTreeWidgetItem* item) { activate(item); });
     refresh();
+}
+
+void CheckReportDock::activate(QTreeWidgetItem* item)
+{
+    const QVariant p = item->data(0, kPositionRole);
+    if (p.isValid())
+        emit findingActivated(p.toPointF());
 }
 
 void CheckReportDock::refresh()
 {
-    list_->clear();
+    tree_->clear();
     const QIcon errorIcon = themeIcon("dialog-error", QStyle::SP_MessageBoxCritical);
     const QIcon warningIcon = themeIcon("dialog-warning", QStyle::SP_MessageBoxWarning);
+    const QIcon infoIcon = themeIcon("dialog-information", QStyle::SP_MessageBoxInformation);
     if (const auto& err = doc_->planError()) {
         summary_->setText(tr("<b style='color:#c00000'>Not planned.</b> Fix the error below or undo the last edit."));
-        list_->addItem(new QListWidgetItem(errorIcon, err->toString()));
+        auto* item = new QTreeWidgetItem(tree_, {err->toString()});
+        item->setIcon(0, errorIcon);
         return;
     }
     const Mission* m = doc_->mission();
@@ -86,27 +120,63 @@ void CheckReportDock::refresh()
                             .arg(metres(r.rowDeviationMaxM), metres(r.minRadiusM), metres(r.vehicleMinRadiusM),
                                  metres(r.rmM), metres(r.minLaneMarginM), metres(r.wheelOnBedM),
                                  r.headlandOk ? tr("clear") : tr("footprint outside by %1").arg(metres(-r.headlandWorstM))));
-    for (int pass = 0; pass < 2; ++pass) {
-        for (const PathFinding& f : r.findings) {
-            const bool error = f.severity == PathFinding::Severity::Error;
-            if (error != (pass == 0))
-                continue;
-            auto* item = new QListWidgetItem(error ? errorIcon : warningIcon, f.message);
-            item->setToolTip(tr("t = %1 s, local x %2 m, y %3 m; click to show it on the map")
-                                 .arg(f.tS, 0, 'f', 1)
-                                 .arg(f.position.x(), 0, 'f', 2)
-                                 .arg(f.position.y(), 0, 'f', 2));
-            item->setData(kPositionRole, QPointF(f.position.x(), f.position.y()));
-            list_->addItem(item);
-        }
+
+    // Groups by severity (errors first) and kind; inside a group, the findings by row (their
+    // order within a row kept, the first the row's line), and those on no row one line each.
+    struct Group {
+        std::map<int, std::vector<const PathFinding*>> byRow;  // row -> findings, rows ascending
+        std::vector<const PathFinding*> noRow;
+        int count = 0;
+    };
+    std::map<std::pair<int, int>, Group> groups;  // (0 error / 1 warning, kind)
+    for (const PathFinding& f : r.findings) {
+        Group& g = groups[{f.severity == PathFinding::Severity::Error ? 0 : 1, static_cast<int>(f.kind)}];
+        ++g.count;
+        if (f.row >= 0)
+            g.byRow[f.row].push_back(&f);
+        else
+            g.noRow.push_back(&f);
     }
-    const QIcon infoIcon = themeIcon("dialog-information", QStyle::SP_MessageBoxInformation);
-    for (const QString& w : m->allWarnings()) {
-        bool isFinding = false;  // the findings' warnings are listed above already
-        for (const PathFinding& f : r.findings)
-            isFinding = isFinding || w.contains(f.message);
-        if (!isFinding)
-            list_->addItem(new QListWidgetItem(infoIcon, w));
+    for (const auto& [key, g] : groups) {
+        const bool error = key.first == 0;
+        const QString what = kindText(static_cast<PathFinding::Kind>(key.second));
+        const int rows = static_cast<int>(g.byRow.size());
+        QString title;
+        if (g.noRow.empty())
+            title = rows == g.count ? tr("%n row(s): %1", nullptr, rows).arg(what)
+                                    : tr("%n row(s): %1, %2 findings", nullptr, rows).arg(what).arg(g.count);
+        else
+            title = tr("%n finding(s): %1", nullptr, g.count).arg(what);
+        auto* top = new QTreeWidgetItem(tree_, {title});
+        top->setIcon(0, error ? errorIcon : warningIcon);
+        const PathFinding* first = g.byRow.empty() ? g.noRow.front() : g.byRow.begin()->second.front();
+        top->setData(0, kPositionRole, positionOf(*first));
+        top->setToolTip(0, tr("Click to show the first on the map; open the group for every row"));
+        for (const auto& [row, list] : g.byRow) {
+            const PathFinding& f = *list.front();
+            const QString text = list.size() == 1
+                                     ? tr("Row %1: %2").arg(row + 1).arg(f.message)
+                                     : tr("Row %1: %2 (and %n more)", nullptr, static_cast<int>(list.size()) - 1).arg(row + 1).arg(f.message);
+            auto* item = new QTreeWidgetItem(top, {text});
+            item->setToolTip(0, findingToolTip(f));
+            item->setData(0, kPositionRole, positionOf(f));
+        }
+        for (const PathFinding* f : g.noRow) {
+            auto* item = new QTreeWidgetItem(top, {f->message});
+            item->setToolTip(0, findingToolTip(*f));
+            item->setData(0, kPositionRole, positionOf(*f));
+        }
+        top->setExpanded(top->childCount() <= kOpenGroupLines);
+    }
+    // The planning remarks (import and planner warnings; the findings' own are above).
+    QStringList remarks = m->anchors.warnings;
+    remarks += m->path.warnings;
+    if (!remarks.isEmpty()) {
+        auto* top = new QTreeWidgetItem(tree_, {tr("%n planning remark(s)", nullptr, static_cast<int>(remarks.size()))});
+        top->setIcon(0, infoIcon);
+        for (const QString& w : remarks)
+            new QTreeWidgetItem(top, {w});
+        top->setExpanded(top->childCount() <= kOpenGroupLines);
     }
 }
 

@@ -4,22 +4,30 @@
 #include <QPointF>
 
 class QLabel;
-class QListWidget;
+class QTreeWidget;
+class QTreeWidgetItem;
 
 namespace sp {
 
 class MissionDocument;
 
 /// The path-check result: a summary line with the key figures and units, then the planning
-/// error (if planning failed), the findings (errors first) and the planning warnings. Activating
-/// a finding asks the map to centre on it.
+/// error (if planning failed), or the findings grouped by kind (errors first) and, inside each
+/// kind, by row, with counts: "8 rows: turn radius below r_m", each row one line under it with
+/// its worst finding. A farm's hundreds of findings are so a handful of lines, whose groups open
+/// on demand. The planning remarks follow as one more group. Activating a finding (or a group:
+/// its first finding) asks the map to centre on it.
 class CheckReportDock : public QDockWidget {
     Q_OBJECT
 
 public:
+    /// A group with at most this many lines is shown open.
+    static constexpr int kOpenGroupLines = 10;
+
     explicit CheckReportDock(MissionDocument* doc, QWidget* parent = nullptr);
 
-    [[nodiscard]] QListWidget* list() const { return list_; }
+    [[nodiscard]] QTreeWidget* tree() const { return tree_; }
+    [[nodiscard]] QLabel* summary() const { return summary_; }
 
 signals:
     /// A finding at `local` (local frame, m) was clicked.
@@ -27,10 +35,11 @@ signals:
 
 private:
     void refresh();
+    void activate(QTreeWidgetItem* item);
 
     MissionDocument* doc_;
     QLabel* summary_;
-    QListWidget* list_;
+    QTreeWidget* tree_;
 };
 
 }  // namespace sp

@@ -13,6 +13,7 @@
 #include <QLineEdit>
 #include <QPushButton>
 #include <QScrollArea>
+#include <QSpinBox>
 #include <QVBoxLayout>
 
 #include <numbers>
@@ -43,6 +44,14 @@ ParameterDock::ParameterDock(MissionDocument* doc, QWidget* parent)
                                          tr("Width of a tyre; a wheel is on a bed when its edge crosses the bed edge, metres")));
     vf->addRow(tr("Steering limit δmax"), addSpin(QStringLiteral("steer_limit"), 1, 89, 0.5, 1, tr(" °"),
                                                   tr("Largest steering angle of each axle, degrees")));
+    canReverse_ = new QCheckBox(tr("May reverse (K-turns)"));
+    canReverse_->setToolTip(tr("On: where no forward turn fits the headland, the planner may use a three-point turn "
+                               "with a reverse leg. Off: forward turns only."));
+    vf->addRow(canReverse_);
+    connect(canReverse_, &QCheckBox::toggled, this, [this] {
+        if (!refreshing_)
+            applyVehicle();
+    });
     layout->addWidget(vehicle);
 
     auto* field = new QGroupBox(tr("Field (Table II)"));
@@ -69,6 +78,58 @@ ParameterDock::ParameterDock(MissionDocument* doc, QWidget* parent)
         const auto style = static_cast<PathStyle>(pathStyle_->currentData().toInt());
         if (auto ok = commands::setPathStyle(*doc_, style); !ok)
             emit message(ok.error().message);
+    });
+    styleHint_ = new QLabel;
+    styleHint_->setObjectName(QStringLiteral("styleHint"));
+    styleHint_->setWordWrap(true);
+    styleHint_->setTextFormat(Qt::RichText);
+    styleHint_->setStyleSheet(QStringLiteral("QLabel { color: #8a0000; }"));
+    styleHint_->hide();
+    tf->addRow(styleHint_);
+    connect(styleHint_, &QLabel::linkActivated, this, [this] {
+        if (auto ok = commands::setPathStyle(*doc_, PathStyle::StraightRows); !ok)
+            emit message(ok.error().message);
+    });
+
+    rowOrder_ = new QComboBox;
+    rowOrder_->addItem(tr("Automatic: least time that fits"), static_cast<int>(RowOrder::Kind::Auto));
+    rowOrder_->addItem(tr("Serpentine: the next row each time"), static_cast<int>(RowOrder::Kind::Serpentine));
+    rowOrder_->addItem(tr("Skip rows"), static_cast<int>(RowOrder::Kind::Skip));
+    rowOrder_->addItem(tr("As surveyed"), static_cast<int>(RowOrder::Kind::Survey));
+    rowOrder_->setToolTip(tr("The order the rows are driven in. Automatic: the order of least total time whose every "
+                             "turn fits the headland. Skip rows: turn into the row K + 1 further and come back later for "
+                             "the rows skipped, so that each turn spans more than one row spacing."));
+    skip_ = new QSpinBox;
+    skip_->setRange(1, 20);
+    skip_->setPrefix(tr("K = "));
+    skip_->setToolTip(tr("Rows skipped by each turn"));
+    skip_->setKeyboardTracking(false);
+    auto* orderRow = new QHBoxLayout;
+    orderRow->addWidget(rowOrder_, 1);
+    orderRow->addWidget(skip_);
+    tf->addRow(tr("Row order"), orderRow);
+    connect(rowOrder_, &QComboBox::currentIndexChanged, this, [this] {
+        if (!refreshing_)
+            applyRowOrder();
+    });
+    connect(skip_, &QSpinBox::valueChanged, this, [this] {
+        if (!refreshing_)
+            applyRowOrder();
+    });
+    anchorOrder_ = new QComboBox;
+    anchorOrder_->addItem(tr("By their places and names"), static_cast<int>(AnchorOrder::Geometry));
+    anchorOrder_->addItem(tr("In driving order, pairs as listed"), static_cast<int>(AnchorOrder::Driving));
+    anchorOrder_->setToolTip(tr("How the anchors pair into rows. By their places and names: in any survey order, each "
+                                "row's start paired with its end and the rows ordered across the field. In driving order: "
+                                "anchors 1 and 2 are the first row as driven, 3 and 4 the second, and so on."));
+    tf->addRow(tr("Anchor pairing"), anchorOrder_);
+    connect(anchorOrder_, &QComboBox::currentIndexChanged, this, [this] {
+        if (refreshing_)
+            return;
+        if (auto ok = commands::setAnchorOrder(*doc_, static_cast<AnchorOrder>(anchorOrder_->currentData().toInt())); !ok) {
+            emit message(ok.error().toString());
+            refresh();
+        }
     });
     fixedTime_ = new QCheckBox(tr("Same time for every segment"));
     fixedTime_->setToolTip(tr("On: every path segment takes the segment time (the paper: 40 s). Off: times from the speeds."));
@@ -105,8 +166,10 @@ ParameterDock::ParameterDock(MissionDocument* doc, QWidget* parent)
     scroll->setWidget(page_);
     setWidget(scroll);
 
-    connect(doc_, &MissionDocument::changed, this, &ParameterDock::refresh);
+    connect(doc_, &MissionDocument::stateChanged, this, &ParameterDock::refresh);
+    connect(doc_, &MissionDocument::planChanged, this, &ParameterDock::refreshHint);
     refresh();
+    refreshHint();
 }
 
 QDoubleSpinBox* ParameterDock::addSpin(const QString& key, double min, double max, double step, int decimals,
@@ -154,6 +217,11 @@ void ParameterDock::refresh()
     spinBox(QStringLiteral("w_b"))->setValue(s.field.wb);
     spinBox(QStringLiteral("r_m"))->setValue(s.field.rm);
     pathStyle_->setCurrentIndex(pathStyle_->findData(static_cast<int>(s.pathStyle)));
+    rowOrder_->setCurrentIndex(rowOrder_->findData(static_cast<int>(s.rowOrder.kind)));
+    skip_->setValue(s.rowOrder.skip);
+    skip_->setEnabled(s.rowOrder.kind == RowOrder::Kind::Skip);
+    anchorOrder_->setCurrentIndex(anchorOrder_->findData(static_cast<int>(s.anchorOrder)));
+    canReverse_->setChecked(s.vehicle.canReverse);
     fixedTime_->setChecked(s.timing.segmentTimeS.has_value());
     spinBox(QStringLiteral("segment_time"))->setValue(s.timing.segmentTimeS.value_or(40.0));
     spinBox(QStringLiteral("segment_time"))->setEnabled(s.timing.segmentTimeS.has_value());
@@ -174,10 +242,51 @@ void ParameterDock::applyVehicle()
     v.wheelbase = spinBox(QStringLiteral("wheelbase"))->value();
     v.tyreWidth = spinBox(QStringLiteral("tyre_width"))->value();
     v.steerLimitRad = spinBox(QStringLiteral("steer_limit"))->value() * kDeg;
+    v.canReverse = canReverse_->isChecked();
     if (auto ok = commands::setVehicleFootprint(*doc_, v); !ok) {
         emit message(ok.error().toString());
         refresh();
     }
+}
+
+void ParameterDock::applyRowOrder()
+{
+    RowOrder order;
+    order.kind = static_cast<RowOrder::Kind>(rowOrder_->currentData().toInt());
+    order.skip = skip_->value();
+    if (auto ok = commands::setRowOrder(*doc_, order); !ok) {
+        emit message(ok.error().toString());
+        refresh();
+    }
+}
+
+QString ParameterDock::styleHint() const
+{
+    return styleHint_->isHidden() ? QString() : styleHint_->text();
+}
+
+void ParameterDock::refreshHint()
+{
+    // The plan shown, not the settings being edited: the hint explains what the map shows.
+    const Mission* m = doc_->mission();
+    QString text;
+    if (m && m->settings.pathStyle == PathStyle::PaperSpline && m->report.hasErrors()) {
+        bool byStyle = false;  // what the paper's global spline does: bulging rows, wheels on beds, tight turns
+        for (const PathFinding& f : m->report.findings)
+            byStyle = byStyle || (f.severity == PathFinding::Severity::Error
+                                  && (f.kind == PathFinding::Kind::RowDeviation || f.kind == PathFinding::Kind::WheelOnBed
+                                      || f.kind == PathFinding::Kind::RadiusBelowPhysical));
+        if (byStyle) {
+            const QString why = m->report.rowDeviationMaxM >= 0.005
+                                    ? tr("Rows bulge up to %1 m: the straight-rows style keeps them on their centre lines.")
+                                          .arg(m->report.rowDeviationMaxM, 0, 'f', 2)
+                                    : tr("The paper's spline turns tighter than the robot steers: the straight-rows style "
+                                         "keeps its turns within the steering limit.");
+            text = why.toHtmlEscaped() + QStringLiteral(" <a href=\"straight-rows\">%1</a>").arg(tr("Use straight rows"));
+        }
+    }
+    styleHint_->setText(text);
+    styleHint_->setVisible(!text.isEmpty());
 }
 
 void ParameterDock::applyField()

@@ -1,5 +1,7 @@
-# sp_document: the mission being edited, its undo stack and the commands that change it.
+# sp_document: the mission being edited, its undo stack, the commands that change it and the
+# worker that plans it off the GUI thread.
 add_library(sp_document STATIC
+    plan_runner.h plan_runner.cpp
     mission_document.h mission_document.cpp
     commands.h commands.cpp
 )

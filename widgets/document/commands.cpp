@@ -21,7 +21,8 @@ QString tr(const char* text)
 enum MergeId { kMoveAnchorId = 1 };
 
 // Every edit stores the whole state before and after: undo then restores exactly what was there,
-// bit for bit, whatever the edit did (a mission has a few dozen anchors, so this is cheap).
+// bit for bit, whatever the edit did. Cheap even for a farm of 600 anchors: their names and
+// sources are implicitly shared QStrings, so a copy is a few hundred small structs.
 class StateCommand : public QUndoCommand {
 public:
     StateCommand(MissionDocument& doc, const QString& text, AnchorSet after, MissionSettings afterSettings,
@@ -226,6 +227,29 @@ Expected<void> setPathStyle(MissionDocument& doc, PathStyle style)
     MissionSettings s = doc.settings();
     s.pathStyle = style;
     push(doc, new StateCommand(doc, tr("Change path style"), doc.anchors(), std::move(s)));
+    return {};
+}
+
+Expected<void> setRowOrder(MissionDocument& doc, const RowOrder& order)
+{
+    if (order.kind == RowOrder::Kind::Skip && order.skip < 1)
+        return fail(Error::Kind::Invalid, tr("A skip pattern skips at least one row, not %1.").arg(order.skip), {}, -1, {},
+                    QStringLiteral("row_order"));
+    if (order == doc.settings().rowOrder)
+        return {};
+    MissionSettings s = doc.settings();
+    s.rowOrder = order;
+    push(doc, new StateCommand(doc, tr("Change row order to %1").arg(toString(order)), doc.anchors(), std::move(s)));
+    return {};
+}
+
+Expected<void> setAnchorOrder(MissionDocument& doc, AnchorOrder order)
+{
+    if (order == doc.settings().anchorOrder)
+        return {};
+    MissionSettings s = doc.settings();
+    s.anchorOrder = order;
+    push(doc, new StateCommand(doc, tr("Change anchor order to %1").arg(toString(order)), doc.anchors(), std::move(s)));
     return {};
 }
 

@@ -1,8 +1,8 @@
 #pragma once
 
 // Every edit of a MissionDocument, as a thin facade of free functions (Subsurface's
-// commands/command.h style): each pushes one QUndoCommand onto the document's undo stack, and the
-// document re-plans at once. Widgets call these and nothing else to change a mission.
+// commands/command.h style): each pushes one QUndoCommand onto the document's undo stack; the
+// document takes the new state at once and re-plans it off the GUI thread. Widgets call these and nothing else to change a mission.
 //
 // Each function checks its input first and returns an Error (nothing pushed) for an edit that can
 // never be valid: an index out of range, a non-physical parameter, an unknown CRS. An edit that is
@@ -41,6 +41,10 @@ Expected<void> setVehicleFootprint(MissionDocument& doc, const VehicleFootprint&
 Expected<void> setTiming(MissionDocument& doc, const Timing& timing);
 /// The path style: the paper's global spline, or straight rows with feasible turns (docs/uturn.md).
 Expected<void> setPathStyle(MissionDocument& doc, PathStyle style);
+/// The order the rows are driven in (auto, serpentine, skip:K, as surveyed). Skip needs K >= 1.
+Expected<void> setRowOrder(MissionDocument& doc, const RowOrder& order);
+/// How the anchors pair into rows: by their geometry, or consecutive pairs in driving order.
+Expected<void> setAnchorOrder(MissionDocument& doc, AnchorOrder order);
 /// Changes the mission CRS to EPSG:`epsg`. The local origin moves with it (the old origin's
 /// position in the new CRS, rounded to 1 m), so the field stays where it was on the map.
 Expected<void> setCrs(MissionDocument& doc, int epsg);

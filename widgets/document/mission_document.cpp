@@ -52,7 +52,10 @@ MissionDocument::MissionDocument(QObject* parent)
     : QObject(parent)
 {
     connect(&undoStack_, &QUndoStack::cleanChanged, this, [this] { emit dirtyChanged(isDirty()); });
+    connect(&runner_, &PlanRunner::finished, this, &MissionDocument::accept);
 }
+
+MissionDocument::~MissionDocument() = default;
 
 bool MissionDocument::isDirty() const
 {
@@ -70,7 +73,7 @@ Expected<void> MissionDocument::reset(AnchorSet anchors, MissionSettings setting
     anchors_ = std::move(anchors);
     settings_ = std::move(*pinned);
     setFilePath(filePath);
-    replan();
+    stateWasSet();
     if (wasDirty)
         emit dirtyChanged(false);
     return {};
@@ -110,6 +113,7 @@ Expected<void> MissionDocument::save()
 {
     if (filePath_.isEmpty())
         return fail(Error::Kind::Io, tr("The mission has no file yet; choose one with Save As."));
+    waitForPlan();  // the file holds the plan of what the user sees, never an older one
     if (!mission_)
         return fail(Error::Kind::Invalid,
                     tr("The mission cannot be saved while it cannot be planned: %1")
@@ -135,14 +139,14 @@ Expected<void> MissionDocument::saveAs(const QString& path)
     return {};
 }
 
-Expected<void> MissionDocument::importAnchors(const QString& path)
+Expected<void> MissionDocument::importAnchors(const QString& path, const AnchorImportOptions& options)
 {
-    auto imported = sp::importAnchors(path);
+    auto imported = sp::importAnchors(path, options);
     if (!imported)
         return std::unexpected(imported.error());
-    MissionSettings settings = settings_;
-    settings.epsg.reset();
-    settings.origin.reset();
+    // A new field starts from the documented defaults, not from what the open mission had (the
+    // demo's paper spline and 40 s segments would make a 300-row field bulge off every row).
+    MissionSettings settings;
     if (imported->sourceEpsg)
         settings.epsg = imported->sourceEpsg;
     if (auto ok = reset(std::move(*imported), settings); !ok)
@@ -183,27 +187,42 @@ void MissionDocument::applyState(const AnchorSet& anchors, const MissionSettings
 {
     anchors_ = anchors;
     settings_ = settings;
-    replan();
+    stateWasSet();
 }
 
-void MissionDocument::replan()
+void MissionDocument::stateWasSet()
 {
     crsDisplayName_.clear();
     if (settings_.epsg) {
         if (auto crs = CrsTransformer::forEpsg(*settings_.epsg))
             crsDisplayName_ = QStringLiteral("%1 (%2)").arg(crs->name(), crs->authorityCode());
     }
-    auto built = buildMission(anchors_, settings_);
-    if (built) {
-        mission_ = std::move(*built);
-        planError_.reset();
-    } else {
-        mission_.reset();
-        planError_ = built.error();
-    }
-    emit changed();
+    const bool wasPlanning = !planIsCurrent();
+    stateGeneration_ = runner_.start(anchors_, settings_);
+    emit stateChanged();
+    if (!wasPlanning)
+        emit planningChanged(true);
+}
+
+void MissionDocument::waitForPlan()
+{
+    if (planIsCurrent())
+        return;
+    if (auto outcome = runner_.waitForLatest())
+        accept(*outcome);
+}
+
+void MissionDocument::accept(const PlanRunner::Outcome& outcome)
+{
+    if (outcome.generation != stateGeneration_)
+        return;  // a state that has been left since (the runner delivers only its latest anyway)
+    mission_ = outcome.mission;
+    planError_ = outcome.error;
+    plannedGeneration_ = outcome.generation;
+    emit planChanged();
     if (mission_)
         emit planned();
+    emit planningChanged(false);
 }
 
 void MissionDocument::setFilePath(const QString& path)

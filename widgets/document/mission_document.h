@@ -2,8 +2,10 @@
 
 #include "common/error.h"
 #include "geo/anchor.h"
+#include "geo/anchor_import.h"
 #include "geo/coordinates.h"
 #include "mission/mission.h"
+#include "plan_runner.h"
 
 #include <QObject>
 #include <QString>
@@ -11,6 +13,7 @@
 
 #include <Eigen/Core>
 
+#include <memory>
 #include <optional>
 
 namespace sp {
@@ -18,23 +21,42 @@ namespace sp {
 /// The open mission as the desktop app edits it: the anchors and settings the user controls, and
 /// what buildMission made of them (the planned Mission, or the planning Error for display).
 ///
-/// Every change goes through the undo stack (see commands.h) and is re-planned at once. A failed
-/// plan is not a failed edit: the document keeps the edit, reports the error, and stays usable.
-/// Widgets read the document and push commands; they never plan themselves.
+/// Every change goes through the undo stack (see commands.h) and takes effect at once: anchors()
+/// and settings() are the new state, and stateChanged() says so. The plan follows off the GUI
+/// thread (PlanRunner): planChanged() says when mission() and planError() are those of the
+/// current state. Until then they are the last plan delivered, of an earlier state, so that the
+/// map keeps showing it while an anchor is dragged; a newer edit supersedes a run in flight, whose
+/// result is dropped. Saving waits for the plan of the current state (waitForPlan()), never writes
+/// an older one.
+///
+/// A failed plan is not a failed edit: the document keeps the edit, reports the error, and stays
+/// usable. Widgets read the document and push commands; they never plan themselves.
 class MissionDocument : public QObject {
     Q_OBJECT
 
 public:
     explicit MissionDocument(QObject* parent = nullptr);
+    ~MissionDocument() override;
 
     [[nodiscard]] const AnchorSet& anchors() const { return anchors_; }
     /// The user's settings, with the CRS and the local origin pinned when the document was loaded
     /// (so that the map does not shift while anchors move).
     [[nodiscard]] const MissionSettings& settings() const { return settings_; }
-    /// The last successful plan of the current anchors and settings, or nullptr if planning failed.
-    [[nodiscard]] const Mission* mission() const { return mission_ ? &*mission_ : nullptr; }
-    /// Why the current anchors and settings could not be planned, if they could not.
+    /// The last plan delivered, or nullptr if that planning failed (or nothing was planned yet).
+    /// It is the plan of anchors() and settings() once planIsCurrent().
+    [[nodiscard]] const Mission* mission() const { return mission_.get(); }
+    /// The same plan, to keep beyond the next change (the simulation runs on it).
+    [[nodiscard]] std::shared_ptr<const Mission> sharedMission() const { return mission_; }
+    /// Why the last plan delivered failed, if it did.
     [[nodiscard]] const std::optional<Error>& planError() const { return planError_; }
+    /// mission() and planError() are those of the current anchors and settings: no plan is in flight.
+    [[nodiscard]] bool planIsCurrent() const { return plannedGeneration_ == stateGeneration_; }
+    /// Numbers the states: every change of the anchors or settings gets the next one.
+    [[nodiscard]] int stateGeneration() const { return stateGeneration_; }
+    /// Blocks until the plan of the current state is in, and delivers it (planChanged() and, if it
+    /// succeeded, planned() are emitted before this returns). Returns at once if it is in already.
+    /// Widgets that must not freeze wait on planChanged() instead (see MainWindow).
+    void waitForPlan();
 
     [[nodiscard]] bool isDirty() const;
     /// The mission file this document was opened from or saved to; empty for a new document.
@@ -55,15 +77,20 @@ public:
     /// settings, with `originalPath` (possibly empty) as the document's file and the document dirty,
     /// since the recovered edits were never saved there. On failure the document is unchanged.
     Expected<void> recover(const QString& recoveryPath, const QString& originalPath);
-    /// Saves to filePath() (QSaveFile through sp::saveMission). Fails while planning fails, since
-    /// a mission file holds the planned path.
+    /// Saves to filePath() (QSaveFile through sp::saveMission), after waitForPlan(): the file holds
+    /// the plan of the current state. Fails while planning fails, since a mission file holds the
+    /// planned path.
     Expected<void> save();
     /// Saves to `path` and makes it the document's file.
     Expected<void> saveAs(const QString& path);
-    /// Replaces the anchors with those of a survey file (sp::importAnchors), keeping the field,
-    /// vehicle and timing. The CRS and origin are chosen anew for the new anchors. The undo stack
+    /// Replaces the document with the anchors of a survey file (sp::importAnchors) and the
+    /// documented defaults of a new field (MissionSettings{}: straight rows, anchors paired by
+    /// their geometry, the row order chosen automatically, Table I and II, rows at 0.5 m/s and
+    /// turns at 0.3 m/s; docs/desktop-app.md), whatever the open mission had: as
+    /// `strippilot-cli plan --anchors` plans it. The CRS is the file's own (easting/northing in
+    /// options.csvEpsg) or the default for the anchors, the origin their centroid. The undo stack
     /// is cleared and the document is dirty. On failure the document is unchanged.
-    Expected<void> importAnchors(const QString& path);
+    Expected<void> importAnchors(const QString& path, const AnchorImportOptions& options = {});
 
     /// Local frame (m) -> WGS-84, through the pinned CRS and origin. Height in metres.
     [[nodiscard]] Expected<Geodetic> localToGeodetic(const Eigen::Vector2d& local, double heightM = 0.0) const;
@@ -72,26 +99,34 @@ public:
     /// WGS-84 -> local frame (m).
     [[nodiscard]] Expected<Eigen::Vector2d> geodeticToLocal(const Geodetic& g) const;
 
-    /// Sets anchors and settings and re-plans; for commands.h only (widgets push commands).
+    /// Sets anchors and settings and starts their plan; for commands.h only (widgets push commands).
     void applyState(const AnchorSet& anchors, const MissionSettings& settings);
 
 signals:
-    /// Anchors or settings changed and the plan was redone (successfully or not).
-    void changed();
-    /// The plan succeeded; mission() is the new plan.
+    /// Anchors or settings changed (an edit, an undo, a new document); their plan follows.
+    void stateChanged();
+    /// A plan was delivered: mission() and planError() changed (successfully planned or not).
+    void planChanged();
+    /// The plan delivered succeeded; mission() is the new plan.
     void planned();
+    /// A plan is in flight (true) or the plan of the current state is in (false).
+    void planningChanged(bool planning);
     void dirtyChanged(bool dirty);
     void filePathChanged(const QString& path);
 
 private:
-    void replan();
+    void stateWasSet();
+    void accept(const PlanRunner::Outcome& outcome);
     void setFilePath(const QString& path);
     void setForcedDirty(bool dirty);
 
     AnchorSet anchors_;
     MissionSettings settings_;
-    std::optional<Mission> mission_;
+    std::shared_ptr<const Mission> mission_;
     std::optional<Error> planError_;
+    PlanRunner runner_;
+    int stateGeneration_ = 0;    // the runner's generation of the current state
+    int plannedGeneration_ = 0;  // the runner's generation of mission_ / planError_
     QString filePath_;
     QString crsDisplayName_;
     QUndoStack undoStack_;

@@ -4,6 +4,7 @@
 
 #include <QPainter>
 #include <QPainterPath>
+#include <QStyleOptionGraphicsItem>
 
 #include <algorithm>
 #include <cmath>
@@ -11,65 +12,131 @@
 
 namespace sp::map {
 
-PolylineItem::PolylineItem(const QPainterPath& path, const QPen& pen)
-    : QGraphicsPathItem(path)
+QPen cosmeticPen(const QColor& colour, double widthPx, Qt::PenStyle style)
 {
-    // Bevelled joins: at two or three pixels they look the same as round ones, and rounding each
-    // of the thousand joins of a track made its stroke several times dearer to paint.
-    QPen p = pen;
-    p.setJoinStyle(Qt::BevelJoin);
-    setPen(p);
-    const double pad = pen.widthF() / 2.0;
-    bounds_ = path.controlPointRect().adjusted(-pad, -pad, pad, pad);
+    QPen pen(colour, widthPx, style, Qt::RoundCap, Qt::RoundJoin);
+    pen.setCosmetic(true);
+    return pen;
 }
 
-MarkerItem::MarkerItem(Shape shape, QColor colour, double radiusPx, QGraphicsItem* parent)
+double pixelsPerMetre(const QPainter* painter)
+{
+    const QTransform& t = painter->worldTransform();
+    return std::sqrt(std::abs(t.m11() * t.m22() - t.m12() * t.m21()));
+}
+
+LodPolylineItem::LodPolylineItem(std::shared_ptr<const LodPolyline> line, const QPen& pen, QGraphicsItem* parent)
     : QGraphicsItem(parent)
-    , shape_(shape)
-    , colour_(colour)
-    , r_(radiusPx)
+    , line_(std::move(line))
+    , pen_(pen)
 {
-    setFlag(ItemIgnoresTransformations);
+    // Square caps: the raster engine draws segments with flat or square caps itself, without
+    // stroking them (LodPolyline::draw), and square caps close the joints between segments.
+    pen_.setCapStyle(Qt::SquareCap);
+    setFlag(ItemUsesExtendedStyleOption);  // exposedRect: the chunks off screen are skipped
+    // The pen is cosmetic (pixels): half a metre covers a few pixels down to a few px/m, and the
+    // map repaints its whole viewport when a layer changes.
+    bounds_ = line_->isEmpty() ? QRectF() : line_->bounds().adjusted(-0.5, -0.5, 0.5, 0.5);
 }
 
-void MarkerItem::setHighlighted(bool on)
+void LodPolylineItem::paint(QPainter* painter, const QStyleOptionGraphicsItem* option, QWidget*)
 {
-    highlighted_ = on;
-    update();
+    const double ppm = pixelsPerMetre(painter);
+    if (ppm <= 0.0 || !isDrawnAt(ppm))
+        return;
+    painter->setPen(pen_);
+    painter->setBrush(Qt::NoBrush);
+    const double pad = (pen_.widthF() + 2.0) / ppm;
+    line_->draw(painter, option->exposedRect.adjusted(-pad, -pad, pad, pad), LodPolyline::levelFor(ppm));
 }
 
-QRectF MarkerItem::boundingRect() const
+PolygonSetItem::PolygonSetItem(const QBrush& brush, const QPen& pen, QGraphicsItem* parent)
+    : QGraphicsItem(parent)
+    , brush_(brush)
+    , pen_(pen)
 {
-    const double m = r_ + 4.0;
-    return {-m, -m, 2 * m, 2 * m};
+    setFlag(ItemUsesExtendedStyleOption);
 }
 
-QPainterPath MarkerItem::shape() const
+void PolygonSetItem::setPolygons(std::vector<QPolygonF> polygons)
 {
-    QPainterPath p;
-    p.addEllipse(QPointF(0, 0), r_ + 3.0, r_ + 3.0);
-    return p;
+    prepareGeometryChange();
+    polygons_ = std::move(polygons);
+    rects_.clear();
+    bounds_ = {};
+    for (const QPolygonF& p : polygons_) {
+        rects_.push_back(p.boundingRect());
+        bounds_ = bounds_.united(rects_.back());
+    }
+    if (!bounds_.isNull())
+        bounds_.adjust(-0.5, -0.5, 0.5, 0.5);  // the outline's pixels, down to a few px/m
 }
 
-void MarkerItem::paint(QPainter* painter, const QStyleOptionGraphicsItem*, QWidget*)
+void PolygonSetItem::paint(QPainter* painter, const QStyleOptionGraphicsItem* option, QWidget*)
+{
+    // Filled without antialiasing: the fills of a farm's beds and furrows cost twice as much
+    // with it, and their edges are drawn over by the beds' outline (antialiased, a pixel).
+    painter->setRenderHint(QPainter::Antialiasing, false);
+    painter->setPen(Qt::NoPen);
+    painter->setBrush(brush_);
+    const double ppm = pixelsPerMetre(painter);
+    const double pad = ppm > 0.0 ? 2.0 / ppm : 0.0;
+    const QRectF exposed = option->exposedRect.adjusted(-pad, -pad, pad, pad);
+    std::vector<std::size_t> shown;
+    for (std::size_t i = 0; i < polygons_.size(); ++i)
+        if (rects_[i].adjusted(-1e-3, -1e-3, 1e-3, 1e-3).intersects(exposed))
+            shown.push_back(i);
+    for (std::size_t i : shown)
+        painter->drawPolygon(polygons_[i]);
+    if (pen_.style() == Qt::NoPen)
+        return;
+    painter->setRenderHint(QPainter::Antialiasing, true);
+    painter->setPen(pen_);
+    painter->setBrush(Qt::NoBrush);
+    for (std::size_t i : shown)
+        painter->drawPolygon(polygons_[i]);
+}
+
+LayerPaintItem::LayerPaintItem(Painter painter, QGraphicsItem* parent)
+    : QGraphicsItem(parent)
+    , painter_(std::move(painter))
+{
+    setFlag(ItemUsesExtendedStyleOption);
+}
+
+void LayerPaintItem::setBounds(const QRectF& bounds)
+{
+    prepareGeometryChange();
+    // Markers and labels are pixels wide: two metres cover them down to about 10 px/m, and at
+    // lower zooms the whole field is on screen anyway.
+    bounds_ = bounds.isNull() ? QRectF() : bounds.adjusted(-2.0, -2.0, 2.0, 2.0);
+}
+
+void LayerPaintItem::paint(QPainter* painter, const QStyleOptionGraphicsItem* option, QWidget*)
+{
+    const double ppm = pixelsPerMetre(painter);
+    if (ppm > 0.0)
+        painter_(painter, option->exposedRect, ppm);
+}
+
+void paintMarker(QPainter* painter, MarkerShape shape, const QColor& colour, double r, bool highlighted)
 {
     painter->setRenderHint(QPainter::Antialiasing);
-    QPen outline(Qt::white, highlighted_ ? 3.0 : 1.5);
+    QPen outline(Qt::white, highlighted ? 3.0 : 1.5);
     outline.setCosmetic(true);
     painter->setPen(outline);
-    painter->setBrush(colour_);
-    const double r = r_;
-    switch (shape_) {
-    case Shape::Circle:
+    painter->setBrush(colour);
+    switch (shape) {
+    case MarkerShape::Circle:
         painter->drawEllipse(QPointF(0, 0), r, r);
         break;
-    case Shape::Diamond:
+    case MarkerShape::Diamond:
         painter->drawPolygon(QPolygonF({{0, -r * 1.25}, {r * 1.25, 0}, {0, r * 1.25}, {-r * 1.25, 0}}));
         break;
-    case Shape::Square:
+    case MarkerShape::Square:
         painter->drawRect(QRectF(-r * 0.85, -r * 0.85, r * 1.7, r * 1.7));
         break;
-    case Shape::Triangle: {
+    case MarkerShape::Triangle: {
         painter->drawPolygon(QPolygonF({{0, -r * 1.2}, {r * 1.1, r * 0.8}, {-r * 1.1, r * 0.8}}));
         QPen mark(Qt::white, 2.0);
         mark.setCosmetic(true);
@@ -78,8 +145,8 @@ void MarkerItem::paint(QPainter* painter, const QStyleOptionGraphicsItem*, QWidg
         painter->drawPoint(QPointF(0, r * 0.5));
         break;
     }
-    case Shape::CrossInRing: {
-        QPen ring(colour_, 2.5);
+    case MarkerShape::CrossInRing: {
+        QPen ring(colour, 2.5);
         ring.setCosmetic(true);
         painter->setPen(ring);
         painter->setBrush(QColor(255, 255, 255, 200));
@@ -90,8 +157,8 @@ void MarkerItem::paint(QPainter* painter, const QStyleOptionGraphicsItem*, QWidg
         break;
     }
     }
-    if (highlighted_) {
-        QPen halo(colour_, 2.0);
+    if (highlighted) {
+        QPen halo(colour, 2.0);
         halo.setCosmetic(true);
         painter->setPen(halo);
         painter->setBrush(Qt::NoBrush);

@@ -2,51 +2,101 @@
 
 // Graphics items of the map canvas, private to sp_map.
 
+#include "lod_polyline.h"
+
+#include <QBrush>
 #include <QColor>
 #include <QGraphicsItem>
-#include <QGraphicsPathItem>
+#include <QPainterPath>
+#include <QPen>
+
+#include <functional>
+#include <memory>
+#include <vector>
 
 namespace sp::map {
 
 /// A layer's root: draws nothing, exists to switch its children on and off together.
 class LayerItem : public QGraphicsItem {
 public:
+    LayerItem() { setFlag(ItemHasNoContents); }
     [[nodiscard]] QRectF boundingRect() const override { return {}; }
     void paint(QPainter*, const QStyleOptionGraphicsItem*, QWidget*) override {}
 };
 
-/// A point marker of constant size on screen (it ignores the view's zoom), so that it stays
-/// visible and clickable at any scale and any device pixel ratio.
-class MarkerItem : public QGraphicsItem {
+/// The shapes of the map's point markers: colour never carries a meaning alone (map_palette.h).
+enum class MarkerShape { Circle, Diamond, Square, CrossInRing, Triangle };
+
+/// Draws a marker of radius `radiusPx` centred on the painter's origin, in pixels: the painter
+/// must be unscaled there (the markers keep their size on screen at any zoom).
+void paintMarker(QPainter* painter, MarkerShape shape, const QColor& colour, double radiusPx, bool highlighted = false);
+
+/// A cosmetic pen (its width in pixels at any zoom) with round caps and joins.
+[[nodiscard]] QPen cosmeticPen(const QColor& colour, double widthPx, Qt::PenStyle style = Qt::SolidLine);
+
+/// The zoom a painter draws the scene at: pixels per metre.
+[[nodiscard]] double pixelsPerMetre(const QPainter* painter);
+
+/// Draws a shared LodPolyline with a cosmetic pen, at the level of detail of the zoom and only the
+/// chunks on screen. Its bounding rectangle is the polyline's, padded for the pen at the zoom
+/// the map fits a field in; it has no shape, since the map finds what is under the mouse itself.
+class LodPolylineItem : public QGraphicsItem {
 public:
-    enum class Shape { Circle, Diamond, Square, CrossInRing, Triangle };
+    LodPolylineItem(std::shared_ptr<const LodPolyline> line, const QPen& pen, QGraphicsItem* parent = nullptr);
 
-    MarkerItem(Shape shape, QColor colour, double radiusPx, QGraphicsItem* parent = nullptr);
-
-    void setHighlighted(bool on);
-    [[nodiscard]] QRectF boundingRect() const override;
-    [[nodiscard]] QPainterPath shape() const override;
+    [[nodiscard]] const LodPolyline& line() const { return *line_; }
+    /// Drawn only from this zoom up (px/m): lines that would lie on top of others below it (the
+    /// wheel traces a pixel or two beside the path) are left out. 0: at every zoom.
+    void setVisibleFrom(double pixelsPerMetre) { minPixelsPerMetre_ = pixelsPerMetre; }
+    [[nodiscard]] bool isDrawnAt(double pixelsPerMetre) const { return pixelsPerMetre >= minPixelsPerMetre_; }
+    [[nodiscard]] QRectF boundingRect() const override { return bounds_; }
+    [[nodiscard]] QPainterPath shape() const override { return {}; }
     void paint(QPainter* painter, const QStyleOptionGraphicsItem* option, QWidget* widget) override;
 
 private:
-    Shape shape_;
-    QColor colour_;
-    double r_;
-    bool highlighted_ = false;
+    std::shared_ptr<const LodPolyline> line_;
+    QPen pen_;
+    QRectF bounds_;
+    double minPixelsPerMetre_ = 0.0;
 };
 
-/// A long polyline drawn with a cosmetic pen (a simulated path or wheel track). Its bounding
-/// rectangle is the path's control-point rectangle padded by the pen width, as
-/// QGraphicsPathItem's own, but without stroking the whole path to find it: that stroke cost
-/// milliseconds per track each time a new run was shown. The shape (for tooltips) is still the
-/// stroked path, made when the mouse is over the item.
-class PolylineItem : public QGraphicsPathItem {
+/// Filled polygons of the local frame (the beds, the furrows) in one item: only those on screen
+/// are drawn. No shape: the layer answers what is under the mouse.
+class PolygonSetItem : public QGraphicsItem {
 public:
-    PolylineItem(const QPainterPath& path, const QPen& pen);
+    PolygonSetItem(const QBrush& brush, const QPen& pen, QGraphicsItem* parent = nullptr);
 
+    void setPolygons(std::vector<QPolygonF> polygons);
+    [[nodiscard]] const std::vector<QPolygonF>& polygons() const { return polygons_; }
     [[nodiscard]] QRectF boundingRect() const override { return bounds_; }
+    [[nodiscard]] QPainterPath shape() const override { return {}; }
+    void paint(QPainter* painter, const QStyleOptionGraphicsItem* option, QWidget* widget) override;
 
 private:
+    QBrush brush_;
+    QPen pen_;
+    std::vector<QPolygonF> polygons_;
+    std::vector<QRectF> rects_;
+    QRectF bounds_;
+};
+
+/// An item its layer paints (a layer renders itself, as QGIS's layer renderers do): for layers
+/// that draw many small things at a size in pixels (markers, labels, clusters) and decide what
+/// to draw from the zoom. The painter callback gets the exposed rectangle (m) and the zoom (px/m).
+class LayerPaintItem : public QGraphicsItem {
+public:
+    using Painter = std::function<void(QPainter* painter, const QRectF& exposed, double pixelsPerMetre)>;
+
+    explicit LayerPaintItem(Painter painter, QGraphicsItem* parent = nullptr);
+
+    /// The features' rectangle (m); padded here for markers that reach beyond it.
+    void setBounds(const QRectF& bounds);
+    [[nodiscard]] QRectF boundingRect() const override { return bounds_; }
+    [[nodiscard]] QPainterPath shape() const override { return {}; }
+    void paint(QPainter* painter, const QStyleOptionGraphicsItem* option, QWidget* widget) override;
+
+private:
+    Painter painter_;
     QRectF bounds_;
 };
 
@@ -79,9 +129,5 @@ private:
     double deltaF_ = 0.0;
     double deltaR_ = 0.0;
 };
-
-/// The data keys the map stores on its items.
-enum DataKey { kKindKey = 0, kIndexKey = 1 };
-enum ItemKind { kAnchorKind = 1, kGeneratedKind = 2, kFindingKind = 3 };
 
 }  // namespace sp::map

@@ -1,101 +1,58 @@
 #include "map_view.h"
 
 #include "commands.h"
-#include "live_robot_item.h"
-#include "map_items.h"
+#include "layers/anchors_layer.h"
+#include "layers/field_layers.h"
+#include "layers/findings_layer.h"
+#include "layers/generated_points_layer.h"
+#include "layers/live_robot_layer.h"
+#include "layers/path_layer.h"
+#include "layers/sim_run_layers.h"
+#include "layers/wheel_tracks_layer.h"
+#include "map_legend.h"
 #include "map_palette.h"
 #include "mission_document.h"
+#include "plan_geometry.h"
 #include "sim/sim_result.h"
+#include "tools/add_anchor_tool.h"
+#include "tools/drag_anchor_tool.h"
+#include "tools/pan_tool.h"
 
 #include <QGestureEvent>
-#include <QGraphicsPathItem>
-#include <QGraphicsPolygonItem>
+#include <QGraphicsItem>
 #include <QGraphicsScene>
-#include <QGraphicsSimpleTextItem>
+#include <QHelpEvent>
 #include <QKeyEvent>
 #include <QMouseEvent>
 #include <QPainter>
-#include <QPainterPath>
 #include <QScrollBar>
+#include <QTimer>
+#include <QToolTip>
 #include <QWheelEvent>
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 
 namespace sp {
 
 namespace {
 
-using map::MarkerItem;
-
-QPointF qp(const Eigen::Vector2d& v)
-{
-    return {v.x(), v.y()};
-}
-
-Eigen::Vector2d ev(const QPointF& p)
-{
-    return {p.x(), p.y()};
-}
-
-QPen cosmeticPen(const QColor& colour, double width, Qt::PenStyle style = Qt::SolidLine)
-{
-    QPen pen(colour, width, style, Qt::RoundCap, Qt::RoundJoin);
-    pen.setCosmetic(true);
-    return pen;
-}
-
-// The edge of a bed on one side (+1 left of start -> end, -1 right), offset sideways by `extra`.
-std::pair<Eigen::Vector2d, Eigen::Vector2d> bedEdge(const Bed& bed, double side, double extra = 0.0)
-{
-    const Eigen::Vector2d dir = (bed.end - bed.start).normalized();
-    const Eigen::Vector2d n(-dir.y(), dir.x());
-    const Eigen::Vector2d off = n * side * (bed.width / 2 + extra);
-    return {bed.start + off, bed.end + off};
-}
-
-QPolygonF quad(const std::pair<Eigen::Vector2d, Eigen::Vector2d>& a, const std::pair<Eigen::Vector2d, Eigen::Vector2d>& b)
-{
-    // Order b so that the polygon does not cross itself whatever the beds' driving directions.
-    const bool flip = (b.first - a.second).norm() < (b.second - a.second).norm();
-    const Eigen::Vector2d b1 = flip ? b.first : b.second;
-    const Eigen::Vector2d b2 = flip ? b.second : b.first;
-    return QPolygonF({qp(a.first), qp(a.second), qp(b1), qp(b2)});
-}
-
-/// A polyline through the points, skipping those closer than minStepM (m) to the last one kept:
-/// a run has tens of thousands of samples, far more than the map's pixels resolve, and the map
-/// repaints at every playback frame.
-template <typename PointOf>
-QPainterPath thinnedPath(std::size_t n, PointOf pointOf, double minStepM)
-{
-    QPainterPath path;
-    if (n == 0)
-        return path;
-    QPointF last = pointOf(0);
-    path.moveTo(last);
-    for (std::size_t i = 1; i < n; ++i) {
-        const QPointF p = pointOf(i);
-        const QPointF d = p - last;
-        if (d.x() * d.x() + d.y() * d.y() >= minStepM * minStepM || i + 1 == n) {
-            path.lineTo(p);
-            last = p;
-        }
-    }
-    return path;
-}
-
-constexpr double kSimStepM = 0.03;
+using map::Change;
 
 QString niceLength(double m)
 {
     if (m >= 1000.0)
-        return QObject::tr("%1 km").arg(m / 1000.0);
+        return MapView::tr("%1 km").arg(m / 1000.0);
     if (m >= 1.0)
-        return QObject::tr("%1 m").arg(m);
-    return QObject::tr("%1 cm").arg(m * 100.0);
+        return MapView::tr("%1 m").arg(m);
+    return MapView::tr("%1 cm").arg(m * 100.0);
 }
+
+// The plan's own layers: faded while the plan they show is of an earlier state.
+constexpr std::array kPlanLayers = {MapView::Layer::Path, MapView::Layer::WheelTracks, MapView::Layer::Wheels,
+                                    MapView::Layer::Generated, MapView::Layer::Violations};
+// A plan in flight for less than this is not worth a fade (each move of a drag starts one).
+constexpr int kFadeDelayMs = 300;
 
 }  // namespace
 
@@ -103,18 +60,31 @@ MapView::MapView(MissionDocument* doc, QWidget* parent)
     : QGraphicsView(parent)
     , doc_(doc)
     , scene_(new QGraphicsScene(this))
+    , dragTool_(std::make_unique<map::DragAnchorTool>(*this))
+    , addTool_(std::make_unique<map::AddAnchorTool>(*this))
+    , panTool_(std::make_unique<map::PanTool>(*this))
+    , fadeTimer_(new QTimer(this))
 {
+    // A few large items per layer: an index costs more than it saves.
+    scene_->setItemIndexMethod(QGraphicsScene::NoIndex);
     setScene(scene_);
-    for (int i = 0; i < kLayerCount; ++i) {
-        auto* layer = new map::LayerItem;
-        layer->setZValue(i);
-        if (static_cast<Layer>(i) == Layer::SimPath || static_cast<Layer>(i) == Layer::SimWheelTracks)
-            layer->setZValue(static_cast<int>(Layer::Wheels) + 0.5);  // over the plan, under the markers
+    auto z = [](Layer l) { return static_cast<double>(l); };
+    // The simulated run lies over the plan and under the markers.
+    const double simZ = z(Layer::Wheels) + 0.5;
+    layers_[static_cast<std::size_t>(Layer::Beds)] = std::make_unique<map::BedsLayer>(scene_, z(Layer::Beds));
+    layers_[static_cast<std::size_t>(Layer::Furrows)] = std::make_unique<map::FurrowsLayer>(scene_, z(Layer::Furrows));
+    layers_[static_cast<std::size_t>(Layer::Boundary)] = std::make_unique<map::BoundaryLayer>(scene_, z(Layer::Boundary));
+    layers_[static_cast<std::size_t>(Layer::Path)] = std::make_unique<map::PathLayer>(scene_, z(Layer::Path));
+    layers_[static_cast<std::size_t>(Layer::WheelTracks)] = std::make_unique<map::WheelTracksLayer>(scene_, z(Layer::WheelTracks));
+    layers_[static_cast<std::size_t>(Layer::Wheels)] = std::make_unique<map::WheelsLayer>(scene_, z(Layer::Wheels));
+    layers_[static_cast<std::size_t>(Layer::Generated)] = std::make_unique<map::GeneratedPointsLayer>(scene_, z(Layer::Generated));
+    layers_[static_cast<std::size_t>(Layer::Anchors)] = std::make_unique<map::AnchorsLayer>(scene_, z(Layer::Anchors));
+    layers_[static_cast<std::size_t>(Layer::Violations)] = std::make_unique<map::FindingsLayer>(scene_, z(Layer::Violations));
+    layers_[static_cast<std::size_t>(Layer::SimPath)] = std::make_unique<map::SimPathLayer>(scene_, simZ);
+    layers_[static_cast<std::size_t>(Layer::SimWheelTracks)] = std::make_unique<map::SimWheelTracksLayer>(scene_, simZ);
+    layers_[static_cast<std::size_t>(Layer::Robot)] = std::make_unique<map::RobotLayer>(scene_, z(Layer::Robot));
+    layers_[static_cast<std::size_t>(Layer::LiveRobot)] = std::make_unique<map::LiveRobotLayer>(scene_, z(Layer::LiveRobot));
 
-        scene_->addItem(layer);
-        layers_[static_cast<std::size_t>(i)] = layer;
-        visible_[static_cast<std::size_t>(i)] = true;
-    }
     setRenderHint(QPainter::Antialiasing);
     setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
     setVerticalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
@@ -125,42 +95,53 @@ MapView::MapView(MissionDocument* doc, QWidget* parent)
     viewport()->grabGesture(Qt::PinchGesture);
     grabGesture(Qt::PinchGesture);
     setTransform(QTransform::fromScale(20.0, -20.0));  // y up: north is up on screen
-    setToolTip(QString());
-    connect(doc_, &MissionDocument::changed, this, &MapView::rebuild);
-    rebuild();
+
+    fadeTimer_->setSingleShot(true);
+    fadeTimer_->setInterval(kFadeDelayMs);
+    connect(fadeTimer_, &QTimer::timeout, this, [this] { setFaded(!doc_->planIsCurrent()); });
+    connect(doc_, &MissionDocument::stateChanged, this, &MapView::stateChanged);
+    connect(doc_, &MissionDocument::planChanged, this, &MapView::planChanged);
+    connect(doc_, &MissionDocument::planningChanged, this, [this](bool planning) {
+        if (planning)
+            fadeTimer_->start();
+    });
+    context_.doc = doc_;
+    context_.selectedAnchor = selected_;
+    planChanged();
+    stateChanged();
 }
 
-QString MapView::layerName(Layer layer)
+MapView::~MapView() = default;
+
+QString MapView::layerName(Layer layer) const
 {
-    switch (layer) {
-    case Layer::Beds: return tr("Beds");
-    case Layer::Furrows: return tr("Furrows");
-    case Layer::Boundary: return tr("Headland boundary");
-    case Layer::Path: return tr("Planned path");
-    case Layer::WheelTracks: return tr("Planned wheel tracks (±w/2)");
-    case Layer::Wheels: return tr("Four wheels (±L/2, ±w/2)");
-    case Layer::Generated: return tr("Generated points");
-    case Layer::Anchors: return tr("Surveyed anchors");
-    case Layer::Violations: return tr("Check errors / warnings");
-    case Layer::SimPath: return tr("Simulated path (faded: previous run)");
-    case Layer::SimWheelTracks: return tr("Simulated wheel tracks");
-    case Layer::Robot: return tr("Robot");
-    case Layer::LiveRobot: return tr("Robot (live)");
-    }
-    return {};
+    return layerAt(layer)->name();
 }
 
 void MapView::setLayerVisible(Layer layer, bool visible)
 {
-    const auto i = static_cast<std::size_t>(layer);
-    visible_[i] = visible;
-    layers_[i]->setVisible(visible);
+    layerAt(layer)->setVisible(visible);
     viewport()->update();
 }
 
 bool MapView::isLayerVisible(Layer layer) const
 {
-    return visible_[static_cast<std::size_t>(layer)];
+    return layerAt(layer)->isVisible();
+}
+
+int MapView::featureCount(Layer layer) const
+{
+    return layerAt(layer)->featureCount();
+}
+
+const map::MapLayer& MapView::layer(Layer layer) const
+{
+    return *layerAt(layer);
+}
+
+map::AnchorsLayer& MapView::anchorsLayer() const
+{
+    return static_cast<map::AnchorsLayer&>(*layerAt(Layer::Anchors));
 }
 
 void MapView::setAddMode(bool on)
@@ -169,250 +150,67 @@ void MapView::setAddMode(bool on)
     viewport()->setCursor(on ? Qt::CrossCursor : Qt::ArrowCursor);
 }
 
-int MapView::itemCount(Layer layer) const
+void MapView::stateChanged()
 {
-    return static_cast<int>(layers_[static_cast<std::size_t>(layer)]->childItems().size());
+    updateLayers(Change::Anchors);
 }
 
-void MapView::clearLayer(Layer layer)
+void MapView::planChanged()
 {
-    const auto children = layers_[static_cast<std::size_t>(layer)]->childItems();
-    for (QGraphicsItem* item : children)
-        delete item;
+    context_.mission = doc_->sharedMission();
+    std::shared_ptr<const map::PlanGeometry> geometry = context_.mission ? map::PlanGeometry::sample(*context_.mission) : nullptr;
+    // A plan that draws the same as the last one (a change of the tyre width, say) keeps the
+    // layers' items: they see the same geometry and do nothing.
+    if (geometry && context_.geometry && *geometry == *context_.geometry)
+        geometry = context_.geometry;
+    context_.geometry = std::move(geometry);
+    fadeTimer_->stop();
+    setFaded(false);
+    updateLayers(Change::Plan);
+    if (fitWhenPlanned_ && doc_->planIsCurrent()) {
+        fitWhenPlanned_ = false;
+        if (!userAdjusted_)
+            fitToField();
+    }
 }
 
-void MapView::addToLayer(Layer layer, QGraphicsItem* item)
+void MapView::setFaded(bool faded)
 {
-    item->setParentItem(layers_[static_cast<std::size_t>(layer)]);
+    if (faded == faded_)
+        return;
+    faded_ = faded;
+    for (Layer l : kPlanLayers)
+        layerAt(l)->setFaded(faded);
+    viewport()->update();
 }
 
-void MapView::rebuild()
+void MapView::updateLayers(map::Changes changes)
 {
-    for (int i = 0; i < kLayerCount; ++i) {
-        const auto layer = static_cast<Layer>(i);
-        if (layer != Layer::SimPath && layer != Layer::SimWheelTracks && layer != Layer::Robot && layer != Layer::LiveRobot)
-            clearLayer(layer);
-    }
-    const Mission* mission = doc_->mission();
-    QRectF bounds;
-
-    if (mission) {
-        const FieldModel& field = mission->field;
-        const auto& beds = field.beds();
-        for (const Bed& bed : beds) {
-            auto* item = new QGraphicsPolygonItem(quad(bedEdge(bed, 1.0), bedEdge(bed, -1.0)));
-            item->setBrush(mapcolors::bed());
-            item->setPen(cosmeticPen(mapcolors::bed().darker(120), 1.0));
-            item->setToolTip(tr("Bed %1: %2 m long, %3 m wide")
-                                 .arg(&bed - beds.data() + 1)
-                                 .arg(bed.length(), 0, 'f', 2)
-                                 .arg(bed.width, 0, 'f', 2));
-            addToLayer(Layer::Beds, item);
-        }
-        const double wp = field.params().wp;
-        auto addFurrow = [&](const QPolygonF& poly) {
-            auto* item = new QGraphicsPolygonItem(poly);
-            item->setBrush(mapcolors::furrow());
-            item->setPen(Qt::NoPen);
-            item->setToolTip(tr("Furrow, %1 m wide").arg(wp, 0, 'f', 3));
-            addToLayer(Layer::Furrows, item);
-        };
-        for (std::size_t i = 0; i < beds.size(); ++i) {
-            const Bed& bed = beds[i];
-            if (i + 1 < beds.size()) {
-                const Bed& next = beds[i + 1];
-                const double side = bed.lateralOffset(next.start) >= 0 ? 1.0 : -1.0;
-                const double nextSide = next.lateralOffset(bed.start) >= 0 ? 1.0 : -1.0;
-                addFurrow(quad(bedEdge(bed, side), bedEdge(next, nextSide)));
-            }
-            // One furrow beyond each outermost bed, as the field boundary has it.
-            const bool first = i == 0, last = i + 1 == beds.size();
-            if (first || last) {
-                double sides[2] = {1.0, -1.0};
-                for (double s : sides) {
-                    bool outer = beds.size() == 1;
-                    if (!outer && first)
-                        outer = (bed.lateralOffset(beds[1].start) >= 0) != (s > 0);
-                    if (!outer && last && beds.size() > 1)
-                        outer = outer || (bed.lateralOffset(beds[i - 1].start) >= 0) != (s > 0);
-                    if (outer)
-                        addFurrow(quad(bedEdge(bed, s), bedEdge(bed, s, wp)));
-                }
-            }
-        }
-
-        QPolygonF boundary;
-        for (const auto& v : field.boundary())
-            boundary << qp(v);
-        auto* boundaryItem = new QGraphicsPolygonItem(boundary);
-        boundaryItem->setPen(cosmeticPen(mapcolors::boundary(), 1.5, Qt::DashLine));
-        boundaryItem->setBrush(Qt::NoBrush);
-        boundaryItem->setToolTip(tr("Field boundary: headland %1 m beyond the bed ends").arg(field.params().wb, 0, 'f', 2));
-        addToLayer(Layer::Boundary, boundaryItem);
-        bounds = boundary.boundingRect();
-
-        // Path and wheel tracks sampled from the spline; wheel tracks at +/- w/2 along the normal.
-        const CubicSpline& spline = mission->path.spline;
-        const double halfTrack = mission->settings.vehicle.track / 2.0;
-        const double halfBase = mission->settings.vehicle.wheelbase / 2.0;
-        QPainterPath path, left, right;
-        std::array<QPainterPath, 4> wheels;  // front-left, front-right, rear-left, rear-right
-        const auto& times = spline.knotTimes();
-        bool firstPoint = true;
-        for (std::size_t s = 0; s + 1 < times.size(); ++s) {
-            constexpr int kSamples = 48;
-            for (int k = (s == 0 ? 0 : 1); k <= kSamples; ++k) {
-                const double t = times[s] + (times[s + 1] - times[s]) * k / kSamples;
-                const SplineSample sm = spline.sample(t);
-                const Eigen::Vector2d n(-std::sin(sm.heading), std::cos(sm.heading));
-                const QPointF p = qp(sm.position), l = qp(sm.position + n * halfTrack), r = qp(sm.position - n * halfTrack);
-                const Eigen::Vector2d ahead(std::cos(sm.heading), std::sin(sm.heading));
-                const std::array<QPointF, 4> w = {qp(sm.position + ahead * halfBase + n * halfTrack),
-                                                  qp(sm.position + ahead * halfBase - n * halfTrack),
-                                                  qp(sm.position - ahead * halfBase + n * halfTrack),
-                                                  qp(sm.position - ahead * halfBase - n * halfTrack)};
-                for (std::size_t k2 = 0; k2 < 4; ++k2) {
-                    if (firstPoint)
-                        wheels[k2].moveTo(w[k2]);
-                    else
-                        wheels[k2].lineTo(w[k2]);
-                }
-                if (firstPoint) {
-                    path.moveTo(p);
-                    left.moveTo(l);
-                    right.moveTo(r);
-                    firstPoint = false;
-                } else {
-                    path.lineTo(p);
-                    left.lineTo(l);
-                    right.lineTo(r);
-                }
-            }
-        }
-        auto* pathItem = new QGraphicsPathItem(path);
-        pathItem->setPen(cosmeticPen(mapcolors::path(), 2.0));
-        pathItem->setToolTip(tr("Planned path: %1 s").arg(spline.duration(), 0, 'f', 1));
-        addToLayer(Layer::Path, pathItem);
-        for (const QPainterPath* track : {&left, &right}) {
-            auto* item = new QGraphicsPathItem(*track);
-            item->setPen(cosmeticPen(track == &left ? mapcolors::leftWheel() : mapcolors::rightWheel(), 1.5, Qt::DashLine));
-            item->setToolTip(track == &left ? tr("Planned left wheel track (%1 m left of the path)").arg(halfTrack, 0, 'f', 3)
-                                            : tr("Planned right wheel track (%1 m right of the path)").arg(halfTrack, 0, 'f', 3));
-            addToLayer(Layer::WheelTracks, item);
-        }
-        const QString wheelNames[4] = {tr("front-left"), tr("front-right"), tr("rear-left"), tr("rear-right")};
-        for (std::size_t k = 0; k < 4; ++k) {
-            auto* item = new QGraphicsPathItem(wheels[k]);
-            QColor c = k % 2 == 0 ? mapcolors::leftWheel() : mapcolors::rightWheel();
-            c.setAlpha(150);
-            item->setPen(cosmeticPen(c, 1.0, Qt::DotLine));
-            item->setToolTip(tr("Trace of the %1 wheel: %2 m along the body and %3 m sideways from the path")
-                                 .arg(wheelNames[k])
-                                 .arg(halfBase, 0, 'f', 3)
-                                 .arg(halfTrack, 0, 'f', 3));
-            addToLayer(Layer::Wheels, item);
-        }
-
-        // The paper's style has a handful of generated points (p2, p4-p6, p8), each worth a label.
-        // The straight-rows style puts a spline knot every 0.1 m along its turns: those are drawn
-        // as small unlabelled markers (their tooltips stay), or the labels would bury the turn.
-        const bool denseKnots = mission->settings.pathStyle == PathStyle::StraightRows;
-        for (const PathPoint& pt : mission->path.points) {
-            if (pt.origin == PointOrigin::Anchor)
-                continue;
-            const bool uturn = pt.origin == PointOrigin::UTurn;
-            auto* m = new MarkerItem(uturn ? MarkerItem::Shape::Diamond : MarkerItem::Shape::Square, mapcolors::generated(),
-                                     denseKnots ? 2.5 : 5.0);
-            m->setPos(qp(pt.position));
-            m->setData(map::kKindKey, map::kGeneratedKind);
-            m->setToolTip(tr("%1: generated %2 point of row %3\nlocal x %4 m, y %5 m")
-                              .arg(pt.label, uturn ? tr("U-turn") : tr("mid-row"))
-                              .arg(pt.row + 1)
-                              .arg(pt.position.x(), 0, 'f', 3)
-                              .arg(pt.position.y(), 0, 'f', 3));
-            if (!denseKnots) {
-                auto* label = new QGraphicsSimpleTextItem(pt.label, m);
-                label->setBrush(mapcolors::generated().darker(170));
-                label->setPos(11, -2);  // clear of a finding marker drawn on the same knot
-            }
-            addToLayer(Layer::Generated, m);
-        }
-
-        for (const PathFinding& f : mission->report.findings) {
-            const bool error = f.severity == PathFinding::Severity::Error;
-            auto* m = new MarkerItem(error ? MarkerItem::Shape::CrossInRing : MarkerItem::Shape::Triangle, mapcolors::violation(), 8.0);
-            m->setPos(qp(f.position));
-            m->setData(map::kKindKey, map::kFindingKind);
-            const Projected p = doc_->localToProjected(f.position);
-            m->setToolTip(tr("%1: %2\nat t = %3 s, local x %4 m, y %5 m (E %6 m, N %7 m)")
-                              .arg(error ? tr("Error") : tr("Warning"), f.message)
-                              .arg(f.tS, 0, 'f', 2)
-                              .arg(f.position.x(), 0, 'f', 2)
-                              .arg(f.position.y(), 0, 'f', 2)
-                              .arg(p.easting, 0, 'f', 2)
-                              .arg(p.northing, 0, 'f', 2));
-            addToLayer(Layer::Violations, m);
-        }
-    }
-
-    const auto& anchors = doc_->anchors().anchors;
-    for (std::size_t i = 0; i < anchors.size(); ++i) {
-        Eigen::Vector2d local;
-        if (mission && mission->projected.size() == anchors.size()) {
-            local = mission->frame().toLocal(mission->projected[i]);
-        } else if (auto l = doc_->geodeticToLocal(anchors[i].position)) {
-            local = *l;
-        } else {
-            continue;
-        }
-        auto* m = new MarkerItem(MarkerItem::Shape::Circle, mapcolors::anchor(), 6.5);
-        m->setPos(qp(local));
-        m->setData(map::kKindKey, map::kAnchorKind);
-        m->setData(map::kIndexKey, static_cast<int>(i));
-        m->setHighlighted(static_cast<int>(i) == selected_);
-        m->setCursor(Qt::OpenHandCursor);
-        m->setToolTip(tr("Surveyed anchor %1 (%2)\nlat %3°, lon %4°\ndrag to move, Delete to remove")
-                          .arg(anchors[i].name, toString(anchors[i].fix))
-                          .arg(anchors[i].position.latDeg, 0, 'f', 9)
-                          .arg(anchors[i].position.lonDeg, 0, 'f', 9));
-        auto* label = new QGraphicsSimpleTextItem(anchors[i].name, m);
-        QFont f = label->font();
-        f.setBold(true);
-        label->setFont(f);
-        label->setBrush(mapcolors::anchor().darker(130));
-        label->setPos(8, -20);
-        addToLayer(Layer::Anchors, m);
-        bounds = bounds.isNull() ? QRectF(qp(local), QSizeF(0.01, 0.01)) : bounds.united(QRectF(qp(local), QSizeF(0.01, 0.01)));
-    }
-    if (selected_ >= static_cast<int>(anchors.size()))
+    context_.selectedAnchor = selected_;
+    for (const auto& layer : layers_)
+        layer->update(context_, changes);
+    if (selected_ >= static_cast<int>(doc_->anchors().anchors.size()))
         selected_ = -1;
 
+    QRectF bounds = static_cast<const map::BoundaryLayer&>(*layerAt(Layer::Boundary)).bounds();
+    const QRectF anchors = anchorsLayer().bounds();
+    if (!anchors.isNull())
+        bounds = bounds.isNull() ? anchors : bounds.united(anchors);
     const bool firstField = fieldRect_.isNull() && !bounds.isNull();
     if (!bounds.isNull())
         fieldRect_ = bounds;
     if (firstField)
-        fitToField();
+        fitToField();  // again once the plan brings the headland around the anchors
     viewport()->update();
 }
 
-std::vector<MapView::Layer> MapView::legendLayers() const
+std::vector<const map::MapLayer*> MapView::legendLayers() const
 {
-    std::vector<Layer> shown;
-    for (int i = 0; i < kLayerCount; ++i)
-        if (visible_[static_cast<std::size_t>(i)] && itemCount(static_cast<Layer>(i)) > 0)
-            shown.push_back(static_cast<Layer>(i));
+    std::vector<const map::MapLayer*> shown;
+    for (const auto& l : layers_)
+        if (l->isVisible() && l->featureCount() > 0)
+            shown.push_back(l.get());
     return shown;
-}
-
-QSizeF MapView::legendBoxSize(const QFontMetrics& fm, const std::vector<Layer>& shown)
-{
-    if (shown.empty())
-        return {};
-    int textW = 0;
-    for (Layer l : shown)
-        textW = std::max(textW, fm.horizontalAdvance(layerName(l)));
-    const int rowH = std::max(fm.height(), 18) + 4;
-    return {static_cast<double>(textW + 56), static_cast<double>(rowH * static_cast<int>(shown.size()) + 12)};
 }
 
 void MapView::refitIfLegendChanged()
@@ -423,6 +221,8 @@ void MapView::refitIfLegendChanged()
 
 void MapView::fitToField()
 {
+    if (!doc_->planIsCurrent())
+        fitWhenPlanned_ = true;
     if (fieldRect_.isNull())
         return;
     const double margin = std::max({fieldRect_.width(), fieldRect_.height(), 1.0});
@@ -431,9 +231,9 @@ void MapView::fitToField()
     const QSizeF vp = viewport()->size();
     // The field goes where neither the legend (bottom right) nor the scale bar and north arrow
     // (drawForeground) cover it: left of the legend, or above it, whichever shows it larger.
-    const std::vector<Layer> shown = legendLayers();
-    fittedLegendRows_ = static_cast<int>(shown.size());
-    const QSizeF legend = legendBoxSize(QFontMetrics(viewport()->font()), shown);
+    const map::MapLegend legendBox(legendLayers(), viewport()->font());
+    fittedLegendRows_ = legendBox.rows();
+    const QSizeF legend = legendBox.size();
     const double gap = 8.0;
     const double legendW = legend.isEmpty() ? 0.0 : legend.width() + 14.0 + gap;   // box 14 px from the edge
     const double legendH = legend.isEmpty() ? 0.0 : legend.height() + 12.0 + gap;  // box 12 px from the bottom
@@ -479,172 +279,79 @@ void MapView::setSimulatedRun(std::shared_ptr<const SimResult> run, std::shared_
     auto pathsOf = [this](const std::shared_ptr<const SimResult>& r, std::shared_ptr<const SimulatedPaths> given) {
         if (!r || given)
             return r ? given : nullptr;
-        if (r == run_ && runPaths_)
-            return runPaths_;
-        if (r == ghost_ && ghostPaths_)
-            return ghostPaths_;
+        if (r == context_.run && context_.runPaths)
+            return context_.runPaths;
+        if (r == context_.ghost && context_.ghostPaths)
+            return context_.ghostPaths;
         return prepareSimulatedPaths(*r);
     };
     auto rp = pathsOf(run, std::move(runPaths));
     auto gp = pathsOf(ghost, std::move(ghostPaths));
-    run_ = std::move(run);
-    ghost_ = std::move(ghost);
-    runPaths_ = std::move(rp);
-    ghostPaths_ = std::move(gp);
-    rebuildSimulation();
+    context_.run = std::move(run);
+    context_.ghost = std::move(ghost);
+    context_.runPaths = std::move(rp);
+    context_.ghostPaths = std::move(gp);
+    updateLayers(Change::Run);
+    setRobotTime(robotT_);
+    refitIfLegendChanged();
 }
 
 std::shared_ptr<const SimulatedPaths> MapView::prepareSimulatedPaths(const SimResult& run)
 {
-    auto out = std::make_shared<SimulatedPaths>();
-    const auto& smp = run.samples;
-    if (smp.empty())
-        return out;
-    out->centre = thinnedPath(smp.size(), [&](std::size_t i) { return QPointF(smp[i].pose.x(), smp[i].pose.y()); }, kSimStepM);
-    // The wheels' contact points sit lf ahead of and L - lf behind the centre of gravity, w/2 to
-    // either side, as simulate() annotates the lane margins.
-    std::vector<double> c(smp.size()), sn(smp.size());
-    for (std::size_t i = 0; i < smp.size(); ++i) {
-        c[i] = std::cos(smp[i].pose.z());
-        sn[i] = std::sin(smp[i].pose.z());
-    }
-    const VehicleParams& v = run.config.vehicle;
-    const double offsets[2] = {v.lf, -v.lr};
-    for (int axle = 0; axle < 2; ++axle) {
-        for (int side = 0; side < 2; ++side) {
-            const double lateral = side == 0 ? 0.5 * v.track : -0.5 * v.track;
-            const double ahead = offsets[axle];
-            out->wheels[static_cast<std::size_t>(2 * axle + side)] = thinnedPath(
-                smp.size(),
-                [&](std::size_t i) {
-                    return QPointF(smp[i].pose.x() + c[i] * ahead - sn[i] * lateral, smp[i].pose.y() + sn[i] * ahead + c[i] * lateral);
-                },
-                kSimStepM);
-        }
-    }
-    return out;
-}
-
-void MapView::rebuildSimulation()
-{
-    clearLayer(Layer::SimPath);
-    clearLayer(Layer::SimWheelTracks);
-    clearLayer(Layer::Robot);
-    robot_ = nullptr;
-    if (ghost_ && !ghost_->samples.empty() && ghostPaths_) {
-        auto* item = new map::PolylineItem(ghostPaths_->centre, cosmeticPen(mapcolors::ghost(), 3.0));
-        item->setZValue(-1);
-        item->setToolTip(tr("Previous run: simulated path of the centre of gravity"));
-        addToLayer(Layer::SimPath, item);
-    }
-    if (run_ && !run_->samples.empty() && runPaths_) {
-        const auto& smp = run_->samples;
-        auto* item = new map::PolylineItem(runPaths_->centre, cosmeticPen(mapcolors::simulated(), 2.0));
-        item->setToolTip(tr("Simulated path of the centre of gravity: %1 s").arg(smp.back().t, 0, 'f', 1));
-        addToLayer(Layer::SimPath, item);
-
-        const VehicleParams& v = run_->config.vehicle;
-        const QString names[4] = {tr("front-left"), tr("front-right"), tr("rear-left"), tr("rear-right")};
-        for (std::size_t w = 0; w < 4; ++w) {
-            auto* track = new map::PolylineItem(runPaths_->wheels[w], cosmeticPen(w % 2 == 0 ? mapcolors::leftWheel() : mapcolors::rightWheel(), 1.2));
-            track->setToolTip(tr("Simulated track of the %1 wheel").arg(names[w]));
-            addToLayer(Layer::SimWheelTracks, track);
-        }
-
-        robot_ = new map::RobotItem;
-        map::RobotItem::Geometry geo;
-        geo.lf = v.lf;
-        geo.wheelbase = v.wheelbase();
-        geo.track = v.track;
-        geo.bodyLength = v.bodyLength;
-        if (const Mission* m = doc_->mission())
-            geo.tyreWidth = m->settings.vehicle.tyreWidth;
-        robot_->setGeometry(geo);
-        robot_->setToolTip(tr("The robot, to scale (body %1 m x %2 m), at the playback time")
-                               .arg(v.bodyLength, 0, 'f', 2)
-                               .arg(v.track, 0, 'f', 2));
-        addToLayer(Layer::Robot, robot_);
-        setRobotTime(robotT_);
-    }
-    refitIfLegendChanged();
-    viewport()->update();
+    return SimulatedPaths::make(run);
 }
 
 void MapView::setRobotTime(double tS)
 {
     robotT_ = tS;
-    if (!robot_ || !run_ || run_->samples.empty())
-        return;
-    const auto& smp = run_->samples;
-    const double t = std::clamp(tS, smp.front().t, smp.back().t);
-    // Samples come at a constant period: find the pair around t directly, then interpolate.
-    const double period = smp.size() > 1 ? (smp.back().t - smp.front().t) / static_cast<double>(smp.size() - 1) : 1.0;
-    std::size_t i = period > 0 ? static_cast<std::size_t>(std::floor((t - smp.front().t) / period)) : 0;
-    i = std::min(i, smp.size() - 1);
-    const std::size_t j = std::min(i + 1, smp.size() - 1);
-    const double span = smp[j].t - smp[i].t;
-    const double a = span > 0 ? std::clamp((t - smp[i].t) / span, 0.0, 1.0) : 0.0;
-    auto lerp = [a](double x, double y) { return x + a * (y - x); };
-    // psi is continuous along the run (SimSample), so it interpolates without wrapping.
-    robot_->setState(lerp(smp[i].pose.x(), smp[j].pose.x()), lerp(smp[i].pose.y(), smp[j].pose.y()),
-                     lerp(smp[i].pose.z(), smp[j].pose.z()), lerp(smp[i].deltaF, smp[j].deltaF),
-                     lerp(smp[i].deltaR, smp[j].deltaR));
+    auto& robot = static_cast<map::RobotLayer&>(*layerAt(Layer::Robot));
+    robot.setTime(tS);
     if (follow_)
-        centerOn(robot_->pos());
+        if (auto pose = robot.pose())
+            centerOn(QPointF((*pose)[0], (*pose)[1]));
     viewport()->update();
 }
 
 std::optional<std::array<double, 3>> MapView::robotPose() const
 {
-    if (!robot_)
-        return std::nullopt;
-    return std::array<double, 3>{robot_->pos().x(), robot_->pos().y(), robot_->rotation() * std::numbers::pi / 180.0};
+    return static_cast<const map::RobotLayer&>(*layerAt(Layer::Robot)).pose();
 }
 
 void MapView::setFollowRobot(bool on)
 {
     follow_ = on;
-    if (on && robot_) {
-        userAdjusted_ = true;  // a resize keeps following instead of fitting the field
-        centerOn(robot_->pos());
-    }
+    if (on)
+        if (auto pose = robotPose()) {
+            userAdjusted_ = true;  // a resize keeps following instead of fitting the field
+            centerOn(QPointF((*pose)[0], (*pose)[1]));
+        }
 }
 
 void MapView::setLiveRobotFix(const QPointF& local, std::optional<double> psi)
 {
-    if (!live_) {
-        live_ = new map::LiveRobotItem;
-        live_->setToolTip(tr("The robot where its telemetry (GLOBAL_POSITION_INT) puts it, with its heading; "
-                             "the trail fades over the last %n position(s), at least %1 m apart.",
-                             nullptr, map::LiveRobotItem::kDefaultMaxPoints)
-                              .arg(map::LiveRobotItem::kDefaultMinStepM, 0, 'f', 2));
-        addToLayer(Layer::LiveRobot, live_);
-    }
-    live_->addFix(local, psi);
+    static_cast<map::LiveRobotLayer&>(*layerAt(Layer::LiveRobot)).addFix(local, psi);
     viewport()->update();
 }
 
 void MapView::setLiveRobotStale(bool stale)
 {
-    if (live_)
-        live_->setStale(stale);
+    static_cast<map::LiveRobotLayer&>(*layerAt(Layer::LiveRobot)).setStale(stale);
 }
 
 void MapView::clearLiveRobot()
 {
-    clearLayer(Layer::LiveRobot);
-    live_ = nullptr;
+    static_cast<map::LiveRobotLayer&>(*layerAt(Layer::LiveRobot)).clear();
     viewport()->update();
 }
 
 std::optional<QPointF> MapView::liveRobotPosition() const
 {
-    return live_ ? std::optional<QPointF>(live_->position()) : std::nullopt;
+    return static_cast<const map::LiveRobotLayer&>(*layerAt(Layer::LiveRobot)).position();
 }
 
 int MapView::liveTrailPoints() const
 {
-    return live_ ? live_->trailPoints() : 0;
+    return static_cast<const map::LiveRobotLayer&>(*layerAt(Layer::LiveRobot)).trailPoints();
 }
 
 double MapView::pixelsPerMetre() const
@@ -662,72 +369,43 @@ void MapView::zoomBy(double factor)
     viewport()->update();
 }
 
+void MapView::panBy(const QPoint& delta)
+{
+    horizontalScrollBar()->setValue(horizontalScrollBar()->value() - delta.x());
+    verticalScrollBar()->setValue(verticalScrollBar()->value() - delta.y());
+    userAdjusted_ = true;
+}
+
 void MapView::selectAnchor(int index)
 {
     if (index == selected_)
         return;
     selected_ = index;
-    for (QGraphicsItem* item : layers_[static_cast<std::size_t>(Layer::Anchors)]->childItems())
-        static_cast<MarkerItem*>(item)->setHighlighted(item->data(map::kIndexKey).toInt() == index);
+    context_.selectedAnchor = index;
+    anchorsLayer().update(context_, Change::Selection);
+    viewport()->update();
     emit anchorSelected(index);
 }
 
 QPoint MapView::anchorViewportPos(int index) const
 {
-    for (QGraphicsItem* item : layers_[static_cast<std::size_t>(Layer::Anchors)]->childItems()) {
-        if (item->data(map::kIndexKey).toInt() == index)
-            return mapFromScene(item->pos());
-    }
-    return {-1, -1};
+    const auto p = anchorsLayer().position(index);
+    return p ? mapFromScene(*p) : QPoint(-1, -1);
 }
 
 int MapView::anchorAt(const QPoint& viewportPos) const
 {
-    if (!isLayerVisible(Layer::Anchors))
-        return -1;
-    const auto hits = items(viewportPos);
-    for (QGraphicsItem* item : hits) {
-        for (QGraphicsItem* it = item; it; it = it->parentItem()) {
-            if (it->data(map::kKindKey).toInt() == map::kAnchorKind)
-                return it->data(map::kIndexKey).toInt();
-        }
-    }
-    return -1;
+    return anchorsLayer().anchorAt(mapToScene(viewportPos), pixelsPerMetre());
 }
 
 void MapView::dragAnchorTo(int index, const QPointF& local)
 {
-    if (index < 0 || index >= static_cast<int>(doc_->anchors().anchors.size()))
-        return;
-    const double h = doc_->anchors().anchors[static_cast<std::size_t>(index)].position.heightM;
-    auto g = doc_->localToGeodetic(ev(local), h);
-    if (!g) {
-        emit message(g.error().toString());
-        return;
-    }
-    if (auto ok = commands::moveAnchor(*doc_, index, *g, gesture_); !ok)
-        emit message(ok.error().toString());
+    dragTool_->moveAnchor(index, local);
 }
 
-void MapView::addAnchorAt(const QPointF& scenePos)
+void MapView::beginDrag()
 {
-    auto g = doc_->localToGeodetic(ev(scenePos));
-    if (!g) {
-        emit message(g.error().toString());
-        return;
-    }
-    Anchor a;
-    a.position = *g;
-    a.fix = FixQuality::Unknown;
-    if (auto ok = commands::addAnchor(*doc_, -1, a); !ok) {
-        emit message(ok.error().toString());
-        return;
-    }
-    selectAnchor(static_cast<int>(doc_->anchors().anchors.size()) - 1);
-    emit message(tr("Added anchor %1 at local x %2 m, y %3 m.")
-                     .arg(doc_->anchors().anchors.back().name)
-                     .arg(scenePos.x(), 0, 'f', 2)
-                     .arg(scenePos.y(), 0, 'f', 2));
+    dragTool_->beginGesture();
 }
 
 bool MapView::event(QEvent* event)
@@ -737,7 +415,34 @@ bool MapView::event(QEvent* event)
 
 bool MapView::viewportEvent(QEvent* event)
 {
+    if (event->type() == QEvent::ToolTip) {
+        showToolTip(static_cast<QHelpEvent*>(event));
+        return true;
+    }
     return pinch(event) || QGraphicsView::viewportEvent(event);
+}
+
+void MapView::showToolTip(QHelpEvent* event)
+{
+    // What is under the mouse, asked of the layers from the top down (QGIS's identify tool).
+    const QPointF at = mapToScene(event->pos());
+    const double ppm = pixelsPerMetre();
+    std::vector<const map::MapLayer*> order;
+    for (const auto& l : layers_)
+        order.push_back(l.get());
+    std::stable_sort(order.begin(), order.end(),
+                     [](const map::MapLayer* a, const map::MapLayer* b) { return a->root()->zValue() > b->root()->zValue(); });
+    for (const map::MapLayer* l : order) {
+        if (!l->isVisible())
+            continue;
+        const QString tip = l->toolTipAt(at, ppm);
+        if (!tip.isEmpty()) {
+            QToolTip::showText(event->globalPos(), tip, viewport());
+            return;
+        }
+    }
+    QToolTip::hideText();
+    event->ignore();
 }
 
 bool MapView::pinch(QEvent* event)
@@ -768,20 +473,13 @@ void MapView::mousePressEvent(QMouseEvent* event)
         QGraphicsView::mousePressEvent(event);
         return;
     }
-    const QPoint pos = event->position().toPoint();
-    const int hit = anchorAt(pos);
-    if (hit >= 0) {
-        selectAnchor(hit);
-        dragging_ = hit;
-        beginDrag();
-        viewport()->setCursor(Qt::ClosedHandCursor);
-    } else if (addMode_ || (event->modifiers() & Qt::ControlModifier)) {
-        addAnchorAt(mapToScene(pos));
-    } else {
-        selectAnchor(-1);
-        panning_ = true;
-        panStart_ = pos;
-        viewport()->setCursor(Qt::ClosedHandCursor);
+    activeTool_ = nullptr;
+    for (map::MapTool* tool : {static_cast<map::MapTool*>(dragTool_.get()), static_cast<map::MapTool*>(addTool_.get()),
+                               static_cast<map::MapTool*>(panTool_.get())}) {
+        if (tool->press(*event)) {
+            activeTool_ = tool;
+            break;
+        }
     }
     event->accept();
 }
@@ -792,28 +490,24 @@ void MapView::mouseMoveEvent(QMouseEvent* event)
     const QPointF local = mapToScene(pos);
     CursorPosition c;
     c.local = local;
-    c.projected = doc_->localToProjected(ev(local));
-    if (auto g = doc_->localToGeodetic(ev(local)))
+    c.projected = doc_->localToProjected({local.x(), local.y()});
+    if (auto g = doc_->localToGeodetic({local.x(), local.y()}))
         c.geodetic = *g;
     emit cursorMoved(c);
 
-    if (dragging_ >= 0) {
-        dragAnchorTo(dragging_, local);
-    } else if (panning_) {
-        const QPoint d = pos - panStart_;
-        panStart_ = pos;
-        horizontalScrollBar()->setValue(horizontalScrollBar()->value() - d.x());
-        verticalScrollBar()->setValue(verticalScrollBar()->value() - d.y());
-        userAdjusted_ = true;
-    }
+    if (activeTool_)
+        activeTool_->move(*event);
+    else if (!addMode_)
+        viewport()->setCursor(anchorAt(pos) >= 0 ? Qt::OpenHandCursor : Qt::ArrowCursor);
     QGraphicsView::mouseMoveEvent(event);
 }
 
 void MapView::mouseReleaseEvent(QMouseEvent* event)
 {
     if (event->button() == Qt::LeftButton) {
-        dragging_ = -1;
-        panning_ = false;
+        if (activeTool_)
+            activeTool_->release(*event);
+        activeTool_ = nullptr;
         viewport()->setCursor(addMode_ ? Qt::CrossCursor : Qt::ArrowCursor);
     }
     event->accept();
@@ -867,197 +561,83 @@ void MapView::drawForeground(QPainter* painter, const QRectF&)
     painter->save();
     painter->resetTransform();
     painter->setRenderHint(QPainter::Antialiasing);
+    const map::MapLegend legend(legendLayers(), painter->font());
     const QRect vp = viewport()->rect();
-    QFont font = painter->font();
-    const QFontMetrics fm(font);
-    const int lineH = fm.height();
-
-    // Legend: one line per visible layer that has something to show, with the symbol the map uses.
-    std::vector<Layer> shown;
-    for (int i = 0; i < kLayerCount; ++i)
-        if (visible_[static_cast<std::size_t>(i)] && itemCount(static_cast<Layer>(i)) > 0)
-            shown.push_back(static_cast<Layer>(i));
-    int legendTextW = 0;
-    for (Layer l : shown)
-        legendTextW = std::max(legendTextW, fm.horizontalAdvance(layerName(l)));
-    const double legendLeft = shown.empty() ? vp.width() : vp.width() - legendTextW - 70;
-
-    // Scale bar: 1, 2 or 5 times a power of ten, close to 150 px. Bottom left, or top left when
-    // the legend would cover it (a narrow map, as in the simulation view).
-    const double ppm = pixelsPerMetre();
-    if (ppm > 0) {
-        const double target = 150.0 / ppm;
-        const double p10 = std::pow(10.0, std::floor(std::log10(target)));
-        double len = p10;
-        for (double k : {1.0, 2.0, 5.0, 10.0})
-            if (k * p10 <= target)
-                len = k * p10;
-        const double px = len * ppm;
-        const bool onTop = legendLeft < 20 + px + 30 + fm.horizontalAdvance(QStringLiteral("0000 m"));
-        const QPointF o(20, onTop ? lineH + 34 : vp.height() - 24);
-        painter->setPen(Qt::NoPen);
-        painter->setBrush(QColor(255, 255, 255, 210));
-        painter->drawRoundedRect(QRectF(o.x() - 10, o.y() - lineH - 14, px + 20 + fm.horizontalAdvance(QStringLiteral("0000 m")), lineH + 26), 4, 4);
-        painter->setPen(QPen(Qt::black, 2));
-        painter->drawLine(o, o + QPointF(px, 0));
-        painter->drawLine(o, o + QPointF(0, -8));
-        painter->drawLine(o + QPointF(px, 0), o + QPointF(px, -8));
-        painter->drawLine(o + QPointF(px / 2, 0), o + QPointF(px / 2, -5));
-        painter->drawText(QPointF(o.x(), o.y() - 10), QStringLiteral("0"));
-        painter->drawText(QPointF(o.x() + px - fm.horizontalAdvance(niceLength(len)) / 2.0, o.y() - 10), niceLength(len));
-    }
-
-    // North arrow (grid north of the mission CRS: the view is aligned with easting/northing).
-    {
-        const QPointF c(vp.width() - 40, 60);
-        painter->setPen(Qt::NoPen);
-        painter->setBrush(QColor(255, 255, 255, 210));
-        painter->drawEllipse(c, 28, 28);
-        painter->setBrush(Qt::black);
-        painter->drawPolygon(QPolygonF({c + QPointF(0, -22), c + QPointF(9, 12), c + QPointF(0, 5), c + QPointF(-9, 12)}));
-        painter->setPen(Qt::black);
-        QFont bold = font;
-        bold.setBold(true);
-        painter->setFont(bold);
-        const QString n = tr("N");
-        painter->drawText(QPointF(c.x() - QFontMetrics(bold).horizontalAdvance(n) / 2.0, c.y() + 26 + lineH), n);
-        painter->setFont(font);
-    }
-
-    if (!shown.empty()) {
-        const int w = legendTextW;
-        const int rowH = std::max(lineH, 18) + 4;
-        const QRectF box(vp.width() - w - 70, vp.height() - rowH * static_cast<int>(shown.size()) - 24, w + 56,
-                         rowH * static_cast<int>(shown.size()) + 12);
-        painter->setPen(QPen(QColor(0, 0, 0, 60)));
-        painter->setBrush(QColor(255, 255, 255, 225));
-        painter->drawRoundedRect(box, 4, 4);
-        double y = box.top() + 6 + rowH / 2.0;
-        for (Layer l : shown) {
-            const QPointF s(box.left() + 20, y);
-            switch (l) {
-            case Layer::Beds:
-                painter->setPen(Qt::NoPen);
-                painter->setBrush(mapcolors::bed());
-                painter->drawRect(QRectF(s.x() - 10, s.y() - 6, 20, 12));
-                break;
-            case Layer::Furrows:
-                painter->setPen(Qt::NoPen);
-                painter->setBrush(mapcolors::furrow().darker(105));
-                painter->drawRect(QRectF(s.x() - 10, s.y() - 6, 20, 12));
-                break;
-            case Layer::Boundary:
-                painter->setPen(QPen(mapcolors::boundary(), 1.5, Qt::DashLine));
-                painter->drawLine(s - QPointF(10, 0), s + QPointF(10, 0));
-                break;
-            case Layer::Path:
-                painter->setPen(QPen(mapcolors::path(), 2.0));
-                painter->drawLine(s - QPointF(10, 0), s + QPointF(10, 0));
-                break;
-            case Layer::WheelTracks:
-                // Left above right, as they lie when driving north.
-                painter->setPen(QPen(mapcolors::leftWheel(), 1.5, Qt::DashLine));
-                painter->drawLine(s - QPointF(10, 3), s + QPointF(10, -3));
-                painter->setPen(QPen(mapcolors::rightWheel(), 1.5, Qt::DashLine));
-                painter->drawLine(s - QPointF(10, -3), s + QPointF(10, 3));
-                break;
-            case Layer::Wheels: {
-                QColor l = mapcolors::leftWheel(), r = mapcolors::rightWheel();
-                l.setAlpha(150);
-                r.setAlpha(150);
-                painter->setPen(QPen(l, 1.0, Qt::DotLine));
-                painter->drawLine(s - QPointF(10, 3), s + QPointF(10, -3));
-                painter->setPen(QPen(r, 1.0, Qt::DotLine));
-                painter->drawLine(s - QPointF(10, -3), s + QPointF(10, 3));
-                break;
-            }
-            case Layer::SimPath:
-                painter->setPen(QPen(mapcolors::ghost(), 3.0));
-                painter->drawLine(s - QPointF(10, 4), s + QPointF(10, 4));
-                painter->setPen(QPen(mapcolors::simulated(), 2.0));
-                painter->drawLine(s - QPointF(10, -2), s + QPointF(10, -2));
-                break;
-            case Layer::SimWheelTracks:
-                painter->setPen(QPen(mapcolors::leftWheel(), 1.5));
-                painter->drawLine(s - QPointF(10, 3), s + QPointF(10, 3));
-                painter->setPen(QPen(mapcolors::rightWheel(), 1.5));
-                painter->drawLine(s - QPointF(10, -3), s + QPointF(10, -3));
-                break;
-            case Layer::Robot: {
-                QColor fill = mapcolors::simulated();
-                fill.setAlpha(90);
-                painter->setPen(QPen(mapcolors::simulated().darker(150), 1.0));
-                painter->setBrush(fill);
-                painter->drawRect(QRectF(s.x() - 11, s.y() - 5, 22, 10));
-                break;
-            }
-            case Layer::LiveRobot: {
-                QColor trail = map::liveRobotColour();
-                trail.setAlpha(140);
-                painter->setPen(QPen(trail, 2.5));
-                painter->drawLine(s - QPointF(12, 0), s);
-                map::LiveRobotMarker m;
-                m.setHeading(0.0);
-                painter->save();
-                painter->translate(s + QPointF(2, 0));
-                painter->scale(0.6, 0.6);
-                m.paint(painter, nullptr, nullptr);
-                painter->restore();
-                break;
-            }
-            case Layer::Generated: {
-                MarkerItem m(MarkerItem::Shape::Diamond, mapcolors::generated(), 5.0);
-                painter->save();
-                painter->translate(s - QPointF(5, 0));
-                m.paint(painter, nullptr, nullptr);
-                painter->restore();
-                MarkerItem q(MarkerItem::Shape::Square, mapcolors::generated(), 5.0);
-                painter->save();
-                painter->translate(s + QPointF(7, 0));
-                q.paint(painter, nullptr, nullptr);
-                painter->restore();
-                break;
-            }
-            case Layer::Anchors: {
-                MarkerItem m(MarkerItem::Shape::Circle, mapcolors::anchor(), 6.0);
-                painter->save();
-                painter->translate(s);
-                m.paint(painter, nullptr, nullptr);
-                painter->restore();
-                break;
-            }
-            case Layer::Violations: {
-                MarkerItem m(MarkerItem::Shape::CrossInRing, mapcolors::violation(), 6.0);
-                painter->save();
-                painter->translate(s - QPointF(6, 0));
-                m.paint(painter, nullptr, nullptr);
-                painter->restore();
-                MarkerItem w(MarkerItem::Shape::Triangle, mapcolors::violation(), 6.0);
-                painter->save();
-                painter->translate(s + QPointF(9, 0));
-                w.paint(painter, nullptr, nullptr);
-                painter->restore();
-                break;
-            }
-            }
-            painter->setPen(Qt::black);
-            painter->drawText(QPointF(box.left() + 40, y + fm.ascent() / 2.0 - 1), layerName(l));
-            y += rowH;
-        }
-    }
-
-    // A failed plan is said on the map itself, where the user is looking.
-    if (const auto& err = doc_->planError()) {
-        const QString text = tr("Not planned: %1").arg(err->toString());
-        const QRect r = fm.boundingRect(QRect(0, 0, vp.width() - 200, 200), Qt::TextWordWrap, text);
-        const QRectF box(20, 16, r.width() + 24, r.height() + 16);
-        painter->setPen(QPen(mapcolors::violation(), 2));
-        painter->setBrush(QColor(255, 240, 240, 235));
-        painter->drawRoundedRect(box, 4, 4);
-        painter->setPen(mapcolors::violation().darker(130));
-        painter->drawText(box.adjusted(12, 8, -12, -8), Qt::TextWordWrap, text);
-    }
+    drawScaleBar(painter, legend.isEmpty() ? vp.width() : legend.box(vp).left());
+    drawNorthArrow(painter);
+    legend.paint(painter, vp);
+    drawPlanError(painter);
     painter->restore();
+}
+
+void MapView::drawScaleBar(QPainter* painter, double legendLeft)
+{
+    // 1, 2 or 5 times a power of ten, close to 150 px. Bottom left, or top left when the legend
+    // would cover it (a narrow map, as in the simulation view).
+    const double ppm = pixelsPerMetre();
+    if (ppm <= 0)
+        return;
+    const QFontMetrics fm(painter->font());
+    const int lineH = fm.height();
+    const QRect vp = viewport()->rect();
+    const double target = 150.0 / ppm;
+    const double p10 = std::pow(10.0, std::floor(std::log10(target)));
+    double len = p10;
+    for (double k : {1.0, 2.0, 5.0, 10.0})
+        if (k * p10 <= target)
+            len = k * p10;
+    const double px = len * ppm;
+    const bool onTop = legendLeft < 20 + px + 30 + fm.horizontalAdvance(QStringLiteral("0000 m"));
+    const QPointF o(20, onTop ? lineH + 34 : vp.height() - 24);
+    painter->setPen(Qt::NoPen);
+    painter->setBrush(QColor(255, 255, 255, 210));
+    painter->drawRoundedRect(QRectF(o.x() - 10, o.y() - lineH - 14, px + 20 + fm.horizontalAdvance(QStringLiteral("0000 m")), lineH + 26), 4, 4);
+    painter->setPen(QPen(Qt::black, 2));
+    painter->drawLine(o, o + QPointF(px, 0));
+    painter->drawLine(o, o + QPointF(0, -8));
+    painter->drawLine(o + QPointF(px, 0), o + QPointF(px, -8));
+    painter->drawLine(o + QPointF(px / 2, 0), o + QPointF(px / 2, -5));
+    painter->drawText(QPointF(o.x(), o.y() - 10), QStringLiteral("0"));
+    painter->drawText(QPointF(o.x() + px - fm.horizontalAdvance(niceLength(len)) / 2.0, o.y() - 10), niceLength(len));
+}
+
+void MapView::drawNorthArrow(QPainter* painter)
+{
+    // Grid north of the mission CRS: the view is aligned with easting/northing.
+    const QRect vp = viewport()->rect();
+    const QFont font = painter->font();
+    const int lineH = QFontMetrics(font).height();
+    const QPointF c(vp.width() - 40, 60);
+    painter->setPen(Qt::NoPen);
+    painter->setBrush(QColor(255, 255, 255, 210));
+    painter->drawEllipse(c, 28, 28);
+    painter->setBrush(Qt::black);
+    painter->drawPolygon(QPolygonF({c + QPointF(0, -22), c + QPointF(9, 12), c + QPointF(0, 5), c + QPointF(-9, 12)}));
+    painter->setPen(Qt::black);
+    QFont bold = font;
+    bold.setBold(true);
+    painter->setFont(bold);
+    const QString n = tr("N");
+    painter->drawText(QPointF(c.x() - QFontMetrics(bold).horizontalAdvance(n) / 2.0, c.y() + 26 + lineH), n);
+    painter->setFont(font);
+}
+
+void MapView::drawPlanError(QPainter* painter)
+{
+    // A failed plan is said on the map itself, where the user is looking.
+    const auto& err = doc_->planError();
+    if (!err)
+        return;
+    const QFontMetrics fm(painter->font());
+    const QRect vp = viewport()->rect();
+    const QString text = tr("Not planned: %1").arg(err->toString());
+    const QRect r = fm.boundingRect(QRect(0, 0, vp.width() - 200, 200), Qt::TextWordWrap, text);
+    const QRectF box(20, 16, r.width() + 24, r.height() + 16);
+    painter->setPen(QPen(mapcolors::violation(), 2));
+    painter->setBrush(QColor(255, 240, 240, 235));
+    painter->drawRoundedRect(box, 4, 4);
+    painter->setPen(mapcolors::violation().darker(130));
+    painter->drawText(box.adjusted(12, 8, -12, -8), Qt::TextWordWrap, text);
 }
 
 }  // namespace sp

@@ -1,29 +1,34 @@
 #pragma once
 
 #include "geo/coordinates.h"
+#include "map_layer.h"
+#include "simulated_paths.h"
 
 #include <QGraphicsView>
-#include <QPainterPath>
 #include <QPointF>
 #include <QString>
 
 #include <array>
 #include <memory>
 #include <optional>
-#include <vector>
 
-class QFontMetrics;
-class QGraphicsItem;
-class QGraphicsPathItem;
+class QTimer;
 
 namespace sp {
 
 class MissionDocument;
 struct SimResult;
+
 namespace map {
-class RobotItem;
-class LiveRobotItem;
-}
+class AddAnchorTool;
+class AnchorsLayer;
+class BoundaryLayer;
+class DragAnchorTool;
+class LiveRobotLayer;
+class MapTool;
+class PanTool;
+class RobotLayer;
+}  // namespace map
 
 /// Where the cursor is, in every frame the user may think in.
 struct CursorPosition {
@@ -32,23 +37,22 @@ struct CursorPosition {
     std::optional<Geodetic> geodetic;  ///< WGS-84, degrees; empty if the inverse failed
 };
 
-/// What the map draws of one simulated run (local frame, m): the centre of gravity's path and the
-/// tracks of the front-left, front-right, rear-left and rear-right wheels, each thinned to steps
-/// of at least 3 cm (a few pixels apart at any zoom that shows the whole field). Made by
-/// MapView::prepareSimulatedPaths(), on any thread.
-struct SimulatedPaths {
-    QPainterPath centre;
-    std::array<QPainterPath, 4> wheels;
-};
-
 /// The plan map: the field, the anchors, the planned path and its check findings, in the local
 /// frame (metres, x east, y north: the view is flipped so that north is up). In the simulation
 /// view it also draws a simulated run (its path, its wheel tracks, the previous run faded) and
 /// the robot at the playback time.
 ///
+/// The view owns the transform, the list of layers and the interaction, as QGIS's map canvas
+/// does (STYLE.md, "A map of layers"): each layer (widgets/map/layers/) draws itself and is told
+/// what changed (the anchors, a plan, the selection, a run), and remakes only that; the mouse
+/// goes to small tools (widgets/map/tools/: drag an anchor, add one, pan); the legend is its own
+/// class. The anchors follow the document's state at once; the plan's layers follow each plan
+/// delivered, and are faded while the plan shown is of an earlier state.
+///
 /// Reads the document; every edit (drag, add, delete) goes through sp::commands. Markers and
-/// lines keep their size on screen (cosmetic pens, markers that ignore the view transform), so
-/// the map is correct on high-DPI screens at any zoom.
+/// lines keep their size on screen (cosmetic pens, markers drawn in pixels), and what is drawn
+/// depends on the zoom (labels and small markers only where they do not pile up), so the map is
+/// correct on high-DPI screens at any zoom and quick on a farm of 300 rows.
 class MapView : public QGraphicsView {
     Q_OBJECT
 
@@ -64,10 +68,19 @@ public:
     static constexpr int kLayerCount = 13;
 
     explicit MapView(MissionDocument* doc, QWidget* parent = nullptr);
+    ~MapView() override;
+
+    [[nodiscard]] MissionDocument* document() const { return doc_; }
 
     void setLayerVisible(Layer layer, bool visible);
     [[nodiscard]] bool isLayerVisible(Layer layer) const;
-    [[nodiscard]] static QString layerName(Layer layer);
+    [[nodiscard]] QString layerName(Layer layer) const;
+    /// Features drawn on a layer (beds, polylines, points, anchors, findings), for tests and status.
+    [[nodiscard]] int featureCount(Layer layer) const;
+    /// The layer itself (widgets/map/layers/), for tests and benchmarks that look at what it drew.
+    [[nodiscard]] const map::MapLayer& layer(Layer layer) const;
+    /// The plan drawn is of an earlier state of the document, and its layers are faded.
+    [[nodiscard]] bool planFaded() const { return faded_; }
 
     /// In add mode a click on the map adds an anchor there (otherwise Ctrl+click does).
     void setAddMode(bool on);
@@ -77,18 +90,24 @@ public:
     [[nodiscard]] int selectedAnchor() const { return selected_; }
     void selectAnchor(int index);
 
-    /// Number of items drawn on a layer (anchors, generated points, findings), for tests and status.
-    [[nodiscard]] int itemCount(Layer layer) const;
-    /// Screen position (viewport pixels) of anchor `index`, for tests and tools.
+    /// Screen position (viewport pixels) of anchor `index`, for tests and tools; (-1, -1) if none.
     [[nodiscard]] QPoint anchorViewportPos(int index) const;
+    /// The anchor whose marker is at `viewportPos` (pixels), or -1 (also while anchors are hidden).
+    [[nodiscard]] int anchorAt(const QPoint& viewportPos) const;
 
     /// Drags anchor `index` to local position `local` (m) as a mouse drag would; moves within one
     /// drag (between beginDrag calls) are one undo step.
     void dragAnchorTo(int index, const QPointF& local);
     /// Starts a new drag gesture: the next dragAnchorTo is a new undo step.
-    void beginDrag() { ++gesture_; }
+    void beginDrag();
+    /// Moves the view by `delta` viewport pixels, as a drag of the map does.
+    void panBy(const QPoint& delta);
+    /// The zoom: pixels per metre.
+    [[nodiscard]] double pixelsPerMetre() const;
 
-    /// Zooms so that the field (or, with no field, the anchors) fills the view.
+    /// Zooms so that the field (or, with no field, the anchors) fills the view. While the plan of
+    /// a new document is still being made, the view fits the anchors now and the field once the
+    /// plan is in (unless the user has moved the view meanwhile).
     void fitToField();
     /// Centres the view on a local position (m), e.g. a finding from the report.
     void centreOn(const QPointF& local);
@@ -143,44 +162,44 @@ protected:
     void resizeEvent(QResizeEvent* event) override;
 
 private:
-    void rebuild();
-    void rebuildSimulation();
+    [[nodiscard]] map::MapLayer* layerAt(Layer layer) const { return layers_[static_cast<std::size_t>(layer)].get(); }
+    [[nodiscard]] map::AnchorsLayer& anchorsLayer() const;
+    /// Brings every layer up to date for `changes`, then the field's rectangle and the viewport.
+    void updateLayers(map::Changes changes);
+    void stateChanged();
+    void planChanged();
+    void setFaded(bool faded);
     /// The layers the legend lists: visible and not empty.
-    [[nodiscard]] std::vector<Layer> legendLayers() const;
-    /// The legend box's size in pixels (drawForeground draws it bottom right).
-    [[nodiscard]] static QSizeF legendBoxSize(const QFontMetrics& fm, const std::vector<Layer>& shown);
+    [[nodiscard]] std::vector<const map::MapLayer*> legendLayers() const;
     /// Fits the field again if the legend grew or shrank since the last fit and the user has not
     /// moved the view: when a simulated run first appears (its three rows). Not after an edit of
     /// the plan, where the map must stay under the user's mouse.
     void refitIfLegendChanged();
-    void clearLayer(Layer layer);
-    void addToLayer(Layer layer, QGraphicsItem* item);
-    [[nodiscard]] int anchorAt(const QPoint& viewportPos) const;
-    void addAnchorAt(const QPointF& scenePos);
-    [[nodiscard]] double pixelsPerMetre() const;
+    void drawScaleBar(QPainter* painter, double legendLeft);
+    void drawNorthArrow(QPainter* painter);
+    void drawPlanError(QPainter* painter);
+    void showToolTip(QHelpEvent* event);
     void zoomBy(double factor);
     bool pinch(QEvent* event);
 
     MissionDocument* doc_;
     QGraphicsScene* scene_;
-    std::array<QGraphicsItem*, kLayerCount> layers_{};
-    std::array<bool, kLayerCount> visible_{};
+    std::array<std::unique_ptr<map::MapLayer>, kLayerCount> layers_;
+    map::MapContext context_;
+    std::unique_ptr<map::DragAnchorTool> dragTool_;
+    std::unique_ptr<map::AddAnchorTool> addTool_;
+    std::unique_ptr<map::PanTool> panTool_;
+    map::MapTool* activeTool_ = nullptr;  // the tool of the gesture under way
+    QTimer* fadeTimer_;
+    bool faded_ = false;
     QRectF fieldRect_;
     bool userAdjusted_ = false;  // zoomed or panned by the user: a resize keeps their view
+    bool fitWhenPlanned_ = false;  // fitToField() ran before the new document's plan was in
     int fittedLegendRows_ = -1;  // the legend's rows at the last fitToField()
     bool addMode_ = false;
     int selected_ = -1;
-    int dragging_ = -1;
-    int gesture_ = 0;  // numbers the drags, one undo step each
-    bool panning_ = false;
-    QPoint panStart_;
-    std::shared_ptr<const SimResult> run_;
-    std::shared_ptr<const SimResult> ghost_;
-    std::shared_ptr<const SimulatedPaths> runPaths_, ghostPaths_;
-    map::RobotItem* robot_ = nullptr;  // owned by the Robot layer
     double robotT_ = 0.0;
     bool follow_ = false;
-    map::LiveRobotItem* live_ = nullptr;  // owned by the LiveRobot layer, made at the first fix
 };
 
 }  // namespace sp

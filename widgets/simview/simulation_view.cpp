@@ -194,7 +194,7 @@ SimulationView::SimulationView(MissionDocument* doc, QWidget* parent)
     busyTimer_->setInterval(500);
     connect(busyTimer_, &QTimer::timeout, this, &SimulationView::updateBusy);
 
-    connect(doc_, &MissionDocument::changed, this, &SimulationView::planChanged);
+    connect(doc_, &MissionDocument::planChanged, this, &SimulationView::planChanged);
     connect(tuning_, &TuningPanel::controllerChanged, this, [this] {
         currentStale_ = true;
         refresh();
@@ -276,11 +276,9 @@ void SimulationView::showBanner(const QString& text)
 
 void SimulationView::planChanged()
 {
-    if (const Mission* m = doc_->mission()) {
-        mission_ = std::make_shared<const Mission>(*m);
-    } else {
-        mission_.reset();
-    }
+    mission_ = doc_->sharedMission();  // shared, not copied: a farm's plan is megabytes
+    if (mission_)
+        showBanner(QString());  // what it said (no plan yet, a failed run) was of the plan before
     currentStale_ = baselineStale_ = true;
     if (isVisible())
         refresh();
@@ -308,8 +306,11 @@ void SimulationView::refresh()
         for (auto c : {MetricsTable::Current, MetricsTable::Previous, MetricsTable::Baseline})
             metrics_->setColumn(c, std::nullopt);
         const auto& err = doc_->planError();
-        showBanner(err ? tr("Nothing to simulate: the path could not be planned. %1 Fix it in the Plan view.").arg(err->toString())
-                       : tr("Nothing to simulate: there is no planned path yet. Import or add anchors in the Plan view."));
+        if (!doc_->planIsCurrent())
+            showBanner(tr("The path is being planned; the simulation follows when it is in."));
+        else
+            showBanner(err ? tr("Nothing to simulate: the path could not be planned. %1 Fix it in the Plan view.").arg(err->toString())
+                           : tr("Nothing to simulate: there is no planned path yet. Import or add anchors in the Plan view."));
         currentStale_ = baselineStale_ = false;
         updateBusy();
         updateTimeLabel();

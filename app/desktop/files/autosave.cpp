@@ -51,7 +51,7 @@ Autosave::Autosave(MissionDocument* doc, QString dir, QObject* parent)
 {
     timer_.setInterval(60 * 1000);
     connect(&timer_, &QTimer::timeout, this, &Autosave::saveNow);
-    connect(doc_, &MissionDocument::changed, this, &Autosave::onChanged);
+    connect(doc_, &MissionDocument::planChanged, this, &Autosave::onChanged);
     connect(doc_, &MissionDocument::dirtyChanged, this, [this](bool dirty) {
         if (!dirty)
             discard();  // saved, or undone back to the saved state: nothing to recover
@@ -80,7 +80,8 @@ void Autosave::onChanged() { pending_ = true; }
 
 bool Autosave::saveNow()
 {
-    if (!pending_ || !doc_->isDirty() || !doc_->mission())
+    // Only the plan of the current edits; while one is in flight the next minute tries again.
+    if (!pending_ || !doc_->isDirty() || !doc_->planIsCurrent() || !doc_->mission())
         return false;
     if (!QDir().mkpath(dir_)) {
         lastError_ = tr("Cannot create the recovery folder %1.").arg(dir_);

@@ -14,6 +14,10 @@ Expected<QStringList> restartArguments(const MissionDocument& doc, const QString
 {
     if (!doc.isDirty() && !doc.filePath().isEmpty())
         return QStringList{doc.filePath()};
+    if (!doc.planIsCurrent())
+        return fail(Error::Kind::Invalid,
+                    QCoreApplication::translate("sp::Restart",
+                                                "The current edits are still being planned; restart once the plan is in."));
     if (!doc.mission())
         return fail(Error::Kind::Invalid,
                     QCoreApplication::translate("sp::Restart",

@@ -17,7 +17,8 @@ class MissionDocument;
 /// and settings are written to a resume file in `dir` (a mission file, through QSaveFile), passed
 /// as `--resume FILE`, with `--resume-original PATH` for the file it belongs to and
 /// `--resume-dirty` when the edits were unsaved. Fails, writing nothing, when the current edits
-/// cannot be planned (a mission file holds the planned path) or the file cannot be written.
+/// cannot be planned (a mission file holds the planned path), while their plan is still being
+/// made (wait for it first: waitForCurrentPlan), or when the file cannot be written.
 [[nodiscard]] Expected<QStringList> restartArguments(const MissionDocument& doc, const QString& dir);
 
 /// Opens a resume file written by restartArguments() into `doc`, with `originalPath` as its file

@@ -10,4 +10,4 @@ add_library(sp_desktop_robot STATIC
 target_include_directories(sp_desktop_robot PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sp_desktop_robot
     PUBLIC sp_serial sp_link sp_document sp_map sp_mission Qt6::Widgets
-    PRIVATE StripPilot::warnings)
+    PRIVATE sp_desktop_files StripPilot::warnings)

@@ -1,5 +1,7 @@
 #include "robot_menu.h"
 
+#include "plan_wait.h"
+
 #include "connect_dialog.h"
 #include "live_pose.h"
 #include "map_view.h"
@@ -169,6 +171,9 @@ UploadDialog* RobotMenu::openUploadDialog()
         uploadDialog_->activateWindow();
         return uploadDialog_;
     }
+    // The dialog checks and sends the plan of what the map shows, not one of an earlier edit.
+    if (!waitForCurrentPlan(*doc_, window_, tr("uploading")))
+        return nullptr;
     auto* dialog = new UploadDialog(doc_, connection_, window_);
     dialog->setAttribute(Qt::WA_DeleteOnClose);
     dialog->setWindowModality(Qt::WindowModal);

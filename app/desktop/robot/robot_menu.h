@@ -51,7 +51,9 @@ public:
     Expected<void> connectTo(const QString& port, std::int32_t baud, std::uint8_t ourSysid = 255);
     /// Robot > Connect: the dialog (modal), then connectTo.
     void openConnectDialog();
-    /// Robot > Upload Mission: opens the upload dialog (window-modal, not blocking) and returns it.
+    /// Robot > Upload Mission: once the plan of the current edits is in (waitForCurrentPlan),
+    /// opens the upload dialog (window-modal, not blocking) and returns it; nullptr if the user
+    /// cancelled the wait.
     UploadDialog* openUploadDialog();
     /// Robot > Start Mission.
     void startMission();
