@@ -62,6 +62,7 @@ CheckReportDock::CheckReportDock(MissionDocument* doc, QWidget* parent)
     : QDockWidget(tr("Path checks"), parent)
     , doc_(doc)
     , summary_(new QLabel)
+    , planning_(new QLabel)
     , tree_(new QTreeWidget)
 {
     setObjectName(QStringLiteral("checkDock"));
@@ -70,6 +71,10 @@ CheckReportDock::CheckReportDock(MissionDocument* doc, QWidget* parent)
     summary_->setWordWrap(true);
     summary_->setTextFormat(Qt::RichText);
     layout->addWidget(summary_);
+    planning_->setWordWrap(true);
+    planning_->setStyleSheet(QStringLiteral("QLabel { color: #555555; font-style: italic; }"));
+    planning_->hide();
+    layout->addWidget(planning_);
     tree_->setHeaderHidden(true);
     tree_->setColumnCount(1);
     tree_->setWordWrap(true);
@@ -78,6 +83,7 @@ CheckReportDock::CheckReportDock(MissionDocument* doc, QWidget* parent)
     layout->addWidget(tree_, 1);
     setWidget(page);
     connect(doc_, &MissionDocument::planChanged, this, &CheckReportDock::refresh);
+    connect(doc_, &MissionDocument::planningChanged, this, &CheckReportDock::refreshPlanning);
     connect(tree_, &QTreeWidget::itemClicked, this, [this](QTreeWidgetItem* item) { activate(item); });
     connect(tree_, &QTreeWidget::itemActivated, this, [this](QTreeWidgetItem* item) { activate(item); });
     refresh();
@@ -90,8 +96,17 @@ void CheckReportDock::activate(QTreeWidgetItem* item)
         emit findingActivated(p.toPointF());
 }
 
+void CheckReportDock::refreshPlanning()
+{
+    planning_->setVisible(!doc_->planIsCurrent());
+    planning_->setText(doc_->mission() || doc_->planError()
+                           ? tr("The last edit is being planned; the report below is of the plan before it.")
+                           : tr("The path is being planned…"));
+}
+
 void CheckReportDock::refresh()
 {
+    refreshPlanning();
     tree_->clear();
     const QIcon errorIcon = themeIcon("dialog-error", QStyle::SP_MessageBoxCritical);
     const QIcon warningIcon = themeIcon("dialog-warning", QStyle::SP_MessageBoxWarning);
@@ -104,7 +119,7 @@ void CheckReportDock::refresh()
     }
     const Mission* m = doc_->mission();
     if (!m) {
-        summary_->setText(tr("No mission."));
+        summary_->setText(doc_->planIsCurrent() ? tr("No mission.") : QString());
         return;
     }
     const PathReport& r = m->report;

@@ -16,7 +16,8 @@ class MissionDocument;
 /// kind, by row, with counts: "8 rows: turn radius below r_m", each row one line under it with
 /// its worst finding. A farm's hundreds of findings are so a handful of lines, whose groups open
 /// on demand. The planning remarks follow as one more group. Activating a finding (or a group:
-/// its first finding) asks the map to centre on it.
+/// its first finding) asks the map to centre on it. While the plan of the last edit is being made,
+/// a line says that the report is of the plan before it.
 class CheckReportDock : public QDockWidget {
     Q_OBJECT
 
@@ -35,10 +36,12 @@ signals:
 
 private:
     void refresh();
+    void refreshPlanning();
     void activate(QTreeWidgetItem* item);
 
     MissionDocument* doc_;
     QLabel* summary_;
+    QLabel* planning_;  // says so while the plan of the last edit is being made
     QTreeWidget* tree_;
 };
 

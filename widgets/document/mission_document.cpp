@@ -74,6 +74,13 @@ Expected<void> MissionDocument::reset(AnchorSet anchors, MissionSettings setting
     settings_ = std::move(*pinned);
     setFilePath(filePath);
     stateWasSet();
+    // The plan of the document before belongs to another field: gone at once, not shown faded
+    // under the new anchors until their plan is in.
+    if (mission_ || planError_) {
+        mission_.reset();
+        planError_.reset();
+        emit planChanged();
+    }
     if (wasDirty)
         emit dirtyChanged(false);
     return {};

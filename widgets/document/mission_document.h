@@ -43,7 +43,8 @@ public:
     /// (so that the map does not shift while anchors move).
     [[nodiscard]] const MissionSettings& settings() const { return settings_; }
     /// The last plan delivered, or nullptr if that planning failed (or nothing was planned yet).
-    /// It is the plan of anchors() and settings() once planIsCurrent().
+    /// It is the plan of anchors() and settings() once planIsCurrent(); before, that of the edit
+    /// before (a new document, reset(), starts without one).
     [[nodiscard]] const Mission* mission() const { return mission_.get(); }
     /// The same plan, to keep beyond the next change (the simulation runs on it).
     [[nodiscard]] std::shared_ptr<const Mission> sharedMission() const { return mission_; }
@@ -105,7 +106,8 @@ public:
 signals:
     /// Anchors or settings changed (an edit, an undo, a new document); their plan follows.
     void stateChanged();
-    /// A plan was delivered: mission() and planError() changed (successfully planned or not).
+    /// mission() and planError() changed: a plan was delivered (successfully planned or not), or
+    /// a new document dropped the old one's.
     void planChanged();
     /// The plan delivered succeeded; mission() is the new plan.
     void planned();

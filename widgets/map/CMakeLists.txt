@@ -11,6 +11,7 @@ add_library(sp_map STATIC
     simulated_paths.h simulated_paths.cpp
     map_layer.h map_layer.cpp
     map_legend.h map_legend.cpp
+    map_decorations.h map_decorations.cpp
     layers/field_layers.h layers/field_layers.cpp
     layers/path_layer.h layers/path_layer.cpp
     layers/wheel_tracks_layer.h layers/wheel_tracks_layer.cpp

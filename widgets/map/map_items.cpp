@@ -44,7 +44,13 @@ void LodPolylineItem::paint(QPainter* painter, const QStyleOptionGraphicsItem* o
     const double ppm = pixelsPerMetre(painter);
     if (ppm <= 0.0 || !isDrawnAt(ppm))
         return;
-    painter->setPen(pen_);
+    if (ppm < thinBelowPixelsPerMetre_ && pen_.widthF() > 1.0) {
+        QPen thin = pen_;
+        thin.setWidthF(1.0);
+        painter->setPen(thin);
+    } else {
+        painter->setPen(pen_);
+    }
     painter->setBrush(Qt::NoBrush);
     const double pad = (pen_.widthF() + 2.0) / ppm;
     line_->draw(painter, option->exposedRect.adjusted(-pad, -pad, pad, pad), LodPolyline::levelFor(ppm));

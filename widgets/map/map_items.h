@@ -48,6 +48,9 @@ public:
     /// Drawn only from this zoom up (px/m): lines that would lie on top of others below it (the
     /// wheel traces a pixel or two beside the path) are left out. 0: at every zoom.
     void setVisibleFrom(double pixelsPerMetre) { minPixelsPerMetre_ = pixelsPerMetre; }
+    /// Drawn a pixel wide below this zoom (px/m), so that lines a few pixels apart (a farm's rows
+    /// seen whole) stay lines instead of one dark block. 0: always at the pen's width.
+    void setThinBelow(double pixelsPerMetre) { thinBelowPixelsPerMetre_ = pixelsPerMetre; }
     [[nodiscard]] bool isDrawnAt(double pixelsPerMetre) const { return pixelsPerMetre >= minPixelsPerMetre_; }
     [[nodiscard]] QRectF boundingRect() const override { return bounds_; }
     [[nodiscard]] QPainterPath shape() const override { return {}; }
@@ -58,6 +61,7 @@ private:
     QPen pen_;
     QRectF bounds_;
     double minPixelsPerMetre_ = 0.0;
+    double thinBelowPixelsPerMetre_ = 0.0;
 };
 
 /// Filled polygons of the local frame (the beds, the furrows) in one item: only those on screen

@@ -9,6 +9,7 @@
 #include "layers/path_layer.h"
 #include "layers/sim_run_layers.h"
 #include "layers/wheel_tracks_layer.h"
+#include "map_decorations.h"
 #include "map_legend.h"
 #include "map_palette.h"
 #include "mission_document.h"
@@ -39,15 +40,6 @@ namespace {
 
 using map::Change;
 
-QString niceLength(double m)
-{
-    if (m >= 1000.0)
-        return MapView::tr("%1 km").arg(m / 1000.0);
-    if (m >= 1.0)
-        return MapView::tr("%1 m").arg(m);
-    return MapView::tr("%1 cm").arg(m * 100.0);
-}
-
 // The plan's own layers: faded while the plan they show is of an earlier state.
 constexpr std::array kPlanLayers = {MapView::Layer::Path, MapView::Layer::WheelTracks, MapView::Layer::Wheels,
                                     MapView::Layer::Generated, MapView::Layer::Violations};
@@ -60,9 +52,9 @@ MapView::MapView(MissionDocument* doc, QWidget* parent)
     : QGraphicsView(parent)
     , doc_(doc)
     , scene_(new QGraphicsScene(this))
-    , dragTool_(std::make_unique<map::DragAnchorTool>(*this))
-    , addTool_(std::make_unique<map::AddAnchorTool>(*this))
-    , panTool_(std::make_unique<map::PanTool>(*this))
+    , dragTool_(std::make_unique<map::DragAnchorTool>(static_cast<map::MapToolHost&>(*this)))
+    , addTool_(std::make_unique<map::AddAnchorTool>(static_cast<map::MapToolHost&>(*this)))
+    , panTool_(std::make_unique<map::PanTool>(static_cast<map::MapToolHost&>(*this)))
     , fadeTimer_(new QTimer(this))
 {
     // A few large items per layer: an index costs more than it saves.
@@ -237,12 +229,12 @@ void MapView::fitToField()
     const double gap = 8.0;
     const double legendW = legend.isEmpty() ? 0.0 : legend.width() + 14.0 + gap;   // box 14 px from the edge
     const double legendH = legend.isEmpty() ? 0.0 : legend.height() + 12.0 + gap;  // box 12 px from the bottom
-    const double decorW = 80.0;   // the north arrow, top right
-    const double decorH = 104.0;  // the north arrow (and the scale bar when it goes to the top)
-    const double barH = 64.0;     // the scale bar, bottom left
+    const double decorW = map::decorations::kNorthArrowWidthPx;
+    const double decorH = map::decorations::kTopBandPx;
+    const double barH = map::decorations::kScaleBarBandPx;
     // Beside the legend: the scale bar goes to the top when the legend leaves it no room below
     // (drawForeground), so reserve it there.
-    const bool barOnTop = vp.width() - legend.width() - 14.0 < 20.0 + 150.0 + 30.0 + QFontMetrics(viewport()->font()).horizontalAdvance(QStringLiteral("0000 m"));
+    const bool barOnTop = map::decorations::scaleBarOnTop(QFontMetrics(viewport()->font()), vp.width() - legend.width() - 14.0);
     const QRectF beside(gap, barOnTop ? decorH : gap, vp.width() - std::max(legendW, decorW) - gap,
                         vp.height() - (barOnTop ? decorH : gap) - (barOnTop ? gap : barH));
     const QRectF above(gap, decorH, vp.width() - 2.0 * gap, vp.height() - decorH - std::max(legendH, barH));
@@ -563,81 +555,32 @@ void MapView::drawForeground(QPainter* painter, const QRectF&)
     painter->setRenderHint(QPainter::Antialiasing);
     const map::MapLegend legend(legendLayers(), painter->font());
     const QRect vp = viewport()->rect();
-    drawScaleBar(painter, legend.isEmpty() ? vp.width() : legend.box(vp).left());
-    drawNorthArrow(painter);
+    map::decorations::drawScaleBar(painter, vp, pixelsPerMetre(), legend.isEmpty() ? vp.width() : legend.box(vp).left());
+    map::decorations::drawNorthArrow(painter, vp);
     legend.paint(painter, vp);
-    drawPlanError(painter);
+    if (const auto& err = doc_->planError())
+        map::decorations::drawError(painter, vp, tr("Not planned: %1").arg(err->toString()));
     painter->restore();
 }
 
-void MapView::drawScaleBar(QPainter* painter, double legendLeft)
+MissionDocument& MapView::toolDocument() const
 {
-    // 1, 2 or 5 times a power of ten, close to 150 px. Bottom left, or top left when the legend
-    // would cover it (a narrow map, as in the simulation view).
-    const double ppm = pixelsPerMetre();
-    if (ppm <= 0)
-        return;
-    const QFontMetrics fm(painter->font());
-    const int lineH = fm.height();
-    const QRect vp = viewport()->rect();
-    const double target = 150.0 / ppm;
-    const double p10 = std::pow(10.0, std::floor(std::log10(target)));
-    double len = p10;
-    for (double k : {1.0, 2.0, 5.0, 10.0})
-        if (k * p10 <= target)
-            len = k * p10;
-    const double px = len * ppm;
-    const bool onTop = legendLeft < 20 + px + 30 + fm.horizontalAdvance(QStringLiteral("0000 m"));
-    const QPointF o(20, onTop ? lineH + 34 : vp.height() - 24);
-    painter->setPen(Qt::NoPen);
-    painter->setBrush(QColor(255, 255, 255, 210));
-    painter->drawRoundedRect(QRectF(o.x() - 10, o.y() - lineH - 14, px + 20 + fm.horizontalAdvance(QStringLiteral("0000 m")), lineH + 26), 4, 4);
-    painter->setPen(QPen(Qt::black, 2));
-    painter->drawLine(o, o + QPointF(px, 0));
-    painter->drawLine(o, o + QPointF(0, -8));
-    painter->drawLine(o + QPointF(px, 0), o + QPointF(px, -8));
-    painter->drawLine(o + QPointF(px / 2, 0), o + QPointF(px / 2, -5));
-    painter->drawText(QPointF(o.x(), o.y() - 10), QStringLiteral("0"));
-    painter->drawText(QPointF(o.x() + px - fm.horizontalAdvance(niceLength(len)) / 2.0, o.y() - 10), niceLength(len));
+    return *doc_;
 }
 
-void MapView::drawNorthArrow(QPainter* painter)
+QPointF MapView::toLocal(const QPoint& viewportPos) const
 {
-    // Grid north of the mission CRS: the view is aligned with easting/northing.
-    const QRect vp = viewport()->rect();
-    const QFont font = painter->font();
-    const int lineH = QFontMetrics(font).height();
-    const QPointF c(vp.width() - 40, 60);
-    painter->setPen(Qt::NoPen);
-    painter->setBrush(QColor(255, 255, 255, 210));
-    painter->drawEllipse(c, 28, 28);
-    painter->setBrush(Qt::black);
-    painter->drawPolygon(QPolygonF({c + QPointF(0, -22), c + QPointF(9, 12), c + QPointF(0, 5), c + QPointF(-9, 12)}));
-    painter->setPen(Qt::black);
-    QFont bold = font;
-    bold.setBold(true);
-    painter->setFont(bold);
-    const QString n = tr("N");
-    painter->drawText(QPointF(c.x() - QFontMetrics(bold).horizontalAdvance(n) / 2.0, c.y() + 26 + lineH), n);
-    painter->setFont(font);
+    return mapToScene(viewportPos);
 }
 
-void MapView::drawPlanError(QPainter* painter)
+void MapView::setToolCursor(const QCursor& cursor)
 {
-    // A failed plan is said on the map itself, where the user is looking.
-    const auto& err = doc_->planError();
-    if (!err)
-        return;
-    const QFontMetrics fm(painter->font());
-    const QRect vp = viewport()->rect();
-    const QString text = tr("Not planned: %1").arg(err->toString());
-    const QRect r = fm.boundingRect(QRect(0, 0, vp.width() - 200, 200), Qt::TextWordWrap, text);
-    const QRectF box(20, 16, r.width() + 24, r.height() + 16);
-    painter->setPen(QPen(mapcolors::violation(), 2));
-    painter->setBrush(QColor(255, 240, 240, 235));
-    painter->drawRoundedRect(box, 4, 4);
-    painter->setPen(mapcolors::violation().darker(130));
-    painter->drawText(box.adjusted(12, 8, -12, -8), Qt::TextWordWrap, text);
+    viewport()->setCursor(cursor);
+}
+
+void MapView::toolMessage(const QString& text)
+{
+    emit message(text);
 }
 
 }  // namespace sp

@@ -3,6 +3,7 @@
 #include "geo/coordinates.h"
 #include "map_layer.h"
 #include "simulated_paths.h"
+#include "tools/map_tool.h"
 
 #include <QGraphicsView>
 #include <QPointF>
@@ -25,7 +26,6 @@ class AnchorsLayer;
 class BoundaryLayer;
 class DragAnchorTool;
 class LiveRobotLayer;
-class MapTool;
 class PanTool;
 class RobotLayer;
 }  // namespace map
@@ -45,15 +45,15 @@ struct CursorPosition {
 /// The view owns the transform, the list of layers and the interaction, as QGIS's map canvas
 /// does (STYLE.md, "A map of layers"): each layer (widgets/map/layers/) draws itself and is told
 /// what changed (the anchors, a plan, the selection, a run), and remakes only that; the mouse
-/// goes to small tools (widgets/map/tools/: drag an anchor, add one, pan); the legend is its own
-/// class. The anchors follow the document's state at once; the plan's layers follow each plan
+/// goes to small tools (widgets/map/tools/: drag an anchor, add one, pan), which see the view as
+/// a MapToolHost; the legend and the decorations (scale bar, north arrow, error) are their own. The anchors follow the document's state at once; the plan's layers follow each plan
 /// delivered, and are faded while the plan shown is of an earlier state.
 ///
 /// Reads the document; every edit (drag, add, delete) goes through sp::commands. Markers and
 /// lines keep their size on screen (cosmetic pens, markers drawn in pixels), and what is drawn
 /// depends on the zoom (labels and small markers only where they do not pile up), so the map is
 /// correct on high-DPI screens at any zoom and quick on a farm of 300 rows.
-class MapView : public QGraphicsView {
+class MapView : public QGraphicsView, private map::MapToolHost {
     Q_OBJECT
 
 public:
@@ -84,16 +84,16 @@ public:
 
     /// In add mode a click on the map adds an anchor there (otherwise Ctrl+click does).
     void setAddMode(bool on);
-    [[nodiscard]] bool addMode() const { return addMode_; }
+    [[nodiscard]] bool addMode() const override { return addMode_; }
 
     /// Selected anchor (0-based) or -1.
     [[nodiscard]] int selectedAnchor() const { return selected_; }
-    void selectAnchor(int index);
+    void selectAnchor(int index) override;
 
     /// Screen position (viewport pixels) of anchor `index`, for tests and tools; (-1, -1) if none.
     [[nodiscard]] QPoint anchorViewportPos(int index) const;
     /// The anchor whose marker is at `viewportPos` (pixels), or -1 (also while anchors are hidden).
-    [[nodiscard]] int anchorAt(const QPoint& viewportPos) const;
+    [[nodiscard]] int anchorAt(const QPoint& viewportPos) const override;
 
     /// Drags anchor `index` to local position `local` (m) as a mouse drag would; moves within one
     /// drag (between beginDrag calls) are one undo step.
@@ -101,7 +101,7 @@ public:
     /// Starts a new drag gesture: the next dragAnchorTo is a new undo step.
     void beginDrag();
     /// Moves the view by `delta` viewport pixels, as a drag of the map does.
-    void panBy(const QPoint& delta);
+    void panBy(const QPoint& delta) override;
     /// The zoom: pixels per metre.
     [[nodiscard]] double pixelsPerMetre() const;
 
@@ -175,9 +175,11 @@ private:
     /// moved the view: when a simulated run first appears (its three rows). Not after an edit of
     /// the plan, where the map must stay under the user's mouse.
     void refitIfLegendChanged();
-    void drawScaleBar(QPainter* painter, double legendLeft);
-    void drawNorthArrow(QPainter* painter);
-    void drawPlanError(QPainter* painter);
+    // MapToolHost, for the tools.
+    [[nodiscard]] MissionDocument& toolDocument() const override;
+    [[nodiscard]] QPointF toLocal(const QPoint& viewportPos) const override;
+    void setToolCursor(const QCursor& cursor) override;
+    void toolMessage(const QString& text) override;
     void showToolTip(QHelpEvent* event);
     void zoomBy(double factor);
     bool pinch(QEvent* event);

@@ -2,9 +2,12 @@
 
 #include "map_items.h"
 #include "map_palette.h"
+#include "mission/mission.h"
 #include "plan_geometry.h"
 
 #include <QPainter>
+
+#include <algorithm>
 
 namespace sp::map {
 
@@ -27,6 +30,9 @@ void PathLayer::update(const MapContext& context, Changes changes)
         return;
     durationS_ = context.geometry->durationS;
     item_ = new LodPolylineItem(line_, cosmeticPen(mapcolors::path(), 2.0), root());
+    // A pixel wide where neighbouring rows lie closer than kRowGapPx on screen.
+    const double spacingM = context.mission->settings.field.wf + context.mission->settings.field.wp;
+    item_->setThinBelow(kRowGapPx / std::max(spacingM, 1e-3));
 }
 
 void PathLayer::drawLegendSymbol(QPainter* painter, const QPointF& s) const

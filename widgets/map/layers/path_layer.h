@@ -10,11 +10,14 @@ class LodPolyline;
 class LodPolylineItem;
 
 /// The planned path: one polyline, drawn at the level of detail of the zoom (LodPolyline), made
-/// again only when a plan brings a path that differs from the one drawn.
+/// again only when a plan brings a path that differs from the one drawn; two pixels wide, one
+/// where the rows lie closer than kRowGapPx on screen.
 class PathLayer final : public MapLayer {
     Q_DECLARE_TR_FUNCTIONS(sp::MapView)
 
 public:
+    static constexpr double kRowGapPx = 6.0;
+
     PathLayer(QGraphicsScene* scene, double z);
 
     [[nodiscard]] QString name() const override { return tr("Planned path"); }

@@ -1,8 +1,9 @@
 #include "add_anchor_tool.h"
 
 #include "commands.h"
-#include "map_view.h"
 #include "mission_document.h"
+
+#include <QCoreApplication>
 
 #include <QMouseEvent>
 
@@ -10,29 +11,29 @@ namespace sp::map {
 
 bool AddAnchorTool::press(const QMouseEvent& event)
 {
-    if (!view_.addMode() && !(event.modifiers() & Qt::ControlModifier))
+    if (!host_.addMode() && !(event.modifiers() & Qt::ControlModifier))
         return false;
-    addAt(view_.mapToScene(event.position().toPoint()));
+    addAt(host_.toLocal(event.position().toPoint()));
     return true;
 }
 
 void AddAnchorTool::addAt(const QPointF& local)
 {
-    MissionDocument& doc = *view_.document();
+    MissionDocument& doc = host_.toolDocument();
     auto g = doc.localToGeodetic({local.x(), local.y()});
     if (!g) {
-        emit view_.message(g.error().toString());
+        host_.toolMessage(g.error().toString());
         return;
     }
     Anchor a;
     a.position = *g;
     a.fix = FixQuality::Unknown;
     if (auto ok = commands::addAnchor(doc, -1, a); !ok) {
-        emit view_.message(ok.error().toString());
+        host_.toolMessage(ok.error().toString());
         return;
     }
-    view_.selectAnchor(static_cast<int>(doc.anchors().anchors.size()) - 1);
-    emit view_.message(MapView::tr("Added anchor %1 at local x %2 m, y %3 m.")
+    host_.selectAnchor(static_cast<int>(doc.anchors().anchors.size()) - 1);
+    host_.toolMessage(QCoreApplication::translate("sp::MapView", "Added anchor %1 at local x %2 m, y %3 m.")
                            .arg(doc.anchors().anchors.back().name)
                            .arg(local.x(), 0, 'f', 2)
                            .arg(local.y(), 0, 'f', 2));

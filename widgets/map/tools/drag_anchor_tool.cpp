@@ -1,7 +1,6 @@
 #include "drag_anchor_tool.h"
 
 #include "commands.h"
-#include "map_view.h"
 #include "mission_document.h"
 
 #include <QMouseEvent>
@@ -10,20 +9,20 @@ namespace sp::map {
 
 bool DragAnchorTool::press(const QMouseEvent& event)
 {
-    const int hit = view_.anchorAt(event.position().toPoint());
+    const int hit = host_.anchorAt(event.position().toPoint());
     if (hit < 0)
         return false;
-    view_.selectAnchor(hit);
+    host_.selectAnchor(hit);
     index_ = hit;
     beginGesture();
-    view_.viewport()->setCursor(Qt::ClosedHandCursor);
+    host_.setToolCursor(Qt::ClosedHandCursor);
     return true;
 }
 
 void DragAnchorTool::move(const QMouseEvent& event)
 {
     if (index_ >= 0)
-        moveAnchor(index_, view_.mapToScene(event.position().toPoint()));
+        moveAnchor(index_, host_.toLocal(event.position().toPoint()));
 }
 
 void DragAnchorTool::release(const QMouseEvent&)
@@ -33,17 +32,17 @@ void DragAnchorTool::release(const QMouseEvent&)
 
 void DragAnchorTool::moveAnchor(int index, const QPointF& local)
 {
-    MissionDocument& doc = *view_.document();
+    MissionDocument& doc = host_.toolDocument();
     if (index < 0 || index >= static_cast<int>(doc.anchors().anchors.size()))
         return;
     const double h = doc.anchors().anchors[static_cast<std::size_t>(index)].position.heightM;
     auto g = doc.localToGeodetic({local.x(), local.y()}, h);
     if (!g) {
-        emit view_.message(g.error().toString());
+        host_.toolMessage(g.error().toString());
         return;
     }
     if (auto ok = commands::moveAnchor(doc, index, *g, gesture_); !ok)
-        emit view_.message(ok.error().toString());
+        host_.toolMessage(ok.error().toString());
 }
 
 }  // namespace sp::map

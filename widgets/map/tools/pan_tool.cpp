@@ -1,6 +1,5 @@
 #include "pan_tool.h"
 
-#include "map_view.h"
 
 #include <QMouseEvent>
 
@@ -8,16 +7,16 @@ namespace sp::map {
 
 bool PanTool::press(const QMouseEvent& event)
 {
-    view_.selectAnchor(-1);
+    host_.selectAnchor(-1);
     last_ = event.position().toPoint();
-    view_.viewport()->setCursor(Qt::ClosedHandCursor);
+    host_.setToolCursor(Qt::ClosedHandCursor);
     return true;
 }
 
 void PanTool::move(const QMouseEvent& event)
 {
     const QPoint pos = event.position().toPoint();
-    view_.panBy(pos - last_);
+    host_.panBy(pos - last_);
     last_ = pos;
 }
 
