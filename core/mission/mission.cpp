@@ -43,7 +43,7 @@ MissionSettings legacyMissionSettings()
     return s;
 }
 
-Expected<Mission> buildMission(AnchorSet anchors, const MissionSettings& settings)
+Expected<Mission> buildMission(AnchorSet anchors, const MissionSettings& settings, PlanCache* cache)
 {
     if (anchors.anchors.empty())
         return fail(Error::Kind::Invalid, QCoreApplication::translate("sp::MissionFile", "No anchors to plan with."),
@@ -92,7 +92,7 @@ Expected<Mission> buildMission(AnchorSet anchors, const MissionSettings& setting
     options.style = m.settings.pathStyle;
     options.vehicle = m.settings.vehicle;
     options.rowOrder = m.settings.rowOrder;
-    auto path = planPath(rows, m.settings.field, m.settings.timing, options);
+    auto path = planPath(rows, m.settings.field, m.settings.timing, options, cache);
     if (!path)
         return std::unexpected(path.error());
 

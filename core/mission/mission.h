@@ -17,6 +17,8 @@
 
 namespace sp {
 
+struct PlanCache;
+
 /// What a mission is planned with, besides its anchors (defaults: docs/mission-format.md). Unset optionals are resolved by
 /// buildMission and are always set in Mission::settings.
 struct MissionSettings {
@@ -59,8 +61,11 @@ struct Mission {
 /// curvature-continuous turns) through the rows in settings.rowOrder, fit the spline, run the
 /// checks. Fails on invalid parameters, an unknown CRS, anchors that do not pair into rows (the
 /// error names them), or a turn without solution; a path that fails its checks is not a failure
-/// here (see Mission::report).
-[[nodiscard]] Expected<Mission> buildMission(AnchorSet anchors, const MissionSettings& settings);
+/// here (see Mission::report). `cache`, when given, keeps the turn designs and the route search's
+/// turn times between plans of the same field, so that a re-plan after an edit designs only the
+/// turns whose neighbourhood changed (core/plan/plan_cache.h; one cache per planning thread).
+[[nodiscard]] Expected<Mission> buildMission(AnchorSet anchors, const MissionSettings& settings,
+                                             PlanCache* cache = nullptr);
 
 /// The settings a mission file of format version 1 was planned with where it does not say:
 /// the paper's spline, anchors in driving order, rows driven as surveyed (what version 1 meant).

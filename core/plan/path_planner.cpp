@@ -1,6 +1,7 @@
 #include "plan/path_planner.h"
 
 #include "plan/plan_text.h"
+#include "plan/route_planner.h"
 #include "plan/straight_rows.h"
 #include "plan/uturn.h"
 
@@ -157,14 +158,37 @@ QString toString(TurnType t)
 Expected<PlannedPath> planPath(const std::vector<Row>& rows, const FieldParams& field, const Timing& timing,
                                const PlanOptions& options, PlanCache* cache)
 {
-    auto path = options.style == PathStyle::StraightRows
-                    ? planStraightRows(rows, field, timing, options.vehicle, options.straightRows, options.rowOrder, cache)
-                    : planPath(rows, field, timing);
-    if (path && path->route.empty()) {
-        for (std::size_t k = 0; k < rows.size(); ++k)
-            path->route.push_back(RouteStep{static_cast<int>(k), true});
-        path->order = RowOrder{RowOrder::Kind::Survey, 1};
+    if (options.style == PathStyle::StraightRows)
+        return planStraightRows(rows, field, timing, options.vehicle, options.straightRows, options.rowOrder, cache);
+
+    // The paper's style through the rows in the route's order and directions (rows paired by
+    // their geometry all run one way; the route alternates them): the Table III turn points join
+    // each driven row to the next, and the path's row indices are mapped back to the field's.
+    RowOrder used;
+    std::vector<RouteStep> route = fixedRoute(rows, options.rowOrder, &used);
+    std::vector<Row> driven;
+    driven.reserve(route.size());
+    for (const RouteStep& step : route) {
+        Row r = rows[static_cast<std::size_t>(step.row)];
+        if (!step.forward) {
+            std::swap(r.start, r.end);
+            std::swap(r.startName, r.endName);
+            std::swap(r.startSource, r.endSource);
+        }
+        driven.push_back(std::move(r));
     }
+    auto path = planPath(driven, field, timing);
+    if (!path)
+        return path;
+    const auto fieldRow = [&](int k) {
+        return k >= 0 && k < static_cast<int>(route.size()) ? route[static_cast<std::size_t>(k)].row : k;
+    };
+    for (PathPoint& p : path->points)
+        p.row = fieldRow(p.row);
+    for (int& r : path->segmentRow)
+        r = fieldRow(r);
+    path->route = std::move(route);
+    path->order = used;
     return path;
 }
 

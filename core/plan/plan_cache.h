@@ -3,6 +3,8 @@
 #include "plan/route_planner.h"
 #include "plan/turn_planner.h"
 
+#include <cstddef>
+
 namespace sp {
 
 /// What a re-plan of the same field can reuse from the plans before it (docs/row-order.md,
@@ -13,10 +15,20 @@ struct PlanCache {
     TurnCache turns;
     RouteCache routes;
 
+    /// Turn designs kept at most; beyond it trim() forgets them all (a day of dragging anchors
+    /// on one field stays far below it: a 300-row field has about 1 200 distinct turns).
+    static constexpr std::size_t kMaxTurns = 100000;
+
     void clear()
     {
         turns.clear();
         routes.clear();
+    }
+    /// Bounds the memory: called at the start of a plan, never while designs are in use.
+    void trim()
+    {
+        if (turns.size() > kMaxTurns)
+            clear();
     }
 };
 

@@ -418,6 +418,38 @@ std::vector<int> rowsAcrossField(const std::vector<Row>& rows)
     return order;
 }
 
+std::vector<RouteStep> fixedRoute(const std::vector<Row>& rows, const RowOrder& order, RowOrder* used)
+{
+    const int n = static_cast<int>(rows.size());
+    std::vector<RouteStep> route;
+    route.reserve(rows.size());
+    if (order.kind == RowOrder::Kind::Survey || n == 0) {
+        for (int k = 0; k < n; ++k)
+            route.push_back(RouteStep{k, true});
+        if (used)
+            *used = RowOrder{RowOrder::Kind::Survey, 1};
+        return route;
+    }
+    const Layout layout = layoutOf(rows);
+    std::vector<int> positions;
+    RowOrder kind{RowOrder::Kind::Serpentine, 1};
+    if (order.kind == RowOrder::Kind::Skip) {
+        kind = RowOrder{RowOrder::Kind::Skip, std::max(1, order.skip)};
+        positions = skipPositions(n, kind.skip);
+    } else {
+        positions.resize(static_cast<std::size_t>(n));
+        std::iota(positions.begin(), positions.end(), 0);
+    }
+    for (std::size_t k = 0; k < positions.size(); ++k) {
+        const int r = layout.across[static_cast<std::size_t>(positions[k])];
+        // Entered at headland k % 2, the first row at row 0's start side (as TurnTable::step).
+        route.push_back(RouteStep{r, layout.startSide[static_cast<std::size_t>(r)] == static_cast<int>(k % 2)});
+    }
+    if (used)
+        *used = kind;
+    return route;
+}
+
 Expected<RouteChoice> planRoute(const std::vector<Row>& rows, const RowOrder& order, TurnPlanner& turns, RouteCache* cache)
 {
     if (rows.empty())

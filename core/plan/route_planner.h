@@ -58,6 +58,13 @@ private:
 /// Fails (Error::Kind::Geometry) when a turn of the route does not fit (Auto: when no route of the
 /// class does); the message names the turn and gives, for each turn type, the headland it needs.
 /// `cache`, if given, carries the turn times from the previous search over the same field.
+/// The route of a fixed row order without designing turns (the paper's style, whose turns are the
+/// Table III points): Survey as given; Serpentine, and Auto (the paper's style has no other turn
+/// to choose), across the field from row 0 with the rows alternately up and down; Skip (K) as in
+/// planRoute. The order the route follows is returned in `used` when given.
+[[nodiscard]] std::vector<RouteStep> fixedRoute(const std::vector<Row>& rows, const RowOrder& order,
+                                                RowOrder* used = nullptr);
+
 [[nodiscard]] Expected<RouteChoice> planRoute(const std::vector<Row>& rows, const RowOrder& order, TurnPlanner& turns,
                                               RouteCache* cache = nullptr);
 

@@ -102,6 +102,8 @@ Expected<PlannedPath> planStraightRows(const std::vector<Row>& rows, const Field
                                        const VehicleFootprint& vehicle, const StraightRowsParams& params,
                                        const RowOrder& order, PlanCache* cache)
 {
+    if (cache)
+        cache->trim();
     if (rows.empty())
         return fail(Error::Kind::Invalid,
                     QCoreApplication::translate("sp::Planner", "There are no rows to plan a path through."));

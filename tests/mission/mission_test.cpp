@@ -206,6 +206,52 @@ TEST(Mission, ShuffledAnchorsAndRowsAsLinesGiveTheSamePlan)
     EXPECT_EQ(expected->pairing.lines[1], QStringLiteral("row 2: r2s -> r2e"));
 }
 
+TEST(Mission, PaperStyleDrivesTheRowsOfTheRoute)
+{
+    // Six rows surveyed as driven (alternately south-north and north-south), ends named a/b,
+    // which say nothing of the direction: paired by geometry every row starts on one headland,
+    // and the paper's style must still drive them alternately, as the route does, with the same
+    // knots as the rows paired in driving order; the path's rows are the field's.
+    QByteArray csv("name,lat,lon,alt_m,fix,hdop\n");
+    for (int k = 0; k < 6; ++k) {
+        const double lon = 120.606151819 + 0.000035 * k;
+        const double south = 22.646492796, north = 22.646532795;
+        const double first = k % 2 == 0 ? south : north, second = k % 2 == 0 ? north : south;
+        csv += QStringLiteral("r%1a,%2,%3,23.5,rtk-fixed,0.6\nr%1b,%4,%3,23.5,rtk-fixed,0.6\n")
+                   .arg(k)
+                   .arg(first, 0, 'f', 9)
+                   .arg(lon, 0, 'f', 9)
+                   .arg(second, 0, 'f', 9)
+                   .toLatin1();
+    }
+    auto set = importAnchorsFromBytes(csv, QStringLiteral("rows.csv"));
+    ASSERT_TRUE(set) << set.error().toString().toStdString();
+    MissionSettings settings = legacyMissionSettings();
+    auto expected = buildMission(*set, settings);
+    ASSERT_TRUE(expected) << expected.error().toString().toStdString();
+    settings.anchorOrder = AnchorOrder::Geometry;
+    settings.rowOrder = RowOrder{RowOrder::Kind::Auto, 1};
+    auto m = buildMission(*set, settings);
+    ASSERT_TRUE(m) << m.error().toString().toStdString();
+    EXPECT_EQ(m->path.order.kind, RowOrder::Kind::Serpentine);
+    ASSERT_EQ(m->path.points.size(), expected->path.points.size());
+    for (std::size_t i = 0; i < m->path.points.size(); ++i) {
+        EXPECT_NEAR((m->path.points[i].position - expected->path.points[i].position).norm(), 0.0, 1e-9) << "knot " << i;
+        EXPECT_EQ(m->path.points[i].name, expected->path.points[i].name) << "knot " << i;
+    }
+    ASSERT_EQ(m->path.route.size(), 6u);
+    for (std::size_t k = 0; k < 6; ++k) {
+        // Geometry pairing orients every row from the south; the route drives odd ones back.
+        EXPECT_EQ(m->path.route[k].forward, k % 2 == 0) << "row " << k + 1;
+        const Row& row = m->field.rows()[static_cast<std::size_t>(m->path.route[k].row)];
+        const Eigen::Vector2d entry = m->path.route[k].forward ? row.start : row.end;
+        EXPECT_NEAR((entry - expected->path.points[6 * k].position).norm(), 0.0, 1e-9) << "row " << k + 1;
+    }
+    EXPECT_EQ(m->path.segmentRow, expected->path.segmentRow);
+    EXPECT_EQ(m->report.wheelOnBedM, expected->report.wheelOnBedM);
+    EXPECT_EQ(m->report.minRadiusM, expected->report.minRadiusM);
+}
+
 TEST(Mission, PairingErrorsNameTheAnchors)
 {
     auto set = importAnchorsFromBytes(QByteArray("name,lat,lon\np1,22.646492796,120.606151819\n"

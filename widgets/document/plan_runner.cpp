@@ -1,5 +1,7 @@
 #include "plan_runner.h"
 
+#include "plan/plan_cache.h"
+
 #include <QMetaObject>
 
 #include <atomic>
@@ -16,6 +18,10 @@ struct PlanRunner::Shared {
     std::condition_variable doneChanged;
     std::optional<Outcome> done;  // the latest generation's outcome, until it is delivered or taken
     int taken = 0;                // the last generation whose outcome was delivered or taken
+    // The turn designs and route times of the plans before, for the next: touched only by the
+    // one worker, one run at a time (pool_ has one thread), so a drag re-designs only the turns
+    // near the moved anchor (core/plan/plan_cache.h).
+    PlanCache cache;
 };
 
 PlanRunner::PlanRunner(QObject* parent)
@@ -50,7 +56,7 @@ int PlanRunner::start(AnchorSet anchors, MissionSettings settings)
             return;  // superseded before it began
         Outcome outcome;
         outcome.generation = generation;
-        auto built = buildMission(std::move(anchors), settings);
+        auto built = buildMission(std::move(anchors), settings, &shared->cache);
         if (built)
             outcome.mission = std::make_shared<const Mission>(std::move(*built));
         else
