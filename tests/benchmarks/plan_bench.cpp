@@ -8,24 +8,37 @@
 //    p7 -> p9; READING-NOTES §1) at its T = 40 s, in the paper's style and in straight rows;
 //  - 8, 50, 300: generated farm fields (tests/support/farm_field.h) of that many rows, 60 m long
 //    for 8 rows and 100 m otherwise, anchors in driving order paired by rowsFromAnchors, straight
-//    rows at 0.5 m/s on the rows and 0.3 m/s in the turns, driven in survey order.
+//    rows at 0.5 m/s on the rows and 0.3 m/s in the turns, driven in survey order;
+//  - 8-auto, 50-auto, 300-auto: the same fields as an imported file gets them by default: the
+//    anchors shuffled, paired by pairRows from their geometry and names, the row order auto;
+//  - 300-paper: the 300-row field in the paper's style (one global spline, Table III turns).
 // Benchmarks:
 //  - BM_FieldModel: FieldModel::fromRows (beds, boundary, spatial indexes);
 //  - BM_Plan: planPath;
 //  - BM_Check: checkPath on a path planned once, outside the timing;
-//  - BM_PlanAndCheck: the three together, the "plan plus every path check".
+//  - BM_PlanAndCheck: the three together, the "plan plus every path check";
+//  - BM_Replan: one anchor moved (row n/2's end, by a different few centimetres each time), then
+//    the field model, the plan with the PlanCache of the plans before (only the turns whose
+//    neighbourhood changed are designed again, the route search reuses the other turn times) and
+//    every check: what the app does on each step of a drag. Counters: turns designed anew and
+//    route turn times recomputed per re-plan.
 #include "field/field_model.h"
 #include "field/row.h"
 #include "plan/path_check.h"
+#include "field/row_pairing.h"
 #include "plan/path_planner.h"
+#include "plan/plan_cache.h"
 
 #include "../support/farm_field.h"
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <map>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -86,6 +99,37 @@ Case farmCase(int rows)
     c.options.style = sp::PathStyle::StraightRows;
     c.options.rowOrder = sp::RowOrder{sp::RowOrder::Kind::Survey, 1};
     c.slowPlan = rows >= 300;
+    return c;
+}
+
+// The field as an imported file gets it by default (sp::MissionSettings): anchors in any order
+// paired by their geometry and names, the row order auto.
+Case importedCase(int rows)
+{
+    sp::testing::FarmFieldSpec spec;
+    spec.rows = rows;
+    spec.rowLengthM = rows == 8 ? 60.0 : 100.0;
+    std::vector<sp::LocalAnchor> anchors = sp::testing::farmLocalAnchors(spec);
+    std::mt19937 rng(7);
+    std::shuffle(anchors.begin(), anchors.end(), rng);
+    auto paired = sp::pairRows(anchors, sp::AnchorOrder::Geometry);
+    if (!paired)
+        die("pairRows", paired.error());
+    Case c;
+    c.name = std::to_string(rows) + "-auto";
+    c.rows = std::move(paired->rows);
+    c.timing.rowSpeedMps = 0.5;
+    c.timing.turnSpeedMps = 0.3;
+    c.options.style = sp::PathStyle::StraightRows;
+    c.options.rowOrder = sp::RowOrder{sp::RowOrder::Kind::Auto, 1};
+    return c;
+}
+
+Case paperCase(int rows)
+{
+    Case c = farmCase(rows);
+    c.name = std::to_string(rows) + "-paper";
+    c.options.style = sp::PathStyle::PaperSpline;
     return c;
 }
 
@@ -162,13 +206,46 @@ void BM_PlanAndCheck(benchmark::State& state, const Case& c)
     state.counters["rows"] = static_cast<double>(c.rows.size());
 }
 
+void BM_Replan(benchmark::State& state, const Case& c)
+{
+    std::vector<sp::Row> rows = c.rows;
+    sp::PlanCache cache;
+    if (auto warm = sp::planPath(rows, c.field, c.timing, c.options, &cache); !warm)
+        die("planPath", warm.error());
+    const std::size_t moved = rows.size() / 2;
+    const Eigen::Vector2d end = rows[moved].end;
+    const std::size_t missesBefore = cache.turns.misses();
+    std::size_t routeRecomputed = 0;
+    std::int64_t k = 0;
+    for (auto _ : state) {
+        // A different offset every time (never back to a state the cache has seen), within 5 cm.
+        ++k;
+        rows[moved].end = end + 0.05 * Eigen::Vector2d(std::sin(0.7 * static_cast<double>(k)), std::cos(1.3 * static_cast<double>(k)));
+        auto f = sp::FieldModel::fromRows(rows, c.field);
+        auto p = sp::planPath(rows, c.field, c.timing, c.options, &cache);
+        if (!f || !p) {
+            state.SkipWithError("fromRows or planPath failed");
+            break;
+        }
+        routeRecomputed += cache.routes.recomputed();
+        sp::PathReport r = sp::checkPath(*p, *f, c.options.vehicle);
+        benchmark::DoNotOptimize(r);
+    }
+    state.counters["rows"] = static_cast<double>(c.rows.size());
+    state.counters["turns_designed"] = benchmark::Counter(static_cast<double>(cache.turns.misses() - missesBefore),
+                                                          benchmark::Counter::kAvgIterations);
+    state.counters["route_times_recomputed"] =
+        benchmark::Counter(static_cast<double>(routeRecomputed), benchmark::Counter::kAvgIterations);
+}
+
 }  // namespace
 
 int main(int argc, char** argv)
 {
     static const std::vector<Case> cases = {demoCase(sp::PathStyle::PaperSpline),
                                             demoCase(sp::PathStyle::StraightRows), farmCase(8), farmCase(50),
-                                            farmCase(300)};
+                                            farmCase(300), importedCase(8), importedCase(50), importedCase(300),
+                                            paperCase(300)};
     for (const Case& c : cases) {
         benchmark::RegisterBenchmark(("BM_FieldModel/" + c.name).c_str(), BM_FieldModel, c)
             ->Unit(benchmark::kMicrosecond);
@@ -177,6 +254,8 @@ int main(int argc, char** argv)
         benchmark::RegisterBenchmark(("BM_Check/" + c.name).c_str(), BM_Check, c)->Unit(benchmark::kMillisecond);
         auto* both = benchmark::RegisterBenchmark(("BM_PlanAndCheck/" + c.name).c_str(), BM_PlanAndCheck, c)
                          ->Unit(benchmark::kMillisecond);
+        if (c.options.style == sp::PathStyle::StraightRows && c.rows.size() >= 50)
+            benchmark::RegisterBenchmark(("BM_Replan/" + c.name).c_str(), BM_Replan, c)->Unit(benchmark::kMillisecond);
         if (c.slowPlan) {
             plan->Iterations(1);
             both->Iterations(1);
