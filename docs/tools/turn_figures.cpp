@@ -72,7 +72,8 @@ bool draw(const Figure& f, const QString& dir)
     const double xMin = -field.wp - 1.0, xMax = (f.rows - 1) * f.spacingM + field.wp + 1.0;
     const double yMin = 8.0, yMax = 12.0 + f.wbM + 0.8;
     const double scale = 60.0;  // px per m
-    const double W = std::max(900.0, (xMax - xMin) * scale), H = (yMax - yMin) * scale + 80.0;
+    const double viewH = (yMax - yMin) * scale;
+    const double W = std::max(900.0, (xMax - xMin) * scale), H = viewH + 40.0 + 72.0;  // title above, caption below
     const auto X = [&](double x) { return num((x - xMin) * scale); };
     const auto Y = [&](double y) { return num((yMax - y) * scale + 40.0); };
 
@@ -84,7 +85,7 @@ bool draw(const Figure& f, const QString& dir)
       << "\" font-family=\"sans-serif\" font-size=\"14\">\n";
     s << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
     // Clip to the view.
-    s << "<clipPath id=\"view\"><rect x=\"0\" y=\"40\" width=\"" << num(W) << "\" height=\"" << num(H - 60.0) << "\"/></clipPath>\n";
+    s << "<clipPath id=\"view\"><rect x=\"0\" y=\"40\" width=\"" << num(W) << "\" height=\"" << num(viewH) << "\"/></clipPath>\n";
     s << "<g clip-path=\"url(#view)\">\n";
     // Field boundary (Okabe-Ito grey) and beds (bluish green).
     s << "<polygon fill=\"#f4f4ee\" stroke=\"#555555\" stroke-width=\"1.5\" points=\"";
@@ -136,19 +137,19 @@ bool draw(const Figure& f, const QString& dir)
         turnTime += t.durationS;
     const TurnSummary& t0 = path->turns.front();
     s << "<text x=\"10\" y=\"24\" font-weight=\"bold\">" << f.title << "</text>\n";
-    s << "<text x=\"10\" y=\"" << num(H - 30.0) << "\">"
-      << QStringLiteral("Rows %1 m apart, headland w_b = %2 m, row order %3. Left turn: %4, radius %5 m, reaching %6 m")
-             .arg(f.spacingM, 0, 'f', 3)
-             .arg(f.wbM, 0, 'f', 1)
-             .arg(toString(path->order), toString(t0.type))
-             .arg(t0.radiusM, 0, 'f', 3)
-             .arg(t0.depthM, 0, 'f', 2)
-      << "</text>\n";
-    s << "<text x=\"10\" y=\"" << num(H - 10.0) << "\">"
-      << QStringLiteral("beyond the row end; footprint (grey, every 0.5 m) at least %1 m inside the boundary. Blue: forward, "
-                        "orange dashed: reverse.")
-             .arg(report.headlandWorstM, 0, 'f', 3)
-      << "</text>\n";
+    const QString caption[] = {
+        QStringLiteral("Rows %1 m apart, headland w_b = %2 m, row order %3.")
+            .arg(f.spacingM, 0, 'f', 3)
+            .arg(f.wbM, 0, 'f', 1)
+            .arg(toString(path->order)),
+        QStringLiteral("Left turn: %1, radius %2 m, reaching %3 m beyond the row end; footprint (grey, every 0.5 m)")
+            .arg(toString(t0.type))
+            .arg(t0.radiusM, 0, 'f', 3)
+            .arg(t0.depthM, 0, 'f', 2),
+        QStringLiteral("at least %1 m inside the boundary, wheels off the beds. Blue: forward, orange dashed: reverse.")
+            .arg(report.headlandWorstM, 0, 'f', 3)};
+    for (int i = 0; i < 3; ++i)
+        s << "<text x=\"10\" y=\"" << num(40.0 + viewH + 20.0 + 20.0 * i) << "\">" << caption[i] << "</text>\n";
     s << "</svg>\n";
     std::printf("%s: %s order %s, %zu turns (%s), %.1f s of turns, checks %s\n", f.file, f.title,
                 toString(path->order).toStdString().c_str(), path->turns.size(), toString(t0.type).toStdString().c_str(),
