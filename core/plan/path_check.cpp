@@ -245,10 +245,12 @@ Extremum boundedMinimum(P&& probe, V&& value, B&& lower, double lo, double hi, i
     }
     n = std::max(n, 2);
     std::vector<std::optional<Sample>> samples(static_cast<std::size_t>(n) + 1);
+    std::vector<int> probed;  // the grid points sampled, so that the candidates need not scan the grid
     auto tauAt = [&](int k) { return k == n ? hi : lo + (hi - lo) * k / n; };
     auto at = [&](int k) -> const Sample& {
         std::optional<Sample>& s = samples[static_cast<std::size_t>(k)];
         if (!s) {
+            probed.push_back(k);
             s = probe(tauAt(k));
             if (s->value < best.value || (s->value == best.value && tauAt(k) < best.tau))
                 best = {s->value, tauAt(k)};
@@ -274,10 +276,9 @@ Extremum boundedMinimum(P&& probe, V&& value, B&& lower, double lo, double hi, i
         return s ? s->value : kNaN;
     };
     std::vector<int> candidates;
-    for (int k = 0; k <= n; ++k) {
+    std::sort(probed.begin(), probed.end());
+    for (int k : probed) {
         const double fk = sampled(k);
-        if (std::isnan(fk))
-            continue;
         // A neighbour left out was proven no lower than the bound.
         const bool belowLeft = k == 0 || std::isnan(sampled(k - 1)) || fk <= sampled(k - 1);
         const bool belowRight = k == n || std::isnan(sampled(k + 1)) || fk <= sampled(k + 1);
@@ -1064,6 +1065,33 @@ private:
             }
         };
 
+        // The wheels' margin beside their own bed on a Row segment that does not run parallel to it
+        // (the paper's style), or kNotAlongside where the wheel is not beside the bed: a front wheel
+        // past the bed's end (or a rear one before its start) is in the headland, with no crop beside it.
+        auto rowMargin = [&](const Cubic& c, const BedFrame& bed, double bx, double by, double tau) {
+            const Eigen::Vector2d q = c.bodyPoint(tau, bx, by) - bed.start;
+            const double a = bed.u.dot(q);
+            if (a < 0.0 || a > bed.length)
+                return kNotAlongside;
+            return std::abs(cross(bed.u, q)) - clear;
+        };
+        // A first, coarse pass over those segments (9 samples each) reaches values near the smallest
+        // margin, so that the certified search below can leave out most of every segment from the
+        // first one on; the values it finds are real margins, kept as such.
+        for (std::size_t i = 0; i < info_.size(); ++i) {
+            if (!isRow(i) || info_[i].parallel)
+                continue;
+            const Cubic c = cubic(i);
+            const BedFrame& bed = beds_[static_cast<std::size_t>(path_.segmentRow[i])];
+            for (Wheel& w : wheels)
+                for (int k = 0; k <= 8; ++k) {
+                    const double tau = c.T * k / 8.0;
+                    if (const double m = rowMargin(c, bed, info_[i].sigma * w.lx, info_[i].sigma * w.ly, tau);
+                        m < kNotAlongside)
+                        lowerMargin(*w.out, m, t0_[i] + tau);
+                }
+        }
+
         for (std::size_t i = 0; i < info_.size(); ++i) {
             const Cubic c = cubic(i);
             const SegmentInfo& info = info_[i];
@@ -1119,18 +1147,23 @@ private:
                     // On a reverse segment the body heads against the tangent: its front is behind the
                     // path point and its left on the path's right.
                     const double bx = info.sigma * w.lx, by = info.sigma * w.ly;
-                    const Extremum m = sampledMinimum(
-                        [&](double tau) {
-                            // Only where the wheel runs alongside the bed: a front wheel past the bed's
-                            // end (or a rear one before its start) is in the headland, with no crop
-                            // beside it.
-                            const Eigen::Vector2d q = c.bodyPoint(tau, bx, by) - bed.start;
-                            const double a = bed.u.dot(q);
-                            if (a < 0.0 || a > bed.length)
-                                return kNotAlongside;
-                            return std::abs(cross(bed.u, q)) - clear;
+                    auto margin = [&](double tau) { return rowMargin(c, bed, bx, by, tau); };
+                    struct Value {
+                        double value;
+                    };
+                    // Certified sparse sampling: the margin moves no faster than the wheel, so between
+                    // two samples alongside the bed it is at least (f(a) + f(b) - L (b - a)) / 2; a stretch
+                    // that cannot go below the margin found so far is not sampled. Where a sample is not
+                    // alongside the bed nothing is known, and the grid is sampled there.
+                    const double lipschitz = pointSpeedMax(info, bx, by);
+                    const Extremum m = boundedMinimum(
+                        [&](double tau) { return Value{margin(tau)}; }, margin,
+                        [&](double a, double b, const Value& fa, const Value& fb) {
+                            if (fa.value >= kNotAlongside || fb.value >= kNotAlongside || !std::isfinite(lipschitz))
+                                return -kInf;
+                            return 0.5 * (fa.value + fb.value - lipschitz * (b - a));
                         },
-                        0.0, c.T, samples(i));
+                        0.0, c.T, samples(i), w.out->minMarginM);
                     if (m.value < kNotAlongside)
                         lowerMargin(*w.out, m.value, t0_[i] + m.tau);
                 }
@@ -1206,8 +1239,12 @@ private:
                 d = std::min(d, beds_[static_cast<std::size_t>(b)].distance(q, tyreHalf));
             return d;
         };
+        // Arc length of the wheel's path over [lo, hi]: Gauss-Legendre on up to 64 pieces, about 16
+        // over the whole segment (the integrand is smooth within a segment), so that a long stretch on
+        // a bed costs one integral, not one per grid step.
         auto arc = [&](double lo, double hi) {
-            return integrate([&](double tau) { return c.bodySpeed(tau, bx, by); }, lo, hi, 2);
+            const int pieces = std::clamp(static_cast<int>(std::ceil(16.0 * (hi - lo) / c.T)), 2, 64);
+            return integrate([&](double tau) { return c.bodySpeed(tau, bx, by); }, lo, hi, pieces);
         };
         const double L = pointSpeedMax(info_[i], bx, by);
         if (const double d0 = distance(0.0), d1 = distance(c.T); d0 > 0.0 && d1 > 0.0 && d0 + d1 > L * c.T) {
@@ -1229,6 +1266,7 @@ private:
             return v;
         };
         int done = 0;  // the grid index up to which the state is known: prevBed is the bed there
+        double onSince = prevBed >= 0 ? 0.0 : kNaN;  // where the stretch on a bed still to be measured began
         while (!stack.empty()) {
             const auto [k0, k1] = stack.back();
             stack.pop_back();
@@ -1237,6 +1275,12 @@ private:
                 if (d0 > 0.0 && d1 > 0.0 && d0 + d1 > L * (tauAt(k1) - tauAt(k0))) {
                     done = k1;
                     prevBed = -1;
+                    continue;
+                }
+                // Provably inside a bed all along (the signed distance is 1-Lipschitz and the beds do
+                // not overlap): the stretch on it goes on, measured when it ends.
+                if (d0 < 0.0 && d1 < 0.0 && -(d0 + d1) > L * (tauAt(k1) - tauAt(k0)) && prevBed >= 0) {
+                    done = k1;
                     continue;
                 }
                 const int mid = k0 + (k1 - k0) / 2;
@@ -1248,10 +1292,7 @@ private:
             const double prevTau = tauAt(done), tau = tauAt(k1);
             const int curBed = bedOf(tau);
             const bool prev = prevBed >= 0, cur = curBed >= 0;
-            if (cur == prev) {
-                if (cur)
-                    st.current += arc(prevTau, tau);
-            } else {
+            if (cur != prev) {
                 double lo = prevTau, hi = tau;
                 while (hi - lo > kCrossingToleranceS) {
                     const double mid = 0.5 * (lo + hi);
@@ -1259,16 +1300,19 @@ private:
                 }
                 const double x = 0.5 * (lo + hi);
                 if (prev) {  // leaving a bed
-                    st.current += arc(prevTau, x);
+                    st.current += arc(onSince, x);
                     st.close();
+                    onSince = kNaN;
                 } else {  // entering one
                     st.open(t0_[i] + x, curBed);
-                    st.current += arc(x, tau);
+                    onSince = x;
                 }
             }
             prevBed = curBed;
             done = k1;
         }
+        if (!std::isnan(onSince))  // still on a bed at the segment's end: the stretch goes on
+            st.current += arc(onSince, c.T);
     }
 
     // Headland: on Turn segments every corner of the footprint rectangle must lie inside the field
