@@ -285,6 +285,17 @@ Expected<PlannedPath> planStraightRows(const std::vector<Row>& rows, const Field
             pieces[i].knots.back() = pieces[i + 1].entry;
 
     std::vector<SplineSegment> segments;
+    {
+        std::size_t n = 0;  // the path's segments: a 300-row field has 35 000, so grow them once
+        for (const Piece& pc : pieces)
+            n += pc.times.size() - 1;
+        segments.reserve(n);
+        path.roles.reserve(n);
+        path.segmentRow.reserve(n);
+        path.segmentTimes.reserve(n);
+        path.reverse.reserve(n);
+        path.points.reserve(n + 1);
+    }
     bool anyReverse = false;
     for (std::size_t i = 0; i < pieces.size(); ++i) {
         Piece& pc = pieces[i];

@@ -43,6 +43,9 @@ constexpr double kMinLegTurnRad = 10.0 * kPi / 180.0;
 constexpr double kRadiusToleranceM = 1e-4;
 /// Key rounding: inputs equal to this (m, rad) share a cache entry.
 constexpr double kKeyQuantum = 1e-7;
+/// Key rounding of the beds and boundary edges near a turn, m: they only decide the fit, tested with
+/// 0.10 m margins, so a design found for obstacles within a millimetre of these is kept.
+constexpr double kObstacleKeyQuantum = 1e-3;
 
 Eigen::Vector2d dir(double h) { return {std::cos(h), std::sin(h)}; }
 double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
@@ -334,7 +337,10 @@ struct KeyHash {
     }
 };
 
-void pushKey(Key& k, double v) { k.push_back(static_cast<std::int64_t>(std::llround(v / kKeyQuantum))); }
+void pushKey(Key& k, double v, double quantum = kKeyQuantum)
+{
+    k.push_back(static_cast<std::int64_t>(std::llround(v / quantum)));
+}
 
 /// A design in the turn frame, as cached.
 }  // namespace
@@ -573,13 +579,19 @@ const LocalDesign& TurnPlanner::lookUp(const Pose2& from, const Pose2& to)
                      vehicle_.tyreWidth, vehicle_.canReverse ? 1.0 : 0.0, timing_.rowSpeedMps, timing_.turnSpeedMps,
                      params_.speedChangeAccelMps2, field_.params().wb})
         pushKey(key, v);
-    for (const LocalBed& b : env.beds)
-        for (double v : {b.centre.x(), b.centre.y(), b.axis.x(), b.axis.y(), b.halfLength, b.halfWidth})
-            pushKey(key, v);
+    // The obstacles only decide whether a design fits, never where it goes, so they are keyed more
+    // coarsely (kObstacleKeyQuantum): a bed turned by a moved anchor at its far end, by a fraction
+    // of a millimetre here, keeps the design (the checks test the path itself afterwards).
+    for (const LocalBed& b : env.beds) {
+        for (double v : {b.centre.x(), b.centre.y(), b.halfLength, b.halfWidth})
+            pushKey(key, v, kObstacleKeyQuantum);
+        for (double v : {b.axis.x(), b.axis.y()})  // unit vector: a millimetre over the bed's length
+            pushKey(key, v * std::max(b.halfLength, 1.0), kObstacleKeyQuantum);
+    }
     for (const LocalEdge& e : env.edges)
         for (double v : {e.a.x(), e.a.y(), e.b.x(), e.b.y(), e.convexA ? 1.0 : 0.0, e.convexB ? 1.0 : 0.0,
                          e.cutA ? 1.0 : 0.0, e.cutB ? 1.0 : 0.0})
-            pushKey(key, v);
+            pushKey(key, v, kObstacleKeyQuantum);
 
     if (auto it = cache_->d_->map.find(key); it != cache_->d_->map.end()) {
         ++cache_->d_->hits;
