@@ -2,6 +2,49 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="en" sourcelanguage="en">
 <context>
+    <name>sp::CheckReportDock</name>
+    <message numerus="yes">
+        <location filename="../widgets/docks/check_report_dock.cpp" line="+161"/>
+        <source>%n row(s): %1</source>
+        <translation>
+            <numerusform>%n row: %1</numerusform>
+            <numerusform>%n rows: %1</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location line="+1"/>
+        <source>%n row(s): %1, %2 findings</source>
+        <translation>
+            <numerusform>%n row: %1, %2 findings</numerusform>
+            <numerusform>%n rows: %1, %2 findings</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location line="+2"/>
+        <source>%n finding(s): %1</source>
+        <translation>
+            <numerusform>%n finding: %1</numerusform>
+            <numerusform>%n findings: %1</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location line="+10"/>
+        <source>Row %1: %2 (and %n more)</source>
+        <translation>
+            <numerusform>Row %1: %2 (and %n more)</numerusform>
+            <numerusform>Row %1: %2 (and %n more)</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location line="+16"/>
+        <source>%n planning remark(s)</source>
+        <translation>
+            <numerusform>%n planning remark</numerusform>
+            <numerusform>%n planning remarks</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
     <name>sp::ConnectDialog</name>
     <message numerus="yes">
         <location filename="../app/desktop/robot/connect_dialog.cpp" line="+158"/>
@@ -34,11 +77,27 @@
 <context>
     <name>sp::MapView</name>
     <message numerus="yes">
-        <location filename="../widgets/map/map_view.cpp" line="+617"/>
+        <location filename="../widgets/map/layers/live_robot_layer.cpp" line="+67"/>
         <source>The robot where its telemetry (GLOBAL_POSITION_INT) puts it, with its heading; the trail fades over the last %n position(s), at least %1 m apart.</source>
         <translation>
             <numerusform>The robot where its telemetry (GLOBAL_POSITION_INT) puts it, with its heading; the trail fades over the last %n position, at least %1 m apart.</numerusform>
             <numerusform>The robot where its telemetry (GLOBAL_POSITION_INT) puts it, with its heading; the trail fades over the last %n positions, at least %1 m apart.</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location filename="../widgets/map/layers/findings_layer.cpp" line="+161"/>
+        <source>%n findings here (%1 errors); zoom in to tell them apart:</source>
+        <translation>
+            <numerusform>%n finding here (%1 errors); zoom in to tell them apart:</numerusform>
+            <numerusform>%n findings here (%1 errors); zoom in to tell them apart:</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location line="+6"/>
+        <source>… and %n more</source>
+        <translation>
+            <numerusform>… and %n more</numerusform>
+            <numerusform>… and %n more</numerusform>
         </translation>
     </message>
 </context>
@@ -56,7 +115,7 @@
 <context>
     <name>sp::RobotMenu</name>
     <message numerus="yes">
-        <location filename="../app/desktop/robot/robot_menu.cpp" line="+118"/>
+        <location filename="../app/desktop/robot/robot_menu.cpp" line="+120"/>
         <source>Upload verified: %n item(s).</source>
         <translation>
             <numerusform>Upload verified: %n item.</numerusform>

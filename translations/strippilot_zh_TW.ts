@@ -4,8 +4,8 @@
 <context>
     <name>QObject</name>
     <message>
-        <location filename="../widgets/docks/check_report_dock.cpp" line="+24"/>
-        <location filename="../widgets/map/map_view.cpp" line="+96"/>
+        <location filename="../widgets/docks/check_report_dock.cpp" line="+28"/>
+        <location filename="../widgets/map/map_decorations.cpp" line="+20"/>
         <source>%1 m</source>
         <translation>%1 m</translation>
     </message>
@@ -20,7 +20,7 @@
         <translation>任務沒有測量點也沒有座標參考系統，因此沒有可顯示它的地圖座標框架。</translation>
     </message>
     <message>
-        <location filename="../widgets/map/map_view.cpp" line="-2"/>
+        <location filename="../widgets/map/map_decorations.cpp" line="-2"/>
         <source>%1 km</source>
         <translation>%1 km</translation>
     </message>
@@ -33,14 +33,14 @@
 <context>
     <name>main</name>
     <message>
-        <location filename="../app/desktop/main.cpp" line="+39"/>
+        <location filename="../app/desktop/main.cpp" line="+44"/>
         <source>Mission planner for a four-wheel-steered strip-farming robot.</source>
         <translation>四輪轉向畦作農業機器人的任務規劃程式。</translation>
     </message>
     <message>
         <location line="+4"/>
-        <source>Render the main window on the demo to the PNG &lt;file&gt; and exit.</source>
-        <translation>以示範田區繪製主視窗，存成 PNG 檔 &lt;file&gt; 後結束。</translation>
+        <source>Render the main window on the demo (or on the file given) to the PNG &lt;file&gt; and exit.</source>
+        <translation>將主視窗以示範田區（或所給的檔案）繪製成 PNG 檔 &lt;file&gt; 後結束。</translation>
     </message>
     <message>
         <location line="+2"/>
@@ -61,6 +61,11 @@
         <location line="+3"/>
         <source>Path style of the demo: paper-spline or straight-rows.</source>
         <translation>示範田區的路徑樣式：paper-spline 或 straight-rows。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>CRS of the easting/northing columns of an anchor CSV file, e.g. EPSG:3826.</source>
+        <translation>測量點 CSV 檔中東距／北距欄位的座標參考系統，例如 EPSG:3826。</translation>
     </message>
     <message>
         <location line="+3"/>
@@ -97,7 +102,7 @@
 </translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+22"/>
         <source>The mission of the restart could not be reopened: %1
 </source>
         <translation>無法重新開啟重新啟動前的任務：%1
@@ -111,14 +116,19 @@
 </translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+9"/>
         <source>Unknown path style &quot;%1&quot;; use %2.
 </source>
         <translation>未知的路徑樣式「%1」；請使用 %2。
 </translation>
     </message>
     <message>
-        <location line="+21"/>
+        <location line="+26"/>
+        <source>restarting</source>
+        <translation>重新啟動</translation>
+    </message>
+    <message>
+        <location line="+4"/>
         <location line="+8"/>
         <source>Restart</source>
         <translation>重新啟動</translation>
@@ -136,7 +146,14 @@
 </translation>
     </message>
     <message>
-        <location line="+21"/>
+        <location line="+6"/>
+        <source>Could not open %1 for the screenshot: %2
+</source>
+        <translation>無法開啟 %1 以儲存螢幕截圖：%2
+</translation>
+    </message>
+    <message>
+        <location line="+22"/>
         <source>The demo could not be simulated: %1
 </source>
         <translation>示範田區無法模擬：%1
@@ -148,12 +165,17 @@
         <translation>示範田區：已模擬 %1 s，耗時 %2 ms。</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+5"/>
         <source>Demo field: %1 anchors, %2 path points.</source>
         <translation>示範田區：%1 個測量點，%2 個路徑點。</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+3"/>
+        <source>%1: %2 anchors, %3 path points.</source>
+        <translation>%1：%2 個測量點，%3 個路徑點。</translation>
+    </message>
+    <message>
+        <location line="+9"/>
         <source>Could not write the screenshot to %1.
 </source>
         <translation>無法將截圖寫入 %1。
@@ -163,12 +185,12 @@
 <context>
     <name>sp::AnchorImport</name>
     <message>
-        <location filename="../core/geo/anchor_import.cpp" line="+292"/>
+        <location filename="../core/geo/anchor_import.cpp" line="+324"/>
         <source>columns &quot;%1&quot; and &quot;%2&quot; both give the %3; keep only one</source>
         <translation>欄位「%1」與「%2」都提供%3；請只保留其中一個</translation>
     </message>
     <message>
-        <location line="+25"/>
+        <location line="+73"/>
         <source>%1 in column &quot;%2&quot; is empty; expected %3</source>
         <translation>欄位「%2」中的%1是空的；應為%3</translation>
     </message>
@@ -178,7 +200,7 @@
         <translation>欄位「%3」中的%1「%2」不是數字；應為%4</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+31"/>
         <source>latitude %1%2 is outside [-90, 90] degrees</source>
         <translation>緯度 %1%2 超出 [-90, 90] 度</translation>
     </message>
@@ -188,12 +210,12 @@
         <translation>經度 %1%2 超出 [-180, 180] 度</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+198"/>
         <source>fix quality &quot;%1&quot; in column &quot;%2&quot; is not recognised; expected rtk-fixed, rtk-float, dgps or single (or the NMEA GGA numbers 4, 5, 2, 1)</source>
         <translation>欄位「%2」中的定位品質「%1」無法辨識；應為 rtk-fixed、rtk-float、dgps 或 single（或 NMEA GGA 代碼 4、5、2、1）</translation>
     </message>
     <message>
-        <location line="+40"/>
+        <location line="-139"/>
         <source>could not be read as CSV; it has no table</source>
         <translation>無法以 CSV 讀取；其中沒有表格</translation>
     </message>
@@ -228,7 +250,7 @@
         <translation>含有東距與北距（欄位「%1」、「%2」），但未指定座標參考系統；請以 --crs EPSG:N 指定其所屬投影座標系統的 EPSG 代碼（例如 --crs EPSG:3826）</translation>
     </message>
     <message>
-        <location line="+27"/>
+        <location line="+29"/>
         <source>decimal degrees between -90 and 90</source>
         <translation>介於 -90 與 90 之間的十進位度數</translation>
     </message>
@@ -239,69 +261,79 @@
     </message>
     <message>
         <location line="+1"/>
-        <location line="+206"/>
+        <location line="+156"/>
         <source>a height in metres</source>
         <translation>以公尺為單位的高度</translation>
     </message>
     <message>
-        <location line="-205"/>
+        <location line="-155"/>
         <source>metres in %1</source>
         <translation>%1 中的公尺數</translation>
     </message>
     <message>
-        <location line="+17"/>
+        <location line="+19"/>
         <source>record %1</source>
         <translation>第 %1 筆記錄</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+3"/>
         <source>%1: record %2</source>
         <translation>%1：第 %2 筆記錄</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+3"/>
         <source>latitude</source>
         <translation>緯度</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+4"/>
         <source>longitude</source>
         <translation>經度</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+520"/>
+        <source> (GPX anchors are read from waypoints, &lt;wpt&gt;, and rows drawn as lines from routes, &lt;rte&gt;; tracks are ignored)</source>
+        <translation>（GPX 的測量點讀自航點 &lt;wpt&gt;，畫成線的行讀自路線 &lt;rte&gt;；航跡會被略過）</translation>
+    </message>
+    <message>
+        <location line="-548"/>
         <location line="+1"/>
         <source> in column &quot;%1&quot;</source>
         <translation>（欄位「%1」）</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+38"/>
         <source>easting</source>
         <translation>東距</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+4"/>
         <source>northing</source>
         <translation>北距</translation>
     </message>
     <message>
-        <location line="+8"/>
-        <location line="+147"/>
+        <location line="+7"/>
+        <location line="+102"/>
         <source>altitude</source>
         <translation>高度</translation>
     </message>
     <message>
-        <location line="-122"/>
+        <location line="-61"/>
         <source> (converted from %1)</source>
         <translation>（由 %1 轉換）</translation>
     </message>
     <message>
-        <location line="+48"/>
+        <location line="+104"/>
         <source>waypoint</source>
         <translation>航點</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
+        <source>route</source>
+        <translation>路線</translation>
+    </message>
+    <message>
+        <location line="+2"/>
         <source>placemark</source>
         <translation>地標</translation>
     </message>
@@ -311,37 +343,22 @@
         <translation>圖徵</translation>
     </message>
     <message>
-        <location line="+16"/>
+        <location line="+11"/>
         <source>layer &quot;%1&quot; holds projected coordinates (%2); expected WGS-84 longitude and latitude in degrees</source>
         <translation>圖層「%1」含有投影座標（%2）；應為以度為單位的 WGS-84 經緯度</translation>
     </message>
     <message>
-        <location line="+21"/>
-        <source>has no geometry; expected a Point</source>
-        <translation>沒有幾何；應為一個點（Point）</translation>
-    </message>
-    <message>
-        <location line="+5"/>
-        <source>is a %1, not a Point; each anchor must be a single surveyed point</source>
-        <translation>是 %1，不是點（Point）；每個測量點都必須是單一的測量位置</translation>
-    </message>
-    <message>
-        <location line="+7"/>
-        <source>has an empty Point; expected coordinates</source>
-        <translation>是空的點（Point）；應有座標</translation>
-    </message>
-    <message>
-        <location line="+7"/>
+        <location line="-36"/>
         <source>has coordinates that are not numbers</source>
         <translation>的座標不是數字</translation>
     </message>
     <message>
-        <location line="+26"/>
+        <location line="-12"/>
         <source>has an altitude that is not a number</source>
         <translation>的高度不是數字</translation>
     </message>
     <message>
-        <location line="+13"/>
+        <location line="+77"/>
         <source>fix quality &quot;%1&quot; in %2 is not recognised; expected %3</source>
         <translation>%2 中的定位品質「%1」無法辨識；應為 %3</translation>
     </message>
@@ -361,22 +378,57 @@
         <translation>rtk-fixed、rtk-float、dgps 或 single</translation>
     </message>
     <message>
-        <location line="+77"/>
+        <location line="+10"/>
+        <source>has no geometry; expected a Point, or a LineString for a row drawn as a line</source>
+        <translation>沒有幾何形狀；應為點（Point），或畫成線的一行所用的線（LineString）</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>is a MultiLineString; a row drawn as a line must be one LineString from one end of the row to the other</source>
+        <translation>是 MultiLineString；畫成線的一行必須是一條從行的一端到另一端的 LineString</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>is a %1, not a Point or a LineString; each anchor must be a single surveyed point, and a row drawn as a line one LineString between its two ends</source>
+        <translation>是 %1，不是點（Point）也不是線（LineString）；每個測量點都必須是單一的測量位置，畫成線的一行則是其兩端之間的一條 LineString</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>has an empty %1; expected coordinates</source>
+        <translation>的 %1 是空的；應有座標</translation>
+    </message>
+    <message>
+        <location line="+35"/>
+        <source>is a closed LineString: its first and last vertices are the same point; a row drawn as a line runs from one end of the row to the other</source>
+        <translation>是封閉的 LineString：其第一個與最後一個頂點是同一點；畫成線的一行應從行的一端延伸到另一端</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>is a LineString with fewer than two distinct vertices; a row drawn as a line needs its two ends</source>
+        <translation>是不同頂點少於兩個的 LineString；畫成線的一行需要它的兩端</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>, first vertex</source>
+        <translation>，第一個頂點</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>, last vertex</source>
+        <translation>，最後一個頂點</translation>
+    </message>
+    <message>
+        <location line="+197"/>
         <source>anchor name &quot;%1&quot; is used twice, here and at %2; anchor names must be unique</source>
         <translation>測量點名稱「%1」重複使用，在此處與 %2；測量點名稱不可重複</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+8"/>
         <source>%1 lies %2 mm from %3, the same point; each anchor must be a separate surveyed point more than 1 mm from the others</source>
         <translation>%1 距離 %3 只有 %2 mm，是同一個點；每個測量點都必須是與其他點相距 1 mm 以上的獨立測量位置</translation>
     </message>
     <message>
-        <location line="+10"/>
-        <source> (GPX anchors are read from waypoints, &lt;wpt&gt;; routes and tracks are ignored)</source>
-        <translation>（GPX 的測量點讀自航點 &lt;wpt&gt;；路線與航跡會被略過）</translation>
-    </message>
-    <message>
-        <location line="+7"/>
+        <location line="+18"/>
         <source>holds %1; a field needs at least 2 anchors, the two surveyed end points of a row%2</source>
         <translation>含有%1；田區至少需要 2 個測量點，也就是一行的兩個測量端點%2</translation>
     </message>
@@ -391,12 +443,7 @@
         <translation>只有 1 個測量點</translation>
     </message>
     <message>
-        <location line="+6"/>
-        <source>%1 is the last of %2 anchors, an odd number, so it has no partner; each row needs its two surveyed end points</source>
-        <translation>%1 是 %2 個測量點中的最後一個，總數為奇數，所以沒有配對；每一行都需要兩個測量端點</translation>
-    </message>
-    <message>
-        <location line="+15"/>
+        <location line="+12"/>
         <source>%1: no anchor carries a fix quality (a fix or quality column or property, or GPX &lt;fix&gt;), so it could not be checked that they are rtk-fixed</source>
         <translation>%1：沒有任何測量點帶有定位品質（fix 或 quality 欄位或屬性，或 GPX 的 &lt;fix&gt;），因此無法確認它們是否為 rtk-fixed</translation>
     </message>
@@ -436,7 +483,7 @@
         <translation>無法放入 GDAL 的記憶體檔案系統</translation>
     </message>
     <message>
-        <location line="+28"/>
+        <location line="+31"/>
         <source>could not be read as %1%2</source>
         <translation>無法以 %1 讀取%2</translation>
     </message>
@@ -524,13 +571,13 @@
         <translation>測量時的 GNSS 定位解品質</translation>
     </message>
     <message>
-        <location line="+45"/>
+        <location line="+64"/>
         <location line="+1"/>
         <source>n/a</source>
         <translation>無資料</translation>
     </message>
     <message>
-        <location line="+31"/>
+        <location line="+27"/>
         <source>“%1” is not a number of degrees.</source>
         <translation>「%1」不是以度為單位的數字。</translation>
     </message>
@@ -543,7 +590,7 @@
 <context>
     <name>sp::Autosave</name>
     <message>
-        <location filename="../app/desktop/files/autosave.cpp" line="+86"/>
+        <location filename="../app/desktop/files/autosave.cpp" line="+87"/>
         <source>Cannot create the recovery folder %1.</source>
         <translation>無法建立回復資料夾 %1。</translation>
     </message>
@@ -556,22 +603,57 @@
 <context>
     <name>sp::CheckReportDock</name>
     <message>
-        <location filename="../widgets/docks/check_report_dock.cpp" line="+8"/>
+        <location filename="../widgets/docks/check_report_dock.cpp" line="+9"/>
+        <source>row off its centre line</source>
+        <translation>行偏離中心線</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>turn tighter than the robot can steer</source>
+        <translation>迴轉比機器人能轉向的還急</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>turn radius below r_m</source>
+        <translation>迴轉半徑小於 r_m</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>wheel on a bed</source>
+        <translation>車輪壓到畦</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>footprint outside the headland</source>
+        <translation>車體超出田頭</translation>
+    </message>
+    <message>
+        <location line="+21"/>
         <source>Path checks</source>
         <translation>路徑檢查</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+20"/>
         <source>Click a finding to show it on the map</source>
         <translation>點選一項檢查結果，在地圖上顯示它的位置</translation>
     </message>
     <message>
-        <location line="+23"/>
+        <location line="+21"/>
+        <source>The last edit is being planned; the report below is of the plan before it.</source>
+        <translation>最後一次編輯正在規劃中；下方報告是其前一版規劃的結果。</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The path is being planned…</source>
+        <translation>正在規劃路徑…</translation>
+    </message>
+    <message>
+        <location line="+11"/>
         <source>&lt;b style=&apos;color:#c00000&apos;&gt;Not planned.&lt;/b&gt; Fix the error below or undo the last edit.</source>
         <translation>&lt;b style=&apos;color:#c00000&apos;&gt;尚未規劃。&lt;/b&gt;請修正下方的錯誤，或復原上一次的編輯。</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+7"/>
         <source>No mission.</source>
         <translation>沒有任務。</translation>
     </message>
@@ -600,8 +682,53 @@
         <source>footprint outside by %1</source>
         <translation>車體超出 %1</translation>
     </message>
+    <message numerus="yes">
+        <location line="+24"/>
+        <source>%n row(s): %1</source>
+        <translation>
+            <numerusform>%n 行：%1</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location line="+1"/>
+        <source>%n row(s): %1, %2 findings</source>
+        <translation>
+            <numerusform>%n 行：%1，%2 項檢查結果</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location line="+2"/>
+        <source>%n finding(s): %1</source>
+        <translation>
+            <numerusform>%n 項檢查結果：%1</numerusform>
+        </translation>
+    </message>
     <message>
-        <location line="+7"/>
+        <location line="+5"/>
+        <source>Click to show the first on the map; open the group for every row</source>
+        <translation>點選以在地圖上顯示第一項；展開群組可看每一行</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Row %1: %2</source>
+        <translation>第 %1 行：%2</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+1"/>
+        <source>Row %1: %2 (and %n more)</source>
+        <translation>
+            <numerusform>第 %1 行：%2（另有 %n 行）</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location line="+16"/>
+        <source>%n planning remark(s)</source>
+        <translation>
+            <numerusform>%n 項規劃附註</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="-137"/>
         <source>t = %1 s, local x %2 m, y %3 m; click to show it on the map</source>
         <translation>t = %1 s，本地 x %2 m、y %3 m；點選即可在地圖上顯示</translation>
     </message>
@@ -1053,7 +1180,7 @@ serial number: %3</source>
 <context>
     <name>sp::Field</name>
     <message>
-        <location filename="../core/field/field_model.cpp" line="+104"/>
+        <location filename="../core/field/field_model.cpp" line="+369"/>
         <source>The field has no rows: give at least one row (two anchors).</source>
         <translation>田區沒有任何行：請至少給一行（兩個測量點）。</translation>
     </message>
@@ -1123,12 +1250,13 @@ serial number: %3</source>
         <translation>車輪間隙 w_w = %1 m 與車輛不符：輪距 w = %2 m、畦寬 w_f = %3 m 時，車輪中心線與畦邊的間隙為 w/2 - w_f/2 = %4 m。路徑檢查採用車輛的數值。</translation>
     </message>
     <message>
-        <location filename="../core/field/row.cpp" line="+53"/>
+        <location filename="../core/field/row.cpp" line="+71"/>
         <source>A field needs at least one row, that is two anchors (its start and end point in driving order); %1 given.</source>
         <translation>田區至少需要一行，也就是兩個測量點（依行駛順序的起點與終點）；目前給了 %1 個。</translation>
     </message>
     <message>
         <location line="+9"/>
+        <location filename="../core/field/row_pairing.cpp" line="+934"/>
         <source>Anchor %1 has no finite local position.</source>
         <translation>測量點 %1 沒有有限的本地座標。</translation>
     </message>
@@ -1141,6 +1269,112 @@ serial number: %3</source>
         <location line="+16"/>
         <source>Row %1 has zero length: its end point %2 lies %3 mm from its start point %4.</source>
         <translation>第 %1 行長度為零：其終點 %2 與起點 %4 只相距 %3 mm。</translation>
+    </message>
+    <message>
+        <location filename="../core/field/row_pairing.cpp" line="-870"/>
+        <source>(unnamed)</source>
+        <translation>（未命名）</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>%1 m</source>
+        <translation>%1 m</translation>
+    </message>
+    <message>
+        <location line="+235"/>
+        <source>%1 and %2 are both candidates for the end of the row starting at %3 (%4 apart): remove one of them or name them apart.</source>
+        <translation>%1 與 %2 都可能是從 %3 開始那一行的終點（相距 %4）：請移除其中一個，或以名稱區分。</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>%1 has no end: no anchor lies across the field from it (every other anchor already belongs to a row, by its names or its line).</source>
+        <translation>%1 沒有終點：田區對側沒有任何測量點與它相對（其他測量點都已依名稱或線屬於某一行）。</translation>
+    </message>
+    <message>
+        <location line="+86"/>
+        <source>The anchors do not fall into two headland edges: %1 to %2 (%3) and %4 to %5 (%6) are about as far apart, so it is not clear which joins the two ends of a row. Name the row ends (e.g. r3s and r3e) or list the anchors in driving order (--anchor-order driving).</source>
+        <translation>測量點無法分成兩條田頭邊：%1 到 %2（%3）與 %4 到 %5（%6）的距離差不多，因此無法判斷哪一條連接一行的兩端。請為行端命名（例如 r3s 與 r3e），或依行駛順序列出測量點（--anchor-order driving）。</translation>
+    </message>
+    <message>
+        <location line="+169"/>
+        <source>at %1</source>
+        <translation>位於 %1</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>from %1 to %2</source>
+        <translation>從 %1 到 %2</translation>
+    </message>
+    <message>
+        <location line="+37"/>
+        <source>%1 and %2 are both candidates for the end of the row starting at %3 (%4 apart, where the row ends on this headland are %5 apart across the field): remove one of them or name the row ends.</source>
+        <translation>%1 與 %2 都可能是從 %3 開始那一行的終點（相距 %4，而此田頭上各行端點在田區橫向相距 %5）：請移除其中一個，或為行端命名。</translation>
+    </message>
+    <message>
+        <location line="+48"/>
+        <source>%1 has no end: no anchor lies across the field from it (the headland edge %2 has %3 anchors, the one %4 has %5).</source>
+        <translation>%1 沒有終點：田區對側沒有任何測量點與它相對（田頭邊 %2 有 %3 個測量點，%4 有 %5 個）。</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source> or </source>
+        <translation> 或 </translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>The two headland edges hold different numbers of anchors: %1 %2, %3 %4; %5 row ends have no partner. Check the survey, or name the row ends (e.g. r3s and r3e).</source>
+        <translation>兩條田頭邊上的測量點數量不同：%1 %2，%3 %4；有 %5 個行端沒有配對。請檢查測量結果，或為行端命名（例如 r3s 與 r3e）。</translation>
+    </message>
+    <message>
+        <location line="+31"/>
+        <source>The anchors do not lie on two headland edges with the rows between them: %1 and %2, neighbours along one edge, are %3 apart, farther than the shortest row (%4 to %5, %6) is long. Name the row ends (e.g. r3s and r3e) or list the anchors in driving order (--anchor-order driving).</source>
+        <translation>測量點不在兩條夾著各行的田頭邊上：同一條邊上相鄰的 %1 與 %2 相距 %3，比最短的一行（%4 到 %5，%6）還長。請為行端命名（例如 r3s 與 r3e），或依行駛順序列出測量點（--anchor-order driving）。</translation>
+    </message>
+    <message>
+        <location line="+37"/>
+        <source>%1 comes from line feature %2, which gave %3 anchors; a row drawn as a line gives exactly two, its first and last vertex.</source>
+        <translation>%1 來自線圖徵 %2，它給出 %3 個測量點；畫成線的一行恰好給出兩個：第一個與最後一個頂點。</translation>
+    </message>
+    <message>
+        <location line="+61"/>
+        <source>%1 (%2) and %3 (%4) both name the %5 of the same row: each row end needs one anchor, and names must tell the rows apart.</source>
+        <translation>%1（%2）與 %3（%4）都指名同一行的%5：每個行端只需一個測量點，且名稱必須能區分各行。</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>first end</source>
+        <translation>第一端</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>second end</source>
+        <translation>第二端</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>%1 (%2 -&gt; %3)</source>
+        <translation>%1（%2 -&gt; %3）</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>The row %1 -&gt; %2 has zero length: %2 lies %3 mm from %1.</source>
+        <translation>行 %1 -&gt; %2 長度為零：%2 距 %1 僅 %3 mm。</translation>
+    </message>
+    <message>
+        <location line="+49"/>
+        <location line="+54"/>
+        <source>row %1: %2 -&gt; %3</source>
+        <translation>第 %1 行：%2 -&gt; %3</translation>
+    </message>
+    <message>
+        <location line="-38"/>
+        <source>Neighbouring rows %1 and %2 differ in direction by %3 degrees (at most %4 expected): check which anchors make these rows.</source>
+        <translation>相鄰的第 %1 行與第 %2 行方向相差 %3 度（預期至多 %4 度）：請檢查哪些測量點組成這兩行。</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Row %1 and row %2 cross each other: check which anchors make these rows.</source>
+        <translation>第 %1 行與第 %2 行互相交叉：請檢查哪些測量點組成這兩行。</translation>
     </message>
 </context>
 <context>
@@ -1184,7 +1418,7 @@ serial number: %3</source>
 <context>
     <name>sp::MainWindow</name>
     <message>
-        <location filename="../app/desktop/main_window.cpp" line="+73"/>
+        <location filename="../app/desktop/main_window.cpp" line="+78"/>
         <source>Plan</source>
         <translation>規劃</translation>
     </message>
@@ -1204,7 +1438,7 @@ serial number: %3</source>
         <translation>觀看受控機器人沿路徑行駛，並調整控制器（Ctrl+2）</translation>
     </message>
     <message>
-        <location line="+36"/>
+        <location line="+281"/>
         <source>&lt;b style=&apos;color:#c00000&apos;&gt;not planned&lt;/b&gt;</source>
         <translation>&lt;b style=&apos;color:#c00000&apos;&gt;未規劃&lt;/b&gt;</translation>
     </message>
@@ -1219,12 +1453,17 @@ serial number: %3</source>
         <translation>檢查通過</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="-224"/>
         <source>Drag an anchor to move it; Ctrl+click adds one; the wheel zooms.</source>
         <translation>拖曳測量點可移動它；Ctrl+點選可新增；滾輪可縮放。</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="-38"/>
+        <source>The path of the current edits is being planned; the map shows the previous plan faded until it is in.</source>
+        <translation>正在規劃目前編輯的路徑；在完成之前，地圖以淡色顯示前一版規劃。</translation>
+    </message>
+    <message>
+        <location line="+43"/>
         <source>&amp;File</source>
         <translation>檔案(&amp;F)</translation>
     </message>
@@ -1444,7 +1683,12 @@ serial number: %3</source>
         <translation> | 緯度 %1°，經度 %2°</translation>
     </message>
     <message>
-        <location line="+24"/>
+        <location line="+10"/>
+        <source>planning…</source>
+        <translation>規劃中…</translation>
+    </message>
+    <message>
+        <location line="+29"/>
         <source>Cannot open %1</source>
         <translation>無法開啟 %1</translation>
     </message>
@@ -1464,19 +1708,25 @@ serial number: %3</source>
         <translation>StripPilot 任務 (*.json);;所有檔案 (*)</translation>
     </message>
     <message>
-        <location line="+10"/>
-        <location line="+17"/>
+        <location line="+9"/>
+        <location line="+19"/>
+        <source>saving</source>
+        <translation>儲存</translation>
+    </message>
+    <message>
+        <location line="-16"/>
+        <location line="+19"/>
         <source>Save</source>
         <translation>儲存</translation>
     </message>
     <message>
-        <location line="-13"/>
-        <location line="+17"/>
+        <location line="-15"/>
+        <location line="+19"/>
         <source>Saved %1.</source>
         <translation>已儲存 %1。</translation>
     </message>
     <message>
-        <location line="-11"/>
+        <location line="-13"/>
         <source>Save Mission As</source>
         <translation>任務另存新檔</translation>
     </message>
@@ -1486,7 +1736,7 @@ serial number: %3</source>
         <translation>StripPilot 任務 (*.strippilot.json)</translation>
     </message>
     <message>
-        <location line="+18"/>
+        <location line="+20"/>
         <source>Import Anchors</source>
         <translation>匯入測量點</translation>
     </message>
@@ -1521,7 +1771,12 @@ serial number: %3</source>
         <translation>已於 %1 自動儲存未儲存的變更，以備回復。</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+10"/>
+        <source>exporting</source>
+        <translation>匯出</translation>
+    </message>
+    <message>
+        <location line="+4"/>
         <source>Exported the robot mission.</source>
         <translation>已匯出機器人任務。</translation>
     </message>
@@ -1529,131 +1784,131 @@ serial number: %3</source>
 <context>
     <name>sp::MapView</name>
     <message>
-        <location filename="../widgets/map/map_view.cpp" line="+39"/>
+        <location filename="../widgets/map/layers/field_layers.h" line="+26"/>
         <source>Beds</source>
         <translation>畦</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+17"/>
         <source>Furrows</source>
         <translation>溝</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+18"/>
         <source>Headland boundary</source>
         <translation>田頭邊界</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location filename="../widgets/map/layers/path_layer.h" line="+23"/>
         <source>Planned path</source>
         <translation>規劃路徑</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location filename="../widgets/map/layers/wheel_tracks_layer.h" line="+26"/>
         <source>Planned wheel tracks (±w/2)</source>
         <translation>規劃輪跡（±w/2）</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+22"/>
         <source>Four wheels (±L/2, ±w/2)</source>
         <translation>四個車輪（±L/2，±w/2）</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location filename="../widgets/map/layers/generated_points_layer.h" line="+28"/>
         <source>Generated points</source>
         <translation>產生的點</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location filename="../widgets/map/layers/anchors_layer.h" line="+32"/>
         <source>Surveyed anchors</source>
         <translation>測量點</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location filename="../widgets/map/layers/findings_layer.h" line="+28"/>
         <source>Check errors / warnings</source>
         <translation>檢查錯誤／警告</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location filename="../widgets/map/layers/sim_run_layers.h" line="+27"/>
         <source>Simulated path (faded: previous run)</source>
         <translation>模擬路徑（淡色：上一次模擬）</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+19"/>
         <source>Simulated wheel tracks</source>
         <translation>模擬輪跡</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+17"/>
         <source>Robot</source>
         <translation>機器人</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location filename="../widgets/map/layers/live_robot_layer.h" line="+21"/>
         <source>Robot (live)</source>
         <translation>機器人（即時）</translation>
     </message>
     <message>
-        <location line="+58"/>
+        <location filename="../widgets/map/layers/field_layers.cpp" line="+127"/>
         <source>Bed %1: %2 m long, %3 m wide</source>
         <translation>第 %1 畦：長 %2 m，寬 %3 m</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+42"/>
         <source>Furrow, %1 m wide</source>
         <translation>溝，寬 %1 m</translation>
     </message>
     <message>
-        <location line="+33"/>
+        <location line="+53"/>
         <source>Field boundary: headland %1 m beyond the bed ends</source>
         <translation>田區邊界：田頭延伸至畦端外 %1 m</translation>
     </message>
     <message>
-        <location line="+44"/>
+        <location filename="../widgets/map/layers/path_layer.cpp" line="+50"/>
         <source>Planned path: %1 s</source>
         <translation>規劃路徑：%1 s</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location filename="../widgets/map/layers/wheel_tracks_layer.cpp" line="+66"/>
         <source>Planned left wheel track (%1 m left of the path)</source>
         <translation>規劃的左輪跡（路徑左側 %1 m）</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Planned right wheel track (%1 m right of the path)</source>
         <translation>規劃的右輪跡（路徑右側 %1 m）</translation>
     </message>
     <message>
-        <location line="+3"/>
-        <location line="+244"/>
+        <location filename="../widgets/map/layers/sim_run_layers.cpp" line="+110"/>
+        <location filename="../widgets/map/layers/wheel_tracks_layer.cpp" line="+44"/>
         <source>front-left</source>
         <translation>左前</translation>
     </message>
     <message>
-        <location line="-244"/>
-        <location line="+244"/>
+        <location line="+0"/>
+        <location filename="../widgets/map/layers/wheel_tracks_layer.cpp" line="+0"/>
         <source>front-right</source>
         <translation>右前</translation>
     </message>
     <message>
-        <location line="-244"/>
-        <location line="+244"/>
+        <location line="+0"/>
+        <location filename="../widgets/map/layers/wheel_tracks_layer.cpp" line="+0"/>
         <source>rear-left</source>
         <translation>左後</translation>
     </message>
     <message>
-        <location line="-244"/>
-        <location line="+244"/>
+        <location line="+0"/>
+        <location filename="../widgets/map/layers/wheel_tracks_layer.cpp" line="+0"/>
         <source>rear-right</source>
         <translation>右後</translation>
     </message>
     <message>
-        <location line="-238"/>
+        <location filename="../widgets/map/layers/wheel_tracks_layer.cpp" line="+4"/>
         <source>Trace of the %1 wheel: %2 m along the body and %3 m sideways from the path</source>
         <translation>%1車輪的軌跡：沿車身方向 %2 m、距路徑側向 %3 m</translation>
     </message>
     <message>
-        <location line="+19"/>
+        <location filename="../widgets/map/layers/generated_points_layer.cpp" line="+142"/>
         <source>%1: generated %2 point of row %3
 local x %4 m, y %5 m</source>
         <translation>%1：第 %3 行產生的%2點
@@ -1670,7 +1925,7 @@ local x %4 m, y %5 m</source>
         <translation>行中</translation>
     </message>
     <message>
-        <location line="+18"/>
+        <location filename="../widgets/map/layers/findings_layer.cpp" line="+38"/>
         <source>%1: %2
 at t = %3 s, local x %4 m, y %5 m (E %6 m, N %7 m)</source>
         <translation>%1：%2
@@ -1686,8 +1941,32 @@ at t = %3 s, local x %4 m, y %5 m (E %6 m, N %7 m)</source>
         <source>Warning</source>
         <translation>警告</translation>
     </message>
+    <message numerus="yes">
+        <location line="+122"/>
+        <source>%n findings here (%1 errors); zoom in to tell them apart:</source>
+        <translation>
+            <numerusform>此處有 %n 項檢查結果（%1 項錯誤）；放大以區分：</numerusform>
+        </translation>
+    </message>
     <message>
-        <location line="+26"/>
+        <location line="+3"/>
+        <source>Error: %1</source>
+        <translation>錯誤：%1</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Warning: %1</source>
+        <translation>警告：%1</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+3"/>
+        <source>… and %n more</source>
+        <translation>
+            <numerusform>… 另有 %n 項</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location filename="../widgets/map/layers/anchors_layer.cpp" line="+187"/>
         <source>Surveyed anchor %1 (%2)
 lat %3°, lon %4°
 drag to move, Delete to remove</source>
@@ -1696,44 +1975,44 @@ drag to move, Delete to remove</source>
 拖曳可移動，按 Delete 可刪除</translation>
     </message>
     <message>
-        <location line="+163"/>
+        <location filename="../widgets/map/layers/sim_run_layers.cpp" line="-42"/>
         <source>Previous run: simulated path of the centre of gravity</source>
         <translation>上一次模擬：重心的模擬路徑</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="-2"/>
         <source>Simulated path of the centre of gravity: %1 s</source>
         <translation>重心的模擬路徑：%1 s</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+48"/>
         <source>Simulated track of the %1 wheel</source>
         <translation>%1車輪的模擬輪跡</translation>
     </message>
     <message>
-        <location line="+13"/>
+        <location line="+78"/>
         <source>The robot, to scale (body %1 m x %2 m), at the playback time</source>
         <translation>依比例繪製的機器人（車身 %1 m x %2 m），位於播放時間點</translation>
     </message>
     <message numerus="yes">
-        <location line="+54"/>
+        <location filename="../widgets/map/layers/live_robot_layer.cpp" line="+67"/>
         <source>The robot where its telemetry (GLOBAL_POSITION_INT) puts it, with its heading; the trail fades over the last %n position(s), at least %1 m apart.</source>
         <translation>
             <numerusform>依遙測資料（GLOBAL_POSITION_INT）所示的機器人位置與航向；軌跡會隨最近 %n 個位置（彼此相距至少 %1 m）逐漸淡出。</numerusform>
         </translation>
     </message>
     <message>
-        <location line="+110"/>
+        <location filename="../widgets/map/tools/add_anchor_tool.cpp" line="+36"/>
         <source>Added anchor %1 at local x %2 m, y %3 m.</source>
         <translation>已在本地 x %2 m、y %3 m 新增測量點 %1。</translation>
     </message>
     <message>
-        <location line="+195"/>
+        <location filename="../widgets/map/map_decorations.cpp" line="+53"/>
         <source>N</source>
         <translation>北</translation>
     </message>
     <message>
-        <location line="+129"/>
+        <location filename="../widgets/map/map_view.cpp" line="+562"/>
         <source>Not planned: %1</source>
         <translation>未規劃：%1</translation>
     </message>
@@ -1839,12 +2118,12 @@ drag to move, Delete to remove</source>
 <context>
     <name>sp::MissionDocument</name>
     <message>
-        <location filename="../widgets/document/mission_document.cpp" line="+84"/>
+        <location filename="../widgets/document/mission_document.cpp" line="+94"/>
         <source>The mission has no file yet; choose one with Save As.</source>
         <translation>任務還沒有檔案；請用「另存新檔」選擇一個。</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+4"/>
         <source>The mission cannot be saved while it cannot be planned: %1</source>
         <translation>任務無法規劃時不能儲存：%1</translation>
     </message>
@@ -1868,94 +2147,123 @@ drag to move, Delete to remove</source>
         <translation>內建的示範設定不是 JSON 物件。</translation>
     </message>
     <message>
-        <location filename="../core/mission/mission.cpp" line="+40"/>
+        <location filename="../core/mission/mission.cpp" line="+49"/>
         <source>No anchors to plan with.</source>
         <translation>沒有可用來規劃的測量點。</translation>
     </message>
     <message>
-        <location filename="../core/mission/mission_file.cpp" line="+49"/>
+        <location filename="../core/mission/mission_file.cpp" line="+47"/>
         <source>unknown key (expected one of %1)</source>
         <translation>未知的鍵（應為 %1 其中之一）</translation>
     </message>
     <message>
         <location line="+14"/>
+        <location line="+336"/>
         <source>expected a number</source>
         <translation>應為數字</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="-335"/>
+        <location line="+336"/>
         <source>expected a number of %1</source>
         <translation>應為以 %1 為單位的數字</translation>
     </message>
     <message>
-        <location line="+22"/>
-        <location line="+452"/>
+        <location line="-314"/>
+        <location line="+931"/>
         <source>expected an object</source>
         <translation>應為物件</translation>
     </message>
     <message>
-        <location line="-443"/>
+        <location line="-922"/>
         <source>expected an array</source>
         <translation>應為陣列</translation>
     </message>
     <message>
         <location line="+9"/>
+        <location line="+313"/>
         <source>expected a string</source>
         <translation>應為字串</translation>
     </message>
     <message>
-        <location line="+78"/>
+        <location line="-247"/>
+        <location line="+300"/>
         <source>latitude must lie in [-90, 90] degrees</source>
         <translation>緯度必須介於 [-90, 90] 度</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="-296"/>
+        <location line="+300"/>
         <source>longitude must lie in [-180, 180] degrees</source>
         <translation>經度必須介於 [-180, 180] 度</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="-289"/>
+        <location line="+295"/>
         <source>&apos;%1&apos; is not a fix quality (expected rtk-fixed, rtk-float, dgps, single or unknown)</source>
         <translation>「%1」不是定位品質（應為 rtk-fixed、rtk-float、dgps、single 或 unknown）</translation>
     </message>
     <message>
-        <location line="+101"/>
+        <location line="-100"/>
+        <source>expected %1 entries, found %2</source>
+        <translation>應有 %1 個項目，實際為 %2 個</translation>
+    </message>
+    <message>
+        <location line="+80"/>
+        <source>expected a line feature&apos;s number (0, 1, ...) or -1 for a point</source>
+        <translation>應為線圖徵的編號（0、1、…），點則為 -1</translation>
+    </message>
+    <message>
+        <location line="+217"/>
         <source>expected a positive whole EPSG code</source>
         <translation>應為正整數的 EPSG 代碼</translation>
     </message>
     <message>
-        <location line="+54"/>
+        <location line="+40"/>
+        <source>expected true or false</source>
+        <translation>應為 true 或 false</translation>
+    </message>
+    <message>
+        <location line="+21"/>
         <source>give either segment_time_s or row_speed_mps and turn_speed_mps, not both</source>
         <translation>請擇一給定 segment_time_s，或 row_speed_mps 與 turn_speed_mps，不可同時給定</translation>
     </message>
     <message>
         <location line="+21"/>
+        <location line="+23"/>
         <source>expected one of %1, got %2</source>
         <translation>應為 %1 其中之一，實際為 %2</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="-21"/>
+        <location line="+12"/>
+        <location line="+11"/>
         <source>a value that is not a string</source>
         <translation>非字串的值</translation>
     </message>
     <message>
-        <location line="+13"/>
+        <location line="-13"/>
+        <source>expected &quot;geometry&quot; or &quot;driving&quot;, got %1</source>
+        <translation>應為 &quot;geometry&quot; 或 &quot;driving&quot;，實際為 %1</translation>
+    </message>
+    <message>
+        <location line="+26"/>
         <source>cannot open the settings file: %1</source>
         <translation>無法開啟設定檔：%1</translation>
     </message>
     <message>
         <location line="+6"/>
-        <location line="+96"/>
+        <location line="+157"/>
         <source>not valid JSON at byte %1: %2</source>
         <translation>第 %1 位元組處不是有效的 JSON：%2</translation>
     </message>
     <message>
-        <location line="-89"/>
-        <source>expected a JSON object with crs, origin, field, vehicle, timing or path_style</source>
-        <translation>應為含有 crs、origin、field、vehicle、timing 或 path_style 的 JSON 物件</translation>
+        <location line="-150"/>
+        <source>expected a JSON object with crs, origin, field, vehicle, timing, path_style, anchor_order or row_order</source>
+        <translation>應為含有 crs、origin、field、vehicle、timing、path_style、anchor_order 或 row_order 的 JSON 物件</translation>
     </message>
     <message>
-        <location line="+65"/>
+        <location line="+126"/>
         <source>cannot write the mission file: %1</source>
         <translation>無法寫入任務檔：%1</translation>
     </message>
@@ -1995,7 +2303,12 @@ drag to move, Delete to remove</source>
         <translation>%1：儲存的路徑與依其測量點和設定規劃出的不同；改用重新規劃的路徑。</translation>
     </message>
     <message>
-        <location line="+14"/>
+        <location line="+7"/>
+        <source>%1: the stored rows (which anchors make which row) differ from those paired from the anchors now; the new pairing is used.</source>
+        <translation>%1：儲存的各行（哪些測量點組成哪一行）與目前由測量點配對的結果不同；採用新的配對。</translation>
+    </message>
+    <message>
+        <location line="+22"/>
         <source>cannot open the mission file: %1</source>
         <translation>無法開啟任務檔：%1</translation>
     </message>
@@ -2003,7 +2316,7 @@ drag to move, Delete to remove</source>
 <context>
     <name>sp::ParameterDock</name>
     <message>
-        <location filename="../widgets/docks/parameter_dock.cpp" line="+27"/>
+        <location filename="../widgets/docks/parameter_dock.cpp" line="+28"/>
         <source>Parameters</source>
         <translation>參數</translation>
     </message>
@@ -2022,7 +2335,7 @@ drag to move, Delete to remove</source>
         <location line="+2"/>
         <location line="+2"/>
         <location line="+2"/>
-        <location line="+8"/>
+        <location line="+16"/>
         <location line="+1"/>
         <location line="+1"/>
         <location line="+1"/>
@@ -2031,7 +2344,7 @@ drag to move, Delete to remove</source>
         <translation> m</translation>
     </message>
     <message>
-        <location line="-17"/>
+        <location line="-25"/>
         <source>Distance between the left and right wheel centre lines, metres</source>
         <translation>左右車輪中心線之間的距離，公尺</translation>
     </message>
@@ -2081,7 +2394,17 @@ drag to move, Delete to remove</source>
         <translation>每個輪軸的最大轉向角，度</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+1"/>
+        <source>May reverse (K-turns)</source>
+        <translation>可倒車（K 形迴轉）</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>On: where no forward turn fits the headland, the planner may use a three-point turn with a reverse leg. Off: forward turns only.</source>
+        <translation>開：當沒有前進迴轉能放進田頭時，規劃器可使用含倒車段的三點迴轉。關：只用前進迴轉。</translation>
+    </message>
+    <message>
+        <location line="+9"/>
         <source>Field (Table II)</source>
         <translation>田區（表 II）</translation>
     </message>
@@ -2161,7 +2484,67 @@ drag to move, Delete to remove</source>
         <translation>路徑樣式</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+21"/>
+        <source>Automatic: least time that fits</source>
+        <translation>自動：放得下且時間最短</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Serpentine: the next row each time</source>
+        <translation>蛇行：每次進入下一行</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Skip rows</source>
+        <translation>跳行</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>As surveyed</source>
+        <translation>依測量順序</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The order the rows are driven in. Automatic: the order of least total time whose every turn fits the headland. Skip rows: turn into the row K + 1 further and come back later for the rows skipped, so that each turn spans more than one row spacing.</source>
+        <translation>各行的行駛順序。自動：每個迴轉都放得進田頭、且總時間最短的順序。跳行：迴轉進入再往後 K + 1 行的那一行，稍後再回來走跳過的行，使每次迴轉跨越不只一個行距。</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>K = </source>
+        <translation>K = </translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Rows skipped by each turn</source>
+        <translation>每次迴轉跳過的行數</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Row order</source>
+        <translation>行駛順序</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>By their places and names</source>
+        <translation>依位置與名稱</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>In driving order, pairs as listed</source>
+        <translation>依行駛順序，逐對列出</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>How the anchors pair into rows. By their places and names: in any survey order, each row&apos;s start paired with its end and the rows ordered across the field. In driving order: anchors 1 and 2 are the first row as driven, 3 and 4 the second, and so on.</source>
+        <translation>測量點如何配成各行。依位置與名稱：任何測量順序皆可，每一行的起點與終點配對，各行依田區橫向排序。依行駛順序：第 1 與第 2 個測量點是行駛的第一行，第 3 與第 4 個是第二行，依此類推。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Anchor pairing</source>
+        <translation>測量點配對</translation>
+    </message>
+    <message>
+        <location line="+9"/>
         <source>Same time for every segment</source>
         <translation>每個路段時間相同</translation>
     </message>
@@ -2231,16 +2614,31 @@ drag to move, Delete to remove</source>
         <source>EPSG</source>
         <translation>EPSG</translation>
     </message>
+    <message>
+        <location line="+126"/>
+        <source>Rows bulge up to %1 m: the straight-rows style keeps them on their centre lines.</source>
+        <translation>各行最多偏離 %1 m：直行樣式讓它們保持在中心線上。</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>The paper&apos;s spline turns tighter than the robot steers: the straight-rows style keeps its turns within the steering limit.</source>
+        <translation>論文的雲形曲線轉得比機器人能轉向的還急：直行樣式讓迴轉保持在轉向極限之內。</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Use straight rows</source>
+        <translation>改用直行</translation>
+    </message>
 </context>
 <context>
     <name>sp::PathCheck</name>
     <message>
-        <location filename="../core/plan/path_check.cpp" line="+351"/>
+        <location filename="../core/plan/path_check.cpp" line="+850"/>
         <source>Row %1 bulges %2 off its straight centre line at %3 %4; the tolerance is %5.</source>
         <translation>第 %1 行在 %3 %4 偏離其直線中心線 %2；容許值為 %5。</translation>
     </message>
     <message>
-        <location line="+104"/>
+        <location line="+167"/>
         <source>The path turns with a radius of %1 at %2 %3, tighter than the vehicle can turn: its physical minimum radius is %4 with a steering limit of %5 degrees.</source>
         <translation>路徑在 %2 %3 以 %1 的半徑轉彎，比車輛能轉的還急：在轉向角上限 %5 度下，車輛的實際最小半徑為 %4。</translation>
     </message>
@@ -2250,27 +2648,27 @@ drag to move, Delete to remove</source>
         <translation>路徑在 %2 %3 以 %1 的半徑轉彎，比規劃迴轉半徑 r_m = %4 還急。</translation>
     </message>
     <message>
-        <location line="+19"/>
+        <location line="+28"/>
         <source>front-left</source>
         <translation>左前</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+1"/>
         <source>front-right</source>
         <translation>右前</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+1"/>
         <source>rear-left</source>
         <translation>左後</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+1"/>
         <source>rear-right</source>
         <translation>右後</translation>
     </message>
     <message>
-        <location line="+107"/>
+        <location line="+134"/>
         <source>row %1&apos;s bed</source>
         <translation>第 %1 行的畦</translation>
     </message>
@@ -2285,7 +2683,7 @@ drag to move, Delete to remove</source>
         <translation>%1車輪壓上畦的長度共 %2；最長的一段為 %3，於 %5 %6 從%4開始。</translation>
     </message>
     <message>
-        <location line="+46"/>
+        <location line="+379"/>
         <source>front left</source>
         <translation>左前</translation>
     </message>
@@ -2308,6 +2706,19 @@ drag to move, Delete to remove</source>
         <location line="+7"/>
         <source>During the turn after row %1 the robot&apos;s %2 corner leaves the field by %3 at %4 %5.</source>
         <translation>在第 %1 行之後的迴轉中，機器人的%2角於 %4 %5 超出田區 %3。</translation>
+    </message>
+</context>
+<context>
+    <name>sp::PlanWait</name>
+    <message>
+        <location filename="../app/desktop/files/plan_wait.cpp" line="+15"/>
+        <source>Planning the current edits before %1…</source>
+        <translation>在%1之前，先規劃目前的編輯…</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Cancel</source>
+        <translation>取消</translation>
     </message>
 </context>
 <context>
@@ -2374,14 +2785,13 @@ drag to move, Delete to remove</source>
         <translation>第 %1 段有非有限數值的係數。</translation>
     </message>
     <message>
-        <location filename="../core/plan/path_planner.cpp" line="+25"/>
+        <location filename="../core/plan/path_planner.cpp" line="+26"/>
         <source>%1 knots make %2 segments, but %3 %4 were given.</source>
         <translation>%1 個節點構成 %2 段，但給了 %3 個%4。</translation>
     </message>
     <message>
         <location line="+20"/>
         <location line="+17"/>
-        <location filename="../core/plan/straight_rows.cpp" line="+318"/>
         <source>row %1</source>
         <translation>第 %1 行</translation>
     </message>
@@ -2401,7 +2811,7 @@ drag to move, Delete to remove</source>
         <translation>%1長度為零：起點與終點重合，因此沒有方向。</translation>
     </message>
     <message>
-        <location line="+61"/>
+        <location line="+142"/>
         <source>A path needs at least 2 knots, but %1 were given.</source>
         <translation>路徑至少需要 2 個節點，但只給了 %1 個。</translation>
     </message>
@@ -2422,7 +2832,8 @@ drag to move, Delete to remove</source>
     </message>
     <message>
         <location line="+23"/>
-        <location filename="../core/plan/straight_rows.cpp" line="-99"/>
+        <location filename="../core/plan/route_planner.cpp" line="+457"/>
+        <location filename="../core/plan/straight_rows.cpp" line="+109"/>
         <source>There are no rows to plan a path through.</source>
         <translation>沒有可規劃路徑的行。</translation>
     </message>
@@ -2439,8 +2850,8 @@ drag to move, Delete to remove</source>
     </message>
     <message>
         <location line="+2"/>
-        <location filename="../core/plan/straight_rows.cpp" line="+79"/>
-        <location line="+40"/>
+        <location filename="../core/plan/route_planner.cpp" line="-212"/>
+        <location filename="../core/plan/straight_rows.cpp" line="-27"/>
         <source>row %1 -&gt; row %2</source>
         <translation>第 %1 行 -&gt; 第 %2 行</translation>
     </message>
@@ -2500,12 +2911,12 @@ drag to move, Delete to remove</source>
         <translation>第 %1 段長度為零：節點 %1 與 %2 重合於（%3 m，%4 m），因此無法由速度算出段落時間。</translation>
     </message>
     <message>
-        <location filename="../core/plan/straight_rows.cpp" line="-111"/>
+        <location filename="../core/plan/straight_rows.cpp" line="+35"/>
         <source>The %1 speed is %2 m/s; it must be finite and positive.</source>
         <translation>%1速度為 %2 m/s；必須是有限的正數。</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+13"/>
         <source>The straight-rows %1 is %2; it must be finite and positive.</source>
         <translation>直行樣式的 %1 為 %2；必須是有限的正數。</translation>
     </message>
@@ -2515,62 +2926,42 @@ drag to move, Delete to remove</source>
         <translation>直行樣式的田頭餘裕（%1 m）與畦邊餘裕（%2 m）必須是有限且非負的數值。</translation>
     </message>
     <message>
-        <location line="+25"/>
+        <location line="+256"/>
+        <source>%1 to %2</source>
+        <translation>%1 到 %2</translation>
+    </message>
+    <message>
+        <location filename="../core/plan/route_planner.cpp" line="-184"/>
         <source>the turn from %1 to %2</source>
         <translation>從%1到%2的迴轉</translation>
     </message>
     <message>
-        <location line="+26"/>
+        <location line="+173"/>
         <source>Cannot plan %1: %2</source>
         <translation>無法規劃%1：%2</translation>
     </message>
     <message>
-        <location line="+9"/>
-        <source>the robot&apos;s footprint reaches %1 beyond the end of %2, %3 with the %4 margin to the field boundary, but the headland is only w_b = %5 deep</source>
-        <translation>機器人的外廓超出%2的末端 %1，加上與田區邊界的 %4 餘裕為 %3，但田頭深度只有 w_b = %5</translation>
+        <location line="+3"/>
+        <source>Cannot fit %1 into the headland of w_b = %2 with bends of radius %3 or more (%4 x the vehicle&apos;s physical minimum %5): %6. A deeper headland (w_b), a smaller steering-limited radius or another row order is needed.</source>
+        <translation>無法把%1放進 w_b = %2 的田頭，且彎道半徑至少 %3（車輛物理最小半徑 %5 的 %4 倍）：%6。需要更深的田頭（w_b）、更小的轉向限制半徑，或另一種行駛順序。</translation>
     </message>
     <message>
-        <location line="+7"/>
-        <source>the robot&apos;s footprint comes within %1 of the field boundary (it needs %2 of clearance) although it reaches only %3 beyond the row end of the headland&apos;s w_b = %4</source>
-        <translation>機器人的外廓距田區邊界只有 %1（需要 %2 的間隙），雖然它只超出行末端 %3，田頭深度為 w_b = %4</translation>
-    </message>
-    <message>
-        <location line="+8"/>
-        <source>the robot&apos;s footprint crosses the bed of row %1 (with a %2 margin) while it bends</source>
-        <translation>機器人的外廓在轉彎時越過第 %1 行的畦（含 %2 的餘裕）</translation>
-    </message>
-    <message>
-        <location line="+7"/>
-        <source>Cannot fit %1 into the headland: even with the smallest allowed turn radius, %2 (%3 x the vehicle&apos;s physical minimum %4), %5. A deeper headland (w_b), a smaller steering-limited radius or another row order is needed.</source>
-        <translation>無法把%1放進田頭：即使用允許的最小迴轉半徑 %2（車輛物理最小半徑 %4 的 %3 倍），%5。需要更深的田頭（w_b）、更小的轉向限制半徑，或改變行的順序。</translation>
-    </message>
-    <message>
-        <location line="+31"/>
-        <source>with r_m its footprint would reach %1 beyond the row end and leave the field by %2 (w_b = %3)</source>
-        <translation>若用 r_m，其外廓會超出行末端 %1，並離開田區 %2（w_b = %3）</translation>
-    </message>
-    <message>
-        <location line="+6"/>
-        <source>with r_m its footprint would reach %1 beyond the row end and come within %2 of the field boundary, less than the %3 margin (w_b = %4)</source>
-        <translation>若用 r_m，其外廓會超出行末端 %1，且距田區邊界只有 %2，小於 %3 的餘裕（w_b = %4）</translation>
-    </message>
-    <message>
-        <location line="+7"/>
-        <source>with r_m its footprint would cross the bed of row %1 while it bends</source>
-        <translation>若用 r_m，其外廓在轉彎時會越過第 %1 行的畦</translation>
+        <location line="+277"/>
+        <source>for %1, %2</source>
+        <translation>%1：%2</translation>
     </message>
     <message>
         <location line="+4"/>
-        <source>%1 bends with a radius of %2, less than r_m = %3, because %4; %2 is the largest radius that fits.</source>
-        <translation>%1的轉彎半徑為 %2，小於 r_m = %3，因為%4；%2 是放得下的最大半徑。</translation>
+        <source>No row order fits every turn into the headland of w_b = %1 (routes whose turns span up to %2 rows were tried): %3. A deeper headland (w_b) or a smaller steering-limited radius is needed.</source>
+        <translation>沒有任何行駛順序能把每個迴轉都放進 w_b = %1 的田頭（已嘗試迴轉跨越至多 %2 行的路線）：%3。需要更深的田頭（w_b）或更小的轉向限制半徑。</translation>
     </message>
     <message>
-        <location line="+123"/>
+        <location filename="../core/plan/straight_rows.cpp" line="-71"/>
         <source>%1 of the straight-rows path leaves its centre line by up to %2, more than %3: the spline fit lost its straightness.</source>
         <translation>直行樣式路徑的%1偏離其中心線最多 %2，超過 %3：雲形曲線擬合失去了直線性。</translation>
     </message>
     <message>
-        <location filename="../core/plan/turn_geometry.cpp" line="+155"/>
+        <location filename="../core/plan/turn_geometry.cpp" line="+160"/>
         <source>A headland turn needs a finite positive radius (%1 m) and clothoid length (%2 m) and a finite non-negative straight run (%3 m).</source>
         <translation>田頭迴轉需要有限的正半徑（%1 m）與緩和曲線長度（%2 m），以及有限且非負的直線段（%3 m）。</translation>
     </message>
@@ -2585,7 +2976,7 @@ drag to move, Delete to remove</source>
         <translation>下一行的方向與沿原行折返的方向相差 %1 度；田頭迴轉需要兩者在反平行方向 45 度以內。</translation>
     </message>
     <message>
-        <location line="+138"/>
+        <location line="+154"/>
         <source>Neither a U nor an omega turn of radius %1 m with %2 m clothoids and at least %3 m straight at each end joins the row end to the next row&apos;s start.</source>
         <translation>以半徑 %1 m、%2 m 緩和曲線、兩端至少 %3 m 直線段的 U 形或 Ω 形迴轉，都無法把行末端接到下一行的起點。</translation>
     </message>
@@ -2638,6 +3029,51 @@ drag to move, Delete to remove</source>
         <location line="+6"/>
         <source>Table III has no solution: half the row spacing, (w_f + w_p)/2 = %1, exceeds the turn radius r_m = %2, so the U-turn circle cannot reach the next row; this row spacing needs another turn shape (for example two arcs joined by a straight piece).</source>
         <translation>表 III 無解：行距的一半 (w_f + w_p)/2 = %1 超過迴轉半徑 r_m = %2，因此迴轉圓到不了下一行；這個行距需要其他迴轉形狀（例如以直線段連接的兩段圓弧）。</translation>
+    </message>
+    <message>
+        <location filename="../core/plan/turn_planner.cpp" line="+384"/>
+        <source>a U-turn</source>
+        <translation>U 形迴轉</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>an omega turn</source>
+        <translation>Ω 形迴轉</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>a three-point turn</source>
+        <translation>三點迴轉</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>a five-point turn</source>
+        <translation>五點迴轉</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>%1 %2</source>
+        <translation>%1 %2</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>%1 needs a headland of %2</source>
+        <translation>%1需要 %2 的田頭</translation>
+    </message>
+    <message>
+        <location line="+290"/>
+        <source>puts a wheel on the bed of row %1</source>
+        <translation>會讓車輪壓到第 %1 行的畦</translation>
+    </message>
+    <message>
+        <location line="+117"/>
+        <source>cannot keep its wheels off the beds</source>
+        <translation>無法讓車輪避開畦</translation>
+    </message>
+    <message>
+        <location line="+28"/>
+        <source>is not allowed: the vehicle may not reverse</source>
+        <translation>不允許：車輛不可倒車</translation>
     </message>
 </context>
 <context>
@@ -2694,6 +3130,11 @@ drag to move, Delete to remove</source>
     <name>sp::Restart</name>
     <message>
         <location filename="../app/desktop/files/restart_session.cpp" line="+19"/>
+        <source>The current edits are still being planned; restart once the plan is in.</source>
+        <translation>目前的編輯仍在規劃中；請等規劃完成後再重新啟動。</translation>
+    </message>
+    <message>
+        <location line="+4"/>
         <source>The current edits cannot be planned (%1), so they cannot be carried over to the restarted StripPilot. Fix or undo them, or save elsewhere first.</source>
         <translation>目前的編輯無法規劃（%1），因此無法帶到重新啟動後的 StripPilot。請先修正或復原這些編輯，或另存到別處。</translation>
     </message>
@@ -2969,7 +3410,7 @@ drag to move, Delete to remove</source>
         <translation>MAV_RESULT %1</translation>
     </message>
     <message>
-        <location filename="../core/link/mission_items.cpp" line="+198"/>
+        <location filename="../core/link/mission_items.cpp" line="+254"/>
         <source>The chord tolerance must be a positive number of metres, not %1.</source>
         <translation>弦距容許值必須是以公尺為單位的正數，而不是 %1。</translation>
     </message>
@@ -2994,7 +3435,7 @@ drag to move, Delete to remove</source>
         <translation>以 %2 m 的弦距容許值，任務需要 %1 個項目，超過機器人的上限 %3 個；容許值 %4 m 即可容納（%5 個項目）。</translation>
     </message>
     <message>
-        <location line="+52"/>
+        <location line="+59"/>
         <source>The mission has no resolved CRS or local origin.</source>
         <translation>任務沒有確定的座標參考系統或本地原點。</translation>
     </message>
@@ -3185,7 +3626,7 @@ drag to move, Delete to remove</source>
 <context>
     <name>sp::RobotMenu</name>
     <message>
-        <location filename="../app/desktop/robot/robot_menu.cpp" line="+31"/>
+        <location filename="../app/desktop/robot/robot_menu.cpp" line="+33"/>
         <source>no mission</source>
         <translation>沒有任務</translation>
     </message>
@@ -3347,7 +3788,12 @@ drag to move, Delete to remove</source>
         <translation>連線到機器人</translation>
     </message>
     <message>
-        <location line="+25"/>
+        <location line="+11"/>
+        <source>uploading</source>
+        <translation>上傳</translation>
+    </message>
+    <message>
+        <location line="+17"/>
         <source>Sent MAV_CMD_MISSION_START to the robot; waiting for its COMMAND_ACK.</source>
         <translation>已送出 MAV_CMD_MISSION_START 給機器人；正在等待其 COMMAND_ACK。</translation>
     </message>
@@ -3807,7 +4253,12 @@ drag to move, Delete to remove</source>
         <translation>基準模擬失敗：%1</translation>
     </message>
     <message>
-        <location line="+67"/>
+        <location line="+66"/>
+        <source>The path is being planned; the simulation follows when it is in.</source>
+        <translation>正在規劃路徑；完成後再進行模擬。</translation>
+    </message>
+    <message>
+        <location line="+2"/>
         <source>Nothing to simulate: the path could not be planned. %1 Fix it in the Plan view.</source>
         <translation>沒有可模擬的內容：路徑無法規劃。%1 請在規劃畫面中修正。</translation>
     </message>
@@ -3855,12 +4306,17 @@ drag to move, Delete to remove</source>
         <translation>路徑有 %1 個雲形曲線段落，卻有 %2 個段落角色與 %3 個段落所屬行。</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+7"/>
+        <source>The path has %1 spline segments but %2 segment directions (reverse flags).</source>
+        <translation>路徑有 %1 個雲形曲線路段，卻有 %2 個路段方向（倒車旗標）。</translation>
+    </message>
+    <message>
+        <location line="+7"/>
         <source>Path segment %1 refers to row %2, but the field has %3 rows.</source>
         <translation>路徑段落 %1 指向第 %2 行，但田區只有 %3 行。</translation>
     </message>
     <message>
-        <location line="+115"/>
+        <location line="+122"/>
         <source>The control period (%1 s) must be a whole number of plant steps of %2 s.</source>
         <translation>控制週期（%1 s）必須是模型步長 %2 s 的整數倍。</translation>
     </message>
@@ -3870,7 +4326,7 @@ drag to move, Delete to remove</source>
         <translation>GNSS 延遲（%1 s）加上定位週期（%2 s）跨越 %3 個 %4 s 的控制週期，超過估測器 %5 筆里程計樣本的緩衝。</translation>
     </message>
     <message>
-        <location line="+115"/>
+        <location line="+119"/>
         <source>The simulation was stopped at t = %1 s of %2 s, before its end.</source>
         <translation>模擬在 t = %1 s（共 %2 s）時被中止，未跑完。</translation>
     </message>
@@ -4419,7 +4875,7 @@ that the robot may drive over the crop or leave the headland.</source>
 <context>
     <name>sp::commands</name>
     <message>
-        <location filename="../widgets/document/commands.cpp" line="+68"/>
+        <location filename="../widgets/document/commands.cpp" line="+69"/>
         <source>There is no anchor number %1; the mission has %2 anchors.</source>
         <translation>沒有第 %1 個測量點；任務共有 %2 個測量點。</translation>
     </message>
@@ -4513,6 +4969,21 @@ that the robot may drive over the crop or leave the headland.</source>
         <location line="+10"/>
         <source>Change path style</source>
         <translation>變更路徑樣式</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>A skip pattern skips at least one row, not %1.</source>
+        <translation>跳行模式至少要跳過一行，而不是 %1。</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Change row order to %1</source>
+        <translation>將行駛順序改為 %1</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Change anchor order to %1</source>
+        <translation>將測量點配對方式改為 %1</translation>
     </message>
     <message>
         <location line="+23"/>
