@@ -2946,12 +2946,17 @@ drag to move, Delete to remove</source>
         <translation>無法把%1放進 w_b = %2 的田頭，且彎道半徑至少 %3（車輛物理最小半徑 %5 的 %4 倍）：%6。需要更深的田頭（w_b）、更小的轉向限制半徑，或另一種行駛順序。</translation>
     </message>
     <message>
-        <location line="+277"/>
+        <location line="+279"/>
         <source>for %1, %2</source>
         <translation>%1：%2</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+9"/>
+        <source>every turn to a neighbouring row fits, but no route through all the rows does</source>
+        <translation>每個到相鄰行的迴轉都放得下，但沒有任何路線能走完所有的行</translation>
+    </message>
+    <message>
+        <location line="+3"/>
         <source>No row order fits every turn into the headland of w_b = %1 (routes whose turns span up to %2 rows were tried): %3. A deeper headland (w_b) or a smaller steering-limited radius is needed.</source>
         <translation>沒有任何行駛順序能把每個迴轉都放進 w_b = %1 的田頭（已嘗試迴轉跨越至多 %2 行的路線）：%3。需要更深的田頭（w_b）或更小的轉向限制半徑。</translation>
     </message>

@@ -505,15 +505,25 @@ Expected<RouteChoice> planRoute(const std::vector<Row>& rows, const RowOrder& or
         auto best = bestPositions(n, table, &turnTime);
         if (!best) {
             // Nothing fits: say why for the simplest candidates, the neighbouring row and the row after.
+            // Nothing fits: say why for the turns that fail along the serpentine (the turn from each
+            // row to its neighbour, at the headland the serpentine takes it): where an edit broke
+            // the field, that names the rows it broke. Failing that, the turns from the first row
+            // to its two neighbours.
             QStringList why;
-            for (int b : {1, 2}) {
-                if (b >= n)
-                    continue;
-                const auto e = table.get(0, b, 1);
+            const auto explain = [&](int a, int b, int side) {
+                const auto e = table.get(a, b, side);
                 if (e.failure)
                     why << QCoreApplication::translate("sp::Planner", "for %1, %2")
                                .arg(turnName(rows, e.failure->fromRow, e.failure->toRow), e.failure->describe());
-            }
+            };
+            for (int a = 0; a + 1 < n && why.size() < 2; ++a)
+                explain(a, a + 1, (a + 1) % 2);
+            for (int b : {1, 2})
+                if (why.isEmpty() && b < n)
+                    explain(0, b, 1);
+            if (why.isEmpty())  // every neighbouring turn fits, but no route joins them all
+                why << QCoreApplication::translate("sp::Planner", "every turn to a neighbouring row fits, but no route "
+                                                                  "through all the rows does");
             return fail(Error::Kind::Geometry,
                         QCoreApplication::translate(
                             "sp::Planner",

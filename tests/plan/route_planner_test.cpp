@@ -323,3 +323,23 @@ TEST(KTurn, notTriedWhenTheVehicleMayNotReverse)
     EXPECT_TRUE(m.contains(QStringLiteral("may not reverse"))) << m.toStdString();
 }
 
+
+// When an edit breaks one turn of a field (row 5's north end pulled 6.8 m into the headland, a
+// spike of the boundary no turn into it fits), auto's refusal names that turn and what each turn
+// type would need, not the field's first row.
+TEST(RouteSearch, aRefusalNamesTheTurnThatDoesNotFit)
+{
+    std::vector<Row> rows = farmRows(8, 60.0);
+    // Driving order: odd rows (0-based even) run north, so row 5 (index 4) ends in the north.
+    ASSERT_GT(rows[4].end.y(), rows[4].start.y());
+    rows[4].end.y() += 6.8;
+    FieldParams field;
+    auto path = planStraightRows(rows, field, speeds(), VehicleFootprint{}, StraightRowsParams{},
+                                 RowOrder{RowOrder::Kind::Auto, 1});
+    ASSERT_FALSE(path.has_value());
+    const QString m = path.error().message;
+    EXPECT_TRUE(m.contains(QStringLiteral("No row order fits"))) << m.toStdString();
+    EXPECT_TRUE(m.contains(QStringLiteral("row 5"))) << m.toStdString();
+    EXPECT_FALSE(m.contains(QStringLiteral("): ."))) << m.toStdString();
+    EXPECT_TRUE(m.contains(QStringLiteral("a five-point turn needs a headland of"))) << m.toStdString();
+}
