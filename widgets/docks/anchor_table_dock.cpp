@@ -11,6 +11,8 @@ namespace sp {
 
 namespace {
 enum Column { kName, kLat, kLon, kEasting, kNorthing, kFix, kColumnCount };
+/// More changed rows than this in one refresh size the columns to their contents again.
+constexpr int kRowsChangedForResize = 8;
 }
 
 AnchorTableDock::AnchorTableDock(MissionDocument* doc, QWidget* parent)
@@ -30,7 +32,10 @@ AnchorTableDock::AnchorTableDock(MissionDocument* doc, QWidget* parent)
     table_->setSelectionBehavior(QAbstractItemView::SelectRows);
     table_->setSelectionMode(QAbstractItemView::SingleSelection);
     table_->verticalHeader()->setVisible(false);
-    table_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+    // Columns sized to their contents when many rows change (refresh), not on every cell: in
+    // ResizeToContents mode each changed text measured every row again, 30 ms per frame of a drag
+    // on a 300-row field.
+    table_->horizontalHeader()->setSectionResizeMode(QHeaderView::Interactive);
     table_->horizontalHeader()->setStretchLastSection(true);
     setWidget(table_);
 
@@ -53,15 +58,23 @@ void AnchorTableDock::refresh()
     const bool newFrame = doc_->settings().epsg != shownEpsg_ || doc_->settings().origin != shownOrigin_;
     shownEpsg_ = doc_->settings().epsg;
     shownOrigin_ = doc_->settings().origin;
+    const bool newRows = table_->rowCount() != static_cast<int>(anchors.size());
     table_->setRowCount(static_cast<int>(anchors.size()));
+    int changed = 0;
     for (std::size_t i = 0; i < anchors.size(); ++i) {
         const Anchor& a = anchors[i];
         const bool same = !newFrame && i < shown_.size() && shown_[i].name == a.name && shown_[i].position == a.position
                           && shown_[i].fix == a.fix && shown_[i].source == a.source;
-        if (!same)
+        if (!same) {
             fillRow(static_cast<int>(i), a);
+            ++changed;
+        }
     }
     shown_ = anchors;
+    // A new field, frame or set of rows: the columns fit their contents again. A drag or an edit
+    // of a few rows keeps the widths (same formats, same widths).
+    if (newFrame || newRows || changed > kRowsChangedForResize)
+        table_->resizeColumnsToContents();
     if (current >= 0 && current < table_->rowCount())
         table_->selectRow(current);
     refreshing_ = false;

@@ -78,6 +78,7 @@ Expected<void> MissionDocument::reset(AnchorSet anchors, MissionSettings setting
     // under the new anchors until their plan is in.
     if (mission_ || planError_) {
         mission_.reset();
+        decoration_.reset();
         planError_.reset();
         emit planChanged();
     }
@@ -224,6 +225,7 @@ void MissionDocument::accept(const PlanRunner::Outcome& outcome)
     if (outcome.generation != stateGeneration_)
         return;  // a state that has been left since (the runner delivers only its latest anyway)
     mission_ = outcome.mission;
+    decoration_ = outcome.decoration;
     planError_ = outcome.error;
     plannedGeneration_ = outcome.generation;
     emit planChanged();

@@ -48,6 +48,11 @@ public:
     [[nodiscard]] const Mission* mission() const { return mission_.get(); }
     /// The same plan, to keep beyond the next change (the simulation runs on it).
     [[nodiscard]] std::shared_ptr<const Mission> sharedMission() const { return mission_; }
+    /// What the decorator (setPlanDecorator) made of mission() on the worker, or nullptr: none
+    /// set, or a plan that did not come from the worker.
+    [[nodiscard]] std::shared_ptr<const PlanDecoration> planDecoration() const { return decoration_; }
+    /// Derives a decoration of every plan on the planning worker from now on (the map's geometry).
+    void setPlanDecorator(PlanDecorator decorator) { runner_.setDecorator(std::move(decorator)); }
     /// Why the last plan delivered failed, if it did.
     [[nodiscard]] const std::optional<Error>& planError() const { return planError_; }
     /// mission() and planError() are those of the current anchors and settings: no plan is in flight.
@@ -125,6 +130,7 @@ private:
     AnchorSet anchors_;
     MissionSettings settings_;
     std::shared_ptr<const Mission> mission_;
+    std::shared_ptr<const PlanDecoration> decoration_;
     std::optional<Error> planError_;
     PlanRunner runner_;
     int stateGeneration_ = 0;    // the runner's generation of the current state

@@ -22,6 +22,7 @@ struct PlanRunner::Shared {
     // one worker, one run at a time (pool_ has one thread), so a drag re-designs only the turns
     // near the moved anchor (core/plan/plan_cache.h).
     PlanCache cache;
+    PlanDecorator decorator;  // set on the GUI thread, copied by each run: under the mutex
 };
 
 PlanRunner::PlanRunner(QObject* parent)
@@ -44,6 +45,12 @@ int PlanRunner::latest() const
     return shared_->latest.load();
 }
 
+void PlanRunner::setDecorator(PlanDecorator decorator)
+{
+    const std::lock_guard lock(shared_->mutex);
+    shared_->decorator = std::move(decorator);
+}
+
 int PlanRunner::start(AnchorSet anchors, MissionSettings settings)
 {
     const int generation = shared_->latest.fetch_add(1) + 1;
@@ -57,10 +64,18 @@ int PlanRunner::start(AnchorSet anchors, MissionSettings settings)
         Outcome outcome;
         outcome.generation = generation;
         auto built = buildMission(std::move(anchors), settings, &shared->cache);
-        if (built)
+        if (built) {
             outcome.mission = std::make_shared<const Mission>(std::move(*built));
-        else
+            PlanDecorator decorate;
+            {
+                const std::lock_guard lock(shared->mutex);
+                decorate = shared->decorator;
+            }
+            if (decorate && shared->latest.load() == generation)
+                outcome.decoration = decorate(*outcome.mission);
+        } else {
             outcome.error = built.error();
+        }
         {
             const std::lock_guard lock(shared->mutex);
             if (shared->latest.load() != generation)

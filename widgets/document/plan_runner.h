@@ -7,10 +7,20 @@
 #include <QObject>
 #include <QThreadPool>
 
+#include <functional>
 #include <memory>
 #include <optional>
 
 namespace sp {
+
+/// What a view derives from a plan, made on the planning worker with the plan so that the GUI
+/// thread only swaps it in (the map's sampled path and wheel tracks: map::PlanGeometry). The view
+/// that installs the decorator knows the type it made.
+struct PlanDecoration {
+    virtual ~PlanDecoration() = default;
+};
+/// Derives a decoration from a plan; called on the worker, so it must touch no widget.
+using PlanDecorator = std::function<std::shared_ptr<const PlanDecoration>(const Mission&)>;
 
 /// Runs buildMission off the GUI thread. Each start() gets a new generation; only the latest
 /// generation's outcome is ever delivered, so a newer edit supersedes an older run: a queued
@@ -27,11 +37,15 @@ public:
         int generation = 0;
         std::shared_ptr<const Mission> mission;  ///< null when planning failed
         std::optional<Error> error;              ///< set when planning failed
+        std::shared_ptr<const PlanDecoration> decoration;  ///< of the mission, when a decorator is set
     };
 
     explicit PlanRunner(QObject* parent = nullptr);
     /// Waits for the runs in flight (buildMission has no stop callback); their results are dropped.
     ~PlanRunner() override;
+
+    /// Derives a decoration of every plan from now on, on the worker (nullptr: none).
+    void setDecorator(PlanDecorator decorator);
 
     /// Plans `anchors` with `settings` on a worker; returns the run's generation.
     int start(AnchorSet anchors, MissionSettings settings);

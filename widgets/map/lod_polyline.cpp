@@ -86,8 +86,11 @@ LodPolyline::LodPolyline(const QPolygonF& points)
         c.levels[0] = points.mid(start, n);
         c.bounds = c.levels[0].boundingRect().adjusted(-kPadM, -kPadM, kPadM, kPadM);
         for (std::size_t k = 0; k < static_cast<std::size_t>(kLevels); ++k) {
+            // Each level from the one before, which is already short: level k - 1 lies within
+            // tol(k - 1) of the full line, and simplifying it by tol(k) - tol(k - 1) keeps level k
+            // within tol(k) of it (the tolerances double, so that is tol(k - 1) again).
             if (k > 0)
-                c.levels[k] = simplified(c.levels[0], kToleranceM[k]);
+                c.levels[k] = simplified(c.levels[k - 1], kToleranceM[k] - kToleranceM[k - 1]);
             const QPolygonF& line = c.levels[k];
             c.segments[k].reserve(static_cast<std::size_t>(std::max<qsizetype>(line.size() - 1, 0)));
             for (qsizetype i = 0; i + 1 < line.size(); ++i)

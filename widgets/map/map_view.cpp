@@ -92,6 +92,8 @@ MapView::MapView(MissionDocument* doc, QWidget* parent)
     fadeTimer_->setInterval(kFadeDelayMs);
     connect(fadeTimer_, &QTimer::timeout, this, [this] { setFaded(!doc_->planIsCurrent()); });
     connect(doc_, &MissionDocument::stateChanged, this, &MapView::stateChanged);
+    // The path and wheel tracks are sampled and simplified with the plan, on the planning worker.
+    doc_->setPlanDecorator([](const Mission& m) -> std::shared_ptr<const PlanDecoration> { return map::PlanGeometry::sample(m); });
     connect(doc_, &MissionDocument::planChanged, this, &MapView::planChanged);
     connect(doc_, &MissionDocument::planningChanged, this, [this](bool planning) {
         if (planning)
@@ -150,7 +152,10 @@ void MapView::stateChanged()
 void MapView::planChanged()
 {
     context_.mission = doc_->sharedMission();
-    std::shared_ptr<const map::PlanGeometry> geometry = context_.mission ? map::PlanGeometry::sample(*context_.mission) : nullptr;
+    // Made on the worker with the plan; sampled here only for a plan that came another way.
+    std::shared_ptr<const map::PlanGeometry> geometry = std::dynamic_pointer_cast<const map::PlanGeometry>(doc_->planDecoration());
+    if (!geometry && context_.mission)
+        geometry = map::PlanGeometry::sample(*context_.mission);
     // A plan that draws the same as the last one (a change of the tyre width, say) keeps the
     // layers' items: they see the same geometry and do nothing.
     if (geometry && context_.geometry && *geometry == *context_.geometry)

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "lod_polyline.h"
+#include "plan_runner.h"
 
 #include <array>
 #include <memory>
@@ -14,8 +15,10 @@ namespace sp::map {
 /// What the map draws of a planned path (local frame, m), sampled once per plan for the path,
 /// wheel-track and wheel layers: the path, the paper's wheel tracks at +/- w/2 along its normal,
 /// and the traces of the four wheels at +/- L/2 along the body and +/- w/2 across it (the checks
-/// follow the same, docs/field-and-checks.md).
-struct PlanGeometry {
+/// follow the same, docs/field-and-checks.md). MapView has the planning worker make it with each
+/// plan (a PlanDecoration), so that a 300-row plan's 200 000 points are sampled and simplified off
+/// the GUI thread.
+struct PlanGeometry : PlanDecoration {
     std::shared_ptr<const LodPolyline> path;
     std::shared_ptr<const LodPolyline> left, right;                   ///< +/- w/2
     std::array<std::shared_ptr<const LodPolyline>, 4> wheels;         ///< front-left, front-right, rear-left, rear-right
