@@ -2,6 +2,7 @@
 
 #include "field/field_model.h"
 #include "plan/path_check.h"
+#include "plan/plan_cache.h"
 #include "plan/route_planner.h"
 #include "plan/straight_rows.h"
 #include "plan/turn_planner.h"
@@ -342,4 +343,55 @@ TEST(RouteSearch, aRefusalNamesTheTurnThatDoesNotFit)
     EXPECT_TRUE(m.contains(QStringLiteral("row 5"))) << m.toStdString();
     EXPECT_FALSE(m.contains(QStringLiteral("): ."))) << m.toStdString();
     EXPECT_TRUE(m.contains(QStringLiteral("a five-point turn needs a headland of"))) << m.toStdString();
+}
+
+// The plan cache: a regular field designs each kind of turn once (congruent turns share a
+// design); the same field again designs nothing and gives the same path bit for bit; one anchor
+// moved redesigns only the turns whose neighbourhood it changed, and the auto search then
+// recomputes only the turn times near it. The path after the move equals a plan from scratch.
+TEST(PlanCache, congruentTurnsShareADesignAndAnEditRedesignsOnlyItsNeighbourhood)
+{
+    std::vector<Row> rows = farmRows(30, 50.0);
+    FieldParams field;
+    PlanCache cache;
+    const RowOrder serpentine{RowOrder::Kind::Serpentine, 1};
+    auto first = planStraightRows(rows, field, speeds(), VehicleFootprint{}, StraightRowsParams{}, serpentine, &cache);
+    ASSERT_TRUE(first.has_value()) << first.error().message.toStdString();
+    // The interior turns at either headland, the two field sides, the first and last turn.
+    EXPECT_LT(cache.turns.misses(), 12u);
+    EXPECT_GT(cache.turns.hits(), 15u);
+    const std::size_t misses = cache.turns.misses();
+    auto again = planStraightRows(rows, field, speeds(), VehicleFootprint{}, StraightRowsParams{}, serpentine, &cache);
+    ASSERT_TRUE(again.has_value());
+    EXPECT_EQ(cache.turns.misses(), misses);
+    ASSERT_EQ(first->spline.segmentCount(), again->spline.segmentCount());
+    for (std::size_t i = 0; i < first->spline.segmentCount(); ++i)
+        ASSERT_EQ(first->spline.segments()[i].x, again->spline.segments()[i].x) << "segment " << i;
+
+    rows[14].end.x() += 0.05;  // one anchor moved 5 cm
+    auto moved = planStraightRows(rows, field, speeds(), VehicleFootprint{}, StraightRowsParams{}, serpentine, &cache);
+    ASSERT_TRUE(moved.has_value());
+    // The moved end turns row 15's bed by 1 mrad: the turns into and out of it, and those whose
+    // neighbourhood (two rows either side) holds its bed, at both headlands.
+    EXPECT_GT(cache.turns.misses(), misses);
+    EXPECT_LE(cache.turns.misses(), misses + 12);
+    auto fresh = planStraightRows(rows, field, speeds(), VehicleFootprint{}, StraightRowsParams{}, serpentine);
+    ASSERT_TRUE(fresh.has_value());
+    ASSERT_EQ(moved->spline.segmentCount(), fresh->spline.segmentCount());
+    for (std::size_t i = 0; i < moved->spline.segmentCount(); ++i) {
+        ASSERT_EQ(moved->spline.segments()[i].x, fresh->spline.segments()[i].x) << "segment " << i;
+        ASSERT_EQ(moved->spline.segments()[i].y, fresh->spline.segments()[i].y) << "segment " << i;
+    }
+
+    // Auto: the route search keeps its turn times between searches, except near the edit.
+    const RowOrder automatic{RowOrder::Kind::Auto, 1};
+    ASSERT_TRUE(planStraightRows(rows, field, speeds(), VehicleFootprint{}, StraightRowsParams{}, automatic, &cache));
+    const std::size_t kept = cache.routes.size();
+    EXPECT_GT(kept, 100u);
+    rows[20].end.x() -= 0.05;
+    ASSERT_TRUE(planStraightRows(rows, field, speeds(), VehicleFootprint{}, StraightRowsParams{}, automatic, &cache));
+    // Every turn time whose neighbourhood meets the changed bed is recomputed: across up to three
+    // row spacings, either way, at both headlands, some 200 of the 30-row field's 330; the rest are kept.
+    EXPECT_GT(cache.routes.recomputed(), 0u);
+    EXPECT_LT(cache.routes.recomputed(), kept * 3 / 4);
 }
