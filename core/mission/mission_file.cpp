@@ -217,8 +217,9 @@ double quantized(double v)
     return std::round(v * kPathScale) / kPathScale;
 }
 
-template <typename Range, typename Get>
-QByteArray numberColumn(const Range& range, Get get)
+/// A JSON array of one value per item of `range`, each written by `append(out, item)`.
+template <typename Range, typename Append>
+QByteArray column(const Range& range, Append append)
 {
     QByteArray out = "[";
     bool first = true;
@@ -226,40 +227,28 @@ QByteArray numberColumn(const Range& range, Get get)
         if (!first)
             out += ',';
         first = false;
-        appendNumber(out, get(item));
+        append(out, item);
     }
     out += ']';
     return out;
+}
+
+template <typename Range, typename Get>
+QByteArray numberColumn(const Range& range, Get get)
+{
+    return column(range, [&](QByteArray& out, const auto& item) { appendNumber(out, get(item)); });
 }
 
 template <typename Range, typename Get>
 QByteArray intColumn(const Range& range, Get get)
 {
-    QByteArray out = "[";
-    bool first = true;
-    for (const auto& item : range) {
-        if (!first)
-            out += ',';
-        first = false;
-        out += QByteArray::number(static_cast<qlonglong>(get(item)));
-    }
-    out += ']';
-    return out;
+    return column(range, [&](QByteArray& out, const auto& item) { out += QByteArray::number(static_cast<qlonglong>(get(item))); });
 }
 
 template <typename Range, typename Get>
 QByteArray boolColumn(const Range& range, Get get)
 {
-    QByteArray out = "[";
-    bool first = true;
-    for (const auto& item : range) {
-        if (!first)
-            out += ',';
-        first = false;
-        out += get(item) ? "true" : "false";
-    }
-    out += ']';
-    return out;
+    return column(range, [&](QByteArray& out, const auto& item) { out += get(item) ? "true" : "false"; });
 }
 
 QByteArray compact(const QJsonValue& v)
