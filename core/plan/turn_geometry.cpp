@@ -118,6 +118,73 @@ Pose2 PieceCurve::pose(double s) const
     return Pose2{advance(pieceStartPose_[i], pieces_[i], sigma), headingAfter(pieceStartPose_[i], pieces_[i], sigma)};
 }
 
+std::vector<PieceCurve::Sample> PieceCurve::samplesEvenly(int n) const
+{
+    n = std::max(n, 1);
+    std::vector<Sample> out;
+    out.reserve(static_cast<std::size_t>(n) + 1);
+    if (pieces_.empty()) {
+        const Pose2 p = pieceStartPose_.empty() ? Pose2{} : pieceStartPose_.front();
+        for (int k = 0; k <= n; ++k)
+            out.push_back(Sample{0.0, p, dir(p.heading)});
+        return out;
+    }
+    const double len = length();
+    std::size_t i = 0;
+    std::size_t cached = pieces_.size();  // the piece whose start direction is in c0
+    Eigen::Vector2d c0;
+    std::size_t last = pieces_.size();  // the clothoid piece of the sample before
+    double lastSigma = 0.0;
+    Eigen::Vector2d lastPos;
+    for (int k = 0; k <= n; ++k) {
+        const double s = k == n ? len : len * k / n;
+        // The piece pose(s) takes: the last whose start is at most s.
+        while (i + 1 < pieces_.size() && s >= pieceStartS_[i + 1])
+            ++i;
+        const CurvePiece& p = pieces_[i];
+        const Pose2& start = pieceStartPose_[i];
+        const double sigma = std::clamp(s - pieceStartS_[i], 0.0, p.lengthM);
+        if (sigma >= p.lengthM) {
+            const Pose2& e = pieceStartPose_[i + 1];
+            out.push_back(Sample{s, e, dir(e.heading)});
+            continue;
+        }
+        if (cached != i) {
+            c0 = dir(start.heading);
+            cached = i;
+        }
+        const double k0 = p.kappa0;
+        if (p.kappa1 == k0) {
+            if (std::abs(k0) < 1e-12) {
+                out.push_back(Sample{s, Pose2{start.position + sigma * c0, start.heading}, c0});
+            } else {
+                const double h = start.heading + k0 * sigma;
+                const Eigen::Vector2d d = dir(h);
+                const Eigen::Vector2d pos = start.position + Eigen::Vector2d(d.y() - c0.y(), c0.x() - d.x()) / k0;
+                out.push_back(Sample{s, Pose2{pos, h}, d});
+            }
+            continue;
+        }
+        const double heading = headingAfter(start, p, sigma);
+        Eigen::Vector2d pos;
+        if (last == i && sigma - lastSigma <= 0.1) {
+            // d/dsigma position = dir(theta(sigma)), theta quadratic: 3-point Gauss-Legendre on the step.
+            const double rate = (p.kappa1 - k0) / p.lengthM;
+            const auto theta = [&](double x) { return start.heading + k0 * x + 0.5 * rate * x * x; };
+            const double h = sigma - lastSigma, mid = lastSigma + 0.5 * h, off = 0.5 * h * 0.7745966692414834;
+            pos = lastPos + 0.5 * h * ((5.0 / 9.0) * dir(theta(mid - off)) + (8.0 / 9.0) * dir(theta(mid)) +
+                                       (5.0 / 9.0) * dir(theta(mid + off)));
+        } else {
+            pos = advance(start, p, sigma);
+        }
+        last = i;
+        lastSigma = sigma;
+        lastPos = pos;
+        out.push_back(Sample{s, Pose2{pos, heading}, dir(heading)});
+    }
+    return out;
+}
+
 double PieceCurve::curvature(double s) const
 {
     if (pieces_.empty())

@@ -40,6 +40,19 @@ public:
     [[nodiscard]] double curvature(double s) const;
     [[nodiscard]] Pose2 end() const { return pose(length()); }
 
+    /// A pose on the curve with the unit vector of its heading.
+    struct Sample {
+        double s = 0.0;  ///< arc length, m
+        Pose2 pose;
+        Eigen::Vector2d direction;  ///< (cos, sin) of pose.heading
+    };
+    /// The poses at s = length() k / n, k = 0 ... n, as pose(s) gives them to rounding but for a
+    /// fraction of the cost (the fit tests sample every turn they try): lines and arcs in closed
+    /// form from their piece's start, a clothoid from the sample before by 3-point Gauss-Legendre
+    /// while the step is at most 0.1 m (rounding-level differences, 1e-11 m, from pose(s)), otherwise from the piece's
+    /// start as pose(s) does.
+    [[nodiscard]] std::vector<Sample> samplesEvenly(int n) const;
+
 private:
     [[nodiscard]] std::size_t pieceAt(double s) const;
 

@@ -159,11 +159,14 @@ TurnFit assess(const std::vector<TurnLeg>& legs, double exemptOutM, double exemp
         const TurnLeg& leg = legs[li];
         const double len = leg.curve.length();
         const int n = std::max(2, static_cast<int>(std::ceil(len / opt.spacingM)));
+        const std::vector<PieceCurve::Sample> samples = leg.curve.samplesEvenly(n);
         for (int k = 0; k <= n; ++k) {
-            const double s = len * k / n;
-            const Pose2 p = leg.curve.pose(s);
-            const double h = leg.reverse ? p.heading + kPi : p.heading;
-            const Eigen::Vector2d u = dir(h), nrm(-u.y(), u.x());
+            const PieceCurve::Sample& sample = samples[static_cast<std::size_t>(k)];
+            const double s = sample.s;
+            const Pose2& p = sample.pose;
+            // Reverse: the body heads against the direction of travel.
+            const Eigen::Vector2d u = leg.reverse ? Eigen::Vector2d(-sample.direction) : sample.direction;
+            const Eigen::Vector2d nrm(-u.y(), u.x());
             for (const double a : {body.halfLength, -body.halfLength})
                 for (const double b : {body.halfWidth, -body.halfWidth}) {
                     const Eigen::Vector2d q = p.position + a * u + b * nrm;

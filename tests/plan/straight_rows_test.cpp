@@ -514,3 +514,27 @@ TEST(TurnGeometry, headlandTurnEndsExactlyOnTheNextRow)
         }
     }
 }
+
+// The fit tests' even sampling gives the poses pose(s) gives, on a curve of lines, arcs and
+// clothoids (a bend of 1 m and of 0.2 m clothoids, a straight between), at coarse and fine steps.
+TEST(TurnGeometry, evenSamplesAreThePosesOfTheCurve)
+{
+    std::vector<CurvePiece> pieces{CurvePiece{0.9, 0.0, 0.0}};
+    appendBend(pieces, 2.4, 1.593, 1.0);
+    pieces.push_back(CurvePiece{1.7, 0.0, 0.0});
+    appendBend(pieces, -0.7, 1.593, 0.2);
+    const PieceCurve c(Pose2{{1.0, -2.0}, 0.4}, pieces);
+    for (int n : {2, 17, 150, 600}) {
+        const std::vector<PieceCurve::Sample> samples = c.samplesEvenly(n);
+        ASSERT_EQ(samples.size(), static_cast<std::size_t>(n) + 1);
+        for (int k = 0; k <= n; ++k) {
+            const PieceCurve::Sample& s = samples[static_cast<std::size_t>(k)];
+            const Pose2 p = c.pose(s.s);
+            EXPECT_NEAR(s.s, c.length() * k / n, 1e-12);
+            EXPECT_LT((s.pose.position - p.position).norm(), 1e-11) << "n " << n << " k " << k;
+            EXPECT_NEAR(s.pose.heading, p.heading, 1e-12);
+            EXPECT_NEAR(s.direction.x(), std::cos(p.heading), 1e-12);
+            EXPECT_NEAR(s.direction.y(), std::sin(p.heading), 1e-12);
+        }
+    }
+}
