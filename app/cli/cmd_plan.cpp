@@ -129,7 +129,9 @@ QJsonObject routeToJson(const Mission& m)
                                  {QStringLiteral("duration_s"), t.durationS},
                                  {QStringLiteral("depth_m"), t.depthM},
                                  {QStringLiteral("turns_left"), t.turnsLeft}});
-    return QJsonObject{{QStringLiteral("row_order"), toString(m.path.order)},
+    return QJsonObject{{QStringLiteral("pairing"), QJsonArray::fromStringList(m.pairing.lines)},
+                       {QStringLiteral("anchor_order"), toString(m.settings.anchorOrder)},
+                       {QStringLiteral("row_order"), toString(m.path.order)},
                        {QStringLiteral("row_order_requested"), toString(m.settings.rowOrder)},
                        {QStringLiteral("route"), route},
                        {QStringLiteral("turns"), turns}};
@@ -145,6 +147,21 @@ void printReport(const Mission& m, const QString& outPath)
                   .arg(m.path.points.size())
                   .arg(m.path.spline.segmentCount())
                   .arg(m.path.spline.duration(), 0, 'f', 1));
+    // Which anchors make which row: all of them on a small field, the first and last on a farm.
+    const QStringList& pairing = m.pairing.lines;
+    printLine(QStringLiteral("Rows (anchors paired %1):")
+                  .arg(m.settings.anchorOrder == AnchorOrder::Driving ? QStringLiteral("in driving order")
+                                                                      : QStringLiteral("by their places and names")));
+    constexpr qsizetype kPairingShown = 12;
+    for (qsizetype i = 0; i < pairing.size(); ++i) {
+        if (pairing.size() > kPairingShown && i == kPairingShown / 2) {
+            printLine(QStringLiteral("  ... %1 more (plan --json lists every row under \"pairing\")")
+                          .arg(pairing.size() - kPairingShown));
+            i = pairing.size() - kPairingShown / 2 - 1;
+            continue;
+        }
+        printLine(QStringLiteral("  ") + pairing[i]);
+    }
     printLine(QStringLiteral("Path style: %1; row order: %2.").arg(toString(m.settings.pathStyle), orderText(m)));
     for (const QString& line : turnLines(m.path))
         printLine(QStringLiteral("  ") + line);

@@ -252,6 +252,9 @@ TEST(Cli, PlanHumanReportSaysWhereTheMissionIs)
     ASSERT_EQ(r.exitCode, 0) << r.err.toStdString();
     EXPECT_TRUE(r.out.contains("Minimum radius of curvature"));
     EXPECT_TRUE(r.out.contains(out.toUtf8())) << r.out.toStdString();
+    // Which anchors make which row (the demo pairs in driving order).
+    EXPECT_TRUE(r.out.contains("Rows (anchors paired in driving order):\n  row 1: p1 -> p3\n  row 2: p7 -> p9\n"))
+        << r.out.toStdString();
 }
 
 TEST(Cli, PlanFromAnchorFileWithSpeeds)
