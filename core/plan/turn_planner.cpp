@@ -144,9 +144,29 @@ struct FitOptions {
     double depthBound = std::numeric_limits<double>::infinity();  // deeper than this counts as a violation
 };
 
+/// Signed distance of q to the bed rectangle widened by `clear` on every side (negative inside);
+/// 1-Lipschitz in q. Inside, exactly where the fit test's "a wheel on the bed" holds.
+double bedDistance(const LocalBed& bed, const Eigen::Vector2d& q, double clear)
+{
+    const Eigen::Vector2d d = q - bed.centre;
+    const double a = std::abs(d.dot(bed.axis)) - (bed.halfLength + clear);
+    const double b = std::abs(cross(bed.axis, d)) - (bed.halfWidth + clear);
+    if (a < 0.0 && b < 0.0)
+        return std::max(a, b);
+    const double pa = std::max(a, 0.0), pb = std::max(b, 0.0);
+    return std::sqrt(pa * pa + pb * pb);
+}
+
 /// Samples a turn's legs and measures its fit. The wheels are exempt from the bed test on the
 /// straight run out of the row (exemptOutM of the first leg) and into the next (exemptInM of the
 /// last): there the robot straddles its bed as on the row.
+///
+/// Every sample's depth is measured; the boundary and bed tests are left out where they cannot
+/// fail. A corner moves at most 1 + kappa_max rho per metre of the leg (rho its distance from the
+/// path point) and the clearances are 1-Lipschitz, so after a sample whose least corner clearance
+/// exceeds the margin by m no corner can come within the margin for m / (1 + kappa_max rho) of
+/// arc; likewise for the wheels and the beds. The samples left out would all have passed, so the
+/// verdict, the first violation and the depth are those of testing every sample.
 TurnFit assess(const std::vector<TurnLeg>& legs, double exemptOutM, double exemptInM, const Environment& env,
                const Body& body, const FitOptions& opt, bool* violated)
 {
@@ -155,9 +175,16 @@ TurnFit assess(const std::vector<TurnLeg>& legs, double exemptOutM, double exemp
     fit.depth = -kInf;
     *violated = false;
     const double bedClear = opt.bedMarginM + body.tyreHalf;
+    const double cornerRho = std::hypot(body.halfLength, body.halfWidth);
+    const double wheelRho = std::hypot(body.axle, body.halfTrack);
     for (std::size_t li = 0; li < legs.size(); ++li) {
         const TurnLeg& leg = legs[li];
         const double len = leg.curve.length();
+        double kappaMax = 0.0;
+        for (const CurvePiece& piece : leg.curve.pieces())
+            kappaMax = std::max({kappaMax, std::abs(piece.kappa0), std::abs(piece.kappa1)});
+        const double cornerRate = 1.0 + kappaMax * cornerRho, wheelRate = 1.0 + kappaMax * wheelRho;
+        double boundarySafeUntil = -kInf, bedsSafeUntil = -kInf;  // arc length up to which a test cannot fail
         const int n = std::max(2, static_cast<int>(std::ceil(len / opt.spacingM)));
         const std::vector<PieceCurve::Sample> samples = leg.curve.samplesEvenly(n);
         for (int k = 0; k <= n; ++k) {
@@ -167,6 +194,8 @@ TurnFit assess(const std::vector<TurnLeg>& legs, double exemptOutM, double exemp
             // Reverse: the body heads against the direction of travel.
             const Eigen::Vector2d u = leg.reverse ? Eigen::Vector2d(-sample.direction) : sample.direction;
             const Eigen::Vector2d nrm(-u.y(), u.x());
+            const bool testBoundary = !opt.ignoreBoundary && s > boundarySafeUntil;
+            double leastClearance = kInf;
             for (const double a : {body.halfLength, -body.halfLength})
                 for (const double b : {body.halfWidth, -body.halfWidth}) {
                     const Eigen::Vector2d q = p.position + a * u + b * nrm;
@@ -175,8 +204,9 @@ TurnFit assess(const std::vector<TurnLeg>& legs, double exemptOutM, double exemp
                         *violated = true;
                         return fit;
                     }
-                    if (!opt.ignoreBoundary) {
+                    if (testBoundary) {
                         const double c = clearance(env, q);
+                        leastClearance = std::min(leastClearance, c);
                         fit.boundaryMin = std::min(fit.boundaryMin, c);
                         if (c < opt.headlandMarginM && opt.stopAtViolation) {
                             *violated = true;
@@ -184,17 +214,19 @@ TurnFit assess(const std::vector<TurnLeg>& legs, double exemptOutM, double exemp
                         }
                     }
                 }
+            if (testBoundary && leastClearance > opt.headlandMarginM)
+                boundarySafeUntil = s + (leastClearance - opt.headlandMarginM) / cornerRate;
             const bool exempt = (li == 0 && s < exemptOutM) || (li + 1 == legs.size() && s > len - exemptInM);
-            if (exempt || fit.bedHit >= 0)
+            if (exempt || fit.bedHit >= 0 || s <= bedsSafeUntil)
                 continue;
+            double leastDistance = kInf;
             for (const double a : {body.axle, -body.axle})
                 for (const double b : {body.halfTrack, -body.halfTrack}) {
                     const Eigen::Vector2d q = p.position + a * u + b * nrm;
                     for (const LocalBed& bed : env.beds) {
-                        const Eigen::Vector2d d = q - bed.centre;
-                        const double along = d.dot(bed.axis);
-                        const double across = cross(bed.axis, d);
-                        if (std::abs(along) < bed.halfLength + bedClear && std::abs(across) < bed.halfWidth + bedClear) {
+                        const double d = bedDistance(bed, q, bedClear);
+                        leastDistance = std::min(leastDistance, d);
+                        if (d < 0.0) {
                             fit.bedHit = bed.index;
                             if (opt.stopAtViolation) {
                                 *violated = true;
@@ -203,6 +235,8 @@ TurnFit assess(const std::vector<TurnLeg>& legs, double exemptOutM, double exemp
                         }
                     }
                 }
+            if (leastDistance > 0.0 && std::isfinite(leastDistance))
+                bedsSafeUntil = s + leastDistance / wheelRate;
         }
     }
     if (!opt.ignoreBoundary && fit.boundaryMin < opt.headlandMarginM)
