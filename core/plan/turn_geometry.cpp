@@ -132,10 +132,10 @@ std::vector<PieceCurve::Sample> PieceCurve::samplesEvenly(int n) const
     const double len = length();
     std::size_t i = 0;
     std::size_t cached = pieces_.size();  // the piece whose start direction is in c0
-    Eigen::Vector2d c0;
+    Eigen::Vector2d c0 = Eigen::Vector2d::Zero();
     std::size_t last = pieces_.size();  // the clothoid piece of the sample before
     double lastSigma = 0.0;
-    Eigen::Vector2d lastPos;
+    Eigen::Vector2d lastPos = Eigen::Vector2d::Zero();
     for (int k = 0; k <= n; ++k) {
         const double s = k == n ? len : len * k / n;
         // The piece pose(s) takes: the last whose start is at most s.
