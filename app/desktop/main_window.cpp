@@ -180,7 +180,14 @@ void MainWindow::createActions()
     undo->setShortcut(QKeySequence::Undo);
     undo->setIcon(themeIcon("edit-undo", QStyle::SP_ArrowBack));
     QAction* redo = doc_->undoStack()->createRedoAction(this, tr("&Redo"));
-    redo->setShortcuts({QKeySequence::Redo, QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z)});
+    // The platform's redo keys, and Ctrl+Shift+Z and Ctrl+Y where it lacks them, each once: a key
+    // listed twice (QKeySequence::Redo already holds Ctrl+Shift+Z here) or owned by two actions is
+    // an ambiguous shortcut, and Qt then ignores the key.
+    QList<QKeySequence> redoKeys = QKeySequence::keyBindings(QKeySequence::Redo);
+    for (const QKeySequence& k : {QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z), QKeySequence(Qt::CTRL | Qt::Key_Y)})
+        if (!redoKeys.contains(k))
+            redoKeys << k;
+    redo->setShortcuts(redoKeys);
     redo->setIcon(themeIcon("edit-redo", QStyle::SP_ArrowForward));
     edit->addAction(undo);
     edit->addAction(redo);

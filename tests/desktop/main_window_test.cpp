@@ -23,9 +23,13 @@
 #include <QStandardPaths>
 #include <QTest>
 #include <QTemporaryDir>
+#include <QUndoCommand>
+#include <QUndoStack>
 #include <QUrl>
 
 #include <gtest/gtest.h>
+
+#include <map>
 
 namespace sp {
 namespace {
@@ -65,6 +69,49 @@ TEST(MainWindow, menusCarryStandardShortcutsAndUndoFollowsTheStack)
     EXPECT_TRUE(w.isWindowModified());
     undo->trigger();
     EXPECT_FALSE(w.isWindowModified());
+}
+
+// Issue 11: Ctrl+Shift+Z did nothing ("Ambiguous shortcut overload"): no key may belong twice
+// to the window's actions, and redo answers Ctrl+Shift+Z and Ctrl+Y.
+TEST(MainWindow, noShortcutIsAmbiguousAndRedoAnswersItsKeys)
+{
+    QStandardPaths::setTestModeEnabled(true);
+    MissionDocument doc;
+    MainWindow w(&doc);
+    w.resize(1000, 700);
+    w.show();
+    QApplication::setActiveWindow(&w);
+    ASSERT_TRUE(QTest::qWaitForWindowActive(&w));
+    std::map<QString, QStringList> owners;
+    for (QAction* a : w.findChildren<QAction*>()) {
+        if (a->shortcutContext() == Qt::WidgetShortcut)
+            continue;  // bound to one widget, not to the window
+        for (const QKeySequence& k : a->shortcuts())
+            if (!k.isEmpty())
+                owners[k.toString(QKeySequence::PortableText)] << a->text();
+    }
+    EXPECT_GT(owners.size(), 10u);
+    for (const auto& [key, names] : owners)
+        EXPECT_EQ(names.size(), 1) << key.toStdString() << " belongs to " << names.join(QStringLiteral(", ")).toStdString();
+
+    // Redo holds every key the platform has for it (QKeySequence::Redo converted to one key sequence
+    // is only the first of them), as well as the two the README names.
+    const QKeySequence shiftZ(Qt::CTRL | Qt::SHIFT | Qt::Key_Z);
+    QAction* redo = nullptr;
+    for (QAction* a : w.findChildren<QAction*>())
+        if (a->shortcuts().contains(shiftZ))
+            redo = a;
+    ASSERT_NE(redo, nullptr);
+    for (const QKeySequence& k : QKeySequence::keyBindings(QKeySequence::Redo))
+        EXPECT_TRUE(redo->shortcuts().contains(k)) << k.toString().toStdString();
+    for (const QKeySequence& key : {shiftZ, QKeySequence(Qt::CTRL | Qt::Key_Y)}) {
+        doc.undoStack()->push(new QUndoCommand(QStringLiteral("an edit")));
+        doc.undoStack()->undo();
+        ASSERT_TRUE(doc.undoStack()->canRedo());
+        const int before = doc.undoStack()->index();
+        QTest::keySequence(&w, key);
+        EXPECT_EQ(doc.undoStack()->index(), before + 1) << key.toString().toStdString() << " did not redo";
+    }
 }
 
 TEST(MainWindow, droppingAnAnchorFileImportsIt)
