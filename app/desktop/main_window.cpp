@@ -44,6 +44,11 @@ namespace sp {
 
 namespace {
 
+// Room for a window manager's frame before the first show, when its size is not known, px.
+constexpr int kFrameAllowancePx = 8;
+constexpr int kTitleAllowancePx = 32;
+
+
 QIcon themeIcon(const char* name, QStyle::StandardPixmap fallback)
 {
     return QIcon::fromTheme(QString::fromLatin1(name), QApplication::style()->standardIcon(fallback));
@@ -327,12 +332,42 @@ void MainWindow::viewChanged(int index)
     }
 }
 
+QRect MainWindow::fitIntoScreen(const QRect& window, const QRect& available, const QMargins& frame)
+{
+    const QRect inner = available.marginsRemoved(frame);
+    if (inner.isEmpty())
+        return window;
+    QRect r = window;
+    r.setWidth(std::min(r.width(), inner.width()));
+    r.setHeight(std::min(r.height(), inner.height()));
+    r.moveLeft(std::clamp(r.left(), inner.left(), inner.right() - r.width() + 1));
+    r.moveTop(std::clamp(r.top(), inner.top(), inner.bottom() - r.height() + 1));
+    return r;
+}
+
 void MainWindow::restoreLayout()
 {
     QSettings s;
     if (!restoreGeometry(s.value(QStringLiteral("window/geometry")).toByteArray())) {
         const QRect screen = QGuiApplication::primaryScreen() ? QGuiApplication::primaryScreen()->availableGeometry() : QRect(0, 0, 1600, 1000);
         resize(std::min(1600, screen.width() * 9 / 10), std::min(1000, screen.height() * 9 / 10));
+    } else if (!isMaximized() && !isFullScreen()) {
+        // Saved on a larger screen (issue 11: 1600 x 1000 restored on 1280 x 800 put the checks
+        // dock and the status bar off-screen): into the screen it opens on, with room for the
+        // window manager's frame (before the first show the frame is not known yet).
+        QScreen* screen = QGuiApplication::screenAt(geometry().center());
+        if (!screen)
+            screen = QGuiApplication::primaryScreen();
+        if (screen) {
+            const QMargins frame = frameGeometry() != geometry()
+                                       ? QMargins(geometry().left() - frameGeometry().left(), geometry().top() - frameGeometry().top(),
+                                                  frameGeometry().right() - geometry().right(),
+                                                  frameGeometry().bottom() - geometry().bottom())
+                                       : QMargins(kFrameAllowancePx, kTitleAllowancePx, kFrameAllowancePx, kFrameAllowancePx);
+            const QRect fitted = fitIntoScreen(geometry(), screen->availableGeometry(), frame);
+            if (fitted != geometry())
+                setGeometry(fitted);
+        }
     }
     restoreState(s.value(QStringLiteral("window/state")).toByteArray());
 }

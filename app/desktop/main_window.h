@@ -3,6 +3,8 @@
 #include "geo/anchor_import.h"
 
 #include <QMainWindow>
+#include <QMargins>
+#include <QRect>
 #include <QStringList>
 
 class QAction;
@@ -41,8 +43,12 @@ public:
     bool openPath(const QString& path, bool quiet = false);
     /// How anchor files are imported (the CRS of easting/northing columns: `strippilot --crs`).
     void setImportOptions(const AnchorImportOptions& options) { importOptions_ = options; }
-    /// Restores the dock layout and geometry from QSettings.
+    /// Restores the dock layout and geometry from QSettings; a geometry saved on a larger screen
+    /// is fitted into the screen the window opens on (fitIntoScreen).
     void restoreLayout();
+    /// The window rectangle `window` (its client area) moved, and shrunk where it must be, so that
+    /// it and a frame of `frame` around it lie inside `available` (a screen's available geometry).
+    [[nodiscard]] static QRect fitIntoScreen(const QRect& window, const QRect& available, const QMargins& frame);
     [[nodiscard]] MapView* map() const { return map_; }
     [[nodiscard]] SimulationView* simulation() const { return simulation_; }
     [[nodiscard]] View currentView() const;

@@ -14,11 +14,13 @@
 #include <QPushButton>
 #include <QTimer>
 #include <QDropEvent>
+#include <QGuiApplication>
 #include <QImage>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QMimeData>
 #include <QProcess>
+#include <QScreen>
 #include <QSettings>
 #include <QStandardPaths>
 #include <QTest>
@@ -112,6 +114,39 @@ TEST(MainWindow, noShortcutIsAmbiguousAndRedoAnswersItsKeys)
         QTest::keySequence(&w, key);
         EXPECT_EQ(doc.undoStack()->index(), before + 1) << key.toString().toStdString() << " did not redo";
     }
+}
+
+// Issue 11: a window saved at 1600 x 1000 and restored on a 1280 x 800 screen kept its size, with
+// the checks dock and the status bar off-screen. It is fitted into the screen, frame included.
+TEST(MainWindow, aWindowFromALargerScreenIsFittedIntoTheScreen)
+{
+    const QRect screen(0, 0, 1280, 800);
+    const QMargins frame(8, 32, 8, 8);
+    const QRect fitted = MainWindow::fitIntoScreen(QRect(40, 60, 1600, 1000), screen, frame);
+    EXPECT_EQ(fitted, QRect(8, 32, 1264, 760));
+    EXPECT_TRUE(screen.contains(fitted.marginsAdded(frame)));
+    // A window that fits stays where it is; one hanging off an edge is moved back, not shrunk.
+    EXPECT_EQ(MainWindow::fitIntoScreen(QRect(100, 100, 800, 500), screen, frame), QRect(100, 100, 800, 500));
+    EXPECT_EQ(MainWindow::fitIntoScreen(QRect(900, 500, 800, 500), screen, frame), QRect(472, 292, 800, 500));
+    EXPECT_EQ(MainWindow::fitIntoScreen(QRect(-300, -50, 800, 500), screen, frame), QRect(8, 32, 800, 500));
+
+    // Restored from the settings: saved far larger than the (offscreen) screen, opened inside it.
+    QStandardPaths::setTestModeEnabled(true);
+    QSettings().remove(QStringLiteral("window"));
+    QByteArray saved;
+    {
+        MissionDocument doc;
+        MainWindow big(&doc);
+        big.setGeometry(QRect(50, 50, 3000, 2000));
+        saved = big.saveGeometry();
+    }
+    QSettings().setValue(QStringLiteral("window/geometry"), saved);
+    MissionDocument doc;
+    MainWindow w(&doc);
+    w.restoreLayout();
+    const QRect available = QGuiApplication::primaryScreen()->availableGeometry();
+    EXPECT_TRUE(available.contains(w.geometry())) << w.geometry().width() << " x " << w.geometry().height();
+    QSettings().remove(QStringLiteral("window"));
 }
 
 TEST(MainWindow, droppingAnAnchorFileImportsIt)
