@@ -56,6 +56,21 @@ Layout layoutOf(const std::vector<Row>& rows)
     return l;
 }
 
+/// The row at route position p, driven from the headland `entrySide` (0: row 0's start side).
+RouteStep stepAt(const Layout& layout, int p, int entrySide)
+{
+    const int r = layout.across[static_cast<std::size_t>(p)];
+    return RouteStep{r, layout.startSide[static_cast<std::size_t>(r)] == entrySide};
+}
+
+/// Positions 0, 1, 2, ... across the field: the serpentine's route.
+std::vector<int> serpentinePositions(int n)
+{
+    std::vector<int> p(static_cast<std::size_t>(std::max(n, 0)));
+    std::iota(p.begin(), p.end(), 0);
+    return p;
+}
+
 QString turnName(const std::vector<Row>& rows, int a, int b)
 {
     return QCoreApplication::translate("sp::Planner", "the turn from %1 to %2")
@@ -155,11 +170,7 @@ public:
     };
 
     /// Pose where the row at route position p is left, when it is entered on `entrySide`.
-    [[nodiscard]] RouteStep step(int p, int entrySide) const
-    {
-        const int r = layout_.across[static_cast<std::size_t>(p)];
-        return RouteStep{r, layout_.startSide[static_cast<std::size_t>(r)] == entrySide};
-    }
+    [[nodiscard]] RouteStep step(int p, int entrySide) const { return stepAt(layout_, p, entrySide); }
 
     /// The time of the turn at headland `side` from the row at position a (left there) to the row
     /// at b, or inf when nothing fits (remembered: the dynamic programme asks again and again).
@@ -378,9 +389,7 @@ std::optional<std::vector<int>> bestPositions(int n, TurnTable& table, double* t
 RowOrder classify(const std::vector<int>& positions)
 {
     const int n = static_cast<int>(positions.size());
-    std::vector<int> serp(static_cast<std::size_t>(n));
-    std::iota(serp.begin(), serp.end(), 0);
-    if (positions == serp)
+    if (positions == serpentinePositions(n))
         return RowOrder{RowOrder::Kind::Serpentine, 1};
     for (int k = 1; k <= kWindow; ++k)
         if (positions == skipPositions(n, k))
@@ -431,20 +440,13 @@ std::vector<RouteStep> fixedRoute(const std::vector<Row>& rows, const RowOrder& 
         return route;
     }
     const Layout layout = layoutOf(rows);
-    std::vector<int> positions;
-    RowOrder kind{RowOrder::Kind::Serpentine, 1};
-    if (order.kind == RowOrder::Kind::Skip) {
-        kind = RowOrder{RowOrder::Kind::Skip, std::max(1, order.skip)};
-        positions = skipPositions(n, kind.skip);
-    } else {
-        positions.resize(static_cast<std::size_t>(n));
-        std::iota(positions.begin(), positions.end(), 0);
-    }
-    for (std::size_t k = 0; k < positions.size(); ++k) {
-        const int r = layout.across[static_cast<std::size_t>(positions[k])];
-        // Entered at headland k % 2, the first row at row 0's start side (as TurnTable::step).
-        route.push_back(RouteStep{r, layout.startSide[static_cast<std::size_t>(r)] == static_cast<int>(k % 2)});
-    }
+    const RowOrder kind = order.kind == RowOrder::Kind::Skip ? RowOrder{RowOrder::Kind::Skip, std::max(1, order.skip)}
+                                                             : RowOrder{RowOrder::Kind::Serpentine, 1};
+    const std::vector<int> positions =
+        kind.kind == RowOrder::Kind::Skip ? skipPositions(n, kind.skip) : serpentinePositions(n);
+    // Each row entered at headland k % 2, the first at row 0's start side, as follow() drives them.
+    for (std::size_t k = 0; k < positions.size(); ++k)
+        route.push_back(stepAt(layout, positions[k], static_cast<int>(k % 2)));
     if (used)
         *used = kind;
     return route;
@@ -478,11 +480,8 @@ Expected<RouteChoice> planRoute(const std::vector<Row>& rows, const RowOrder& or
         }
         return c;
     }
-    case RowOrder::Kind::Serpentine: {
-        std::vector<int> p(static_cast<std::size_t>(n));
-        std::iota(p.begin(), p.end(), 0);
-        return follow(rows, p, table, order);
-    }
+    case RowOrder::Kind::Serpentine:
+        return follow(rows, serpentinePositions(n), table, order);
     case RowOrder::Kind::Skip:
         return follow(rows, skipPositions(n, std::max(1, order.skip)), table, order);
     case RowOrder::Kind::Auto: {
@@ -493,9 +492,7 @@ Expected<RouteChoice> planRoute(const std::vector<Row>& rows, const RowOrder& or
         // Optimal by construction: when every turn of the serpentine is a plain U of radius r_m,
         // any other order only adds turns across more rows, each a longer U.
         {
-            std::vector<int> p(static_cast<std::size_t>(n));
-            std::iota(p.begin(), p.end(), 0);
-            auto serpentine = follow(rows, p, table, RowOrder{RowOrder::Kind::Serpentine, 1});
+            auto serpentine = follow(rows, serpentinePositions(n), table, RowOrder{RowOrder::Kind::Serpentine, 1});
             if (serpentine && std::all_of(serpentine->turns.begin(), serpentine->turns.end(), [&](const TurnDesign& t) {
                     return t.type == TurnType::U && t.radiusM >= turns.maxRadiusM();
                 }))
