@@ -205,6 +205,8 @@ QString toString(PointOrigin o)
     return QStringLiteral("anchor");
 }
 
+QString pointLabel(std::size_t index) { return QLatin1Char('p') + QString::number(index + 1); }
+
 Expected<PlannedPath> pathFromKnots(std::vector<PathPoint> points, std::vector<SegmentRole> roles,
                                     std::vector<int> segmentRow, std::vector<double> segmentTimes,
                                     const Eigen::Vector2d& v0, const Eigen::Vector2d& vN)
@@ -268,7 +270,7 @@ Expected<PlannedPath> planPath(const std::vector<Row>& rows, const FieldParams& 
     QStringList warnings;
 
     const auto addPoint = [&](const Eigen::Vector2d& pos, PointOrigin origin, int row, const QString& name) {
-        points.push_back(PathPoint{pos, origin, row, QStringLiteral("p%1").arg(points.size() + 1), name});
+        points.push_back(PathPoint{pos, origin, row, name});
     };
     const auto addSegment = [&](SegmentRole role, int row) {
         roles.push_back(role);

@@ -32,9 +32,12 @@ struct PathPoint {
     Eigen::Vector2d position;  ///< m
     PointOrigin origin = PointOrigin::Anchor;
     int row = 0;               ///< row (0-based) it belongs to; for U-turn points the row being left
-    QString label;             ///< paper-style label: "p1".."p9" for the first turn, then continuing
     QString name;              ///< anchor name for anchors, otherwise empty
 };
+
+/// The paper-style label of the knot at `index` (0-based) of a path's points: "p1".."p9" for the
+/// first turn, then continuing. Made when shown, not stored: a 300-row field has 35 000 knots.
+[[nodiscard]] QString pointLabel(std::size_t index);
 
 /// How segment times are chosen: one time for every segment (the paper: 40 s), or from speeds.
 struct Timing {

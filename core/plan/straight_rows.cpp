@@ -358,7 +358,6 @@ Expected<PlannedPath> planStraightRows(const std::vector<Row>& rows, const Field
             } else {
                 p.origin = PointOrigin::UTurn;
             }
-            p.label = QLatin1Char('p') + QString::number(path.points.size() + 1);  // not arg(): 35k knots on 300 rows
             path.points.push_back(std::move(p));
         }
     }

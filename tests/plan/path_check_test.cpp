@@ -39,7 +39,7 @@ PlannedPath knotsPath(const std::vector<Eigen::Vector2d>& knots, std::vector<Seg
 {
     std::vector<PathPoint> points;
     for (const auto& k : knots)
-        points.push_back(PathPoint{k, PointOrigin::Anchor, 0, {}, {}});
+        points.push_back(PathPoint{k, PointOrigin::Anchor, 0, {}});
     auto p = pathFromKnots(std::move(points), std::move(roles), std::move(segmentRow), std::move(times));
     EXPECT_TRUE(p.has_value()) << (p ? "" : p.error().toString().toStdString());
     return *p;

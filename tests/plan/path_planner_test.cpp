@@ -50,7 +50,7 @@ void expectInterpolates(const PlannedPath& p)
     ASSERT_EQ(p.spline.segmentCount(), p.points.size() - 1);
     const auto& kt = p.spline.knotTimes();
     for (std::size_t k = 0; k < p.points.size(); ++k)
-        EXPECT_LE((p.spline.position(kt[k]) - p.points[k].position).norm(), 1e-9) << p.points[k].label.toStdString();
+        EXPECT_LE((p.spline.position(kt[k]) - p.points[k].position).norm(), 1e-9) << sp::pointLabel(k).toStdString();
     EXPECT_EQ(p.spline.segments().front().x[1], 0.0);
     EXPECT_EQ(p.spline.sample(p.spline.duration()).speed, 0.0);
 }
@@ -73,7 +73,7 @@ TEST(PathPlanner, demoGeometryGivesThePapersNineKnots)
         SCOPED_TRACE(testing::Message() << "knot " << k);
         EXPECT_EQ(p->points[k].origin, origins[k]);
         EXPECT_EQ(p->points[k].row, pointRows[k]);
-        EXPECT_EQ(p->points[k].label, QStringLiteral("p%1").arg(k + 1));
+        EXPECT_EQ(sp::pointLabel(k), QStringLiteral("p%1").arg(k + 1));
         EXPECT_EQ(p->points[k].name, names[static_cast<int>(k)]);
     }
     EXPECT_EQ(p->points[1].position, Eigen::Vector2d(0, kRowLen / 2));
@@ -123,7 +123,7 @@ TEST(PathPlanner, threeRowsGiveTwoTurnsOnAlternatingEnds)
     ASSERT_TRUE(p) << p.error().message.toStdString();
     ASSERT_EQ(p->points.size(), 15u);
     ASSERT_EQ(p->roles.size(), 14u);
-    EXPECT_EQ(p->points.back().label, QStringLiteral("p15"));
+    EXPECT_EQ(sp::pointLabel(p->points.size() - 1), QStringLiteral("p15"));
     EXPECT_EQ(p->points[12].name, QStringLiteral("C1"));
     EXPECT_EQ(p->points[14].name, QStringLiteral("C2"));
     EXPECT_EQ(p->segmentRow, (std::vector<int>{0, 0, 0, 0, 0, 0, 1, 1, 1, 1, 1, 1, 2, 2}));
@@ -258,7 +258,7 @@ TEST(PathFromKnots, papersNinePointsReproduceTheGoldenSpline)
                                             {7.8963, 4.7178}, {7.8963, 2.5032}, {7.8963, 0.2886}};
     std::vector<PathPoint> pts;
     for (std::size_t i = 0; i < k.size(); ++i)
-        pts.push_back(PathPoint{k[i], PointOrigin::Anchor, i < 6 ? 0 : 1, QStringLiteral("p%1").arg(i + 1), {}});
+        pts.push_back(PathPoint{k[i], PointOrigin::Anchor, i < 6 ? 0 : 1, {}});
     const std::vector<SegmentRole> roles = {SegmentRole::Row,  SegmentRole::Row,  SegmentRole::Turn, SegmentRole::Turn,
                                             SegmentRole::Turn, SegmentRole::Turn, SegmentRole::Row,  SegmentRole::Row};
     auto p = sp::pathFromKnots(pts, roles, {0, 0, 0, 0, 0, 0, 1, 1}, std::vector<double>(8, 1.0));

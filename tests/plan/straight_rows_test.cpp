@@ -360,7 +360,6 @@ TEST(StraightRows, layoutRolesRowsAndOrigins)
     int anchors = 0;
     for (std::size_t k = 0; k < path.points.size(); ++k) {
         const PathPoint& pt = path.points[k];
-        EXPECT_EQ(pt.label, QStringLiteral("p%1").arg(k + 1));
         if (pt.origin == PointOrigin::Anchor) {
             const Row& r = rows[static_cast<std::size_t>(pt.row)];
             EXPECT_TRUE((pt.position - r.start).norm() < 1e-12 || (pt.position - r.end).norm() < 1e-12);

@@ -31,12 +31,12 @@ void GeneratedPointsLayer::update(const MapContext& context, Changes changes)
         return;
     std::vector<Point> points;
     if (context.mission)
-        for (const PathPoint& pt : context.mission->path.points)
-            if (pt.origin != PointOrigin::Anchor)
-                points.push_back({QPointF(pt.position.x(), pt.position.y()), pt.origin == PointOrigin::UTurn, pt.row, pt.label});
+        for (std::size_t k = 0; k < context.mission->path.points.size(); ++k)
+            if (const PathPoint& pt = context.mission->path.points[k]; pt.origin != PointOrigin::Anchor)
+                points.push_back({QPointF(pt.position.x(), pt.position.y()), pt.origin == PointOrigin::UTurn, pt.row, k});
     const bool same = points.size() == points_.size()
                       && std::equal(points.begin(), points.end(), points_.begin(), [](const Point& a, const Point& b) {
-                             return a.position == b.position && a.uturn == b.uturn && a.row == b.row && a.label == b.label;
+                             return a.position == b.position && a.uturn == b.uturn && a.row == b.row && a.index == b.index;
                          });
     if (same)
         return;
@@ -98,12 +98,13 @@ void GeneratedPointsLayer::paint(QPainter* painter, const QRectF& exposed, doubl
         paintMarker(painter, pt.uturn ? MarkerShape::Diamond : MarkerShape::Square, mapcolors::generated(), r);
         painter->restore();
         ++markersDrawn_;
-        if (labels && !pt.label.isEmpty()) {
+        if (labels) {
+            const QString label = pointLabel(pt.index);
             // Right of the marker, clear of a finding drawn on the same knot.
-            const QRectF box(d + QPointF(11, -2), fm.size(0, pt.label));
+            const QRectF box(d + QPointF(11, -2), fm.size(0, label));
             if (placer.place(box)) {
                 painter->setPen(mapcolors::generated().darker(170));
-                painter->drawText(box.bottomLeft() - QPointF(0, fm.descent()), pt.label);
+                painter->drawText(box.bottomLeft() - QPointF(0, fm.descent()), label);
                 ++labelsDrawn_;
             }
         }
@@ -140,7 +141,7 @@ QString GeneratedPointsLayer::toolTipAt(const QPointF& scenePos, double pixelsPe
     if (!best)
         return {};
     return tr("%1: generated %2 point of row %3\nlocal x %4 m, y %5 m")
-        .arg(best->label, best->uturn ? tr("U-turn") : tr("mid-row"))
+        .arg(pointLabel(best->index), best->uturn ? tr("U-turn") : tr("mid-row"))
         .arg(best->row + 1)
         .arg(best->position.x(), 0, 'f', 3)
         .arg(best->position.y(), 0, 'f', 3);

@@ -42,7 +42,7 @@ private:
         QPointF position;  // m
         bool uturn = false;
         int row = 0;
-        QString label;
+        std::size_t index = 0;  // in the path's points: its label is pointLabel(index)
     };
     void paint(QPainter* painter, const QRectF& exposed, double pixelsPerMetre);
     [[nodiscard]] double radiusAt(double pixelsPerMetre) const;
