@@ -37,7 +37,7 @@ add_library(sp_plan STATIC
     plan/path_planner.h plan/path_planner.cpp
     plan/path_check.h plan/path_check.cpp
     plan/plan_text.h plan/turn_geometry.h plan/turn_geometry.cpp plan/straight_rows.h plan/straight_rows.cpp
-    plan/plan_cache.h plan/speed_law.h plan/speed_law.cpp plan/turn_planner.h plan/turn_planner.cpp plan/route_planner.h plan/route_planner.cpp
+    plan/plan_cache.h plan/exact_key.h plan/speed_law.h plan/speed_law.cpp plan/turn_planner.h plan/turn_planner.cpp plan/route_planner.h plan/route_planner.cpp
 )
 target_include_directories(sp_plan PUBLIC ${STRIPPILOT_CORE_INCLUDE})
 target_link_libraries(sp_plan

@@ -81,6 +81,7 @@ struct Piece {
     std::vector<double> times;             // knot times within the piece, s
     std::vector<Eigen::Vector2d> knots;    // m
     Eigen::Vector2d vStart, vEnd;          // m/s
+    LegLayout* layout = nullptr;           // a turn leg's entry in the plan cache, if there is one
 };
 
 QString turnList(const std::vector<Row>& rows, const std::vector<int>& from, const std::vector<int>& to)
@@ -230,16 +231,42 @@ Expected<PlannedPath> planStraightRows(const std::vector<Row>& rows, const Field
             pc.vEnd = pc.vOut * u;
         } else {
             const PieceCurve& curve = *pc.curve;
+            // The same leg with the same law and knot rules as in a plan before: its layout.
+            const double spacing = choice->turns[static_cast<std::size_t>(pc.turn)].type == TurnType::KTurn
+                                       ? std::min(params.turnKnotSpacingM, params.kTurnClothoidM / 4.0)
+                                       : params.turnKnotSpacingM;
+            const bool restIn = pc.vIn == 0.0 && i > 0, restOut = pc.vOut == 0.0 && i + 1 < pieces.size();
+            if (cache) {
+                ExactKey key;
+                const Pose2 start = curve.pose(0.0);
+                key.add(start.position);
+                key.add(start.heading);
+                for (const CurvePiece& cp : curve.pieces())
+                    for (double v : {cp.lengthM, cp.kappa0, cp.kappa1})
+                        key.add(v);
+                for (double v : {pc.vIn, pc.vOut, pc.law.vIn, pc.law.vCruise, pc.law.vOut, pc.law.tUp, pc.law.tDown, pc.law.duration,
+                                 spacing})
+                    key.add(v);
+                key.add(restIn);
+                key.add(restOut);
+                bool found = false;
+                pc.layout = &cache->legs.at(key, found);
+                if (found) {
+                    pc.times = pc.layout->times;
+                    pc.knots = pc.layout->knots;
+                    pc.vStart = pc.layout->vStart;
+                    pc.vEnd = pc.layout->vEnd;
+                    continue;
+                }
+            }
             // Knots at every piece boundary of the curve (where the curvature's slope jumps) and
             // where the speed changes begin and end (where the jerk jumps): a cubic spline's
             // third derivative may jump at its knots, so there the fit stays close. In between,
             // knots at most turnKnotSpacingM apart.
+            // A K-turn's short clothoids change the curvature four times as fast: knots closer
+            // (`spacing` above).
             std::vector<double> arcs;
             const std::vector<double>& starts = curve.pieceStarts();
-            // A K-turn's short clothoids change the curvature four times as fast: knots closer.
-            const double spacing = choice->turns[static_cast<std::size_t>(pc.turn)].type == TurnType::KTurn
-                                       ? std::min(params.turnKnotSpacingM, params.kTurnClothoidM / 4.0)
-                                       : params.turnKnotSpacingM;
             for (std::size_t q = 0; q + 1 < starts.size(); ++q) {
                 const double len = starts[q + 1] - starts[q];
                 const int n = std::max(1, static_cast<int>(std::ceil(len / spacing)));
@@ -254,9 +281,9 @@ Expected<PlannedPath> planStraightRows(const std::vector<Row>& rows, const Field
             // with the knots every turnKnotSpacingM it would bend the first centimetres of the leg
             // off its clothoid (docs/uturn.md, "K-turns").
             for (double a : kRestKnotArcsM) {
-                if (pc.vIn == 0.0 && i > 0)
+                if (restIn)
                     arcs.push_back(a);
-                if (pc.vOut == 0.0 && i + 1 < pieces.size())
+                if (restOut)
                     arcs.push_back(pc.length - a);
             }
             std::sort(arcs.begin(), arcs.end());
@@ -274,15 +301,22 @@ Expected<PlannedPath> planStraightRows(const std::vector<Row>& rows, const Field
             pc.knots.push_back(curve.end().position);
             pc.vStart = pc.vIn * dir(curve.pose(0.0).heading);
             pc.vEnd = pc.vOut * dir(curve.end().heading);
+            if (pc.layout) {
+                pc.layout->times = pc.times;
+                pc.layout->knots = pc.knots;
+                pc.layout->vStart = pc.vStart;
+                pc.layout->vEnd = pc.vEnd;
+            }
         }
     }
     // Pieces share their end knots exactly: a turn starts at the row's end and ends at the next
-    // row's start, and a K-turn's legs meet at their cusps.
-    for (std::size_t i = 1; i < pieces.size(); ++i)
-        pieces[i].knots.front() = pieces[i - 1].knots.back();
+    // row's start, and a K-turn's legs meet at their cusps. The rows' knots stay their anchors, so
+    // that a row's fit never depends on the turns beside it.
     for (std::size_t i = 0; i + 1 < pieces.size(); ++i)
         if (pieces[i + 1].isRow)
             pieces[i].knots.back() = pieces[i + 1].entry;
+    for (std::size_t i = 1; i < pieces.size(); ++i)
+        pieces[i].knots.front() = pieces[i - 1].knots.back();
 
     std::vector<SplineSegment> segments;
     {
@@ -299,14 +333,29 @@ Expected<PlannedPath> planStraightRows(const std::vector<Row>& rows, const Field
     bool anyReverse = false;
     for (std::size_t i = 0; i < pieces.size(); ++i) {
         Piece& pc = pieces[i];
-        std::vector<double> dt;
-        for (std::size_t k = 1; k < pc.times.size(); ++k)
-            dt.push_back(pc.times[k] - pc.times[k - 1]);
-        auto spline = CubicSpline::fitClamped(pc.knots, dt, pc.vStart, pc.vEnd);
-        if (!spline)
-            return std::unexpected(spline.error());
+        // A leg fitted before between the same end knots keeps its fit.
+        LegLayout* layout = pc.layout;
+        const bool refit = !layout || !layout->fitted || layout->fittedFront != pc.knots.front() ||
+                           layout->fittedBack != pc.knots.back();
+        std::vector<SplineSegment> fitted;
+        if (refit) {
+            std::vector<double> dt;
+            for (std::size_t k = 1; k < pc.times.size(); ++k)
+                dt.push_back(pc.times[k] - pc.times[k - 1]);
+            auto spline = CubicSpline::fitClamped(pc.knots, dt, pc.vStart, pc.vEnd);
+            if (!spline)
+                return std::unexpected(spline.error());
+            fitted = spline->segments();
+            if (layout) {
+                layout->fitted = true;
+                layout->fittedFront = pc.knots.front();
+                layout->fittedBack = pc.knots.back();
+                layout->segments = fitted;
+            }
+        }
+        const std::vector<SplineSegment>& pieceSegments = refit ? fitted : layout->segments;
         const SegmentRole role = pc.isRow ? SegmentRole::Row : SegmentRole::Turn;
-        for (const SplineSegment& g : spline->segments()) {
+        for (const SplineSegment& g : pieceSegments) {
             segments.push_back(g);
             path.roles.push_back(role);
             path.segmentRow.push_back(pc.row);
@@ -319,7 +368,7 @@ Expected<PlannedPath> planStraightRows(const std::vector<Row>& rows, const Field
             // to rounding: the lateral offset n . (p(tau) - start) is bounded by its coefficients.
             const Eigen::Vector2d u = (pc.exit - pc.entry) / pc.length;
             const Eigen::Vector2d nrm(-u.y(), u.x());
-            for (const SplineSegment& g : spline->segments()) {
+            for (const SplineSegment& g : pieceSegments) {
                 const double T = g.T;
                 const double bound = std::abs(nrm.x() * g.x[0] + nrm.y() * g.y[0] - nrm.dot(pc.entry)) +
                                      std::abs(nrm.x() * g.x[1] + nrm.y() * g.y[1]) * T +

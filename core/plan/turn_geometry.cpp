@@ -98,6 +98,26 @@ PieceCurve::PieceCurve(const Pose2& start, std::vector<CurvePiece> pieces) : pie
     }
 }
 
+PieceCurve PieceCurve::placed(const Eigen::Vector2d& origin, double heading, double mirror) const
+{
+    const double m = mirror < 0.0 ? -1.0 : 1.0;
+    const double c = std::cos(heading), sn = std::sin(heading);
+    PieceCurve out;
+    out.pieces_ = pieces_;
+    for (CurvePiece& p : out.pieces_) {
+        p.kappa0 *= m;
+        p.kappa1 *= m;
+    }
+    out.pieceStartS_ = pieceStartS_;
+    out.pieceStartPose_.reserve(pieceStartPose_.size());
+    for (const Pose2& q : pieceStartPose_) {
+        const double y = m * q.position.y();
+        out.pieceStartPose_.push_back(
+            Pose2{origin + Eigen::Vector2d(c * q.position.x() - sn * y, sn * q.position.x() + c * y), heading + m * q.heading});
+    }
+    return out;
+}
+
 std::size_t PieceCurve::pieceAt(double s) const
 {
     if (pieces_.size() <= 1)

@@ -40,6 +40,12 @@ public:
     [[nodiscard]] double curvature(double s) const;
     [[nodiscard]] Pose2 end() const { return pose(length()); }
 
+    /// The curve moved rigidly: mirrored across its x axis first if `mirror` < 0 (curvatures
+    /// negated), then turned by `heading` and moved by `origin`. Its piece start poses are mapped,
+    /// not integrated again: a turn designed in its own frame is placed in the field for a fraction
+    /// of the cost of building it there (they agree to rounding, about 1e-15 m).
+    [[nodiscard]] PieceCurve placed(const Eigen::Vector2d& origin, double heading, double mirror) const;
+
     /// A pose on the curve with the unit vector of its heading.
     struct Sample {
         double s = 0.0;  ///< arc length, m

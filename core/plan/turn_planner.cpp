@@ -1,5 +1,7 @@
 #include "plan/turn_planner.h"
 
+#include "plan/exact_key.h"
+
 #include "plan/plan_text.h"
 #include "plan/speed_law.h"
 
@@ -391,6 +393,10 @@ struct LocalDesign {
 
 struct TurnCacheData {
     std::unordered_map<Key, LocalDesign, KeyHash> map;
+    // The forward turn's geometry at the largest and smallest radius, by the exact row ends in the
+    // turn frame and the shape: it does not depend on the beds and boundary, so a turn designed
+    // again because its neighbourhood changed reuses it (only the fit is tested again).
+    std::unordered_map<ExactKey, Expected<HeadlandTurn>, ExactKeyHash> shapes;
     std::size_t hits = 0, misses = 0;
 };
 
@@ -399,7 +405,11 @@ TurnCache::~TurnCache() = default;
 std::size_t TurnCache::size() const { return d_->map.size(); }
 std::size_t TurnCache::misses() const { return d_->misses; }
 std::size_t TurnCache::hits() const { return d_->hits; }
-void TurnCache::clear() { d_->map.clear(); }
+void TurnCache::clear()
+{
+    d_->map.clear();
+    d_->shapes.clear();
+}
 
 double TurnDesign::lengthM() const
 {
@@ -473,15 +483,8 @@ std::expected<TurnDesign, TurnFailure> TurnPlanner::design(const Pose2& from, co
     }
     TurnDesign d = local.design;
     d.turnsLeft = frame.mirror > 0.0;
-    for (TurnLeg& leg : d.legs) {
-        const Pose2 s = leg.curve.pose(0.0);
-        std::vector<CurvePiece> pieces = leg.curve.pieces();
-        for (CurvePiece& p : pieces) {
-            p.kappa0 *= frame.mirror;
-            p.kappa1 *= frame.mirror;
-        }
-        leg.curve = PieceCurve(Pose2{frame.toWorld(s.position), frame.headingToWorld(s.heading)}, std::move(pieces));
-    }
+    for (TurnLeg& leg : d.legs)
+        leg.curve = leg.curve.placed(frame.origin, frame.heading, frame.mirror);
     return d;
 }
 
@@ -663,9 +666,21 @@ const LocalDesign& TurnPlanner::lookUp(const Pose2& from, const Pose2& to)
         TurnFit fit;
         bool ok = false;
     };
-    const auto forward = [&](double radius, const FitOptions& opt) {
-        Forward f{planHeadlandTurn(fromLocal, toLocal, HeadlandTurnShape{radius * kSplineRadiusAllowance, params_.clothoidM, eMin}),
-                  {}, false};
+    const auto shapeAt = [&](double radius) {
+        return planHeadlandTurn(fromLocal, toLocal, HeadlandTurnShape{radius * kSplineRadiusAllowance, params_.clothoidM, eMin});
+    };
+    // At the ends of the radius range: from the shapes kept, by the exact inputs.
+    const auto shapeKept = [&](double radius) -> Expected<HeadlandTurn> {
+        ExactKey k;
+        for (double v : {targetLocal.x(), targetLocal.y(), thetaLocal, radius * kSplineRadiusAllowance, params_.clothoidM, eMin})
+            k.add(v);
+        auto& shapes = cache_->d_->shapes;
+        if (auto it = shapes.find(k); it != shapes.end())
+            return it->second;
+        return shapes.emplace(std::move(k), shapeAt(radius)).first->second;
+    };
+    const auto fitOf = [&](Expected<HeadlandTurn> turn, const FitOptions& opt) {
+        Forward f{std::move(turn), {}, false};
         if (f.turn) {
             bool violated = false;
             std::vector<TurnLeg> legs{TurnLeg{f.turn->curve, false}};
@@ -681,10 +696,12 @@ const LocalDesign& TurnPlanner::lookUp(const Pose2& from, const Pose2& to)
         result.design.legs = {TurnLeg{std::move(f.turn->curve), false}};
         result.design.fit = f.fit;
     };
+    const auto forward = [&](double radius, const FitOptions& opt) { return fitOf(shapeAt(radius), opt); };
     // A violation the coarse test finds is real; only a pass needs the fine test.
     const auto forwardChecked = [&](double radius) {
-        Forward f = forward(radius, coarse);
-        return f.ok ? forward(radius, fine) : f;
+        const Expected<HeadlandTurn> shape = shapeKept(radius);
+        Forward f = fitOf(shape, coarse);
+        return f.ok ? fitOf(shape, fine) : f;
     };
     Forward atMax = forwardChecked(rMax_);
     if (atMax.ok) {
