@@ -1,6 +1,7 @@
 #include "mission/mission.h"
 
 #include "geo/crs.h"
+#include "plan/plan_cache.h"
 
 #include <cmath>
 
@@ -99,7 +100,7 @@ Expected<Mission> buildMission(AnchorSet anchors, const MissionSettings& setting
     m.pairing = std::move(*pairing);
     m.field = std::move(*field);
     m.path = std::move(*path);
-    m.report = checkPath(m.path, m.field, m.settings.vehicle);
+    m.report = checkPath(m.path, m.field, m.settings.vehicle, {}, cache ? &cache->checks : nullptr);
     m.anchors = std::move(anchors);
     return m;
 }

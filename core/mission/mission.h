@@ -61,9 +61,10 @@ struct Mission {
 /// curvature-continuous turns) through the rows in settings.rowOrder, fit the spline, run the
 /// checks. Fails on invalid parameters, an unknown CRS, anchors that do not pair into rows (the
 /// error names them), or a turn without solution; a path that fails its checks is not a failure
-/// here (see Mission::report). `cache`, when given, keeps the turn designs and the route search's
-/// turn times between plans of the same field, so that a re-plan after an edit designs only the
-/// turns whose neighbourhood changed (core/plan/plan_cache.h; one cache per planning thread).
+/// here (see Mission::report). `cache`, when given, keeps the turn designs, the route search's
+/// turn times, the turn legs' layouts and the checks' measures of each piece between plans of the
+/// same field, so that a re-plan after an edit designs, lays out and checks again only what
+/// changed (core/plan/plan_cache.h; one cache per planning thread).
 [[nodiscard]] Expected<Mission> buildMission(AnchorSet anchors, const MissionSettings& settings,
                                              PlanCache* cache = nullptr);
 

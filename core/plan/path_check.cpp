@@ -1,16 +1,21 @@
 #include "plan/path_check.h"
 
+#include "plan/exact_key.h"
+
 #include <QCoreApplication>
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
+#include <memory>
+#include <numeric>
 #include <numbers>
 #include <optional>
 #include <span>
 #include <stdexcept>
 #include <string>
+#include <unordered_map>
 #include <utility>
 
 namespace sp {
@@ -43,6 +48,9 @@ constexpr double kParallelToleranceM = 1e-9;
 // The bounds of the certificates are computed in floating point: widened by this relative amount
 // (far above the rounding of the few operations behind them).
 constexpr double kBoundSlack = 1e-9;
+
+// The boundary near a turn enters a piece's cache key to this resolution, m (pieceKey).
+constexpr double kBoundaryKeyQuantumM = 1e-6;
 
 // Turn segments grouped for one index query: at most this many, spanning at most this diagonal (m).
 constexpr std::size_t kGroupSegments = 64;
@@ -244,51 +252,53 @@ Extremum boundedMinimum(P&& probe, V&& value, B&& lower, double lo, double hi, i
         return best;
     }
     n = std::max(n, 2);
-    std::vector<std::optional<Sample>> samples(static_cast<std::size_t>(n) + 1);
-    std::vector<int> probed;  // the grid points sampled, so that the candidates need not scan the grid
+    // The grid points sampled with their values; each is sampled once (the bisection's middles are
+    // new points), and its sample is carried with the intervals it bounds, not kept for the grid.
+    std::vector<std::pair<int, double>> probed;
     auto tauAt = [&](int k) { return k == n ? hi : lo + (hi - lo) * k / n; };
-    auto at = [&](int k) -> const Sample& {
-        std::optional<Sample>& s = samples[static_cast<std::size_t>(k)];
-        if (!s) {
-            probed.push_back(k);
-            s = probe(tauAt(k));
-            if (s->value < best.value || (s->value == best.value && tauAt(k) < best.tau))
-                best = {s->value, tauAt(k)};
-        }
-        return *s;
+    auto sampleAt = [&](int k) {
+        Sample s = probe(tauAt(k));
+        probed.emplace_back(k, s.value);
+        if (s.value < best.value || (s.value == best.value && tauAt(k) < best.tau))
+            best = {s.value, tauAt(k)};
+        return s;
     };
-    std::vector<std::pair<int, int>> stack{{0, n}};
+    struct Range {
+        int k0, k1;
+        Sample s0, s1;
+    };
+    std::vector<Range> stack;
+    {
+        Sample first = sampleAt(0);
+        stack.push_back({0, n, std::move(first), sampleAt(n)});
+    }
     while (!stack.empty()) {
-        const auto [k0, k1] = stack.back();
+        Range r = std::move(stack.back());
         stack.pop_back();
-        const Sample& s0 = at(k0);
-        const Sample& s1 = at(k1);
-        if (k1 - k0 <= 1)
+        if (r.k1 - r.k0 <= 1)
             continue;
-        if (lower(tauAt(k0), tauAt(k1), s0, s1) >= std::min(bound, best.value))
+        if (lower(tauAt(r.k0), tauAt(r.k1), r.s0, r.s1) >= std::min(bound, best.value))
             continue;
-        const int mid = k0 + (k1 - k0) / 2;
-        stack.push_back({mid, k1});
-        stack.push_back({k0, mid});
+        const int mid = r.k0 + (r.k1 - r.k0) / 2;
+        Sample m = sampleAt(mid);
+        stack.push_back({mid, r.k1, m, std::move(r.s1)});
+        stack.push_back({r.k0, mid, std::move(r.s0), std::move(m)});
     }
-    auto sampled = [&](int k) {
-        const std::optional<Sample>& s = samples[static_cast<std::size_t>(k)];
-        return s ? s->value : kNaN;
-    };
-    std::vector<int> candidates;
     std::sort(probed.begin(), probed.end());
-    for (int k : probed) {
-        const double fk = sampled(k);
+    std::vector<std::pair<int, double>> candidates;  // (grid index, value)
+    for (std::size_t j = 0; j < probed.size(); ++j) {
+        const auto [k, fk] = probed[j];
         // A neighbour left out was proven no lower than the bound.
-        const bool belowLeft = k == 0 || std::isnan(sampled(k - 1)) || fk <= sampled(k - 1);
-        const bool belowRight = k == n || std::isnan(sampled(k + 1)) || fk <= sampled(k + 1);
+        const bool belowLeft = k == 0 || j == 0 || probed[j - 1].first != k - 1 || fk <= probed[j - 1].second;
+        const bool belowRight =
+            k == n || j + 1 == probed.size() || probed[j + 1].first != k + 1 || fk <= probed[j + 1].second;
         if (belowLeft && belowRight && fk < bound)
-            candidates.push_back(k);
+            candidates.emplace_back(k, fk);
     }
-    std::sort(candidates.begin(), candidates.end(), [&](int i, int j) { return sampled(i) < sampled(j); });
+    std::stable_sort(candidates.begin(), candidates.end(), [](const auto& x, const auto& y) { return x.second < y.second; });
     if (candidates.size() > kMaxRefinements)
         candidates.resize(kMaxRefinements);
-    for (int k : candidates) {
+    for (const auto& [k, fk] : candidates) {
         const auto [x, fx] = brentMinimize(value, tauAt(std::max(k - 1, 0)), tauAt(std::min(k + 1, n)));
         if (fx < best.value)
             best = {fx, x};
@@ -592,14 +602,26 @@ struct Group {
     std::optional<BoundaryPatch> patch;  // turns: the boundary near the footprint
 };
 
-// A wheel's stretches over the beds, which may run on across knots.
+// A wheel's stretches over the beds within one piece of the path (checkPath's pieces), which may
+// run on across knots. The stretch the piece starts on (the head, which may go on from the piece
+// before) and the one still open at its end (the tail, which may go on into the next) are kept
+// apart from the stretches that begin and end inside it: mergeWheel joins them across pieces.
 struct Stretches {
-    double total = 0.0;
     bool on = false;
     double current = 0.0, currentT = 0.0;
     int currentBed = -1;
+    bool knotSeen = false;  // the piece's first knot has been passed
+    bool currentIsHead = false;
+
+    bool headOn = false, headClosed = false;
+    double headLength = 0.0;
+    int headBed = -1;
+    double total = 0.0;  // the stretches inside: their total length, and the longest of them
     double longest = 0.0, longestT = 0.0;
     int longestBed = -1;
+    bool tailOn = false;
+    double tailLength = 0.0, tailT = 0.0;
+    int tailBed = -1;
 
     void open(double t, int bed)
     {
@@ -607,54 +629,150 @@ struct Stretches {
         current = 0.0;
         currentT = t;
         currentBed = bed;
+        currentIsHead = false;
     }
     void close()
     {
-        total += current;
-        if (current > longest) {
-            longest = current;
-            longestT = currentT;
-            longestBed = currentBed;
+        if (currentIsHead) {
+            headClosed = true;
+            headLength = current;
+        } else {
+            total += current;
+            if (current > longest) {
+                longest = current;
+                longestT = currentT;
+                longestBed = currentBed;
+            }
         }
-        on = false;
+        on = currentIsHead = false;
     }
     // The state at a knot: a stretch open at the end of the last segment goes on if the wheel is
     // on a bed at the start of this one (it always is, but for rounding: the path is continuous).
     void atKnot(bool onBed, double t, int bed)
     {
-        if (onBed && !on)
+        const bool first = !knotSeen;
+        knotSeen = true;
+        if (onBed && !on) {
             open(t, bed);
-        else if (!onBed && on)
+            if (first) {
+                currentIsHead = headOn = true;
+                headBed = bed;
+            }
+        } else if (!onBed && on) {
             close();
+        }
+    }
+    // At the piece's end: the head or a tail still on a bed.
+    void finish()
+    {
+        if (!on)
+            return;
+        if (currentIsHead) {
+            headLength = current;
+        } else {
+            tailOn = true;
+            tailLength = current;
+            tailT = currentT;
+            tailBed = currentBed;
+        }
     }
 };
 
+// What the checks measured on one wheel track over a piece: its smallest lane margin and its
+// stretches over beds. Times from the piece's start, s.
+struct WheelMeasure {
+    double minMarginM = kInf, minMarginT = 0.0;
+    Stretches stretches;
+};
+
+// The best values found on the pieces before one (checkPath measures them in order): the smallest
+// margin of each wheel track, the largest |kappa| (1/m) and the smallest headland clearance (m). A
+// piece's searches leave out what provably cannot beat them, as one search over the whole path did.
+struct Bounds {
+    std::array<double, 6> margin{kInf, kInf, kInf, kInf, kInf, kInf};
+    double kappa = 0.0;
+    double headland = kInf;
+};
+
+// Everything the checks measure on one piece (times from its start, s): merged over the pieces
+// into the PathReport, and kept by PathCheckCache. Each minimum (or maximum) is exact where it beats
+// the prior bound it was searched with; otherwise the piece only proves that it does not.
+struct PieceMeasure {
+    Bounds prior;
+    std::vector<RowDeviation> rows;  // the rows it drives, ascending
+    double kappa = 0.0, kappaT = 0.0;  // largest |kappa| outside the rest exclusions (0: straight)
+    std::array<WheelMeasure, 6> wheels;  // left, right, front-left, front-right, rear-left, rear-right
+    double headlandM = kInf, headlandT = 0.0;  // smallest corner clearance on its turn segments
+    std::size_t headlandSeg = 0;                // where: the piece's segment and its local time
+    double headlandTau = 0.0;
+    // Arc around a stop inside the piece that the radius check would leave out beyond the piece's
+    // start or end, m: then the piece is checked together with its neighbour (checkPath).
+    bool spillsBefore = false, spillsAfter = false;
+
+    // Whether these measures hold under the bounds `now` of the pieces before: each value either
+    // beat its prior (exact), or its prior is no weaker than now's (it proves the same or more).
+    [[nodiscard]] bool holdsUnder(const Bounds& now) const
+    {
+        for (std::size_t w = 0; w < 6; ++w)
+            if (!(wheels[w].minMarginM < prior.margin[w] || now.margin[w] <= prior.margin[w]))
+                return false;
+        return (kappa > prior.kappa || now.kappa >= prior.kappa) &&
+               (headlandM < prior.headland || now.headland <= prior.headland);
+    }
+};
+
+// The footprint's wheels and tracks: body offsets (m) ahead and left of the path point.
+struct WheelSpot {
+    double lx, ly;
+    bool isWheel;
+};
+std::array<WheelSpot, 6> wheelSpots(const VehicleFootprint& v)
+{
+    const double half = v.track / 2.0, axle = v.wheelbase / 2.0;
+    return {{{0.0, +half, false},
+             {0.0, -half, false},
+             {+axle, +half, true},
+             {+axle, -half, true},
+             {-axle, +half, true},
+             {-axle, -half, true}}};
+}
+
+// What every piece's checks share: the path, the field with its beds in the checks' form, the
+// vehicle and the options.
+struct Shared {
+    const PlannedPath& path;
+    const FieldModel& field;
+    const VehicleFootprint& vehicle;
+    const PathCheckOptions& options;
+    std::vector<BedFrame> beds;
+};
+
+// Measures one piece of the path, segments [first, last), in the piece's own time (from 0 at its
+// start): the checks of checkPath without their findings, which are made from the merged measures.
 class Checker {
 public:
-    Checker(const PlannedPath& path, const FieldModel& field, const VehicleFootprint& vehicle,
-            const PathCheckOptions& options)
-        : path_(path), field_(field), vehicle_(vehicle), options_(options), segs_(path.spline.segments())
+    Checker(const Shared& shared, std::size_t first, std::size_t last, const Bounds& prior)
+        : path_(shared.path), field_(shared.field), vehicle_(shared.vehicle), options_(shared.options),
+          segs_(std::span<const SplineSegment>(shared.path.spline.segments()).subspan(first, last - first)),
+          first_(first), beds_(shared.beds), prior_(prior)
     {
+        out_.prior = prior;
         t0_.reserve(segs_.size() + 1);
         t0_.push_back(0.0);
         for (const SplineSegment& s : segs_)
             t0_.push_back(t0_.back() + s.T);
         lengths_.assign(segs_.size(), kNaN);
-        for (const Bed& b : field.beds())
-            beds_.emplace_back(b);
         describeSegments();
         groupSegments();
     }
 
-    PathReport run()
+    PieceMeasure run()
     {
-        report_.vehicleMinRadiusM = vehicle_.physicalMinRadius();
-        report_.rmM = field_.params().rm;
         checkRows();
         checkRadius();
         checkWheels();
         checkHeadland();
-        return std::move(report_);
+        return std::move(out_);
     }
 
 private:
@@ -681,16 +799,9 @@ private:
         return std::max({2, options_.minSamplesPerSegment, static_cast<int>(std::min(byLength, 1e7))});
     }
 
-    [[nodiscard]] bool isRow(std::size_t i) const { return path_.roles[i] == SegmentRole::Row; }
-    [[nodiscard]] const Row& rowOf(std::size_t i) const
-    {
-        return field_.rows()[static_cast<std::size_t>(path_.segmentRow[i])];
-    }
-
-    void add(PathFinding::Severity sev, PathFinding::Kind kind, QString message, double t, Eigen::Vector2d p, int row)
-    {
-        report_.findings.push_back(PathFinding{sev, kind, std::move(message), t, std::move(p), row});
-    }
+    [[nodiscard]] bool isRow(std::size_t i) const { return path_.roles[first_ + i] == SegmentRole::Row; }
+    [[nodiscard]] int rowIndex(std::size_t i) const { return path_.segmentRow[first_ + i]; }
+    [[nodiscard]] const Row& rowOf(std::size_t i) const { return field_.rows()[static_cast<std::size_t>(rowIndex(i))]; }
 
     // Bounding box, speed, yaw-rate and curvature bounds (Bernstein coefficients of N and D over the
     // segment, see CurvePolys), direction, and for Row segments whether they run parallel to the bed.
@@ -700,7 +811,7 @@ private:
         for (std::size_t i = 0; i < segs_.size(); ++i) {
             const Cubic c = cubic(i);
             SegmentInfo& s = info_[i];
-            s.sigma = path_.isReverse(i) ? -1.0 : 1.0;
+            s.sigma = path_.isReverse(first_ + i) ? -1.0 : 1.0;
 
             // The box of the Bezier control points, which holds the curve (convex hull property).
             const Eigen::Vector2d p1 = c.a + c.b * (c.T / 3.0);
@@ -734,7 +845,7 @@ private:
 
             if (!isRow(i))
                 continue;
-            const BedFrame& bed = beds_[static_cast<std::size_t>(path_.segmentRow[i])];
+            const BedFrame& bed = beds_[static_cast<std::size_t>(rowIndex(i))];
             const Eigen::Vector2d u = bed.u, n = leftNormal(u);
             const double e1 = n.dot(c.b), e2 = n.dot(c.c), e3 = n.dot(c.d);
             const bool constantLateral =
@@ -759,7 +870,7 @@ private:
         for (std::size_t i = 0; i < segs_.size(); ++i) {
             const bool turn = !isRow(i);
             bool fresh = groups_.empty() || groups_.back().turn != turn ||
-                         path_.segmentRow[i] != path_.segmentRow[groups_.back().first] ||
+                         rowIndex(i) != rowIndex(groups_.back().first) ||
                          i - groups_.back().first >= kGroupSegments;
             if (!fresh && turn) {
                 Eigen::AlignedBox2d grown = groups_.back().box;
@@ -808,8 +919,7 @@ private:
     // derivative, a quadratic. Exact.
     void checkRows()
     {
-        std::vector<RowDeviation> perRow(field_.rows().size());
-        std::vector<bool> seen(field_.rows().size(), false);
+        std::vector<RowDeviation>& perRow = out_.rows;  // a piece drives one row (or a few, merged)
         for (std::size_t i = 0; i < segs_.size(); ++i) {
             if (!isRow(i))
                 continue;
@@ -826,50 +936,24 @@ private:
                 taus[count++] = roots[static_cast<std::size_t>(r)];
             taus[count++] = 0.0;
             taus[count++] = c.T;
-            const auto r = static_cast<std::size_t>(path_.segmentRow[i]);
-            RowDeviation& dev = perRow[r];
-            if (!seen[r]) {
-                seen[r] = true;
-                dev = RowDeviation{static_cast<int>(r), -1.0, t0_[i]};
-            }
+            const int r = rowIndex(i);
+            auto it = std::find_if(perRow.begin(), perRow.end(), [&](const RowDeviation& d) { return d.row == r; });
+            if (it == perRow.end())
+                it = perRow.insert(perRow.end(), RowDeviation{r, -1.0, t0_[i]});
             for (std::size_t j = 0; j < count; ++j) {
                 const double off = std::abs(lateral(taus[j]));
-                if (off > dev.maxM)
-                    dev = RowDeviation{static_cast<int>(r), off, t0_[i] + taus[j]};
+                if (off > it->maxM)
+                    *it = RowDeviation{r, off, t0_[i] + taus[j]};
             }
         }
-        for (std::size_t r = 0; r < perRow.size(); ++r) {
-            if (!seen[r])
-                continue;
-            const RowDeviation& dev = perRow[r];
-            report_.rows.push_back(dev);
-            report_.rowDeviationMaxM = std::max(report_.rowDeviationMaxM, dev.maxM);
-            if (dev.maxM > options_.rowDeviationToleranceM) {
-                const Eigen::Vector2d p = path_.spline.segments().empty() ? Eigen::Vector2d::Zero() : position(dev.tS);
-                add(PathFinding::Severity::Warning, PathFinding::Kind::RowDeviation,
-                    QCoreApplication::translate(
-                        "sp::PathCheck", "Row %1 bulges %2 off its straight centre line at %3 %4; the tolerance is %5.")
-                        .arg(r + 1)
-                        .arg(cm(dev.maxM), atTime(dev.tS), where(p), cm(options_.rowDeviationToleranceM)),
-                    dev.tS, p, static_cast<int>(r));
-            }
-        }
+        std::sort(perRow.begin(), perRow.end(), [](const RowDeviation& a, const RowDeviation& b) { return a.row < b.row; });
     }
 
-    [[nodiscard]] std::size_t segmentAtTime(double t) const
-    {
-        const auto it = std::upper_bound(t0_.begin() + 1, t0_.end() - 1, t);
-        return static_cast<std::size_t>(it - (t0_.begin() + 1));
-    }
-    [[nodiscard]] Eigen::Vector2d position(double t) const
-    {
-        const std::size_t i = segmentAtTime(t);
-        return cubic(i).pos(std::clamp(t - t0_[i], 0.0, segs_[i].T));
-    }
-
-    // Global time `arc` metres of path after (arc > 0) or before (arc < 0) local time tau of
-    // segment i, clamped to the path: Gauss-Legendre arc length, bisection in time.
-    [[nodiscard]] double timeAtArcFrom(std::size_t i, double tau, double arc) const
+    // The piece's time `arc` metres of path after (arc > 0) or before (arc < 0) local time tau of
+    // segment i, clamped to the piece (noted in out_.spills*: checkPath then checks the piece with
+    // its neighbour, unless the neighbour leaves that arc out itself): Gauss-Legendre arc length,
+    // bisection in time.
+    [[nodiscard]] double timeAtArcFrom(std::size_t i, double tau, double arc)
     {
         double remaining = std::abs(arc);
         const bool forward = arc > 0.0;
@@ -888,13 +972,17 @@ private:
             }
             remaining -= available;
             if (forward) {
-                if (i + 1 == segs_.size())
+                if (i + 1 == segs_.size()) {
+                    out_.spillsAfter = out_.spillsAfter || remaining > 0.0;
                     return t0_.back();
+                }
                 ++i;
                 tau = 0.0;
             } else {
-                if (i == 0)
+                if (i == 0) {
+                    out_.spillsBefore = out_.spillsBefore || remaining > 0.0;
                     return 0.0;
+                }
                 --i;
                 tau = segs_[i].T;
             }
@@ -904,8 +992,8 @@ private:
     // The radius check leaves out restEndExclusionM of arc on either side of every instant where the
     // path is at rest (docs/field-and-checks.md, "Rest ends"): the clamped ends, every knot where it
     // stops (the cusp between a forward and a reverse leg) and any instant inside a segment where
-    // both velocity components vanish. Global time intervals, sorted.
-    [[nodiscard]] std::vector<Interval> restExclusions() const
+    // both velocity components vanish. The piece's time intervals, sorted.
+    [[nodiscard]] std::vector<Interval> restExclusions()
     {
         std::vector<Interval> excluded;
         auto exclude = [&](std::size_t i, double tau) {
@@ -995,39 +1083,18 @@ private:
                 consider(e.value, t0_[i] + e.tau);
             }
         }
-        std::erase_if(whole, [&](std::size_t i) { return info_[i].kappaMax <= bestKappa; });
+        std::erase_if(whole, [&](std::size_t i) { return info_[i].kappaMax <= std::max(bestKappa, prior_.kappa); });
         std::sort(whole.begin(), whole.end(), [&](std::size_t a, std::size_t b) {
             return info_[a].kappaMax > info_[b].kappaMax || (info_[a].kappaMax == info_[b].kappaMax && a < b);
         });
         for (std::size_t i : whole) {
-            if (info_[i].kappaMax <= bestKappa)
+            if (info_[i].kappaMax <= std::max(bestKappa, prior_.kappa))
                 break;
             const Extremum e = maxAbsCurvature(cubic(i), 0.0, segs_[i].T);
             consider(e.value, t0_[i] + e.tau);
         }
-        report_.minRadiusM = bestKappa > 0.0 ? 1.0 / bestKappa : kInf;
-        report_.minRadiusTS = bestT;
-        if (!std::isfinite(report_.minRadiusM))
-            return;
-        const Eigen::Vector2d p = position(bestT);
-        const double r = report_.minRadiusM;
-        const int row = path_.segmentRow[segmentAtTime(bestT)];
-        if (r < report_.vehicleMinRadiusM)
-            add(PathFinding::Severity::Error, PathFinding::Kind::RadiusBelowPhysical,
-                QCoreApplication::translate("sp::PathCheck",
-                                            "The path turns with a radius of %1 at %2 %3, tighter than the vehicle "
-                                            "can turn: its physical minimum radius is %4 with a steering limit of %5 "
-                                            "degrees.")
-                    .arg(metres(r), atTime(bestT), where(p), metres(report_.vehicleMinRadiusM))
-                    .arg(vehicle_.steerLimitRad * 180.0 / std::numbers::pi, 0, 'f', 1),
-                bestT, p, row);
-        if (r < report_.rmM)
-            add(PathFinding::Severity::Warning, PathFinding::Kind::RadiusBelowRm,
-                QCoreApplication::translate("sp::PathCheck",
-                                            "The path turns with a radius of %1 at %2 %3, tighter than the planning "
-                                            "turn radius r_m = %4.")
-                    .arg(metres(r), atTime(bestT), where(p), metres(report_.rmM)),
-                bestT, p, row);
+        out_.kappa = bestKappa;
+        out_.kappaT = bestT;
     }
 
     // Wheel tracks: the path offset by +-w/2 along its left normal (the paper's w_dl, w_dr), and
@@ -1036,32 +1103,23 @@ private:
     // tracks, so only the wheels tell whether the crop is driven over (docs/field-and-checks.md).
     void checkWheels()
     {
-        const double half = vehicle_.track / 2.0;
-        const double axle = vehicle_.wheelbase / 2.0;
         const double tyreHalf = vehicle_.tyreWidth / 2.0;
         // Lane margin on Row segments, READING-NOTES §3 (the paper's "> w_f" read as w_f/2).
         const double clear = field_.params().wf / 2.0 + tyreHalf;
         struct Wheel {
             double lx, ly;
-            WheelTrackReport* out;
-            QString name;  // the tracks' names never reach a message; the wheels' do, so those are translated
-            bool isWheel;
-            Stretches st{};
+            WheelMeasure* out;
+            Stretches* stretches;
+            double prior;  // the smallest margin on the pieces before
         };
-        std::array<Wheel, 6> wheels = {{
-            {0.0, +half, &report_.left, QStringLiteral("left"), false},
-            {0.0, -half, &report_.right, QStringLiteral("right"), false},
-            {+axle, +half, &report_.frontLeft, QCoreApplication::translate("sp::PathCheck", "front-left"), true},
-            {+axle, -half, &report_.frontRight, QCoreApplication::translate("sp::PathCheck", "front-right"), true},
-            {-axle, +half, &report_.rearLeft, QCoreApplication::translate("sp::PathCheck", "rear-left"), true},
-            {-axle, -half, &report_.rearRight, QCoreApplication::translate("sp::PathCheck", "rear-right"), true},
-        }};
-        for (Wheel& w : wheels)
-            w.out->minMarginM = kInf;
-        auto lowerMargin = [](WheelTrackReport& out, double margin, double t) {
+        const std::array<WheelSpot, 6> spots = wheelSpots(vehicle_);
+        std::array<Wheel, 6> wheels{};
+        for (std::size_t k = 0; k < wheels.size(); ++k)
+            wheels[k] = {spots[k].lx, spots[k].ly, &out_.wheels[k], &out_.wheels[k].stretches, prior_.margin[k]};
+        auto lowerMargin = [](WheelMeasure& out, double margin, double t) {
             if (margin < out.minMarginM) {
                 out.minMarginM = margin;
-                out.minMarginTS = t;
+                out.minMarginT = t;
             }
         };
 
@@ -1082,7 +1140,7 @@ private:
             if (!isRow(i) || info_[i].parallel)
                 continue;
             const Cubic c = cubic(i);
-            const BedFrame& bed = beds_[static_cast<std::size_t>(path_.segmentRow[i])];
+            const BedFrame& bed = beds_[static_cast<std::size_t>(rowIndex(i))];
             for (Wheel& w : wheels)
                 for (int k = 0; k <= 8; ++k) {
                     const double tau = c.T * k / 8.0;
@@ -1096,7 +1154,7 @@ private:
             const Cubic c = cubic(i);
             const SegmentInfo& info = info_[i];
             const std::span<const int> near = bedsOf(i);
-            const int own = path_.segmentRow[i];
+            const int own = rowIndex(i);
             const bool onlyOwn = std::all_of(near.begin(), near.end(), [&](int b) { return b == own; });
 
             if (isRow(i) && info.parallel) {
@@ -1115,7 +1173,7 @@ private:
                     const double a0 = s0 + offset, a1 = s1 + offset;
                     if (std::max(a0, a1) < 0.0 || std::min(a0, a1) > bed.length) {  // not alongside
                         if (onlyOwn)
-                            w.st.atKnot(false, t0_[i], -1);
+                            w.stretches->atKnot(false, t0_[i], -1);
                         continue;
                     }
                     // Where along(tau) + offset is 0 and where it is the bed length, inside the segment.
@@ -1130,14 +1188,14 @@ private:
                         continue;
                     // Over the own bed iff the offset is inside it (Bed::contains, widened by the tyre).
                     const bool over = std::abs(lateral) < field_.params().wf / 2.0 + tyreHalf;
-                    w.st.atKnot(over && tauA == 0.0, t0_[i], own);
+                    w.stretches->atKnot(over && tauA == 0.0, t0_[i], own);
                     if (!over)
                         continue;
                     if (tauA > 0.0)
-                        w.st.open(t0_[i] + tauA, own);
-                    w.st.current += std::abs(along(tauB) - along(tauA));
+                        w.stretches->open(t0_[i] + tauA, own);
+                    w.stretches->current += std::abs(along(tauB) - along(tauA));
                     if (tauB < c.T)
-                        w.st.close();
+                        w.stretches->close();
                 }
                 if (onlyOwn)
                     continue;
@@ -1151,11 +1209,14 @@ private:
                     struct Value {
                         double value;
                     };
-                    // Certified sparse sampling: the margin moves no faster than the wheel, so between
-                    // two samples alongside the bed it is at least (f(a) + f(b) - L (b - a)) / 2; a stretch
+                    // Certified sparse sampling: the margin moves no faster than the wheel moves across
+                    // the bed (lateralRateMax, and never faster than the wheel itself), so between two
+                    // samples alongside the bed it is at least (f(a) + f(b) - L (b - a)) / 2; a stretch
                     // that cannot go below the margin found so far is not sampled. Where a sample is not
                     // alongside the bed nothing is known, and the grid is sampled there.
-                    const double lipschitz = pointSpeedMax(info, bx, by);
+                    const std::array<int, 1> ownBed{own};
+                    const double lipschitz =
+                        std::min(pointSpeedMax(info, bx, by), lateralRateMax(c, info, ownBed, bx, by));
                     const Extremum m = boundedMinimum(
                         [&](double tau) { return Value{margin(tau)}; }, margin,
                         [&](double a, double b, const Value& fa, const Value& fb) {
@@ -1163,45 +1224,21 @@ private:
                                 return -kInf;
                             return 0.5 * (fa.value + fb.value - lipschitz * (b - a));
                         },
-                        0.0, c.T, samples(i), w.out->minMarginM);
+                        0.0, c.T, samples(i), std::min(w.out->minMarginM, w.prior));
                     if (m.value < kNotAlongside)
                         lowerMargin(*w.out, m.value, t0_[i] + m.tau);
                 }
             }
             for (Wheel& w : wheels) {
                 if (near.empty())
-                    w.st.atKnot(false, t0_[i], -1);
+                    w.stretches->atKnot(false, t0_[i], -1);
                 else
-                    scanBeds(i, c, near, info.sigma * w.lx, info.sigma * w.ly, tyreHalf, w.st);
+                    scanBeds(i, c, near, info.sigma * w.lx, info.sigma * w.ly, tyreHalf, *w.stretches);
             }
         }
 
-        for (Wheel& w : wheels) {
-            Stretches& st = w.st;
-            if (st.on)
-                st.close();
-            w.out->onBedM = st.total;
-            if (!w.isWheel || !(w.out->onBedM > 0.0))
-                continue;
-            const std::size_t i = segmentAtTime(st.longestT);
-            const Cubic c = cubic(i);
-            const double tau = std::clamp(st.longestT - t0_[i], 0.0, c.T);
-            const Eigen::Vector2d p = c.bodyPoint(tau, info_[i].sigma * w.lx, info_[i].sigma * w.ly);
-            const QString bedName = st.longestBed >= 0
-                                        ? QCoreApplication::translate("sp::PathCheck", "row %1's bed").arg(st.longestBed + 1)
-                                        : QCoreApplication::translate("sp::PathCheck", "a bed");
-            add(PathFinding::Severity::Error, PathFinding::Kind::WheelOnBed,
-                QCoreApplication::translate("sp::PathCheck",
-                                            "The %1 wheel runs over beds for %2 in all; the longest stretch, %3, "
-                                            "starts on %4 at %5 %6.")
-                    .arg(w.name, metres(w.out->onBedM), metres(st.longest), bedName, atTime(st.longestT), where(p)),
-                st.longestT, p, st.longestBed);
-        }
-        report_.minLaneMarginM = std::min({report_.left.minMarginM, report_.right.minMarginM, report_.frontLeft.minMarginM,
-                                           report_.frontRight.minMarginM, report_.rearLeft.minMarginM,
-                                           report_.rearRight.minMarginM});
-        report_.wheelOnBedM =
-            report_.frontLeft.onBedM + report_.frontRight.onBedM + report_.rearLeft.onBedM + report_.rearRight.onBedM;
+        for (Wheel& w : wheels)
+            w.stretches->finish();
     }
 
     // The local time in [lo, hi] where the monotone f crosses the level (f(lo), f(hi) on either side).
@@ -1222,6 +1259,30 @@ private:
     // (pointSpeedMax) cannot rule a bed out: the distance is 1-Lipschitz in the point, so between
     // samples d0, d1 that the point covers in time h at speed at most L, it stays off every bed if
     // d0 + d1 > L h.
+    // A bound on how fast the body point (bx, by) moves across any of the beds `near` on segment
+    // c: with q = p + bx t + by n and the yaw rate w, q' = v + w (bx n - by t), so
+    // |n_b . q'| <= |n_b . v| + |w| hypot(bx, by), where n_b . v is a quadratic in tau (largest in
+    // magnitude at an end or at its vertex) and |w| is bounded by the segment's yaw-rate bound.
+    // Infinite where the segment may stop (no yaw-rate bound).
+    [[nodiscard]] double lateralRateMax(const Cubic& c, const SegmentInfo& info, std::span<const int> near, double bx,
+                                        double by) const
+    {
+        if (!std::isfinite(info.yawRateMax) || near.empty())
+            return kInf;
+        double rate = 0.0;
+        for (int b : near) {
+            const Eigen::Vector2d n = leftNormal(beds_[static_cast<std::size_t>(b)].u);
+            const double g1 = n.dot(c.b), g2 = 2.0 * n.dot(c.c), g3 = 3.0 * n.dot(c.d);  // n_b . v = g1 + g2 tau + g3 tau^2
+            auto g = [&](double tau) { return std::abs(g1 + tau * (g2 + tau * g3)); };
+            double m = std::max(g(0.0), g(c.T));
+            if (g3 != 0.0)
+                if (const double v = -g2 / (2.0 * g3); v > 0.0 && v < c.T)
+                    m = std::max(m, g(v));
+            rate = std::max(rate, m);
+        }
+        return (rate + info.yawRateMax * std::hypot(bx, by)) * (1.0 + kBoundSlack);
+    }
+
     void scanBeds(std::size_t i, const Cubic& c, std::span<const int> near, double bx, double by, double tyreHalf,
                   Stretches& st)
     {
@@ -1232,13 +1293,6 @@ private:
                     return b;
             return -1;
         };
-        auto distance = [&](double tau) {
-            const Eigen::Vector2d q = c.bodyPoint(tau, bx, by);
-            double d = kInf;
-            for (int b : near)
-                d = std::min(d, beds_[static_cast<std::size_t>(b)].distance(q, tyreHalf));
-            return d;
-        };
         // Arc length of the wheel's path over [lo, hi]: Gauss-Legendre on up to 64 pieces, about 16
         // over the whole segment (the integrand is smooth within a segment), so that a long stretch on
         // a bed costs one integral, not one per grid step.
@@ -1247,50 +1301,97 @@ private:
             return integrate([&](double tau) { return c.bodySpeed(tau, bx, by); }, lo, hi, pieces);
         };
         const double L = pointSpeedMax(info_[i], bx, by);
-        if (const double d0 = distance(0.0), d1 = distance(c.T); d0 > 0.0 && d1 > 0.0 && d0 + d1 > L * c.T) {
+        // On a Row segment the wheel runs nearly along its beds: its distance across a bed's centre
+        // line changes no faster than latRate (lateralRateMax), far slower than the wheel moves, so
+        // the clearances across the beds give longer certificates than the distance: beside every
+        // bed near (across clearance > 0 for each) over an interval if the two ends' clearances sum
+        // to more than latRate h, and inside one bed if its across and along clearances at both
+        // ends sum to more than latRate h and L h.
+        const double latRate = isRow(i) ? lateralRateMax(c, info_[i], near, bx, by) : kInf;
+        const bool lateralKnown = std::isfinite(latRate);
+        struct Probe {
+            double dist = kInf;     // signed distance to the beds near (negative inside one), m
+            double beside = kInf;   // smallest |across| - half width over them, m
+            int bed = -1;           // the first that holds the point (bedOf), or -1
+            double inAcross = 0.0, inAlong = 0.0;  // its clearances to its sides and to its ends, m
+        };
+        auto probeAt = [&](double tau) {
+            const Eigen::Vector2d q = c.bodyPoint(tau, bx, by);
+            Probe p;
+            for (int b : near) {
+                const BedFrame& f = beds_[static_cast<std::size_t>(b)];
+                p.dist = std::min(p.dist, f.distance(q, tyreHalf));
+                if (!lateralKnown) {  // a turn: only the distance, and the bed the point is on
+                    if (p.bed < 0 && f.contains(q, tyreHalf))
+                        p.bed = b;
+                    continue;
+                }
+                const Eigen::Vector2d r = q - f.start;
+                const double across = std::abs(cross(f.u, r)), along = f.u.dot(r), half = f.width / 2.0 + tyreHalf;
+                p.beside = std::min(p.beside, across - half);
+                if (p.bed < 0 && across < half && along >= 0.0 && along <= f.length) {
+                    p.bed = b;
+                    p.inAcross = half - across;
+                    p.inAlong = std::min(along, f.length - along);
+                }
+            }
+            return p;
+        };
+        auto offAll = [&](const Probe& a, const Probe& b, double h) {
+            return (a.dist > 0.0 && b.dist > 0.0 && a.dist + b.dist > L * h) ||
+                   (a.beside > 0.0 && b.beside > 0.0 && a.beside + b.beside > latRate * h);
+        };
+        auto insideOne = [&](const Probe& a, const Probe& b, double h) {
+            return (a.dist < 0.0 && b.dist < 0.0 && -(a.dist + b.dist) > L * h) ||
+                   (a.bed >= 0 && a.bed == b.bed && a.inAcross + b.inAcross > latRate * h &&
+                    a.inAlong + b.inAlong > L * h);
+        };
+        if (offAll(probeAt(0.0), probeAt(c.T), c.T)) {
             st.atKnot(false, t0_[i], -1);  // off every bed over the whole segment
             return;
         }
         const int n = samples(i);
         auto tauAt = [&](int k) { return k == n ? c.T : c.T * k / n; };
 
-        int prevBed = bedOf(0.0);
-        st.atKnot(prevBed >= 0, t0_[i], prevBed);
-        // Grid intervals in order; a whole run of them is skipped where the wheel provably stays off.
-        std::vector<std::pair<int, int>> stack{{0, n}};
-        std::vector<double> dist(static_cast<std::size_t>(n) + 1, kNaN);
-        auto distAt = [&](int k) {
-            double& v = dist[static_cast<std::size_t>(k)];
-            if (std::isnan(v))
-                v = distance(tauAt(k));
-            return v;
+        // Grid intervals in order, each with the probes at its ends; a whole run of them is skipped
+        // where the wheel provably stays off (or on one bed).
+        struct Range {
+            int k0, k1;
+            Probe p0, p1;
         };
+        std::vector<Range> stack{{0, n, probeAt(0.0), probeAt(c.T)}};
+        int prevBed = stack.back().p0.bed;
+        st.atKnot(prevBed >= 0, t0_[i], prevBed);
         int done = 0;  // the grid index up to which the state is known: prevBed is the bed there
         double onSince = prevBed >= 0 ? 0.0 : kNaN;  // where the stretch on a bed still to be measured began
         while (!stack.empty()) {
-            const auto [k0, k1] = stack.back();
+            const Range r = stack.back();
             stack.pop_back();
+            const int k0 = r.k0, k1 = r.k1;
             if (k1 - k0 > 1) {
-                const double d0 = distAt(k0), d1 = distAt(k1);
-                if (d0 > 0.0 && d1 > 0.0 && d0 + d1 > L * (tauAt(k1) - tauAt(k0))) {
+                const Probe& p0 = r.p0;
+                const Probe& p1 = r.p1;
+                const double h = tauAt(k1) - tauAt(k0);
+                if (offAll(p0, p1, h)) {
                     done = k1;
                     prevBed = -1;
                     continue;
                 }
-                // Provably inside a bed all along (the signed distance is 1-Lipschitz and the beds do
-                // not overlap): the stretch on it goes on, measured when it ends.
-                if (d0 < 0.0 && d1 < 0.0 && -(d0 + d1) > L * (tauAt(k1) - tauAt(k0)) && prevBed >= 0) {
+                // Provably inside a bed all along (the beds do not overlap): the stretch on it goes
+                // on, measured when it ends.
+                if (prevBed >= 0 && insideOne(p0, p1, h)) {
                     done = k1;
                     continue;
                 }
                 const int mid = k0 + (k1 - k0) / 2;
-                stack.push_back({mid, k1});
-                stack.push_back({k0, mid});
+                const Probe pm = probeAt(tauAt(mid));
+                stack.push_back({mid, k1, pm, p1});
+                stack.push_back({k0, mid, p0, pm});
                 continue;
             }
             // One grid step, as dense sampling takes it (intervals come in order: done == k0).
             const double prevTau = tauAt(done), tau = tauAt(k1);
-            const int curBed = bedOf(tau);
+            const int curBed = r.p1.bed;
             const bool prev = prevBed >= 0, cur = curBed >= 0;
             if (cur != prev) {
                 double lo = prevTau, hi = tau;
@@ -1379,17 +1480,17 @@ private:
             return lower;
         };
 
-        report_.headlandWorstM = kInf;
+        out_.headlandM = kInf;
+        // What a sample must beat to matter: the smallest clearance here or on the pieces before.
+        auto headlandBound = [&] { return std::min(out_.headlandM, prior_.headland); };
         double worstT = 0.0;
-        std::size_t worstSeg = 0;
-        double worstTau = 0.0;
         auto consider = [&](double value, std::size_t i, double tau) {
             const double t = t0_[i] + tau;
-            if (value < report_.headlandWorstM || (value == report_.headlandWorstM && t < worstT)) {
-                report_.headlandWorstM = value;
+            if (value < out_.headlandM || (value == out_.headlandM && t < worstT)) {
+                out_.headlandM = value;
                 worstT = t;
-                worstSeg = i;
-                worstTau = tau;
+                out_.headlandSeg = i;
+                out_.headlandTau = tau;
             }
         };
 
@@ -1527,11 +1628,11 @@ private:
             const Candidate nearest = *std::min_element(candidates.begin(), candidates.end(), byLower);
             atStart(nearest.seg);
             atEnd(nearest.seg);
-            std::erase_if(candidates, [&](const Candidate& cand) { return cand.lower >= report_.headlandWorstM; });
+            std::erase_if(candidates, [&](const Candidate& cand) { return cand.lower >= headlandBound(); });
         }
         std::sort(candidates.begin(), candidates.end(), byLower);
         std::size_t reached = 0;
-        for (; reached < candidates.size() && candidates[reached].lower < report_.headlandWorstM; ++reached) {
+        for (; reached < candidates.size() && candidates[reached].lower < headlandBound(); ++reached) {
             atStart(candidates[reached].seg);
             atEnd(candidates[reached].seg);
         }
@@ -1540,66 +1641,49 @@ private:
         //    lowest bound first, searched.
         std::vector<Candidate> open;
         for (const Candidate& cand : candidates) {
-            if (cand.lower >= report_.headlandWorstM)
+            if (cand.lower >= headlandBound())
                 continue;
             const std::size_t i = cand.seg;
             // atStart and atEnd may grow `probes`: take copies before the next call.
             const Probe a = atStart(i);
             const Probe b = atEnd(i);
-            const double lower = lowerBound(i, cornerSpeeds(i), segs_[i].T, a, b, report_.headlandWorstM);
-            if (lower < report_.headlandWorstM)
+            const double lower = lowerBound(i, cornerSpeeds(i), segs_[i].T, a, b, headlandBound());
+            if (lower < headlandBound())
                 open.push_back({i, lower});
         }
         std::sort(open.begin(), open.end(), byLower);
         for (const Candidate& cand : open) {
-            if (cand.lower >= report_.headlandWorstM)
+            if (cand.lower >= headlandBound())
                 break;
             const std::size_t i = cand.seg;
             const std::array<double, 4> speeds = cornerSpeeds(i);
             const Extremum e = boundedMinimum(
                 [&](double tau) { return probe(i, tau); }, [&](double tau) { return probe(i, tau).value; },
                 [&](double ta, double tb, const Probe& a, const Probe& b) {
-                    return lowerBound(i, speeds, tb - ta, a, b, report_.headlandWorstM);
+                    return lowerBound(i, speeds, tb - ta, a, b, headlandBound());
                 },
-                0.0, segs_[i].T, samples(i), report_.headlandWorstM);
+                0.0, segs_[i].T, samples(i), headlandBound());
             if (std::isfinite(e.value))
                 consider(e.value, i, e.tau);
         }
-        report_.headlandOk = !(report_.headlandWorstM < 0.0);
-        if (report_.headlandOk)
-            return;
-        // Translated here, not once in a static: the translator is installed after start-up.
-        static constexpr std::array<const char*, 4> names = {
-            QT_TRANSLATE_NOOP("sp::PathCheck", "front left"), QT_TRANSLATE_NOOP("sp::PathCheck", "front right"),
-            QT_TRANSLATE_NOOP("sp::PathCheck", "rear left"), QT_TRANSLATE_NOOP("sp::PathCheck", "rear right")};
-        const auto cs = probe(worstSeg, worstTau).q;
-        std::size_t worstCorner = 0;
-        for (std::size_t k = 1; k < cs.size(); ++k)
-            if (field_.boundaryClearance(cs[k]) < field_.boundaryClearance(cs[worstCorner]))
-                worstCorner = k;
-        add(PathFinding::Severity::Error, PathFinding::Kind::OutsideHeadland,
-            QCoreApplication::translate("sp::PathCheck",
-                                        "During the turn after row %1 the robot's %2 corner leaves the field by %3 "
-                                        "at %4 %5.")
-                .arg(path_.segmentRow[worstSeg] + 1)
-                .arg(QCoreApplication::translate("sp::PathCheck", names[worstCorner]), metres(-report_.headlandWorstM),
-                     atTime(worstT), where(cs[worstCorner])),
-            worstT, cs[worstCorner], path_.segmentRow[worstSeg]);
+        out_.headlandT = worstT;
     }
 
     const PlannedPath& path_;
     const FieldModel& field_;
     const VehicleFootprint& vehicle_;
     const PathCheckOptions& options_;
-    const std::vector<SplineSegment>& segs_;
-    std::vector<double> t0_;               // start time of each segment, and the end time, s
+    std::span<const SplineSegment> segs_;  // the piece's segments
+    std::size_t first_;                    // the path's index of its first
+    std::vector<double> t0_;               // start time of each segment from the piece's start, and its end, s
     mutable std::vector<double> lengths_;  // arc length of each segment, m (NaN until needed)
-    std::vector<BedFrame> beds_;
+    const std::vector<BedFrame>& beds_;
     std::vector<SegmentInfo> info_;
     std::vector<Group> groups_;
     std::vector<std::size_t> segBedsBegin_;  // segment i's beds: segBeds_[segBedsBegin_[i], segBedsBegin_[i + 1])
     std::vector<int> segBeds_;
-    PathReport report_;
+    Bounds prior_;
+    PieceMeasure out_;
 };
 
 void requireConsistent(const PlannedPath& path, const FieldModel& field)
@@ -1627,8 +1711,517 @@ bool PathReport::hasErrors() const
                        [](const PathFinding& f) { return f.severity == PathFinding::Severity::Error; });
 }
 
+struct PathCheckCacheData {
+    ExactKey context;  // the vehicle, the options and the field parameters the measures were made with
+    std::unordered_map<ExactKey, PieceMeasure, ExactKeyHash> pieces;
+    std::size_t hits = 0, misses = 0;
+};
+
+PathCheckCache::PathCheckCache() : d_(std::make_unique<PathCheckCacheData>()) {}
+PathCheckCache::~PathCheckCache() = default;
+std::size_t PathCheckCache::size() const { return d_->pieces.size(); }
+std::size_t PathCheckCache::hits() const { return d_->hits; }
+std::size_t PathCheckCache::misses() const { return d_->misses; }
+void PathCheckCache::clear() { d_->pieces.clear(); }
+
+namespace {
+
+struct Range {
+    std::size_t first, last;  // segments [first, last)
+};
+
+// The pieces: the longest runs of segments of one role, one row and one direction of driving (a
+// row, a turn, a leg of a K-turn).
+std::vector<Range> splitPieces(const PlannedPath& path)
+{
+    std::vector<Range> out;
+    const std::size_t n = path.spline.segmentCount();
+    for (std::size_t i = 0; i < n; ++i) {
+        if (!out.empty() && path.roles[i] == path.roles[i - 1] && path.segmentRow[i] == path.segmentRow[i - 1] &&
+            path.isReverse(i) == path.isReverse(i - 1))
+            out.back().last = i + 1;
+        else
+            out.push_back({i, i + 1});
+    }
+    return out;
+}
+
+double wheelReach(const VehicleFootprint& v)
+{
+    return std::hypot(v.wheelbase / 2.0, v.track / 2.0) + v.tyreWidth / 2.0;
+}
+double bodyReach(const VehicleFootprint& v)
+{
+    return std::hypot(v.bodyLength / 2.0, (v.track + v.tyreWidth) / 2.0);
+}
+
+ExactKey contextKey(const Shared& sh)
+{
+    ExactKey k;
+    const VehicleFootprint& v = sh.vehicle;
+    for (double x : {v.track, v.bodyLength, v.wheelbase, v.tyreWidth, v.steerLimitRad, sh.options.rowDeviationToleranceM,
+                     sh.options.restEndExclusionM, sh.options.sampleSpacingM, sh.field.params().wf, sh.field.params().wb})
+        k.add(x);
+    k.add(static_cast<std::int64_t>(sh.options.minSamplesPerSegment));
+    return k;
+}
+
+// Everything a piece's measures depend on, exactly: its segments with their roles, rows and
+// directions; the rows it drives and their beds; every bed a wheel may reach from it and, on a
+// turn, every boundary edge near its footprint with the vertices beside it (the side of a corner).
+// The same queries as the checks' own (groupSegments), over the piece's box, which holds theirs.
+ExactKey pieceKey(const Shared& sh, const Range& r)
+{
+    ExactKey k;
+    const PlannedPath& path = sh.path;
+    const std::vector<SplineSegment>& segs = path.spline.segments();
+    k.words.reserve(12 * (r.last - r.first) + 64);
+    Eigen::AlignedBox2d box;
+    bool turn = false;
+    std::vector<int> rows;
+    for (std::size_t i = r.first; i < r.last; ++i) {
+        const SplineSegment& g = segs[i];
+        k.add(g.T);
+        for (int j = 0; j < 4; ++j) {
+            k.add(g.x[j]);
+            k.add(g.y[j]);
+        }
+        k.add(static_cast<std::int64_t>(path.roles[i]));
+        k.add(static_cast<std::int64_t>(path.segmentRow[i]));
+        k.add(path.isReverse(i));
+        const Cubic c(g);
+        const Eigen::Vector2d p1 = c.a + c.b * (c.T / 3.0);
+        const Eigen::Vector2d p2 = p1 + (c.b + c.c * c.T) * (c.T / 3.0);
+        for (const Eigen::Vector2d& q : {c.a, p1, p2, c.pos(c.T)})
+            box.extend(q);
+        if (path.roles[i] == SegmentRole::Row) {
+            if (std::find(rows.begin(), rows.end(), path.segmentRow[i]) == rows.end())
+                rows.push_back(path.segmentRow[i]);
+        } else {
+            turn = true;
+        }
+    }
+    auto addBed = [&](int b) {
+        const Bed& bed = sh.field.beds()[static_cast<std::size_t>(b)];
+        k.add(static_cast<std::int64_t>(b));
+        k.add(bed.start);
+        k.add(bed.end);
+        k.add(bed.width);
+    };
+    for (int row : rows) {
+        const Row& rw = sh.field.rows()[static_cast<std::size_t>(row)];
+        k.add(rw.start);
+        k.add(rw.end);
+        addBed(row);
+    }
+    k.add(std::int64_t{-1});
+    for (int b : sh.field.bedsNear(box, wheelReach(sh.vehicle)))
+        addBed(b);
+    if (turn) {
+        // The boundary edges near the footprint, clipped to the patch's reach and to a micrometre,
+        // in a canonical order: the boundary polygon merges collinear row ends into one edge
+        // (FieldModel), so a moved row end far along the headland splits or tilts an edge here by
+        // well under a micrometre, which must not make every turn along it a new piece. A turn's
+        // clearance never exceeds the reach (it starts at a row end, less than w_b from the
+        // boundary), and within it the clipped edges are all it depends on.
+        k.add(std::int64_t{-2});
+        const double rBody = bodyReach(sh.vehicle);
+        Eigen::AlignedBox2d window = box;
+        window.extend(box.min() - Eigen::Vector2d(rBody, rBody));
+        window.extend(box.max() + Eigen::Vector2d(rBody, rBody));
+        const BoundaryPatch patch = sh.field.boundaryNear(window, sh.field.params().wb + sh.vehicle.bodyLength);
+        const std::vector<Eigen::Vector2d>& poly = sh.field.boundary();
+        const Eigen::AlignedBox2d& covered = patch.covered();
+        std::vector<std::array<std::int64_t, 4>> edges;
+        auto q = [](double v) { return static_cast<std::int64_t>(std::llround(v / kBoundaryKeyQuantumM)); };
+        for (int e : patch.edges()) {
+            const Eigen::Vector2d a = poly[static_cast<std::size_t>(e)];
+            const Eigen::Vector2d b = poly[(static_cast<std::size_t>(e) + 1) % poly.size()];
+            double t0 = 0.0, t1 = 1.0;  // Liang-Barsky
+            const Eigen::Vector2d d = b - a;
+            bool inside = true;
+            for (int axis = 0; axis < 2 && inside; ++axis)
+                for (const auto& [pp, qq] : {std::pair{-d[axis], a[axis] - covered.min()[axis]},
+                                             std::pair{d[axis], covered.max()[axis] - a[axis]}}) {
+                    if (pp == 0.0) {
+                        inside = inside && qq >= 0.0;
+                        continue;
+                    }
+                    const double rr = qq / pp;
+                    (pp < 0.0 ? t0 : t1) = pp < 0.0 ? std::max(t0, rr) : std::min(t1, rr);
+                }
+            if (!inside || t0 > t1)
+                continue;
+            const Eigen::Vector2d ca = a + t0 * d, cb = a + t1 * d;
+            edges.push_back({q(ca.x()), q(ca.y()), q(cb.x()), q(cb.y())});
+        }
+        std::sort(edges.begin(), edges.end());
+        edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+        for (const auto& e : edges)
+            for (std::int64_t v : e)
+                k.add(v);
+    }
+    return k;
+}
+
+PieceMeasure measure(const Shared& sh, const Range& r, const Bounds& prior, PathCheckCacheData* cache)
+{
+    if (!cache)
+        return Checker(sh, r.first, r.last, prior).run();
+    ExactKey key = pieceKey(sh, r);
+    auto it = cache->pieces.find(key);
+    if (it != cache->pieces.end() && it->second.holdsUnder(prior)) {
+        ++cache->hits;
+        return it->second;
+    }
+    ++cache->misses;
+    PieceMeasure m = Checker(sh, r.first, r.last, prior).run();
+    if (it != cache->pieces.end()) {
+        it->second = m;
+        return m;
+    }
+    if (cache->pieces.size() >= PathCheckCache::kMaxPieces)
+        cache->pieces.clear();
+    cache->pieces.emplace(std::move(key), m);
+    return m;
+}
+
+// Margins the wheels reach somewhere on the Row segments that do not run parallel to their bed (the
+// paper's style), from 9 samples a segment: real margins near the smallest, so that every piece's
+// certified search leaves out most of its rows from the first on (the coarse pass of one search
+// over the whole path). Segments parallel to their bed (the straight-rows style) are measured in
+// closed form and skipped here, at the cost of a parallelism test.
+std::array<double, 6> coarseRowMargins(const Shared& sh)
+{
+    std::array<double, 6> out{kInf, kInf, kInf, kInf, kInf, kInf};
+    const std::array<WheelSpot, 6> spots = wheelSpots(sh.vehicle);
+    const double clear = sh.field.params().wf / 2.0 + sh.vehicle.tyreWidth / 2.0;
+    const std::vector<SplineSegment>& segs = sh.path.spline.segments();
+    for (std::size_t i = 0; i < segs.size(); ++i) {
+        if (sh.path.roles[i] != SegmentRole::Row)
+            continue;
+        const Cubic c(segs[i]);
+        const BedFrame& bed = sh.beds[static_cast<std::size_t>(sh.path.segmentRow[i])];
+        const Eigen::Vector2d n = leftNormal(bed.u);
+        if (std::abs(n.dot(c.b)) * c.T + std::abs(n.dot(c.c)) * c.T * c.T + std::abs(n.dot(c.d)) * c.T * c.T * c.T <=
+            kParallelToleranceM)
+            continue;
+        const double sigma = sh.path.isReverse(i) ? -1.0 : 1.0;
+        for (int k = 0; k <= 8; ++k) {
+            const double tau = c.T * k / 8.0;
+            for (std::size_t w = 0; w < 6; ++w) {
+                const Eigen::Vector2d q = c.bodyPoint(tau, sigma * spots[w].lx, sigma * spots[w].ly) - bed.start;
+                const double a = bed.u.dot(q);
+                if (a >= 0.0 && a <= bed.length)
+                    out[w] = std::min(out[w], std::abs(cross(bed.u, q)) - clear);
+            }
+        }
+    }
+    return out;
+}
+
+// The measures of every piece. A stop inside a piece whose left-out arc reaches past the piece's
+// end (or start) into a neighbour that does not stop there itself: the two are measured as one
+// piece, so that the radius check leaves out exactly the arc of the whole path.
+std::vector<PieceMeasure> measureAll(const Shared& sh, std::vector<Range>& pieces, PathCheckCacheData* cache)
+{
+    const std::vector<SplineSegment>& segs = sh.path.spline.segments();
+    auto startsAtRest = [&](const Range& r) { return Cubic(segs[r.first]).speed(0.0) <= kRestSpeedMps; };
+    auto endsAtRest = [&](const Range& r) {
+        const Cubic c(segs[r.last - 1]);
+        return c.speed(c.T) <= kRestSpeedMps;
+    };
+    std::vector<std::optional<PieceMeasure>> m(pieces.size());
+    const std::array<double, 6> coarse = coarseRowMargins(sh);
+    while (true) {
+        // The turns first: their radius and headland clearance bound those of the rows (which
+        // then are mostly left out), whatever the order, since the report merges in path order.
+        std::vector<std::size_t> order(pieces.size());
+        std::iota(order.begin(), order.end(), std::size_t{0});
+        std::stable_partition(order.begin(), order.end(),
+                              [&](std::size_t k) { return sh.path.roles[pieces[k].first] == SegmentRole::Turn; });
+        Bounds run;  // the best values over the pieces measured so far, and the coarse margins
+        run.margin = coarse;
+        for (std::size_t k : order) {
+            if (!m[k] || !m[k]->holdsUnder(run))
+                m[k] = measure(sh, pieces[k], run, cache);
+            for (std::size_t w = 0; w < 6; ++w)
+                run.margin[w] = std::min(run.margin[w], m[k]->wheels[w].minMarginM);
+            run.kappa = std::max(run.kappa, m[k]->kappa);
+            run.headland = std::min(run.headland, m[k]->headlandM);
+        }
+        std::vector<bool> joinNext(pieces.size(), false);  // piece k is measured with piece k + 1
+        bool any = false;
+        for (std::size_t k = 0; k < pieces.size(); ++k) {
+            if (m[k]->spillsAfter && k + 1 < pieces.size() && !startsAtRest(pieces[k + 1]))
+                joinNext[k] = any = true;
+            if (m[k]->spillsBefore && k > 0 && !endsAtRest(pieces[k - 1]))
+                joinNext[k - 1] = any = true;
+        }
+        if (!any)
+            break;
+        std::vector<Range> joined;
+        std::vector<std::optional<PieceMeasure>> kept;
+        for (std::size_t k = 0; k < pieces.size(); ++k) {
+            if (k > 0 && joinNext[k - 1]) {
+                joined.back().last = pieces[k].last;
+                kept.back().reset();
+            } else {
+                joined.push_back(pieces[k]);
+                kept.push_back(std::move(m[k]));
+            }
+        }
+        pieces = std::move(joined);
+        m = std::move(kept);
+    }
+    std::vector<PieceMeasure> out;
+    out.reserve(m.size());
+    for (auto& x : m)
+        out.push_back(std::move(*x));
+    return out;
+}
+
+// One wheel track's stretches over beds joined across the pieces (Stretches, in the path's time).
+struct Joined {
+    bool on = false;
+    double current = 0.0, currentT = 0.0;
+    int currentBed = -1;
+    double total = 0.0, longest = 0.0, longestT = 0.0;
+    int longestBed = -1;
+
+    void close()
+    {
+        total += current;
+        if (current > longest) {
+            longest = current;
+            longestT = currentT;
+            longestBed = currentBed;
+        }
+        on = false;
+    }
+    void add(const Stretches& s, double t0)
+    {
+        if (s.headOn) {
+            if (!on) {  // the piece starts on a bed that the one before did not end on
+                on = true;
+                current = 0.0;
+                currentT = t0;
+                currentBed = s.headBed;
+            }
+            current += s.headLength;
+            if (s.headClosed)
+                close();
+        } else if (on) {
+            close();
+        }
+        total += s.total;
+        if (s.longest > longest) {
+            longest = s.longest;
+            longestT = t0 + s.longestT;
+            longestBed = s.longestBed;
+        }
+        if (s.tailOn) {
+            on = true;
+            current = s.tailLength;
+            currentT = t0 + s.tailT;
+            currentBed = s.tailBed;
+        }
+    }
+};
+
+// The report from the pieces' measures, with its findings (docs/field-and-checks.md).
+class Reporter {
+public:
+    Reporter(const Shared& sh) : sh_(sh), segs_(sh.path.spline.segments())
+    {
+        t0_.reserve(segs_.size() + 1);
+        t0_.push_back(0.0);
+        for (const SplineSegment& g : segs_)
+            t0_.push_back(t0_.back() + g.T);
+    }
+
+    PathReport run(const std::vector<Range>& pieces, const std::vector<PieceMeasure>& measures)
+    {
+        PathReport r;
+        r.vehicleMinRadiusM = sh_.vehicle.physicalMinRadius();
+        r.rmM = sh_.field.params().rm;
+        std::vector<std::optional<RowDeviation>> rows(sh_.field.rows().size());
+        double bestKappa = 0.0, bestT = 0.0;
+        std::array<double, 6> margin{}, marginT{};
+        margin.fill(kInf);
+        std::array<Joined, 6> joined{};
+        double worst = kInf, worstT = 0.0, worstTau = 0.0;
+        std::size_t worstSeg = 0;
+        for (std::size_t k = 0; k < pieces.size(); ++k) {
+            const PieceMeasure& m = measures[k];
+            const double t0 = t0_[pieces[k].first];
+            for (const RowDeviation& d : m.rows) {
+                std::optional<RowDeviation>& row = rows[static_cast<std::size_t>(d.row)];
+                if (!row || d.maxM > row->maxM)
+                    row = RowDeviation{d.row, d.maxM, t0 + d.tS};
+            }
+            if (const double t = t0 + m.kappaT; m.kappa > bestKappa || (m.kappa == bestKappa && m.kappa > 0.0 && t < bestT)) {
+                bestKappa = m.kappa;
+                bestT = t;
+            }
+            for (std::size_t w = 0; w < 6; ++w) {
+                if (m.wheels[w].minMarginM < margin[w]) {
+                    margin[w] = m.wheels[w].minMarginM;
+                    marginT[w] = t0 + m.wheels[w].minMarginT;
+                }
+                joined[w].add(m.wheels[w].stretches, t0);
+            }
+            if (const double t = t0 + m.headlandT; m.headlandM < worst || (m.headlandM == worst && t < worstT)) {
+                worst = m.headlandM;
+                worstT = t;
+                worstSeg = pieces[k].first + m.headlandSeg;
+                worstTau = m.headlandTau;
+            }
+        }
+
+        for (const std::optional<RowDeviation>& d : rows) {
+            if (!d)
+                continue;
+            r.rows.push_back(*d);
+            r.rowDeviationMaxM = std::max(r.rowDeviationMaxM, d->maxM);
+            if (d->maxM > sh_.options.rowDeviationToleranceM) {
+                const Eigen::Vector2d p = position(d->tS);
+                add(r, PathFinding::Severity::Warning, PathFinding::Kind::RowDeviation,
+                    QCoreApplication::translate(
+                        "sp::PathCheck", "Row %1 bulges %2 off its straight centre line at %3 %4; the tolerance is %5.")
+                        .arg(d->row + 1)
+                        .arg(cm(d->maxM), atTime(d->tS), where(p), cm(sh_.options.rowDeviationToleranceM)),
+                    d->tS, p, d->row);
+            }
+        }
+
+        r.minRadiusM = bestKappa > 0.0 ? 1.0 / bestKappa : kInf;
+        r.minRadiusTS = bestT;
+        if (std::isfinite(r.minRadiusM))
+            radiusFindings(r);
+
+        const std::array<WheelTrackReport*, 6> tracks = {&r.left,      &r.right,    &r.frontLeft,
+                                                         &r.frontRight, &r.rearLeft, &r.rearRight};
+        // The tracks' names never reach a message; the wheels' do, so those are translated.
+        const std::array<QString, 6> names = {QString(), QString(),
+                                              QCoreApplication::translate("sp::PathCheck", "front-left"),
+                                              QCoreApplication::translate("sp::PathCheck", "front-right"),
+                                              QCoreApplication::translate("sp::PathCheck", "rear-left"),
+                                              QCoreApplication::translate("sp::PathCheck", "rear-right")};
+        const std::array<WheelSpot, 6> spots = wheelSpots(sh_.vehicle);
+        for (std::size_t w = 0; w < 6; ++w) {
+            Joined& st = joined[w];
+            if (st.on)
+                st.close();
+            tracks[w]->minMarginM = margin[w];
+            tracks[w]->minMarginTS = marginT[w];
+            tracks[w]->onBedM = st.total;
+            if (!spots[w].isWheel || !(st.total > 0.0))
+                continue;
+            const std::size_t i = segmentAtTime(st.longestT);
+            const Cubic c(segs_[i]);
+            const double sigma = sh_.path.isReverse(i) ? -1.0 : 1.0;
+            const double tau = std::clamp(st.longestT - t0_[i], 0.0, c.T);
+            const Eigen::Vector2d p = c.bodyPoint(tau, sigma * spots[w].lx, sigma * spots[w].ly);
+            const QString bedName = st.longestBed >= 0
+                                        ? QCoreApplication::translate("sp::PathCheck", "row %1's bed").arg(st.longestBed + 1)
+                                        : QCoreApplication::translate("sp::PathCheck", "a bed");
+            add(r, PathFinding::Severity::Error, PathFinding::Kind::WheelOnBed,
+                QCoreApplication::translate("sp::PathCheck",
+                                            "The %1 wheel runs over beds for %2 in all; the longest stretch, %3, "
+                                            "starts on %4 at %5 %6.")
+                    .arg(names[w], metres(st.total), metres(st.longest), bedName, atTime(st.longestT), where(p)),
+                st.longestT, p, st.longestBed);
+        }
+        r.minLaneMarginM = std::min({r.left.minMarginM, r.right.minMarginM, r.frontLeft.minMarginM, r.frontRight.minMarginM,
+                                     r.rearLeft.minMarginM, r.rearRight.minMarginM});
+        r.wheelOnBedM = r.frontLeft.onBedM + r.frontRight.onBedM + r.rearLeft.onBedM + r.rearRight.onBedM;
+
+        r.headlandWorstM = worst;
+        r.headlandOk = !(worst < 0.0);
+        if (!r.headlandOk)
+            headlandFinding(r, worstSeg, worstTau, worstT);
+        return r;
+    }
+
+private:
+    static void add(PathReport& r, PathFinding::Severity sev, PathFinding::Kind kind, QString message, double t,
+                    Eigen::Vector2d p, int row)
+    {
+        r.findings.push_back(PathFinding{sev, kind, std::move(message), t, std::move(p), row});
+    }
+
+    [[nodiscard]] std::size_t segmentAtTime(double t) const
+    {
+        const auto it = std::upper_bound(t0_.begin() + 1, t0_.end() - 1, t);
+        return static_cast<std::size_t>(it - (t0_.begin() + 1));
+    }
+    [[nodiscard]] Eigen::Vector2d position(double t) const
+    {
+        const std::size_t i = segmentAtTime(t);
+        return Cubic(segs_[i]).pos(std::clamp(t - t0_[i], 0.0, segs_[i].T));
+    }
+
+    void radiusFindings(PathReport& r) const
+    {
+        const double bestT = r.minRadiusTS;
+        const Eigen::Vector2d p = position(bestT);
+        const double radius = r.minRadiusM;
+        const int row = sh_.path.segmentRow[segmentAtTime(bestT)];
+        if (radius < r.vehicleMinRadiusM)
+            add(r, PathFinding::Severity::Error, PathFinding::Kind::RadiusBelowPhysical,
+                QCoreApplication::translate("sp::PathCheck",
+                                            "The path turns with a radius of %1 at %2 %3, tighter than the vehicle "
+                                            "can turn: its physical minimum radius is %4 with a steering limit of %5 "
+                                            "degrees.")
+                    .arg(metres(radius), atTime(bestT), where(p), metres(r.vehicleMinRadiusM))
+                    .arg(sh_.vehicle.steerLimitRad * 180.0 / std::numbers::pi, 0, 'f', 1),
+                bestT, p, row);
+        if (radius < r.rmM)
+            add(r, PathFinding::Severity::Warning, PathFinding::Kind::RadiusBelowRm,
+                QCoreApplication::translate("sp::PathCheck",
+                                            "The path turns with a radius of %1 at %2 %3, tighter than the planning "
+                                            "turn radius r_m = %4.")
+                    .arg(metres(radius), atTime(bestT), where(p), metres(r.rmM)),
+                bestT, p, row);
+    }
+
+    void headlandFinding(PathReport& r, std::size_t seg, double tau, double t) const
+    {
+        // Translated here, not once in a static: the translator is installed after start-up.
+        static constexpr std::array<const char*, 4> names = {
+            QT_TRANSLATE_NOOP("sp::PathCheck", "front left"), QT_TRANSLATE_NOOP("sp::PathCheck", "front right"),
+            QT_TRANSLATE_NOOP("sp::PathCheck", "rear left"), QT_TRANSLATE_NOOP("sp::PathCheck", "rear right")};
+        const double halfL = sh_.vehicle.bodyLength / 2.0;
+        const double halfW = (sh_.vehicle.track + sh_.vehicle.tyreWidth) / 2.0;
+        const Cubic c(segs_[seg]);
+        const double sigma = sh_.path.isReverse(seg) ? -1.0 : 1.0;
+        const Eigen::Vector2d p = c.pos(tau), u = sigma * c.tangent(tau), n = leftNormal(u);
+        const std::array<Eigen::Vector2d, 4> cs = {p + halfL * u + halfW * n, p + halfL * u - halfW * n,
+                                                   p - halfL * u + halfW * n, p - halfL * u - halfW * n};
+        std::size_t worstCorner = 0;
+        for (std::size_t k = 1; k < cs.size(); ++k)
+            if (sh_.field.boundaryClearance(cs[k]) < sh_.field.boundaryClearance(cs[worstCorner]))
+                worstCorner = k;
+        add(r, PathFinding::Severity::Error, PathFinding::Kind::OutsideHeadland,
+            QCoreApplication::translate("sp::PathCheck",
+                                        "During the turn after row %1 the robot's %2 corner leaves the field by %3 "
+                                        "at %4 %5.")
+                .arg(sh_.path.segmentRow[seg] + 1)
+                .arg(QCoreApplication::translate("sp::PathCheck", names[worstCorner]), metres(-r.headlandWorstM),
+                     atTime(t), where(cs[worstCorner])),
+            t, cs[worstCorner], sh_.path.segmentRow[seg]);
+    }
+
+    const Shared& sh_;
+    const std::vector<SplineSegment>& segs_;
+    std::vector<double> t0_;
+};
+
+}  // namespace
+
 PathReport checkPath(const PlannedPath& path, const FieldModel& field, const VehicleFootprint& vehicle,
-                     const PathCheckOptions& options)
+                     const PathCheckOptions& options, PathCheckCache* cache)
 {
     requireConsistent(path, field);
     if (path.spline.segmentCount() == 0) {
@@ -1640,7 +2233,21 @@ PathReport checkPath(const PlannedPath& path, const FieldModel& field, const Veh
         empty.rmM = field.params().rm;
         return empty;
     }
-    return Checker(path, field, vehicle, options).run();
+    Shared shared{path, field, vehicle, options, {}};
+    shared.beds.reserve(field.beds().size());
+    for (const Bed& b : field.beds())
+        shared.beds.emplace_back(b);
+    PathCheckCacheData* data = cache ? cache->d_.get() : nullptr;
+    if (data) {
+        ExactKey context = contextKey(shared);
+        if (context != data->context) {
+            data->pieces.clear();
+            data->context = std::move(context);
+        }
+    }
+    std::vector<Range> pieces = splitPieces(path);
+    const std::vector<PieceMeasure> measures = measureAll(shared, pieces, data);
+    return Reporter(shared).run(pieces, measures);
 }
 
 }  // namespace sp

@@ -7,6 +7,7 @@
 #include <Eigen/Core>
 #include <QString>
 
+#include <memory>
 #include <vector>
 
 namespace sp {
@@ -83,6 +84,33 @@ struct PathCheckOptions {
     int minSamplesPerSegment = 64;
 };
 
+struct PathCheckCacheData;
+
+/// The measures of the pieces of the paths checked before, for checkPath. Keep one per document
+/// (or per checking thread: it is not thread-safe) and pass it to every check of that field.
+class PathCheckCache {
+public:
+    PathCheckCache();
+    ~PathCheckCache();
+    PathCheckCache(const PathCheckCache&) = delete;
+    PathCheckCache& operator=(const PathCheckCache&) = delete;
+
+    /// Pieces kept at most (a 300-row field has about 900; an entry holds its key, the piece's
+    /// segments, about 10 kB for a turn); beyond it the cache forgets them all.
+    static constexpr std::size_t kMaxPieces = 3000;
+
+    [[nodiscard]] std::size_t size() const;
+    /// Pieces measured since construction (misses), and those answered from the cache.
+    [[nodiscard]] std::size_t misses() const;
+    [[nodiscard]] std::size_t hits() const;
+    void clear();
+
+private:
+    friend PathReport checkPath(const PlannedPath&, const FieldModel&, const VehicleFootprint&, const PathCheckOptions&,
+                                PathCheckCache*);
+    std::unique_ptr<PathCheckCacheData> d_;
+};
+
 /// Runs every check on a planned path over its field (docs/field-and-checks.md): row deviation
 /// from the cubic's exact extrema; the minimum radius from the exact extrema of each segment's
 /// curvature (roots of the derivative of kappa^2); lane margins and lengths over beds in closed form
@@ -108,7 +136,13 @@ struct PathCheckOptions {
 ///
 /// Values with nothing to measure are +infinity: minRadiusM on a straight path, the wheel margins
 /// of a path without Row segments, headlandWorstM of a path without Turn segments.
+///
+/// The checks run piece by piece (a row, a turn, a leg of a K-turn) and their measures are merged
+/// (docs/field-and-checks.md, "Checking by pieces"); `cache`, if given, keeps each piece's measures
+/// by everything they depend on, exactly (its segments, the beds and boundary edges it can reach,
+/// the vehicle and the options), so that a re-check after an edit measures only the pieces that
+/// changed. The report is the same with or without it.
 [[nodiscard]] PathReport checkPath(const PlannedPath& path, const FieldModel& field, const VehicleFootprint& vehicle,
-                                   const PathCheckOptions& options = {});
+                                   const PathCheckOptions& options = {}, PathCheckCache* cache = nullptr);
 
 }  // namespace sp

@@ -2,6 +2,7 @@
 
 #include "plan/cubic_spline.h"
 #include "plan/exact_key.h"
+#include "plan/path_check.h"
 #include "plan/route_planner.h"
 #include "plan/turn_planner.h"
 
@@ -56,6 +57,7 @@ struct PlanCache {
     TurnCache turns;
     RouteCache routes;
     LegLayoutCache legs;
+    PathCheckCache checks;
 
     /// Turn designs kept at most; beyond it trim() forgets them all (a day of dragging anchors
     /// on one field stays far below it: a 300-row field has about 1 200 distinct turns).
@@ -69,6 +71,7 @@ struct PlanCache {
         turns.clear();
         routes.clear();
         legs.clear();
+        checks.clear();
     }
     /// Bounds the memory: called at the start of a plan, never while designs are in use.
     void trim()

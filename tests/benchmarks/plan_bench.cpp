@@ -19,9 +19,11 @@
 //  - BM_PlanAndCheck: the three together, the "plan plus every path check";
 //  - BM_Replan: one anchor moved (row n/2's end, by a different few centimetres each time), then
 //    the field model, the plan with the PlanCache of the plans before (only the turns whose
-//    neighbourhood changed are designed again, the route search reuses the other turn times) and
-//    every check: what the app does on each step of a drag. Counters: turns designed anew and
-//    route turn times recomputed per re-plan.
+//    neighbourhood changed are designed again, the route search reuses the other turn times, the
+//    unchanged turn legs keep their layout and fit) and every check with the cache's piece
+//    measures (only the pieces that changed, or whose beds and boundary did, are measured again):
+//    what the app does on each step of a drag. Counters per re-plan: turns designed anew, route
+//    turn times recomputed, pieces checked anew.
 #include "field/field_model.h"
 #include "field/row.h"
 #include "plan/path_check.h"
@@ -210,11 +212,19 @@ void BM_Replan(benchmark::State& state, const Case& c)
 {
     std::vector<sp::Row> rows = c.rows;
     sp::PlanCache cache;
-    if (auto warm = sp::planPath(rows, c.field, c.timing, c.options, &cache); !warm)
+    auto warm = sp::planPath(rows, c.field, c.timing, c.options, &cache);
+    if (!warm)
         die("planPath", warm.error());
     const std::size_t moved = rows.size() / 2;
     const Eigen::Vector2d end = rows[moved].end;
     const std::size_t missesBefore = cache.turns.misses();
+    {
+        auto f = sp::FieldModel::fromRows(rows, c.field);
+        if (!f)
+            die("FieldModel::fromRows", f.error());
+        benchmark::DoNotOptimize(sp::checkPath(*warm, *f, c.options.vehicle, {}, &cache.checks));
+    }
+    const std::size_t checkedBefore = cache.checks.misses();
     std::size_t routeRecomputed = 0;
     std::int64_t k = 0;
     for (auto _ : state) {
@@ -228,10 +238,12 @@ void BM_Replan(benchmark::State& state, const Case& c)
             break;
         }
         routeRecomputed += cache.routes.recomputed();
-        sp::PathReport r = sp::checkPath(*p, *f, c.options.vehicle);
+        sp::PathReport r = sp::checkPath(*p, *f, c.options.vehicle, {}, &cache.checks);
         benchmark::DoNotOptimize(r);
     }
     state.counters["rows"] = static_cast<double>(c.rows.size());
+    state.counters["pieces_checked"] = benchmark::Counter(static_cast<double>(cache.checks.misses() - checkedBefore),
+                                                          benchmark::Counter::kAvgIterations);
     state.counters["turns_designed"] = benchmark::Counter(static_cast<double>(cache.turns.misses() - missesBefore),
                                                           benchmark::Counter::kAvgIterations);
     state.counters["route_times_recomputed"] =

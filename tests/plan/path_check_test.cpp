@@ -3,6 +3,7 @@
 #include "field/field_model.h"
 #include "plan/cubic_spline.h"
 #include "plan/path_planner.h"
+#include "plan/plan_cache.h"
 
 #include "../support/farm_field.h"
 
@@ -922,6 +923,171 @@ TEST(PathCheck, randomTurnsAgainstScans)
     EXPECT_GT(outside, 0);
     EXPECT_GT(overBeds, 0);
     EXPECT_GT(reversed, 0);
+}
+
+}  // namespace
+}  // namespace sp
+
+namespace sp {
+namespace {
+
+// Two reports agree: every value to rounding, every time to a nanosecond, the same findings.
+void expectSameReport(const PathReport& a, const PathReport& b)
+{
+    EXPECT_NEAR(a.minRadiusM, b.minRadiusM, 1e-12);
+    EXPECT_NEAR(a.minRadiusTS, b.minRadiusTS, 1e-9);
+    EXPECT_NEAR(a.headlandWorstM, b.headlandWorstM, 1e-12);
+    EXPECT_EQ(a.headlandOk, b.headlandOk);
+    EXPECT_NEAR(a.rowDeviationMaxM, b.rowDeviationMaxM, 1e-12);
+    ASSERT_EQ(a.rows.size(), b.rows.size());
+    for (std::size_t k = 0; k < a.rows.size(); ++k) {
+        EXPECT_EQ(a.rows[k].row, b.rows[k].row);
+        EXPECT_NEAR(a.rows[k].maxM, b.rows[k].maxM, 1e-12);
+    }
+    const std::array<const WheelTrackReport*, 6> wa = {&a.left, &a.right, &a.frontLeft, &a.frontRight, &a.rearLeft, &a.rearRight};
+    const std::array<const WheelTrackReport*, 6> wb = {&b.left, &b.right, &b.frontLeft, &b.frontRight, &b.rearLeft, &b.rearRight};
+    for (std::size_t w = 0; w < 6; ++w) {
+        EXPECT_NEAR(wa[w]->minMarginM, wb[w]->minMarginM, 1e-12) << w;
+        EXPECT_NEAR(wa[w]->onBedM, wb[w]->onBedM, 1e-9) << w;
+    }
+    ASSERT_EQ(a.findings.size(), b.findings.size());
+    for (std::size_t k = 0; k < a.findings.size(); ++k) {
+        EXPECT_EQ(a.findings[k].kind, b.findings[k].kind);
+        EXPECT_EQ(a.findings[k].row, b.findings[k].row);
+        EXPECT_EQ(a.findings[k].message, b.findings[k].message);
+    }
+}
+
+struct Drag {
+    std::vector<Row> rows;
+    FieldParams field;
+    Timing timing;
+    PlanOptions options;
+};
+
+Drag farmDrag(int rowCount, PathStyle style, double wb = 5.0)
+{
+    testing::FarmFieldSpec spec;
+    spec.rows = rowCount;
+    spec.rowLengthM = 60.0;
+    auto rows = rowsFromAnchors(testing::farmLocalAnchors(spec));
+    EXPECT_TRUE(rows.has_value());
+    Drag d;
+    d.rows = *rows;
+    d.field.wb = wb;
+    d.timing.rowSpeedMps = 0.5;
+    d.timing.turnSpeedMps = 0.3;
+    d.options.style = style;
+    d.options.rowOrder = RowOrder{RowOrder::Kind::Survey, 1};
+    return d;
+}
+
+// Moves one row end a few centimetres at a time, as a drag does, planning with a PlanCache as the
+// app does and checking every plan with the check cache and without it: the reports agree, and
+// the cache measures only the pieces that changed.
+void expectCachedChecksAgree(Drag d, std::size_t moved, std::size_t* piecesMeasured, std::size_t* pieces)
+{
+    PlanCache plans;
+    PathCheckCache& cache = plans.checks;
+    *piecesMeasured = 0;
+    for (int step = 0; step < 4; ++step) {
+        if (step > 0)
+            d.rows[moved].end += Eigen::Vector2d(0.01 * step, 0.02);
+        const FieldModel f = field(d.rows, d.field);
+        const auto p = planPath(d.rows, d.field, d.timing, d.options, &plans);
+        ASSERT_TRUE(p.has_value()) << p.error().toString().toStdString();
+        const std::size_t before = cache.misses();
+        const PathReport cached = checkPath(*p, f, d.options.vehicle, {}, &cache);
+        const PathReport fresh = checkPath(*p, f, d.options.vehicle);
+        SCOPED_TRACE(::testing::Message() << "step " << step);
+        expectSameReport(cached, fresh);
+        if (step > 0)
+            *piecesMeasured = std::max(*piecesMeasured, cache.misses() - before);
+        *pieces = cache.size();
+    }
+}
+
+TEST(PathCheckCache, aDragReChecksOnlyThePiecesNearTheMovedAnchor)
+{
+    std::size_t measured = 0, kept = 0;
+    expectCachedChecksAgree(farmDrag(20, PathStyle::StraightRows), 10, &measured, &kept);
+    // 39 pieces (20 rows, 19 turns): the moved row, the turns whose reach holds its bed or the
+    // boundary edges it moves (four rows either side on both headlands), nothing else.
+    EXPECT_GE(measured, 1u);
+    EXPECT_LE(measured, 10u);
+    EXPECT_GE(kept, 39u);
+}
+
+TEST(PathCheckCache, kTurnsWithTheirCuspsAgreeWithAFreshCheck)
+{
+    // A 3 m headland: K-turns, whose legs meet at rest (pieces that stop at both ends).
+    Drag d = farmDrag(8, PathStyle::StraightRows, 3.0);
+    const auto p = planPath(d.rows, d.field, d.timing, d.options);
+    ASSERT_TRUE(p.has_value());
+    ASSERT_FALSE(p->reverse.empty()) << "expected K-turns at w_b = 3 m";
+    std::size_t measured = 0, kept = 0;
+    expectCachedChecksAgree(d, 4, &measured, &kept);
+    // 29 pieces (8 rows, 7 turns of 3 legs); a K-turn's reach in a 3 m headland (the boundary
+    // edges within w_b + l of its footprint) spans most of a field this small, so most are
+    // measured again, but not all.
+    EXPECT_LT(measured, 29u);
+}
+
+TEST(PathCheckCache, thePapersSplineAgreesWithAFreshCheck)
+{
+    std::size_t measured = 0, kept = 0;
+    expectCachedChecksAgree(farmDrag(6, PathStyle::PaperSpline), 3, &measured, &kept);
+}
+
+TEST(PathCheckCache, aChangedVehicleOrOptionForgetsTheMeasures)
+{
+    const Drag d = farmDrag(4, PathStyle::StraightRows);
+    const FieldModel f = field(d.rows, d.field);
+    const auto p = planPath(d.rows, d.field, d.timing, d.options);
+    ASSERT_TRUE(p.has_value());
+    PathCheckCache cache;
+    (void)checkPath(*p, f, d.options.vehicle, {}, &cache);
+    const std::size_t first = cache.misses();
+    (void)checkPath(*p, f, d.options.vehicle, {}, &cache);
+    EXPECT_EQ(cache.misses(), first);  // all answered from the cache
+    VehicleFootprint wider = d.options.vehicle;
+    wider.track += 0.1;
+    const PathReport r = checkPath(*p, f, wider, {}, &cache);
+    EXPECT_EQ(cache.misses(), 2 * first);
+    expectSameReport(r, checkPath(*p, f, wider));
+}
+
+TEST(PathCheck, aStopJustBeforeAPieceEndLeavesOutArcOfTheNextPiece)
+{
+    // A Row segment that comes to rest at ts and moves on, 0.5 cm of arc before it ends; then a
+    // Turn that bends from its first instant, not at rest. The radius check leaves out 1 cm of arc
+    // on either side of the stop: half of it in the turn. Checked by pieces, the two are checked as
+    // one, so the result is that of the same path as a single piece.
+    const double k = 0.01, ts = 1.0;
+    const double T1 = ts + std::cbrt(3.0 * 0.005 / k);  // y(T1) - y(ts) = k (T1 - ts)^3 / 3 = 0.5 cm
+    SplineSegment stopping;
+    stopping.T = T1;
+    stopping.x = Eigen::Vector4d(0.0, 0.0, 0.0, 0.0);
+    // y = k/3 ((t - ts)^3 + ts^3): y' = k (t - ts)^2, at rest at ts.
+    stopping.y = Eigen::Vector4d(0.0, k * ts * ts, -k * ts, k / 3.0);
+    const double y1 = k / 3.0 * (std::pow(T1 - ts, 3) + std::pow(ts, 3)), v1 = k * (T1 - ts) * (T1 - ts);
+    SplineSegment turn;
+    turn.T = 2.0;
+    turn.x = Eigen::Vector4d(0.0, 0.0, 0.02, 0.0);
+    turn.y = Eigen::Vector4d(y1, v1, 0.0, 0.0);
+    PlannedPath twoPieces = segmentsPath({stopping, turn}, SegmentRole::Turn);
+    twoPieces.roles[0] = SegmentRole::Row;
+    const PlannedPath onePiece = segmentsPath({stopping, turn}, SegmentRole::Turn);
+    const FieldModel f = field({row({0.0, -5.0}, {0.0, 5.0})});
+    const PathReport a = checkPath(twoPieces, f, VehicleFootprint{});
+    const PathReport b = checkPath(onePiece, f, VehicleFootprint{});
+    EXPECT_NEAR(a.minRadiusM, b.minRadiusM, 1e-12);
+    EXPECT_NEAR(a.minRadiusTS, b.minRadiusTS, 1e-9);
+    // The tightest bend counted lies beyond the half centimetre of the turn left out (its speed is
+    // about 1.3 cm/s there, so a few tenths of a second in).
+    EXPECT_GT(a.minRadiusTS, T1 + 0.2);
+    PathCheckCache cache;
+    expectSameReport(checkPath(twoPieces, f, VehicleFootprint{}, {}, &cache), a);
 }
 
 }  // namespace
