@@ -10,6 +10,7 @@
 #include <ogr_srs_api.h>
 
 #include <QCoreApplication>
+#include <QRegularExpression>
 #include <QFile>
 #include <QFileInfo>
 #include <QHash>
@@ -61,6 +62,26 @@ private:
     }
     QStringList failures_;
 };
+
+/// A GDAL message as the user should read it: without the path of the in-memory copy GDAL was
+/// given (the file is named by the error itself), and the line it names, if any.
+struct GdalDetail {
+    QString text;
+    int line = -1;
+};
+GdalDetail userFacing(QString message, const QString& memPath)
+{
+    for (const QString& quoted : {QLatin1Char('\'') + memPath + QLatin1Char('\''), QLatin1Char('"') + memPath + QLatin1Char('"'), memPath})
+        message.replace(quoted, QString());
+    message.replace(QRegularExpression(QStringLiteral("\\s+:\\s*")), QStringLiteral(": "));
+    message = message.simplified();
+    if (message.startsWith(QLatin1String("ERROR ")))
+        message.remove(0, 6);
+    GdalDetail d{message, -1};
+    if (const QRegularExpressionMatch m = QRegularExpression(QStringLiteral("\\bline (\\d+)")).match(message); m.hasMatch())
+        d.line = m.captured(1).toInt();
+    return d;
+}
 
 /// The bytes of a file, mounted under a unique /vsimem/ directory for the lifetime of this
 /// object and always removed afterwards (GDAL drivers may look for side-car files next to it,
@@ -1238,10 +1259,11 @@ Expected<AnchorSet> importImpl(const QByteArray& data, const QString& errorFile,
     const DatasetPtr ds{GDALOpenEx(file.path(), GDAL_OF_VECTOR | GDAL_OF_READONLY, drivers.data(),
                                    openOptions.data(), nullptr)};
     const auto unreadable = [&] {
-        const QString detail = messages.firstFailure();
+        const GdalDetail detail = userFacing(messages.firstFailure(), QString::fromUtf8(file.path()));
         return failAt(Error::Kind::Format, ctx,
                       QCoreApplication::translate("sp::AnchorImport", "could not be read as %1%2")
-                          .arg(formatName(ctx.format), detail.isEmpty() ? QString() : QStringLiteral(": ") + detail));
+                          .arg(formatName(ctx.format), detail.text.isEmpty() ? QString() : QStringLiteral(": ") + detail.text),
+                      detail.line);
     };
     if (!ds)
         return unreadable();

@@ -232,6 +232,8 @@ TEST_P(BadFiles, giveAPreciseError)
     EXPECT_EQ(e.field, QString::fromLatin1(ec.field)) << text;
     for (const char* phrase : ec.phrases)
         EXPECT_TRUE(e.message.contains(QString::fromUtf8(phrase))) << "missing \"" << phrase << "\" in: " << text;
+    // GDAL reads a copy in its memory file system: its path is no concern of the user's.
+    EXPECT_FALSE(e.toString().contains(QLatin1String("vsimem"))) << text;
 }
 
 INSTANTIATE_TEST_SUITE_P(
@@ -267,7 +269,8 @@ INSTANTIATE_TEST_SUITE_P(
                   {"is a Polygon, not a Point or a LineString"}},
         ErrorCase{"no-geometry.geojson", Error::Kind::Invalid, -1, "feature 2 (p3)", "geometry",
                   {"has no geometry; expected a Point, or a LineString"}},
-        ErrorCase{"truncated.geojson", Error::Kind::Format, -1, "", "", {"could not be read as GeoJSON"}},
+        ErrorCase{"truncated.geojson", Error::Kind::Format, 4, "", "", {"could not be read as GeoJSON", "Unterminated array"}},
+        ErrorCase{"malformed.kml", Error::Kind::Format, 5, "", "", {"could not be read as KML", "line 5"}},
         ErrorCase{"latitude-range.gpx", Error::Kind::Parse, -1, "waypoint 2 (p3)", "latitude",
                   {"latitude -91.5 is outside [-90, 90] degrees"}},
         ErrorCase{"tracks-only.gpx", Error::Kind::Invalid, -1, "", "", {"no anchors", "waypoints"}},
