@@ -5,6 +5,7 @@
 #include "simulation_view.h"
 #include "tuning_panel.h"
 
+#include <QApplication>
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
@@ -14,6 +15,7 @@
 #include <QSlider>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QWheelEvent>
 
 #include <gtest/gtest.h>
 
@@ -151,6 +153,46 @@ TEST(SimulationView, scrubbingMovesTheRobotAndThePlotCursors)
     EXPECT_TRUE(f.view->isPlaying());
     EXPECT_TRUE(QTest::qWaitFor([&] { return !f.view->isPlaying(); }, kWaitMs));
     EXPECT_NEAR(f.view->time(), samples.back().t, 1e-9);
+}
+
+// Issue 11, item 5: a new document (File > Open Demo Field while the simulation is not shown, as
+// from the Plan view) must not compare its first run with the field before: no ghost, no
+// "Previous" column, and the map fitted to the new field.
+TEST(SimulationView, aNewDocumentDropsTheGhostAndTheComparison)
+{
+    SimFixture f;
+    ASSERT_TRUE(f.settle());
+    const auto first = f.view->currentRun();
+    f.view->tuning()->gainSpinBox(QStringLiteral("k"))->setValue(2.5);
+    ASSERT_TRUE(f.newRunAfter(first->generation));
+    ASSERT_TRUE(f.settle());
+    ASSERT_NE(f.view->previousRun(), nullptr);
+    // The user zooms far into the old field, then leaves for the Plan view.
+    MapView* map = f.view->map();
+    const double fittedScale = map->pixelsPerMetre();
+    for (int notch = 0; notch < 6; ++notch) {
+        const QPointF at(map->viewport()->width() / 2.0, map->viewport()->height() / 2.0);
+        QWheelEvent wheel(at, map->viewport()->mapToGlobal(at), QPoint(), QPoint(0, 120), Qt::NoButton, Qt::NoModifier,
+                          Qt::NoScrollPhase, false);
+        QApplication::sendEvent(map->viewport(), &wheel);
+    }
+    const double zoomedScale = map->pixelsPerMetre();
+    ASSERT_GT(zoomedScale, 2.0 * fittedScale);
+    f.view->hide();
+
+    ASSERT_TRUE(f.doc.loadDemo().has_value());
+    f.doc.waitForPlan();
+    f.view->show();
+    ASSERT_TRUE(QTest::qWaitFor([&] { return f.view->currentRun() && f.view->currentRun() != first && !f.view->isBusy(); }, kWaitMs));
+    EXPECT_EQ(f.view->previousRun(), nullptr);
+    EXPECT_TRUE(f.view->plot(SimPlotKind::Heading)->plottedSeries(QStringLiteral("psi_deg"), true).isEmpty());
+    EXPECT_EQ(f.view->map()->featureCount(MapView::Layer::SimPath), 1);  // the run, no ghost
+    for (int r = 0; r < MetricsTable::kRows; ++r)
+        EXPECT_TRUE(f.view->metricsTable()->cellText(r, MetricsTable::Previous).trimmed().isEmpty() ||
+                    f.view->metricsTable()->cellText(r, MetricsTable::Previous) == QStringLiteral("–"))
+            << r << ": " << f.view->metricsTable()->cellText(r, MetricsTable::Previous).toStdString();
+    // Fitted to the new field again, not left zoomed in.
+    EXPECT_NEAR(map->pixelsPerMetre(), fittedScale, 0.05 * fittedScale);
 }
 
 TEST(SimulationView, theRunBeforeStaysAsAGhostAndTheMetricsTableFills)

@@ -82,6 +82,7 @@ Expected<void> MissionDocument::reset(AnchorSet anchors, MissionSettings setting
         planError_.reset();
         emit planChanged();
     }
+    emit replaced();
     if (wasDirty)
         emit dirtyChanged(false);
     return {};

@@ -111,6 +111,11 @@ public:
 signals:
     /// Anchors or settings changed (an edit, an undo, a new document); their plan follows.
     void stateChanged();
+    /// A new document replaced the one before (reset(), and so loadDemo, open, recover and
+    /// importAnchors): whatever was shown of the one before (a simulated run to compare with, the
+    /// map's extent) belongs to another field. Emitted after the new state's stateChanged() (and the
+    /// planChanged() that drops the old plan), while the new plan is on its way.
+    void replaced();
     /// mission() and planError() changed: a plan was delivered (successfully planned or not), or
     /// a new document dropped the old one's.
     void planChanged();

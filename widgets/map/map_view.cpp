@@ -95,6 +95,8 @@ MapView::MapView(MissionDocument* doc, QWidget* parent)
     // The path and wheel tracks are sampled and simplified with the plan, on the planning worker.
     doc_->setPlanDecorator([](const Mission& m) -> std::shared_ptr<const PlanDecoration> { return map::PlanGeometry::sample(m); });
     connect(doc_, &MissionDocument::planChanged, this, &MapView::planChanged);
+    // A new document is shown whole once its plan is in, however the one before was zoomed.
+    connect(doc_, &MissionDocument::replaced, this, &MapView::fitToField);
     connect(doc_, &MissionDocument::planningChanged, this, [this](bool planning) {
         if (planning)
             fadeTimer_->start();

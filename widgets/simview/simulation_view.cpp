@@ -195,6 +195,8 @@ SimulationView::SimulationView(MissionDocument* doc, QWidget* parent)
     connect(busyTimer_, &QTimer::timeout, this, &SimulationView::updateBusy);
 
     connect(doc_, &MissionDocument::planChanged, this, &SimulationView::planChanged);
+    // A new document: its runs compare with nothing of the field before (its map refits itself).
+    connect(doc_, &MissionDocument::replaced, this, &SimulationView::dropRuns);
     connect(tuning_, &TuningPanel::controllerChanged, this, [this] {
         currentStale_ = true;
         refresh();
@@ -284,6 +286,23 @@ void SimulationView::planChanged()
         refresh();
 }
 
+void SimulationView::dropRuns()
+{
+    currentRunner_.cancel();
+    baselineRunner_.cancel();
+    current_.reset();
+    previous_.reset();
+    baseline_.reset();
+    metricsPending_ = false;
+    pause();
+    map_->setSimulatedRun(nullptr, nullptr);
+    for (SimPlotWidget* p : plots_)
+        p->setRuns(nullptr, nullptr);
+    for (auto c : {MetricsTable::Current, MetricsTable::Previous, MetricsTable::Baseline})
+        metrics_->setColumn(c, std::nullopt);
+    currentStale_ = baselineStale_ = true;
+}
+
 void SimulationView::showEvent(QShowEvent* event)
 {
     QWidget::showEvent(event);
@@ -293,18 +312,7 @@ void SimulationView::showEvent(QShowEvent* event)
 void SimulationView::refresh()
 {
     if (!mission_) {
-        currentRunner_.cancel();
-        baselineRunner_.cancel();
-        current_.reset();
-        previous_.reset();
-        baseline_.reset();
-        metricsPending_ = false;
-        pause();
-        map_->setSimulatedRun(nullptr, nullptr);
-        for (SimPlotWidget* p : plots_)
-            p->setRuns(nullptr, nullptr);
-        for (auto c : {MetricsTable::Current, MetricsTable::Previous, MetricsTable::Baseline})
-            metrics_->setColumn(c, std::nullopt);
+        dropRuns();
         const auto& err = doc_->planError();
         if (!doc_->planIsCurrent())
             showBanner(tr("The path is being planned; the simulation follows when it is in."));

@@ -93,6 +93,9 @@ protected:
 
 private:
     void planChanged();
+    /// Forgets every run (current, ghost, baseline) and empties the plots, the map's run and the
+    /// metrics; the next refresh simulates anew.
+    void dropRuns();
     void startCurrent();
     void startBaseline();
     void showCurrent(const std::shared_ptr<SimRun>& run);
