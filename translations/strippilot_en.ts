@@ -58,7 +58,7 @@
 <context>
     <name>sp::ExportDialog</name>
     <message numerus="yes">
-        <location filename="../app/desktop/files/export_dialog.cpp" line="+151"/>
+        <location filename="../app/desktop/files/export_dialog.cpp" line="+156"/>
         <source>The path checks failed: %n error(s)</source>
         <translation>
             <numerusform>The path checks failed: %n error</numerusform>
@@ -71,6 +71,14 @@
         <translation>
             <numerusform>The path checks passed with %n warning.</numerusform>
             <numerusform>The path checks passed with %n warnings.</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location line="+106"/>
+        <source>%n file(s) to export exist already and would be replaced:</source>
+        <translation>
+            <numerusform>%n file to export exists already and would be replaced:</numerusform>
+            <numerusform>%n files to export exist already and would be replaced:</numerusform>
         </translation>
     </message>
 </context>

@@ -185,7 +185,7 @@
 <context>
     <name>sp::AnchorImport</name>
     <message>
-        <location filename="../core/geo/anchor_import.cpp" line="+324"/>
+        <location filename="../core/geo/anchor_import.cpp" line="+345"/>
         <source>columns &quot;%1&quot; and &quot;%2&quot; both give the %3; keep only one</source>
         <translation>欄位「%1」與「%2」都提供%3；請只保留其中一個</translation>
     </message>
@@ -488,7 +488,7 @@
         <translation>無法以 %1 讀取%2</translation>
     </message>
     <message>
-        <location line="+23"/>
+        <location line="+24"/>
         <source>does not exist; expected an anchor file (CSV, GeoJSON, GPX or KML)</source>
         <translation>不存在；應為測量點檔案（CSV、GeoJSON、GPX 或 KML）</translation>
     </message>
@@ -511,7 +511,7 @@
 <context>
     <name>sp::AnchorTableDock</name>
     <message>
-        <location filename="../widgets/docks/anchor_table_dock.cpp" line="+17"/>
+        <location filename="../widgets/docks/anchor_table_dock.cpp" line="+19"/>
         <source>Anchors</source>
         <translation>測量點</translation>
     </message>
@@ -571,7 +571,7 @@
         <translation>測量時的 GNSS 定位解品質</translation>
     </message>
     <message>
-        <location line="+64"/>
+        <location line="+75"/>
         <location line="+1"/>
         <source>n/a</source>
         <translation>無資料</translation>
@@ -1028,7 +1028,7 @@ serial number: %3</source>
         <translation>路徑檢查的結果：先列錯誤，再列警告。</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+9"/>
         <source>Export anyway: I have read the errors above and accept that the robot may drive over the crop or leave the headland.</source>
         <translation>仍要匯出：我已看過上方的錯誤，並接受機器人可能壓到作物或駛出田頭。</translation>
     </message>
@@ -1172,7 +1172,29 @@ serial number: %3</source>
         <translation>任務檔與軌跡檔必須是不同的檔案。</translation>
     </message>
     <message>
-        <location line="+35"/>
+        <location line="+45"/>
+        <source>Replace existing files?</source>
+        <translation>要取代現有的檔案嗎？</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+1"/>
+        <source>%n file(s) to export exist already and would be replaced:</source>
+        <translation>
+            <numerusform>有 %n 個要匯出的檔案已經存在，將被取代：</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Replace</source>
+        <translation>取代</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Keep</source>
+        <translation>保留</translation>
+    </message>
+    <message>
+        <location line="+10"/>
         <source>Export failed</source>
         <translation>匯出失敗</translation>
     </message>
@@ -1418,7 +1440,7 @@ serial number: %3</source>
 <context>
     <name>sp::MainWindow</name>
     <message>
-        <location filename="../app/desktop/main_window.cpp" line="+78"/>
+        <location filename="../app/desktop/main_window.cpp" line="+84"/>
         <source>Plan</source>
         <translation>規劃</translation>
     </message>
@@ -1438,7 +1460,7 @@ serial number: %3</source>
         <translation>觀看受控機器人沿路徑行駛，並調整控制器（Ctrl+2）</translation>
     </message>
     <message>
-        <location line="+281"/>
+        <location line="+318"/>
         <source>&lt;b style=&apos;color:#c00000&apos;&gt;not planned&lt;/b&gt;</source>
         <translation>&lt;b style=&apos;color:#c00000&apos;&gt;未規劃&lt;/b&gt;</translation>
     </message>
@@ -1453,7 +1475,7 @@ serial number: %3</source>
         <translation>檢查通過</translation>
     </message>
     <message>
-        <location line="-224"/>
+        <location line="-261"/>
         <source>Drag an anchor to move it; Ctrl+click adds one; the wheel zooms.</source>
         <translation>拖曳測量點可移動它；Ctrl+點選可新增；滾輪可縮放。</translation>
     </message>
@@ -1548,7 +1570,7 @@ serial number: %3</source>
         <translation>重做(&amp;R)</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+13"/>
         <source>&amp;Add Anchors by Clicking</source>
         <translation>點選新增測量點(&amp;A)</translation>
     </message>
@@ -1663,7 +1685,7 @@ serial number: %3</source>
         <translation>讓機器人保持在模擬地圖的中央</translation>
     </message>
     <message>
-        <location line="+57"/>
+        <location line="+87"/>
         <source>Untitled mission</source>
         <translation>未命名任務</translation>
     </message>
@@ -1776,9 +1798,9 @@ serial number: %3</source>
         <translation>匯出</translation>
     </message>
     <message>
-        <location line="+4"/>
-        <source>Exported the robot mission.</source>
-        <translation>已匯出機器人任務。</translation>
+        <location line="+8"/>
+        <source>Exported the robot mission: wrote %1.</source>
+        <translation>已匯出機器人任務：寫入 %1。</translation>
     </message>
 </context>
 <context>
@@ -1908,7 +1930,7 @@ serial number: %3</source>
         <translation>%1車輪的軌跡：沿車身方向 %2 m、距路徑側向 %3 m</translation>
     </message>
     <message>
-        <location filename="../widgets/map/layers/generated_points_layer.cpp" line="+142"/>
+        <location filename="../widgets/map/layers/generated_points_layer.cpp" line="+143"/>
         <source>%1: generated %2 point of row %3
 local x %4 m, y %5 m</source>
         <translation>%1：第 %3 行產生的%2點
@@ -2012,7 +2034,7 @@ drag to move, Delete to remove</source>
         <translation>北</translation>
     </message>
     <message>
-        <location filename="../widgets/map/map_view.cpp" line="+562"/>
+        <location filename="../widgets/map/map_view.cpp" line="+569"/>
         <source>Not planned: %1</source>
         <translation>未規劃：%1</translation>
     </message>
@@ -2118,7 +2140,7 @@ drag to move, Delete to remove</source>
 <context>
     <name>sp::MissionDocument</name>
     <message>
-        <location filename="../widgets/document/mission_document.cpp" line="+94"/>
+        <location filename="../widgets/document/mission_document.cpp" line="+96"/>
         <source>The mission has no file yet; choose one with Save As.</source>
         <translation>任務還沒有檔案；請用「另存新檔」選擇一個。</translation>
     </message>
@@ -2147,7 +2169,7 @@ drag to move, Delete to remove</source>
         <translation>內建的示範設定不是 JSON 物件。</translation>
     </message>
     <message>
-        <location filename="../core/mission/mission.cpp" line="+49"/>
+        <location filename="../core/mission/mission.cpp" line="+50"/>
         <source>No anchors to plan with.</source>
         <translation>沒有可用來規劃的測量點。</translation>
     </message>
@@ -2158,48 +2180,48 @@ drag to move, Delete to remove</source>
     </message>
     <message>
         <location line="+14"/>
-        <location line="+336"/>
+        <location line="+325"/>
         <source>expected a number</source>
         <translation>應為數字</translation>
     </message>
     <message>
-        <location line="-335"/>
-        <location line="+336"/>
+        <location line="-324"/>
+        <location line="+325"/>
         <source>expected a number of %1</source>
         <translation>應為以 %1 為單位的數字</translation>
     </message>
     <message>
-        <location line="-314"/>
-        <location line="+931"/>
+        <location line="-303"/>
+        <location line="+920"/>
         <source>expected an object</source>
         <translation>應為物件</translation>
     </message>
     <message>
-        <location line="-922"/>
+        <location line="-911"/>
         <source>expected an array</source>
         <translation>應為陣列</translation>
     </message>
     <message>
         <location line="+9"/>
-        <location line="+313"/>
+        <location line="+302"/>
         <source>expected a string</source>
         <translation>應為字串</translation>
     </message>
     <message>
-        <location line="-247"/>
-        <location line="+300"/>
+        <location line="-236"/>
+        <location line="+289"/>
         <source>latitude must lie in [-90, 90] degrees</source>
         <translation>緯度必須介於 [-90, 90] 度</translation>
     </message>
     <message>
-        <location line="-296"/>
-        <location line="+300"/>
+        <location line="-285"/>
+        <location line="+289"/>
         <source>longitude must lie in [-180, 180] degrees</source>
         <translation>經度必須介於 [-180, 180] 度</translation>
     </message>
     <message>
-        <location line="-289"/>
-        <location line="+295"/>
+        <location line="-278"/>
+        <location line="+284"/>
         <source>&apos;%1&apos; is not a fix quality (expected rtk-fixed, rtk-float, dgps, single or unknown)</source>
         <translation>「%1」不是定位品質（應為 rtk-fixed、rtk-float、dgps、single 或 unknown）</translation>
     </message>
@@ -2633,12 +2655,12 @@ drag to move, Delete to remove</source>
 <context>
     <name>sp::PathCheck</name>
     <message>
-        <location filename="../core/plan/path_check.cpp" line="+850"/>
+        <location filename="../core/plan/path_check.cpp" line="+2090"/>
         <source>Row %1 bulges %2 off its straight centre line at %3 %4; the tolerance is %5.</source>
         <translation>第 %1 行在 %3 %4 偏離其直線中心線 %2；容許值為 %5。</translation>
     </message>
     <message>
-        <location line="+167"/>
+        <location line="+83"/>
         <source>The path turns with a radius of %1 at %2 %3, tighter than the vehicle can turn: its physical minimum radius is %4 with a steering limit of %5 degrees.</source>
         <translation>路徑在 %2 %3 以 %1 的半徑轉彎，比車輛能轉的還急：在轉向角上限 %5 度下，車輛的實際最小半徑為 %4。</translation>
     </message>
@@ -2648,7 +2670,7 @@ drag to move, Delete to remove</source>
         <translation>路徑在 %2 %3 以 %1 的半徑轉彎，比規劃迴轉半徑 r_m = %4 還急。</translation>
     </message>
     <message>
-        <location line="+28"/>
+        <location line="-75"/>
         <source>front-left</source>
         <translation>左前</translation>
     </message>
@@ -2668,7 +2690,7 @@ drag to move, Delete to remove</source>
         <translation>右後</translation>
     </message>
     <message>
-        <location line="+134"/>
+        <location line="+17"/>
         <source>row %1&apos;s bed</source>
         <translation>第 %1 行的畦</translation>
     </message>
@@ -2683,7 +2705,7 @@ drag to move, Delete to remove</source>
         <translation>%1車輪壓上畦的長度共 %2；最長的一段為 %3，於 %5 %6 從%4開始。</translation>
     </message>
     <message>
-        <location line="+379"/>
+        <location line="+63"/>
         <source>front left</source>
         <translation>左前</translation>
     </message>
@@ -2703,7 +2725,7 @@ drag to move, Delete to remove</source>
         <translation>右後</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+13"/>
         <source>During the turn after row %1 the robot&apos;s %2 corner leaves the field by %3 at %4 %5.</source>
         <translation>在第 %1 行之後的迴轉中，機器人的%2角於 %4 %5 超出田區 %3。</translation>
     </message>
@@ -2811,7 +2833,7 @@ drag to move, Delete to remove</source>
         <translation>%1長度為零：起點與終點重合，因此沒有方向。</translation>
     </message>
     <message>
-        <location line="+142"/>
+        <location line="+144"/>
         <source>A path needs at least 2 knots, but %1 were given.</source>
         <translation>路徑至少需要 2 個節點，但只給了 %1 個。</translation>
     </message>
@@ -2832,8 +2854,8 @@ drag to move, Delete to remove</source>
     </message>
     <message>
         <location line="+23"/>
-        <location filename="../core/plan/route_planner.cpp" line="+457"/>
-        <location filename="../core/plan/straight_rows.cpp" line="+109"/>
+        <location filename="../core/plan/route_planner.cpp" line="+459"/>
+        <location filename="../core/plan/straight_rows.cpp" line="+110"/>
         <source>There are no rows to plan a path through.</source>
         <translation>沒有可規劃路徑的行。</translation>
     </message>
@@ -2850,7 +2872,7 @@ drag to move, Delete to remove</source>
     </message>
     <message>
         <location line="+2"/>
-        <location filename="../core/plan/route_planner.cpp" line="-212"/>
+        <location filename="../core/plan/route_planner.cpp" line="-203"/>
         <location filename="../core/plan/straight_rows.cpp" line="-27"/>
         <source>row %1 -&gt; row %2</source>
         <translation>第 %1 行 -&gt; 第 %2 行</translation>
@@ -2926,17 +2948,17 @@ drag to move, Delete to remove</source>
         <translation>直行樣式的田頭餘裕（%1 m）與畦邊餘裕（%2 m）必須是有限且非負的數值。</translation>
     </message>
     <message>
-        <location line="+256"/>
+        <location line="+303"/>
         <source>%1 to %2</source>
         <translation>%1 到 %2</translation>
     </message>
     <message>
-        <location filename="../core/plan/route_planner.cpp" line="-184"/>
+        <location filename="../core/plan/route_planner.cpp" line="-180"/>
         <source>the turn from %1 to %2</source>
         <translation>從%1到%2的迴轉</translation>
     </message>
     <message>
-        <location line="+173"/>
+        <location line="+169"/>
         <source>Cannot plan %1: %2</source>
         <translation>無法規劃%1：%2</translation>
     </message>
@@ -2946,7 +2968,7 @@ drag to move, Delete to remove</source>
         <translation>無法把%1放進 w_b = %2 的田頭，且彎道半徑至少 %3（車輛物理最小半徑 %5 的 %4 倍）：%6。需要更深的田頭（w_b）、更小的轉向限制半徑，或另一種行駛順序。</translation>
     </message>
     <message>
-        <location line="+279"/>
+        <location line="+265"/>
         <source>for %1, %2</source>
         <translation>%1：%2</translation>
     </message>
@@ -2961,12 +2983,12 @@ drag to move, Delete to remove</source>
         <translation>沒有任何行駛順序能把每個迴轉都放進 w_b = %1 的田頭（已嘗試迴轉跨越至多 %2 行的路線）：%3。需要更深的田頭（w_b）或更小的轉向限制半徑。</translation>
     </message>
     <message>
-        <location filename="../core/plan/straight_rows.cpp" line="-71"/>
+        <location filename="../core/plan/straight_rows.cpp" line="-70"/>
         <source>%1 of the straight-rows path leaves its centre line by up to %2, more than %3: the spline fit lost its straightness.</source>
         <translation>直行樣式路徑的%1偏離其中心線最多 %2，超過 %3：雲形曲線擬合失去了直線性。</translation>
     </message>
     <message>
-        <location filename="../core/plan/turn_geometry.cpp" line="+160"/>
+        <location filename="../core/plan/turn_geometry.cpp" line="+247"/>
         <source>A headland turn needs a finite positive radius (%1 m) and clothoid length (%2 m) and a finite non-negative straight run (%3 m).</source>
         <translation>田頭迴轉需要有限的正半徑（%1 m）與緩和曲線長度（%2 m），以及有限且非負的直線段（%3 m）。</translation>
     </message>
@@ -3036,7 +3058,7 @@ drag to move, Delete to remove</source>
         <translation>表 III 無解：行距的一半 (w_f + w_p)/2 = %1 超過迴轉半徑 r_m = %2，因此迴轉圓到不了下一行；這個行距需要其他迴轉形狀（例如以直線段連接的兩段圓弧）。</translation>
     </message>
     <message>
-        <location filename="../core/plan/turn_planner.cpp" line="+384"/>
+        <location filename="../core/plan/turn_planner.cpp" line="+431"/>
         <source>a U-turn</source>
         <translation>U 形迴轉</translation>
     </message>
@@ -3066,7 +3088,7 @@ drag to move, Delete to remove</source>
         <translation>%1需要 %2 的田頭</translation>
     </message>
     <message>
-        <location line="+290"/>
+        <location line="+297"/>
         <source>puts a wheel on the bed of row %1</source>
         <translation>會讓車輪壓到第 %1 行的畦</translation>
     </message>
@@ -4243,7 +4265,7 @@ drag to move, Delete to remove</source>
         <translation>速度</translation>
     </message>
     <message>
-        <location line="+55"/>
+        <location line="+57"/>
         <source>The simulation failed: %1</source>
         <translation>模擬失敗：%1</translation>
     </message>
@@ -4258,7 +4280,7 @@ drag to move, Delete to remove</source>
         <translation>基準模擬失敗：%1</translation>
     </message>
     <message>
-        <location line="+66"/>
+        <location line="+72"/>
         <source>The path is being planned; the simulation follows when it is in.</source>
         <translation>正在規劃路徑；完成後再進行模擬。</translation>
     </message>

@@ -18,6 +18,7 @@
 #include <QApplication>
 #include <QCloseEvent>
 #include <QDragEnterEvent>
+#include <QDir>
 #include <QDropEvent>
 #include <QFileDialog>
 #include <QFileInfo>
@@ -552,8 +553,12 @@ void MainWindow::exportMission()
     if (!waitForCurrentPlan(*doc_, this, tr("exporting")))
         return;
     ExportDialog dialog(doc_, this);
-    if (dialog.exec() == QDialog::Accepted)
-        statusBar()->showMessage(tr("Exported the robot mission."), 6000);
+    if (dialog.exec() != QDialog::Accepted)
+        return;
+    QStringList names;
+    for (const QString& path : dialog.writtenFiles())
+        names << QDir::toNativeSeparators(path);
+    statusBar()->showMessage(tr("Exported the robot mission: wrote %1.").arg(QLocale().createSeparatedList(names)), 10000);
 }
 
 void MainWindow::closeEvent(QCloseEvent* event)

@@ -6,11 +6,16 @@
 
 #include <QCheckBox>
 #include <QDialogButtonBox>
+#include <QDir>
+#include <QFileInfo>
+#include <QListWidget>
 #include <QFile>
 #include <QPushButton>
 #include <QTemporaryDir>
 
 #include <gtest/gtest.h>
+
+#include <algorithm>
 
 namespace sp {
 namespace {
@@ -104,6 +109,94 @@ TEST(ExportDialog, missionAndTrajectoryMustBeDifferentFiles)
     dialog.setMissionPath(dir.filePath(QStringLiteral("same")));
     dialog.setTrajectoryPath(dir.filePath(QStringLiteral("same")));
     EXPECT_FALSE(dialog.exportFiles());
+}
+
+}  // namespace
+}  // namespace sp
+
+namespace sp {
+namespace {
+
+// Issue 11, item 6: Export asks before it replaces files, names them, and keeps them if the answer
+// is no; the findings wrap instead of running off the right edge.
+TEST(ExportDialog, exportAsksBeforeReplacingFilesAndNamesThem)
+{
+    MissionDocument doc;
+    ASSERT_TRUE(doc.loadDemo());
+    ASSERT_TRUE(testing::waitForPlan(doc));
+    QTemporaryDir dir;
+    const QString json = dir.filePath(QStringLiteral("m.json"));
+    const QString csv = dir.filePath(QStringLiteral("m.csv"));
+    {
+        QFile f(json);
+        ASSERT_TRUE(f.open(QIODevice::WriteOnly));
+        f.write("yesterday's export");
+    }
+    ExportDialog dialog(&doc);
+    dialog.show();
+    dialog.setOverride(true);
+    dialog.setMissionPath(json);
+    dialog.setTrajectoryPath(csv);
+    EXPECT_EQ(dialog.existingTargets(), QStringList{QDir::toNativeSeparators(QFileInfo(json).absoluteFilePath())});
+
+    QStringList asked;
+    dialog.setReplaceQuestion([&](const QStringList& existing) {
+        asked = existing;
+        return false;
+    });
+    QPushButton* button = exportButton(dialog);
+    ASSERT_NE(button, nullptr);
+    ASSERT_TRUE(button->isEnabled());
+    button->click();
+    EXPECT_EQ(asked, dialog.existingTargets());
+    EXPECT_EQ(dialog.result(), QDialog::Rejected);  // still open: nothing written
+    EXPECT_FALSE(QFile::exists(csv));
+    {
+        QFile f(json);
+        ASSERT_TRUE(f.open(QIODevice::ReadOnly));
+        EXPECT_EQ(f.readAll(), QByteArray("yesterday's export"));
+    }
+
+    dialog.setReplaceQuestion([](const QStringList&) { return true; });
+    button->click();
+    EXPECT_EQ(dialog.result(), QDialog::Accepted);
+    EXPECT_EQ(dialog.writtenFiles(), (QStringList{json, csv}));
+    EXPECT_TRUE(loadMission(json).has_value());
+
+    // Nothing to replace: no question.
+    QTemporaryDir other;
+    ExportDialog fresh(&doc);
+    fresh.show();
+    fresh.setOverride(true);
+    fresh.setMissionPath(other.filePath(QStringLiteral("n.json")));
+    fresh.setTrajectoryPath(other.filePath(QStringLiteral("n.csv")));
+    bool questioned = false;
+    fresh.setReplaceQuestion([&](const QStringList&) { return questioned = true; });
+    exportButton(fresh)->click();
+    EXPECT_FALSE(questioned);
+    EXPECT_EQ(fresh.result(), QDialog::Accepted);
+}
+
+TEST(ExportDialog, theFindingsWrapToTheListsWidth)
+{
+    MissionDocument doc;
+    ASSERT_TRUE(doc.loadDemo());
+    ASSERT_TRUE(testing::waitForPlan(doc));
+    ExportDialog dialog(&doc);
+    dialog.resize(420, 480);
+    dialog.show();
+    auto* list = dialog.findChild<QListWidget*>();
+    ASSERT_NE(list, nullptr);
+    ASSERT_GT(list->count(), 0);
+    EXPECT_TRUE(list->wordWrap());
+    EXPECT_EQ(list->horizontalScrollBarPolicy(), Qt::ScrollBarAlwaysOff);
+    // The longest finding is wider than the list on one line, so it takes several lines.
+    int tallest = 0;
+    for (int i = 0; i < list->count(); ++i)
+        tallest = std::max(tallest, list->visualItemRect(list->item(i)).height());
+    EXPECT_GT(tallest, 3 * list->fontMetrics().height() / 2);
+    for (int i = 0; i < list->count(); ++i)
+        EXPECT_LE(list->visualItemRect(list->item(i)).width(), list->viewport()->width()) << i;
 }
 
 }  // namespace

@@ -70,6 +70,11 @@ ExportDialog::ExportDialog(const MissionDocument* doc, QWidget* parent) : QDialo
     findings_ = new QListWidget(this);
     findings_->setToolTip(tr("What the path checks found: errors first, then warnings."));
     findings_->setMinimumHeight(120);
+    // Each finding wraps to the list's width: a sentence with its place, not cut off on the right.
+    findings_->setWordWrap(true);
+    findings_->setTextElideMode(Qt::ElideNone);
+    findings_->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    findings_->setResizeMode(QListView::Adjust);
     layout->addWidget(findings_);
 
     override_ = new QCheckBox(tr("Export anyway: I have read the errors above and accept that the robot may "
@@ -242,13 +247,40 @@ Expected<QStringList> ExportDialog::exportFiles()
     return written;
 }
 
+QStringList ExportDialog::existingTargets() const
+{
+    QStringList existing;
+    for (const QString& path : {missionPath_->text().trimmed(),
+                                writeTrajectory_->isChecked() ? trajectoryPath_->text().trimmed() : QString()})
+        if (!path.isEmpty() && QFileInfo::exists(path))
+            existing << QDir::toNativeSeparators(QFileInfo(path).absoluteFilePath());
+    return existing;
+}
+
 void ExportDialog::accept()
 {
+    if (const QStringList existing = existingTargets(); !existing.isEmpty()) {
+        const bool replace = askReplace_ ? askReplace_(existing) : [&] {
+            QMessageBox box(QMessageBox::Question, tr("Replace existing files?"),
+                            tr("%n file(s) to export exist already and would be replaced:", nullptr,
+                               static_cast<int>(existing.size())),
+                            QMessageBox::NoButton, this);
+            box.setInformativeText(existing.join(QLatin1Char('\n')));
+            QPushButton* replaceButton = box.addButton(tr("Replace"), QMessageBox::AcceptRole);
+            QPushButton* keep = box.addButton(tr("Keep"), QMessageBox::RejectRole);
+            box.setDefaultButton(keep);
+            box.exec();
+            return box.clickedButton() == replaceButton;
+        }();
+        if (!replace)
+            return;  // the dialog stays open to change the names
+    }
     auto written = exportFiles();
     if (!written) {
         QMessageBox::critical(this, tr("Export failed"), written.error().toString());
         return;
     }
+    written_ = *written;
     QDialog::accept();
 }
 

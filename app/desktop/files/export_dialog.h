@@ -5,6 +5,8 @@
 #include <QDialog>
 #include <QStringList>
 
+#include <functional>
+
 class QCheckBox;
 class QDialogButtonBox;
 class QDoubleSpinBox;
@@ -44,6 +46,14 @@ public:
     /// false. Returns the paths written.
     Expected<QStringList> exportFiles();
 
+    /// The files Export would write that exist already (Export asks before replacing them).
+    [[nodiscard]] QStringList existingTargets() const;
+    /// How Export asks whether to replace `existing` (true: replace). By default a question box
+    /// naming the files, "Keep" the default button; tests put an answer in.
+    void setReplaceQuestion(std::function<bool(const QStringList& existing)> ask) { askReplace_ = std::move(ask); }
+    /// The files the last successful Export wrote (for the status bar's message).
+    [[nodiscard]] const QStringList& writtenFiles() const { return written_; }
+
 private:
     void updateState();
     void browseMission();
@@ -61,6 +71,8 @@ private:
     QDoubleSpinBox* period_;
     QDialogButtonBox* buttons_;
     QPushButton* exportButton_;
+    std::function<bool(const QStringList&)> askReplace_;
+    QStringList written_;
 };
 
 }  // namespace sp
