@@ -183,6 +183,34 @@
     </message>
 </context>
 <context>
+    <name>sp::Anchor</name>
+    <message>
+        <location filename="../core/geo/anchor.cpp" line="+11"/>
+        <source>RTK fixed</source>
+        <translation>RTK 固定解</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>RTK float</source>
+        <translation>RTK 浮動解</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>DGPS</source>
+        <translation>DGPS</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>single</source>
+        <translation>單點定位</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>unknown</source>
+        <translation>未知</translation>
+    </message>
+</context>
+<context>
     <name>sp::AnchorImport</name>
     <message>
         <location filename="../core/geo/anchor_import.cpp" line="+345"/>
@@ -511,7 +539,7 @@
 <context>
     <name>sp::AnchorTableDock</name>
     <message>
-        <location filename="../widgets/docks/anchor_table_dock.cpp" line="+19"/>
+        <location filename="../widgets/docks/anchor_table_dock.cpp" line="+23"/>
         <source>Anchors</source>
         <translation>測量點</translation>
     </message>
@@ -577,7 +605,12 @@
         <translation>無資料</translation>
     </message>
     <message>
-        <location line="+27"/>
+        <location line="+5"/>
+        <source>%1: surveyed as %2, not RTK fixed; its position may be decimetres off. Survey it again with an RTK fixed solution.</source>
+        <translation>%1：以 %2 測量，不是 RTK 固定解；位置可能偏差數十公分。請以 RTK 固定解重新測量。</translation>
+    </message>
+    <message>
+        <location line="+36"/>
         <source>“%1” is not a number of degrees.</source>
         <translation>「%1」不是以度為單位的數字。</translation>
     </message>
@@ -626,6 +659,11 @@
         <location line="+1"/>
         <source>footprint outside the headland</source>
         <translation>車體超出田頭</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>anchor not surveyed RTK fixed</source>
+        <translation>測量點非以 RTK 固定解測量</translation>
     </message>
     <message>
         <location line="+21"/>
@@ -2138,6 +2176,14 @@ drag to move, Delete to remove</source>
     </message>
 </context>
 <context>
+    <name>sp::Mission</name>
+    <message>
+        <location filename="../core/mission/mission.cpp" line="+67"/>
+        <source>Anchor %1 (%2) was surveyed as %3, not RTK fixed: it may lie decimetres off, more than the %4 cm a wheel keeps beside its bed. Survey it again with an RTK fixed solution.</source>
+        <translation>測量點 %1（%2）以 %3 測量，不是 RTK 固定解：位置可能偏差數十公分，超過車輪在畦旁保有的 %4 公分。請以 RTK 固定解重新測量。</translation>
+    </message>
+</context>
+<context>
     <name>sp::MissionDocument</name>
     <message>
         <location filename="../widgets/document/mission_document.cpp" line="+96"/>
@@ -2169,7 +2215,7 @@ drag to move, Delete to remove</source>
         <translation>內建的示範設定不是 JSON 物件。</translation>
     </message>
     <message>
-        <location filename="../core/mission/mission.cpp" line="+50"/>
+        <location filename="../core/mission/mission.cpp" line="+17"/>
         <source>No anchors to plan with.</source>
         <translation>沒有可用來規劃的測量點。</translation>
     </message>
@@ -2180,30 +2226,30 @@ drag to move, Delete to remove</source>
     </message>
     <message>
         <location line="+14"/>
-        <location line="+325"/>
+        <location line="+326"/>
         <source>expected a number</source>
         <translation>應為數字</translation>
     </message>
     <message>
-        <location line="-324"/>
-        <location line="+325"/>
+        <location line="-325"/>
+        <location line="+326"/>
         <source>expected a number of %1</source>
         <translation>應為以 %1 為單位的數字</translation>
     </message>
     <message>
-        <location line="-303"/>
-        <location line="+920"/>
+        <location line="-304"/>
+        <location line="+921"/>
         <source>expected an object</source>
         <translation>應為物件</translation>
     </message>
     <message>
-        <location line="-911"/>
+        <location line="-912"/>
         <source>expected an array</source>
         <translation>應為陣列</translation>
     </message>
     <message>
         <location line="+9"/>
-        <location line="+302"/>
+        <location line="+303"/>
         <source>expected a string</source>
         <translation>應為字串</translation>
     </message>

@@ -97,7 +97,7 @@ int runImport(const QStringList& args)
         QJsonObject json{{QStringLiteral("crs"), crs->authorityCode()},
                          {QStringLiteral("anchors"), anchors},
                          {QStringLiteral("anchor_order"), toString(*anchorOrder)},
-                         {QStringLiteral("warnings"), QJsonArray::fromStringList(set->warnings)}};
+                         {QStringLiteral("warnings"), QJsonArray::fromStringList(set->warnings + set->fixNotes)}};
         if (pairing) {
             QJsonArray rows;
             for (std::size_t k = 0; k < pairing->rows.size(); ++k)
@@ -141,7 +141,7 @@ int runImport(const QStringList& args)
         for (const QString& line : pairing->lines)
             printLine(QStringLiteral("  ") + line);
     }
-    for (const QString& w : set->warnings)
+    for (const QString& w : set->warnings + set->fixNotes)
         printWarning(w);
     if (!pairing)
         printWarning(QStringLiteral("the anchors do not pair into rows: %1").arg(pairing.error().toString()));

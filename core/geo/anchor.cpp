@@ -1,6 +1,25 @@
 #include "geo/anchor.h"
 
+#include <QCoreApplication>
+
 namespace sp {
+
+QString fixDisplayName(FixQuality q)
+{
+    switch (q) {
+    case FixQuality::RtkFixed:
+        return QCoreApplication::translate("sp::Anchor", "RTK fixed");
+    case FixQuality::RtkFloat:
+        return QCoreApplication::translate("sp::Anchor", "RTK float");
+    case FixQuality::Dgps:
+        return QCoreApplication::translate("sp::Anchor", "DGPS");
+    case FixQuality::Single:
+        return QCoreApplication::translate("sp::Anchor", "single");
+    case FixQuality::Unknown:
+        break;
+    }
+    return QCoreApplication::translate("sp::Anchor", "unknown");
+}
 
 QString toString(FixQuality q)
 {

@@ -1186,7 +1186,7 @@ Expected<AnchorSet> finish(std::vector<Candidate> candidates, const ImportContex
                                     "%1 has no fix quality, so it could not be checked to be rtk-fixed")
                                     .arg(who(c, ctx));
             else if (c.anchor.fix != FixQuality::RtkFixed)
-                set.warnings << QCoreApplication::translate("sp::AnchorImport", "%1 is %2, not rtk-fixed")
+                set.fixNotes << QCoreApplication::translate("sp::AnchorImport", "%1 is %2, not rtk-fixed")
                                     .arg(who(c, ctx), toString(c.anchor.fix));
         }
     }

@@ -44,6 +44,40 @@ MissionSettings legacyMissionSettings()
     return s;
 }
 
+namespace {
+
+// An anchor surveyed without an RTK fixed solution is a warning of the plan (issue 11, item 8): a
+// float or DGPS fix may lie decimetres off, more than the clearance a wheel keeps beside its bed
+// (READING-NOTES §3: 13 cm with Tables I and II). Placed at the anchor, with its row.
+void addFixWarnings(Mission& m, const AnchorSet& anchors, const std::vector<LocalAnchor>& local)
+{
+    const double clearance = wheelClearance(m.settings.field, m.settings.vehicle);
+    for (std::size_t i = 0; i < anchors.anchors.size(); ++i) {
+        const Anchor& a = anchors.anchors[i];
+        if (a.fix != FixQuality::RtkFloat && a.fix != FixQuality::Dgps && a.fix != FixQuality::Single)
+            continue;
+        int row = -1;
+        for (std::size_t r = 0; r < m.pairing.anchorIndex.size(); ++r)
+            for (int end : m.pairing.anchorIndex[r])
+                if (end == static_cast<int>(i))
+                    row = static_cast<int>(r);
+        PathFinding f;
+        f.severity = PathFinding::Severity::Warning;
+        f.kind = PathFinding::Kind::AnchorNotFixed;
+        f.message = QCoreApplication::translate(
+                        "sp::Mission",
+                        "Anchor %1 (%2) was surveyed as %3, not RTK fixed: it may lie decimetres off, more than the "
+                        "%4 cm a wheel keeps beside its bed. Survey it again with an RTK fixed solution.")
+                        .arg(a.name, a.source, fixDisplayName(a.fix))
+                        .arg(clearance * 100.0, 0, 'f', 0);
+        f.position = local[i].position;
+        f.row = row;
+        m.report.findings.push_back(std::move(f));
+    }
+}
+
+}  // namespace
+
 Expected<Mission> buildMission(AnchorSet anchors, const MissionSettings& settings, PlanCache* cache)
 {
     if (anchors.anchors.empty())
@@ -101,6 +135,7 @@ Expected<Mission> buildMission(AnchorSet anchors, const MissionSettings& setting
     m.field = std::move(*field);
     m.path = std::move(*path);
     m.report = checkPath(m.path, m.field, m.settings.vehicle, {}, cache ? &cache->checks : nullptr);
+    addFixWarnings(m, anchors, local);
     m.anchors = std::move(anchors);
     return m;
 }

@@ -137,6 +137,7 @@ QString kindName(PathFinding::Kind k)
     case PathFinding::Kind::RadiusBelowRm: return QStringLiteral("radius-below-rm");
     case PathFinding::Kind::WheelOnBed: return QStringLiteral("wheel-on-bed");
     case PathFinding::Kind::OutsideHeadland: return QStringLiteral("outside-headland");
+    case PathFinding::Kind::AnchorNotFixed: return QStringLiteral("anchor-not-fixed");
     }
     return QStringLiteral("unknown");
 }

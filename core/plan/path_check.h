@@ -21,6 +21,9 @@ struct PathFinding {
         RadiusBelowRm,     ///< tighter than the planning radius r_m (warning)
         WheelOnBed,        ///< a wheel track runs over a bed
         OutsideHeadland,   ///< the footprint leaves the field/headland during a turn
+        /// an anchor surveyed without an RTK fixed solution (warning; buildMission adds it: the
+        /// anchor may lie decimetres off, more than a wheel's clearance beside its bed)
+        AnchorNotFixed,
     };
     Severity severity = Severity::Warning;
     Kind kind = Kind::RowDeviation;

@@ -1,9 +1,11 @@
 // The plan view's docks on whole fields: the check report grouped by kind and row with counts,
 // the hint beside the path style when the paper's style fails, and the new planning settings.
 #include "../support/farm_field.h"
+#include "anchor_table_dock.h"
 #include "check_report_dock.h"
 #include "commands.h"
 #include "main_window.h"
+#include "mission/demo.h"
 #include "mission_document.h"
 #include "parameter_dock.h"
 #include "plan_wait.h"
@@ -14,6 +16,7 @@
 #include <QLabel>
 #include <QSpinBox>
 #include <QStandardPaths>
+#include <QTableWidget>
 #include <QTemporaryDir>
 #include <QTreeWidget>
 
@@ -106,6 +109,39 @@ TEST(CheckReport, aFarmsFindingsAreAHandfulOfLines)
 
 // The demo in the paper's style fails its checks: the line under the style box says how far the
 // rows bulge and offers straight rows; once chosen, their plan passes and the line goes.
+// Issue 11, item 8: an anchor surveyed RTK float is a warning in the report and is marked in the
+// anchor table (its fix by name, a warning icon, the reason in the tooltip); RTK fixed ones are not.
+TEST(AnchorTable, anAnchorThatIsNotRtkFixedIsMarkedAndReported)
+{
+    auto anchors = demoAnchors();
+    auto settings = demoSettings();
+    ASSERT_TRUE(anchors && settings);
+    for (Anchor& a : anchors->anchors)
+        a.fix = FixQuality::RtkFixed;
+    anchors->anchors[2].fix = FixQuality::RtkFloat;
+    MissionDocument doc;
+    ASSERT_TRUE(doc.reset(*anchors, *settings).has_value());
+    ASSERT_TRUE(testing::waitForPlan(doc));
+    AnchorTableDock table(&doc);
+    CheckReportDock report(&doc);
+    QTableWidget* t = table.table();
+    ASSERT_EQ(t->rowCount(), 4);
+    const int fixColumn = t->columnCount() - 1;
+    EXPECT_EQ(t->item(2, fixColumn)->text(), QStringLiteral("RTK float"));
+    EXPECT_FALSE(t->item(2, fixColumn)->icon().isNull());
+    EXPECT_TRUE(t->item(2, fixColumn)->toolTip().contains(QStringLiteral("not RTK fixed")));
+    EXPECT_EQ(t->item(0, fixColumn)->text(), QStringLiteral("RTK fixed"));
+    EXPECT_TRUE(t->item(0, fixColumn)->icon().isNull());
+
+    bool reported = false;
+    auto* tree = report.findChild<QTreeWidget*>();
+    ASSERT_NE(tree, nullptr);
+    for (int i = 0; i < tree->topLevelItemCount(); ++i)
+        if (tree->topLevelItem(i)->text(0).contains(QStringLiteral("anchor not surveyed RTK fixed")))
+            reported = true;
+    EXPECT_TRUE(reported);
+}
+
 TEST(ParameterDock, aFailureOfThePapersStyleIsSaidNextToTheStyleBox)
 {
     MissionDocument doc;

@@ -107,9 +107,12 @@ TEST(AnchorImport, anchorsThatAreNotRtkFixedGetAWarningEach)
     ASSERT_TRUE(set.has_value()) << set.error().toString().toStdString();
     EXPECT_EQ(set->anchors[2].fix, FixQuality::RtkFloat);
     EXPECT_EQ(set->anchors[3].fix, FixQuality::Unknown);
-    ASSERT_EQ(set->warnings.size(), 2);
-    EXPECT_EQ(set->warnings[0], QStringLiteral("demo-float.csv:4: p7 is rtk-float, not rtk-fixed"));
-    EXPECT_EQ(set->warnings[1],
+    // The known fixes that are not RTK fixed are the import's fix notes (a planned mission makes
+    // them warnings of its checks); an unknown one stays a warning of the import.
+    ASSERT_EQ(set->fixNotes.size(), 1);
+    EXPECT_EQ(set->fixNotes[0], QStringLiteral("demo-float.csv:4: p7 is rtk-float, not rtk-fixed"));
+    ASSERT_EQ(set->warnings.size(), 1);
+    EXPECT_EQ(set->warnings[0],
               QStringLiteral("demo-float.csv:5: p9 has no fix quality, so it could not be checked to be rtk-fixed"));
 }
 
@@ -123,11 +126,12 @@ TEST(AnchorImport, gpxFixValuesMapToQualities)
     EXPECT_EQ(set->anchors[2].fix, FixQuality::Dgps);    // pps
     EXPECT_EQ(set->anchors[3].fix, FixQuality::Unknown);  // none
     EXPECT_EQ(set->anchors[3].name, QStringLiteral("A4"));
-    ASSERT_EQ(set->warnings.size(), 4);
-    EXPECT_EQ(set->warnings[0], QStringLiteral("demo-dgps.gpx: waypoint 1 (p1) is dgps, not rtk-fixed"));
-    EXPECT_EQ(set->warnings[1], QStringLiteral("demo-dgps.gpx: waypoint 2 (p3) is single, not rtk-fixed"));
-    EXPECT_TRUE(set->warnings[3].startsWith(QStringLiteral("demo-dgps.gpx: waypoint 4: A4 has GPX fix \"none\"")))
-        << set->warnings[3].toStdString();
+    ASSERT_EQ(set->fixNotes.size(), 3);
+    EXPECT_EQ(set->fixNotes[0], QStringLiteral("demo-dgps.gpx: waypoint 1 (p1) is dgps, not rtk-fixed"));
+    EXPECT_EQ(set->fixNotes[1], QStringLiteral("demo-dgps.gpx: waypoint 2 (p3) is single, not rtk-fixed"));
+    ASSERT_EQ(set->warnings.size(), 1);
+    EXPECT_TRUE(set->warnings[0].startsWith(QStringLiteral("demo-dgps.gpx: waypoint 4: A4 has GPX fix \"none\"")))
+        << set->warnings[0].toStdString();
 }
 
 TEST(AnchorImport, missingNamesAreGeneratedAndHeadersAreCaseInsensitive)

@@ -126,6 +126,40 @@ TEST(Mission, StraightRowsDemoPassesItsChecks)
     }
 }
 
+// Issue 11, item 8: an anchor surveyed RTK float (or DGPS, or single) is a warning of the plan at
+// the anchor, naming it and the wheels' 13 cm; the import's note about it is not repeated.
+TEST(Mission, anAnchorThatIsNotRtkFixedIsAWarningAtTheAnchor)
+{
+    auto anchors = demoAnchors();
+    auto s = demoSettings();
+    ASSERT_TRUE(anchors && s);
+    s->pathStyle = PathStyle::StraightRows;
+    anchors->anchors[2].fix = FixQuality::RtkFloat;
+    anchors->anchors[3].fix = FixQuality::Dgps;
+    anchors->fixNotes << QStringLiteral("demo: p7 is rtk-float, not rtk-fixed");
+    auto m = buildMission(*anchors, *s);
+    ASSERT_TRUE(m) << m.error().toString().toStdString();
+    std::vector<const PathFinding*> fix;
+    for (const PathFinding& f : m->report.findings)
+        if (f.kind == PathFinding::Kind::AnchorNotFixed)
+            fix.push_back(&f);
+    ASSERT_EQ(fix.size(), 2U);
+    EXPECT_EQ(fix[0]->severity, PathFinding::Severity::Warning);
+    EXPECT_FALSE(m->report.hasErrors());
+    EXPECT_TRUE(fix[0]->message.contains(anchors->anchors[2].name)) << fix[0]->message.toStdString();
+    EXPECT_TRUE(fix[0]->message.contains(QStringLiteral("RTK float"))) << fix[0]->message.toStdString();
+    EXPECT_TRUE(fix[0]->message.contains(QStringLiteral("13 cm"))) << fix[0]->message.toStdString();
+    EXPECT_TRUE(fix[1]->message.contains(QStringLiteral("DGPS")));
+    // At the anchor, on its row: p7 starts the demo's second row (row index 1).
+    const std::size_t row = static_cast<std::size_t>(fix[0]->row);
+    ASSERT_LT(row, m->pairing.rows.size());
+    const Row& r = m->pairing.rows[row];
+    EXPECT_LT(std::min((fix[0]->position - r.start).norm(), (fix[0]->position - r.end).norm()), 1e-9);
+    // Not an import remark as well.
+    for (const QString& w : m->allWarnings())
+        EXPECT_FALSE(w.contains(QStringLiteral("not rtk-fixed"))) << w.toStdString();
+}
+
 TEST(Mission, StraightRowsInAShallowHeadlandIsAGeometryError)
 {
     auto anchors = demoAnchors();

@@ -783,6 +783,9 @@ TEST(PathCheck, findingsNameTheirRow)
             break;
         case Kind::OutsideHeadland:
             break;
+        case Kind::AnchorNotFixed:  // buildMission's, never checkPath's
+            ADD_FAILURE() << fd.message.toStdString();
+            break;
         }
     }
     // The turn pushed out of a single row's headland: "During the turn after row 1".

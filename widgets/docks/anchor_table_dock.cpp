@@ -3,8 +3,12 @@
 #include "commands.h"
 #include "mission_document.h"
 
+#include <QBrush>
+#include <QColor>
 #include <QHeaderView>
+#include <QIcon>
 #include <QSignalBlocker>
+#include <QStyle>
 #include <QTableWidget>
 
 namespace sp {
@@ -105,7 +109,21 @@ void AnchorTableDock::fillRow(int row, const Anchor& a)
     set(kLon, QString::number(a.position.lonDeg, 'f', 8), true);
     set(kEasting, p ? QString::number(p->easting, 'f', 3) : tr("n/a"), false);
     set(kNorthing, p ? QString::number(p->northing, 'f', 3) : tr("n/a"), false);
-    set(kFix, toString(a.fix), false);
+    set(kFix, fixDisplayName(a.fix), false);
+    // An anchor surveyed without an RTK fixed solution is marked: its position may be decimetres off.
+    QTableWidgetItem* fix = table_->item(row, kFix);
+    const bool notFixed = a.fix == FixQuality::RtkFloat || a.fix == FixQuality::Dgps || a.fix == FixQuality::Single;
+    const QString tip = notFixed ? tr("%1: surveyed as %2, not RTK fixed; its position may be decimetres off. Survey it "
+                                      "again with an RTK fixed solution.")
+                                       .arg(a.source, fixDisplayName(a.fix))
+                                 : a.source;
+    if (fix->toolTip() != tip)
+        fix->setToolTip(tip);
+    if (notFixed != fix->data(Qt::UserRole).toBool()) {
+        fix->setData(Qt::UserRole, notFixed);
+        fix->setIcon(notFixed ? style()->standardIcon(QStyle::SP_MessageBoxWarning) : QIcon());
+        fix->setForeground(notFixed ? QBrush(QColor(0x8a, 0x50, 0x00)) : QBrush());
+    }
 }
 
 void AnchorTableDock::selectAnchor(int index)

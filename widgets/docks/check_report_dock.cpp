@@ -39,6 +39,7 @@ QString kindText(PathFinding::Kind kind)
     case PathFinding::Kind::RadiusBelowRm: return CheckReportDock::tr("turn radius below r_m");
     case PathFinding::Kind::WheelOnBed: return CheckReportDock::tr("wheel on a bed");
     case PathFinding::Kind::OutsideHeadland: return CheckReportDock::tr("footprint outside the headland");
+    case PathFinding::Kind::AnchorNotFixed: return CheckReportDock::tr("anchor not surveyed RTK fixed");
     }
     return {};
 }
