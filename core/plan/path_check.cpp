@@ -143,6 +143,21 @@ struct Cubic {
         const double w = cross(v, acc(tau)) / s2;
         return std::hypot(std::sqrt(s2) - w * ly, w * lx);
     }
+
+    // The footprint's corners at tau (front left, front right, rear left, rear right), the body
+    // heading sigma times the tangent (sigma = -1 driven backwards), halfL ahead and halfW aside.
+    [[nodiscard]] std::array<Eigen::Vector2d, 4> corners(double tau, double sigma, double halfL, double halfW) const
+    {
+        const Eigen::Vector2d p = pos(tau), u = sigma * tangent(tau), n = leftNormal(u);
+        return {p + halfL * u + halfW * n, p + halfL * u - halfW * n, p - halfL * u + halfW * n, p - halfL * u - halfW * n};
+    }
+
+    // How far the segment can move along the unit vector n from its start: a bound on
+    // |n . (p(tau) - p(0))| over [0, T] (a segment parallel to a bed moves below kParallelToleranceM).
+    [[nodiscard]] double motionAlong(const Eigen::Vector2d& n) const
+    {
+        return std::abs(n.dot(b)) * T + std::abs(n.dot(c)) * T * T + std::abs(n.dot(d)) * T * T * T;
+    }
 };
 
 // Integral of f over [lo, hi]: composite 5-point Gauss-Legendre on `pieces` equal sub-intervals.
@@ -847,9 +862,7 @@ private:
                 continue;
             const BedFrame& bed = beds_[static_cast<std::size_t>(rowIndex(i))];
             const Eigen::Vector2d u = bed.u, n = leftNormal(u);
-            const double e1 = n.dot(c.b), e2 = n.dot(c.c), e3 = n.dot(c.d);
-            const bool constantLateral =
-                std::abs(e1) * c.T + std::abs(e2) * c.T * c.T + std::abs(e3) * c.T * c.T * c.T <= kParallelToleranceM;
+            const bool constantLateral = c.motionAlong(n) <= kParallelToleranceM;
             // Along the bed it must keep one direction: s' has no root inside.
             const std::array<double, 4> along = {u.dot(c.a - bed.start), u.dot(c.b), u.dot(c.c), u.dot(c.d)};
             std::array<double, 2> roots{};
@@ -1443,12 +1456,9 @@ private:
             double value;                      // the smallest
         };
         auto probe = [&](std::size_t i, double tau) {
-            const Cubic c = cubic(i);
-            const Eigen::Vector2d p = c.pos(tau), u = info_[i].sigma * c.tangent(tau), n = leftNormal(u);
             const BoundaryPatch& patch = *groups_[info_[i].group].patch;
             Probe pr;
-            pr.q = {p + halfL * u + halfW * n, p + halfL * u - halfW * n, p - halfL * u + halfW * n,
-                    p - halfL * u - halfW * n};
+            pr.q = cubic(i).corners(tau, info_[i].sigma, halfL, halfW);
             for (std::size_t k = 0; k < 4; ++k)
                 pr.f[k] = patch.clearance(pr.q[k]);
             pr.value = std::min({pr.f[0], pr.f[1], pr.f[2], pr.f[3]});
@@ -1526,12 +1536,7 @@ private:
                 lines[g].push_back({a, leftNormal((b - a).normalized())});
             }
         }
-        auto cornersAt = [&](std::size_t i, double tau) {
-            const Cubic c = cubic(i);
-            const Eigen::Vector2d p = c.pos(tau), u = info_[i].sigma * c.tangent(tau), n = leftNormal(u);
-            return std::array<Eigen::Vector2d, 4>{p + halfL * u + halfW * n, p + halfL * u - halfW * n,
-                                                  p - halfL * u + halfW * n, p - halfL * u - halfW * n};
-        };
+        auto cornersAt = [&](std::size_t i, double tau) { return cubic(i).corners(tau, info_[i].sigma, halfL, halfW); };
         std::vector<Candidate> candidates;
         std::array<Eigen::Vector2d, 4> carried{};  // the corners at the start of the next segment, if shared
         bool haveCarried = false;
@@ -1903,8 +1908,7 @@ std::array<double, 6> coarseRowMargins(const Shared& sh)
         const Cubic c(segs[i]);
         const BedFrame& bed = sh.beds[static_cast<std::size_t>(sh.path.segmentRow[i])];
         const Eigen::Vector2d n = leftNormal(bed.u);
-        if (std::abs(n.dot(c.b)) * c.T + std::abs(n.dot(c.c)) * c.T * c.T + std::abs(n.dot(c.d)) * c.T * c.T * c.T <=
-            kParallelToleranceM)
+        if (c.motionAlong(n) <= kParallelToleranceM)
             continue;
         const double sigma = sh.path.isReverse(i) ? -1.0 : 1.0;
         for (int k = 0; k <= 8; ++k) {
@@ -2194,11 +2198,8 @@ private:
             QT_TRANSLATE_NOOP("sp::PathCheck", "rear left"), QT_TRANSLATE_NOOP("sp::PathCheck", "rear right")};
         const double halfL = sh_.vehicle.bodyLength / 2.0;
         const double halfW = (sh_.vehicle.track + sh_.vehicle.tyreWidth) / 2.0;
-        const Cubic c(segs_[seg]);
-        const double sigma = sh_.path.isReverse(seg) ? -1.0 : 1.0;
-        const Eigen::Vector2d p = c.pos(tau), u = sigma * c.tangent(tau), n = leftNormal(u);
-        const std::array<Eigen::Vector2d, 4> cs = {p + halfL * u + halfW * n, p + halfL * u - halfW * n,
-                                                   p - halfL * u + halfW * n, p - halfL * u - halfW * n};
+        const std::array<Eigen::Vector2d, 4> cs =
+            Cubic(segs_[seg]).corners(tau, sh_.path.isReverse(seg) ? -1.0 : 1.0, halfL, halfW);
         std::size_t worstCorner = 0;
         for (std::size_t k = 1; k < cs.size(); ++k)
             if (sh_.field.boundaryClearance(cs[k]) < sh_.field.boundaryClearance(cs[worstCorner]))
