@@ -1,6 +1,7 @@
 # core/: the planning core, one static library per pipeline stage. Links Qt Core at most;
 # PROJ and GDAL are private to sp_geo and never appear in a public header.
-# Dependencies point one way: geo, field <- plan <- mission.
+# Dependencies point one way: geo, field <- plan <- mission, and vehicle <- control <- sim <- mission
+# (a mission file keeps the controller and simulation it is tuned with, sim/tuning.h).
 
 set(STRIPPILOT_CORE_INCLUDE ${CMAKE_CURRENT_SOURCE_DIR})
 
@@ -52,7 +53,7 @@ add_library(sp_mission STATIC
 )
 target_include_directories(sp_mission PUBLIC ${STRIPPILOT_CORE_INCLUDE})
 target_link_libraries(sp_mission
-    PUBLIC sp_geo sp_plan Qt6::Core
+    PUBLIC sp_geo sp_plan sp_sim Qt6::Core
     PRIVATE StripPilot::warnings)
 qt_add_resources(sp_mission demo_resources
     PREFIX /demo
@@ -98,6 +99,7 @@ add_library(sp_sim STATIC
     sim/sim_result.h sim/sim_result.cpp
     sim/simulator.h sim/simulator.cpp
     sim/sim_metrics.h sim/sim_metrics.cpp
+    sim/tuning.h sim/tuning.cpp
 )
 target_include_directories(sp_sim PUBLIC ${STRIPPILOT_CORE_INCLUDE})
 target_link_libraries(sp_sim

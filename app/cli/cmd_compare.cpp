@@ -122,7 +122,7 @@ int runCompare(const QStringList& args)
     auto timings = readComparisonTimings(parser);
     if (!timings)
         return timings.error();
-    auto params = readControllerParams(parser);
+    auto params = readControllerParams(parser, source->mission.tuning.gains);
     if (!params)
         return params.error();
     auto style = readPathStyleOption(parser);
@@ -137,7 +137,7 @@ int runCompare(const QStringList& args)
          "runs it).\n\n"
       << "```sh\n" << commandLine(args) << "\n```\n\n"
       << "Path style " << toString(pathStyle) << " (docs/uturn.md). "
-      << "Every run: " << disturbanceSummary(parser) << " (docs/simulator.md lists the default disturbance set); "
+      << "Every run: " << disturbanceSummary(parser, source->mission.tuning) << " (docs/simulator.md lists the default disturbance set); "
       << controllerSummary(ControllerKind::Bsmc, *params)
       << " and the documented tuning of the other controllers (docs/controllers.md). "
          "Cross-track errors are to the closest point of the path; a lane margin is the smallest distance of a "

@@ -4,6 +4,7 @@
 #include "cli_common.h"
 #include "sim_options.h"
 
+#include "mission/mission_file.h"
 #include "sim/sim_metrics.h"
 #include "sim/simulator.h"
 #include "sim_plots.h"
@@ -300,10 +301,12 @@ int runSimulate(const QStringList& args)
             return replanned.error();
         source->mission = std::move(*replanned);
     }
-    auto kind = readControllerKind(parser);
+    // The mission file's controller and gains unless a flag overrides them.
+    const Tuning& tuning = source->mission.tuning;
+    auto kind = readControllerKind(parser, tuning.controller);
     if (!kind)
         return kind.error();
-    auto params = readControllerParams(parser);
+    auto params = readControllerParams(parser, tuning.gains);
     if (!params)
         return params.error();
     auto config = readSimConfig(parser, source->mission);
@@ -336,7 +339,7 @@ int runSimulate(const QStringList& args)
     }
     const QString context = QStringLiteral("%1 mission, %2, %3; %4")
                                 .arg(source->name, controllerSummary(*kind, *params),
-                                     timingSummary(mission.settings.timing), disturbanceSummary(parser));
+                                     timingSummary(mission.settings.timing), disturbanceSummary(parser, mission.tuning));
     if (plots) {
         plots::SimPlotOptions options;
         options.filePrefix = prefix;
@@ -353,6 +356,7 @@ int runSimulate(const QStringList& args)
     if (parser.isSet(QStringLiteral("json"))) {
         QJsonObject json = toJson(metrics);
         json.insert(QStringLiteral("controller"), toString(*kind));
+        json.insert(QStringLiteral("gains"), gainsToJson(*params));
         json.insert(QStringLiteral("seed"), static_cast<double>(config->seed));
         json.insert(QStringLiteral("path_duration_s"), result->pathDurationS);
         timingS.insertInto(json);

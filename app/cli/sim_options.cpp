@@ -129,14 +129,16 @@ void addControllerOptions(QCommandLineParser& parser, bool withController)
 {
     if (withController)
         parser.addOption({QStringLiteral("controller"),
-                          QStringLiteral("Path-tracking controller: bsmc (default), feedforward (no feedback, the paper's "
-                                         "\"without BSMC\"), pure-pursuit or stanley."),
-                          QStringLiteral("NAME"), QStringLiteral("bsmc")});
+                          QStringLiteral("Path-tracking controller: bsmc, feedforward (no feedback, the paper's "
+                                         "\"without BSMC\"), pure-pursuit or stanley. Default: the mission file's "
+                                         "(its \"controller\" section), else bsmc."),
+                          QStringLiteral("NAME")});
     for (const GainFlag& g : kGainFlags) {
         const double def = ControllerParams{}.*g.target;
         parser.addOption({QLatin1String(g.name),
                           QStringLiteral("%1, %2%3 (default %4).")
-                              .arg(QLatin1String(g.what), QLatin1String(g.unit), QLatin1String(g.unitNote), number(def)),
+                              .arg(QLatin1String(g.what), QLatin1String(g.unit), QLatin1String(g.unitNote), number(def))
+                              + QStringLiteral(" A mission file's gains take the default's place."),
                           QStringLiteral("X")});
     }
 }
@@ -250,11 +252,14 @@ OrExit<Mission> replan(const Mission& mission, const Timing& timing, std::option
     auto m = buildMission(mission.anchors, settings);
     if (!m)
         return failed<Mission>(m.error());
+    m->tuning = mission.tuning;  // planning does not touch what the mission is simulated with
     return std::move(*m);
 }
 
-OrExit<ControllerKind> readControllerKind(const QCommandLineParser& parser)
+OrExit<ControllerKind> readControllerKind(const QCommandLineParser& parser, ControllerKind base)
 {
+    if (!parser.isSet(QStringLiteral("controller")))
+        return base;
     auto kind = parseControllerKind(parser.value(QStringLiteral("controller")));
     if (!kind) {
         Error e = kind.error();
@@ -264,9 +269,9 @@ OrExit<ControllerKind> readControllerKind(const QCommandLineParser& parser)
     return *kind;
 }
 
-OrExit<ControllerParams> readControllerParams(const QCommandLineParser& parser)
+OrExit<ControllerParams> readControllerParams(const QCommandLineParser& parser, const ControllerParams& base)
 {
-    ControllerParams params;
+    ControllerParams params = base;
     for (const GainFlag& g : kGainFlags) {
         const QString name = QLatin1String(g.name);
         if (!parser.isSet(name))
@@ -285,7 +290,11 @@ OrExit<SimConfig> readSimConfig(const QCommandLineParser& parser, const Mission&
 {
     const SimConfig defaults;
     const bool ideal = parser.isSet(QStringLiteral("ideal"));
-    SimConfig c = ideal ? SimConfig::ideal() : SimConfig{};
+    // The mission's simulation section (its defaults for a file without one, and for the demo);
+    // --ideal turns its disturbances off and keeps its vehicle model.
+    DisturbanceSettings base = mission.tuning.simulation;
+    base.ideal = base.ideal || ideal;
+    SimConfig c = simConfigOf(base);
 
     const bool sensorFlags = parser.isSet(QStringLiteral("gnss-noise")) || parser.isSet(QStringLiteral("heading-noise")) ||
                              parser.isSet(QStringLiteral("latency"));
@@ -375,9 +384,12 @@ OrExit<SimConfig> readSimConfig(const QCommandLineParser& parser, const Mission&
     return c;
 }
 
-QString disturbanceSummary(const QCommandLineParser& parser)
+QString disturbanceSummary(const QCommandLineParser& parser, const Tuning& base)
 {
+    const bool fromMission = base.simulation != DisturbanceSettings{};
     QStringList parts{parser.isSet(QStringLiteral("ideal")) ? QStringLiteral("no disturbances (--ideal)")
+                      : base.simulation.ideal               ? QStringLiteral("no disturbances (the mission's)")
+                      : fromMission                         ? QStringLiteral("the mission's disturbances")
                                                             : QStringLiteral("default disturbances")};
     struct Part {
         const char* flag;
@@ -394,7 +406,7 @@ QString disturbanceSummary(const QCommandLineParser& parser)
             parts << QStringLiteral("%1 %2%3").arg(QLatin1String(p.label), parser.value(QLatin1String(p.flag)).trimmed(),
                                                    QLatin1String(p.unit));
     parts << QStringLiteral("seed %1").arg(parser.isSet(QStringLiteral("seed")) ? parser.value(QStringLiteral("seed")).trimmed()
-                                                                              : QString::number(SimConfig{}.seed));
+                                                                              : QString::number(base.simulation.seed));
     return parts.join(QStringLiteral(", "));
 }
 

@@ -59,17 +59,19 @@ OrExit<Mission> replan(const Mission& mission, const Timing& timing, std::option
 /// --path-style, if given (an unknown name is reported: exit code 1).
 OrExit<std::optional<PathStyle>> readPathStyleOption(const QCommandLineParser& parser);
 
-/// The controller (--controller, default bsmc) and its gains (Table I defaults, then the flags).
-OrExit<ControllerKind> readControllerKind(const QCommandLineParser& parser);
-OrExit<ControllerParams> readControllerParams(const QCommandLineParser& parser);
+/// The controller (--controller, else `base`: the mission file's) and its gains (`base`, the
+/// mission file's or Table I's, then the flags).
+OrExit<ControllerKind> readControllerKind(const QCommandLineParser& parser, ControllerKind base = ControllerKind::Bsmc);
+OrExit<ControllerParams> readControllerParams(const QCommandLineParser& parser, const ControllerParams& base = {});
 
-/// The simulation config: SimConfig's defaults (the default disturbance set), all disturbances off
-/// with --ideal, then each disturbance flag; the mission's footprint applied (SimConfig::applyFootprint).
+/// The simulation config: the mission's simulation section (mission.tuning.simulation: the
+/// default disturbance set unless its file says otherwise), all disturbances off with --ideal,
+/// then each disturbance flag; the mission's footprint applied (SimConfig::applyFootprint).
 OrExit<SimConfig> readSimConfig(const QCommandLineParser& parser, const Mission& mission);
 
-/// "default disturbances", "no disturbances (--ideal)", or either with the flags that changed it,
-/// e.g. "default disturbances, GNSS noise 0 m, latency 0.1 s".
-[[nodiscard]] QString disturbanceSummary(const QCommandLineParser& parser);
+/// "default disturbances", "no disturbances (--ideal)", "the mission's disturbances", or one of
+/// them with the flags that changed it, e.g. "default disturbances, GNSS noise 0 m, latency 0.1 s".
+[[nodiscard]] QString disturbanceSummary(const QCommandLineParser& parser, const Tuning& base = {});
 
 /// "T = 40 s per segment" or "rows 0.5 m/s, turns 0.3 m/s".
 [[nodiscard]] QString timingSummary(const Timing& timing);

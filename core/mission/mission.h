@@ -8,6 +8,7 @@
 #include "geo/coordinates.h"
 #include "plan/path_check.h"
 #include "plan/path_planner.h"
+#include "sim/tuning.h"
 
 #include <QString>
 #include <QStringList>
@@ -48,6 +49,9 @@ struct Mission {
     FieldModel field;
     PlannedPath path;
     PathReport report;
+    /// The controller and simulation the mission is tuned with (not used by planning: buildMission
+    /// leaves the default; a mission file's sections set it, docs/mission-format.md).
+    Tuning tuning;
 
     [[nodiscard]] LocalFrame frame() const { return LocalFrame{*settings.origin}; }
     /// Import, planning and check warnings together, for display.

@@ -568,7 +568,213 @@ double pathDifference(const StoredPath& stored, const PlannedPath& path)
     return std::isnan(worst) ? INFINITY : worst;
 }
 
+/// The mission file's names of ControllerParams (docs/mission-format.md, "controller").
+struct GainKey {
+    const char* key;
+    double ControllerParams::*member;
+    const char* unit;
+};
+constexpr GainKey kGainKeys[] = {
+    {"C1", &ControllerParams::C1, "1/s"},
+    {"h", &ControllerParams::h, "1/s"},
+    {"k", &ControllerParams::k, "1/s"},
+    {"rho_bar", &ControllerParams::rhoBar, "m/s^2"},
+    {"phi", &ControllerParams::phi, "m/s"},
+    {"low_speed_start_mps", &ControllerParams::lowSpeedStartMps, "m/s"},
+    {"low_speed_end_mps", &ControllerParams::lowSpeedEndMps, "m/s"},
+    {"control_period_s", &ControllerParams::controlPeriodS, "s"},
+    {"look_ahead_min_m", &ControllerParams::lookAheadMinM, "m"},
+    {"look_ahead_time_s", &ControllerParams::lookAheadTimeS, "s"},
+    {"stanley_gain", &ControllerParams::stanleyGain, "1/s"},
+    {"stanley_softening_mps", &ControllerParams::stanleySofteningMps, "m/s"},
+    {"along_track_gain", &ControllerParams::alongTrackGain, "1/s"},
+    {"speed_gain", &ControllerParams::speedGain, "1/s"},
+};
+
+/// The simulation section's model and disturbance keys (docs/mission-format.md, "simulation").
+struct ModelKey {
+    const char* key;
+    double VehicleDynamics::*member;
+    const char* unit;
+};
+constexpr ModelKey kModelKeys[] = {
+    {"mass_kg", &VehicleDynamics::massKg, "kg"},
+    {"iz_kg_m2", &VehicleDynamics::izKgM2, "kg m^2"},
+    {"c_alpha_f_n_per_rad", &VehicleDynamics::cAlphaF, "N/rad"},
+    {"c_alpha_r_n_per_rad", &VehicleDynamics::cAlphaR, "N/rad"},
+    {"mu", &VehicleDynamics::mu, ""},
+};
+struct DisturbanceKey {
+    const char* key;
+    double DisturbanceSettings::*member;
+    const char* unit;
+};
+constexpr DisturbanceKey kDisturbanceKeys[] = {
+    {"gnss_noise_m", &DisturbanceSettings::gnssNoiseM, "metres"},
+    {"latency_s", &DisturbanceSettings::latencyS, "seconds"},
+    {"mismatch", &DisturbanceSettings::mismatch, ""},
+    {"slope_grade", &DisturbanceSettings::slopeGrade, ""},
+    {"offset_m", &DisturbanceSettings::offsetM, "metres"},
+};
+constexpr int kControllerSectionVersion = 1;
+constexpr int kSimulationSectionVersion = 1;
+/// The seed is a JSON number: whole numbers up to 2^53 survive the round trip through a double.
+constexpr double kMaxJsonSeed = 9007199254740992.0;
+
+/// The section's "version": present, a whole number, and one this build reads.
+Expected<void> checkSectionVersion(const JsonReader& r, const QJsonObject& section, const char* name, int supported)
+{
+    const QString path = QLatin1String(name);
+    const QJsonValue v = section.value(QStringLiteral("version"));
+    if (!v.isDouble() || v.toDouble() != std::floor(v.toDouble()))
+        return std::unexpected(r.error(JsonReader::join(path, QStringLiteral("version")),
+                                       QCoreApplication::translate("sp::MissionFile", "expected the section's version number")));
+    if (v.toInt() < 1 || v.toInt() > supported)
+        return fail(Error::Kind::Format,
+                    QCoreApplication::translate("sp::MissionFile",
+                                                "the \"%1\" section has version %2, which this StripPilot does not read "
+                                                "(it reads version %3)")
+                        .arg(path)
+                        .arg(v.toInt())
+                        .arg(supported),
+                    r.source());
+    return {};
+}
+
+Expected<void> controllerFromJson(const JsonReader& r, const QJsonObject& section, Tuning& tuning)
+{
+    const QString p = QStringLiteral("controller");
+    SP_TRY(r.onlyKeys(section, p, {"version", "name", "gains"}));
+    SP_TRY(checkSectionVersion(r, section, "controller", kControllerSectionVersion));
+    if (section.contains(QStringLiteral("name"))) {
+        auto name = r.string(section, p, "name");
+        if (!name)
+            return std::unexpected(name.error());
+        auto kind = parseControllerKind(*name);
+        if (!kind)
+            return std::unexpected(r.error(JsonReader::join(p, QStringLiteral("name")), kind.error().message));
+        tuning.controller = *kind;
+    }
+    if (section.contains(QStringLiteral("gains"))) {
+        auto gains = r.object(section, p, "gains");
+        if (!gains)
+            return std::unexpected(gains.error());
+        const QString gp = JsonReader::join(p, QStringLiteral("gains"));
+        for (auto it = gains->begin(); it != gains->end(); ++it) {
+            const auto known = std::find_if(std::begin(kGainKeys), std::end(kGainKeys),
+                                            [&](const GainKey& g) { return it.key() == QLatin1String(g.key); });
+            if (known == std::end(kGainKeys)) {
+                QStringList names;
+                for (const GainKey& g : kGainKeys)
+                    names << QString::fromLatin1(g.key);
+                return std::unexpected(r.error(JsonReader::join(gp, it.key()),
+                                               QCoreApplication::translate("sp::MissionFile", "unknown key (expected one of %1)")
+                                                   .arg(names.join(u", "))));
+            }
+            SP_TRY(r.optionalNumber(*gains, gp, known->key, QString::fromLatin1(known->unit), &(tuning.gains.*known->member)));
+        }
+        if (auto ok = validate(tuning.gains); !ok)
+            return std::unexpected(r.error(gp, ok.error().message));
+    }
+    return {};
+}
+
+Expected<void> simulationFromJson(const JsonReader& r, const QJsonObject& section, Tuning& tuning)
+{
+    const QString p = QStringLiteral("simulation");
+    SP_TRY(r.onlyKeys(section, p, {"version", "model", "disturbances"}));
+    SP_TRY(checkSectionVersion(r, section, "simulation", kSimulationSectionVersion));
+    DisturbanceSettings& d = tuning.simulation;
+    if (section.contains(QStringLiteral("model"))) {
+        auto model = r.object(section, p, "model");
+        if (!model)
+            return std::unexpected(model.error());
+        const QString mp = JsonReader::join(p, QStringLiteral("model"));
+        SP_TRY(r.onlyKeys(*model, mp, {"mass_kg", "iz_kg_m2", "c_alpha_f_n_per_rad", "c_alpha_r_n_per_rad", "mu"}));
+        for (const ModelKey& k : kModelKeys)
+            SP_TRY(r.optionalNumber(*model, mp, k.key, QString::fromLatin1(k.unit), &(d.vehicle.*k.member)));
+    }
+    if (section.contains(QStringLiteral("disturbances"))) {
+        auto dist = r.object(section, p, "disturbances");
+        if (!dist)
+            return std::unexpected(dist.error());
+        const QString dp = JsonReader::join(p, QStringLiteral("disturbances"));
+        SP_TRY(r.onlyKeys(*dist, dp, {"ideal", "gnss_noise_m", "latency_s", "mismatch", "slope_grade", "offset_m", "seed"}));
+        if (dist->contains(QStringLiteral("ideal"))) {
+            const QJsonValue b = dist->value(QStringLiteral("ideal"));
+            if (!b.isBool())
+                return std::unexpected(r.error(JsonReader::join(dp, QStringLiteral("ideal")),
+                                               QCoreApplication::translate("sp::MissionFile", "expected true or false")));
+            d.ideal = b.toBool();
+        }
+        for (const DisturbanceKey& k : kDisturbanceKeys)
+            SP_TRY(r.optionalNumber(*dist, dp, k.key, QString::fromLatin1(k.unit), &(d.*k.member)));
+        if (dist->contains(QStringLiteral("seed"))) {
+            const QJsonValue v = dist->value(QStringLiteral("seed"));
+            const double seed = v.toDouble(-1.0);
+            if (!v.isDouble() || seed < 0.0 || seed > kMaxJsonSeed || seed != std::floor(seed))
+                return std::unexpected(r.error(JsonReader::join(dp, QStringLiteral("seed")),
+                                               QCoreApplication::translate("sp::MissionFile",
+                                                                           "expected a whole number from 0 to 2^53")));
+            d.seed = static_cast<std::uint64_t>(seed);
+        }
+    }
+    if (auto ok = validate(simConfigOf(d)); !ok)
+        return std::unexpected(r.error(p, ok.error().message));
+    return {};
+}
+
 }  // namespace
+
+QJsonObject gainsToJson(const ControllerParams& gains)
+{
+    QJsonObject json;
+    for (const GainKey& g : kGainKeys)
+        json.insert(QLatin1String(g.key), gains.*g.member);
+    return json;
+}
+
+QJsonObject controllerSectionToJson(const Tuning& tuning)
+{
+    return QJsonObject{{QStringLiteral("version"), kControllerSectionVersion},
+                       {QStringLiteral("name"), toString(tuning.controller)},
+                       {QStringLiteral("gains"), gainsToJson(tuning.gains)}};
+}
+
+QJsonObject simulationSectionToJson(const Tuning& tuning)
+{
+    const DisturbanceSettings& d = tuning.simulation;
+    QJsonObject model;
+    for (const ModelKey& k : kModelKeys)
+        model.insert(QLatin1String(k.key), d.vehicle.*k.member);
+    QJsonObject disturbances{{QStringLiteral("ideal"), d.ideal}};
+    for (const DisturbanceKey& k : kDisturbanceKeys)
+        disturbances.insert(QLatin1String(k.key), d.*k.member);
+    disturbances.insert(QStringLiteral("seed"), static_cast<double>(std::min<std::uint64_t>(d.seed, 1ull << 53)));
+    return QJsonObject{{QStringLiteral("version"), kSimulationSectionVersion},
+                       {QStringLiteral("model"), model},
+                       {QStringLiteral("disturbances"), disturbances}};
+}
+
+Expected<Tuning> tuningFromJson(const QJsonObject& json, const QString& source)
+{
+    const JsonReader r(source);
+    Tuning tuning;
+    if (json.contains(QStringLiteral("controller"))) {
+        auto section = r.object(json, {}, "controller");
+        if (!section)
+            return std::unexpected(section.error());
+        SP_TRY(controllerFromJson(r, *section, tuning));
+    }
+    if (json.contains(QStringLiteral("simulation"))) {
+        auto section = r.object(json, {}, "simulation");
+        if (!section)
+            return std::unexpected(section.error());
+        SP_TRY(simulationFromJson(r, *section, tuning));
+    }
+    return tuning;
+}
+
 
 QJsonObject reportToJson(const PathReport& report)
 {
@@ -803,6 +1009,11 @@ Expected<MissionSettings> loadSettings(const QString& path, const MissionSetting
 
 QByteArray missionToJson(const Mission& m)
 {
+    return missionToJson(m, m.tuning);
+}
+
+QByteArray missionToJson(const Mission& m, const Tuning& tuning)
+{
     JsonLines out;
     out.add("format", QJsonValue(QString::fromLatin1(kMissionFormatName)));
     out.add("version", QJsonValue(kMissionFormatVersion));
@@ -818,6 +1029,8 @@ QByteArray missionToJson(const Mission& m)
                          "local: x = easting - origin.easting_m, y = northing - origin.northing_m, metres")));
     for (const char* key : {"field", "vehicle", "timing", "path_style", "anchor_order", "row_order"})
         out.add(key, settings.value(QLatin1String(key)));
+    out.add("controller", QJsonValue(controllerSectionToJson(tuning)));
+    out.add("simulation", QJsonValue(simulationSectionToJson(tuning)));
 
     // The anchors, as imported.
     const std::vector<Anchor>& anchors = m.anchors.anchors;
@@ -917,13 +1130,18 @@ QByteArray missionToJson(const Mission& m)
 
 Expected<void> saveMission(const Mission& mission, const QString& path)
 {
+    return saveMission(mission, mission.tuning, path);
+}
+
+Expected<void> saveMission(const Mission& mission, const Tuning& tuning, const QString& path)
+{
     QSaveFile f(path);
     if (!f.open(QIODevice::WriteOnly))
         return fail(
             Error::Kind::Io,
             QCoreApplication::translate("sp::MissionFile", "cannot write the mission file: %1").arg(f.errorString()),
             path);
-    const QByteArray bytes = missionToJson(mission);
+    const QByteArray bytes = missionToJson(mission, tuning);
     if (f.write(bytes) != bytes.size()) {
         f.cancelWriting();
         return fail(
@@ -988,6 +1206,10 @@ Expected<MissionFileContents> readMissionFile(const QByteArray& bytes, const QSt
     if (!settings)
         return std::unexpected(settings.error());
     out.settings = std::move(*settings);
+    auto tuning = tuningFromJson(json, source);
+    if (!tuning)
+        return std::unexpected(tuning.error());
+    out.tuning = *tuning;
 
     if (out.version >= 2) {
         auto anchors = anchorsFromColumns(r, json);
@@ -1020,6 +1242,7 @@ Expected<Mission> replanMission(MissionFileContents contents, const QString& sou
     auto mission = buildMission(std::move(contents.anchors), contents.settings);
     if (!mission)
         return std::unexpected(mission.error());
+    mission->tuning = contents.tuning;
 
     // The stored path is the re-planned one unless the file was produced by another planner
     // version or edited; say so rather than silently replacing it.

@@ -17,7 +17,8 @@ inline constexpr const char* kMissionFormatName = "strippilot-mission";
 /// Version of the mission file format written by this build; see docs/mission-format.md. Version 2
 /// holds the path in columns (knots, velocities, segment times) and adds the rows' pairing, the
 /// route, the turns and the reverse legs; version 1 files (an object per knot and per segment)
-/// are still read.
+/// are still read. The "controller" and "simulation" sections carry their own version numbers;
+/// a file without them (written before they existed) reads with Tuning's defaults.
 inline constexpr int kMissionFormatVersion = 2;
 
 /// The path-check report as JSON: row_deviation_max_m, min_radius_m, min_radius_t_s,
@@ -37,11 +38,28 @@ inline constexpr int kMissionFormatVersion = 2;
 /// Reads a settings file (the "field" file of `strippilot-cli plan --field`).
 [[nodiscard]] Expected<MissionSettings> loadSettings(const QString& path, const MissionSettings& base = {});
 
+/// The gains as the mission file's "controller.gains" object (and `simulate --json`'s "gains"):
+/// C1, h, k (1/s), rho_bar (m/s^2), phi (m/s), and the baselines' and low-speed keys with their
+/// units in the name (docs/mission-format.md).
+[[nodiscard]] QJsonObject gainsToJson(const ControllerParams& gains);
+/// The "controller" section: {"version": 1, "name": "bsmc", "gains": {...}}.
+[[nodiscard]] QJsonObject controllerSectionToJson(const Tuning& tuning);
+/// The "simulation" section: {"version": 1, "model": {mass_kg, ...}, "disturbances": {ideal, ...}}.
+[[nodiscard]] QJsonObject simulationSectionToJson(const Tuning& tuning);
+/// Reads the "controller" and "simulation" sections of a mission file's top-level object over
+/// Tuning's defaults (a section or key left out keeps its default, as in files written before
+/// the sections existed). Unknown keys, values out of range and a section version newer than this
+/// build reads are errors naming `source` and the key.
+[[nodiscard]] Expected<Tuning> tuningFromJson(const QJsonObject& json, const QString& source);
+
 /// The whole mission as a versioned JSON document (format version 2, docs/mission-format.md):
 /// format, version, CRS, origin, settings, the anchors and their pairing into rows, the route, the
 /// turns, the knots (position and velocity, local frame), the segments (time, role, row, reverse
 /// legs) and the check report, all as columns.
 [[nodiscard]] QByteArray missionToJson(const Mission& mission);
+/// The same with `tuning` in place of mission.tuning (the desktop app's document keeps its tuning
+/// apart from the plan, since a gain change does not re-plan).
+[[nodiscard]] QByteArray missionToJson(const Mission& mission, const Tuning& tuning);
 
 /// The path a mission file stored, to compare with the one re-planned from its anchors and
 /// settings. Local frame, SI units.
@@ -62,6 +80,7 @@ struct MissionFileContents {
     int version = 0;
     AnchorSet anchors;
     MissionSettings settings;  ///< over legacyMissionSettings(): what a key left out meant in version 1
+    Tuning tuning;             ///< the "controller" and "simulation" sections (defaults where left out)
     StoredPath path;
 };
 
@@ -78,6 +97,8 @@ struct MissionFileContents {
 
 /// Writes the mission atomically (QSaveFile): a failed write leaves an existing file untouched.
 [[nodiscard]] Expected<void> saveMission(const Mission& mission, const QString& path);
+/// The same with `tuning` in place of mission.tuning.
+[[nodiscard]] Expected<void> saveMission(const Mission& mission, const Tuning& tuning, const QString& path);
 
 /// Reads a mission file of version 1 or 2: readMissionFile, then replanMission. Errors name the file
 /// and the JSON key; a newer version than kMissionFormatVersion is refused.

@@ -79,10 +79,18 @@ TEST(Simulate, DemoJsonHasEveryKeyAndSaneValues)
         EXPECT_TRUE(j.contains(QLatin1String(key))) << key;
     for (const char* key : kFurtherKeys)
         EXPECT_TRUE(j.contains(QLatin1String(key))) << key;
-    // Flat: no value is an object or an array.
-    for (auto it = j.begin(); it != j.end(); ++it)
-        EXPECT_FALSE(it->isObject() || it->isArray()) << it.key().toStdString();
+    // Flat: no value is an object or an array, but for the gains, which are the mission file's
+    // "controller.gains" object as it is (docs/simulate-cli.md).
+    for (auto it = j.begin(); it != j.end(); ++it) {
+        if (it.key() != QLatin1String("gains")) {
+            EXPECT_FALSE(it->isObject() || it->isArray()) << it.key().toStdString();
+        }
+    }
     EXPECT_EQ(j.value(QStringLiteral("controller")).toString(), QStringLiteral("bsmc"));
+    const QJsonObject gains = j.value(QStringLiteral("gains")).toObject();
+    EXPECT_DOUBLE_EQ(gains.value(QStringLiteral("C1")).toDouble(), 2.0);  // Table I's
+    for (auto it = gains.begin(); it != gains.end(); ++it)
+        EXPECT_TRUE(it->isDouble()) << it.key().toStdString();
 
     const double rms = number(j, "cross_track_rms_m");
     const double p95 = number(j, "cross_track_p95_m");
@@ -382,6 +390,64 @@ TEST(Simulate, MissionFileFromPlanGivesTheSameRunAsTheDemo)
                                     QStringLiteral("40"), QStringLiteral("--json")});
     ASSERT_EQ(slower.exitCode, 0) << slower.err.toStdString();
     EXPECT_DOUBLE_EQ(number(slower.json(), "path_duration_s"), 320.0);
+}
+
+// Issue 11, item 2: the mission file's controller and simulation sections are what `simulate
+// --mission` runs, unless a flag overrides them; the JSON names the controller and its gains.
+TEST(Simulate, TheMissionFilesControllerAndSimulationAreUsedUnlessAFlagOverrides)
+{
+    QTemporaryDir dir;
+    ASSERT_TRUE(dir.isValid());
+    const QString path = dir.filePath(QStringLiteral("mission.json"));
+    const CliRun plan = cli({QStringLiteral("plan"), QStringLiteral("--demo"), QStringLiteral("--row-speed"),
+                             QStringLiteral("0.5"), QStringLiteral("--turn-speed"), QStringLiteral("0.3"),
+                             QStringLiteral("--out"), path});
+    ASSERT_EQ(plan.exitCode, 0) << plan.err.toStdString();
+    QFile f(path);
+    ASSERT_TRUE(f.open(QIODevice::ReadOnly));
+    QJsonObject mission = QJsonDocument::fromJson(f.readAll()).object();
+    f.close();
+    // plan writes the default sections.
+    EXPECT_EQ(mission[QStringLiteral("controller")].toObject()[QStringLiteral("name")].toString(), QStringLiteral("bsmc"));
+    QJsonObject controller = mission[QStringLiteral("controller")].toObject();
+    QJsonObject gains = controller[QStringLiteral("gains")].toObject();
+    gains[QStringLiteral("C1")] = 3.5;
+    gains[QStringLiteral("h")] = 4.5;
+    controller[QStringLiteral("gains")] = gains;
+    controller[QStringLiteral("name")] = QStringLiteral("stanley");
+    mission[QStringLiteral("controller")] = controller;
+    QJsonObject simulation = mission[QStringLiteral("simulation")].toObject();
+    QJsonObject disturbances = simulation[QStringLiteral("disturbances")].toObject();
+    disturbances[QStringLiteral("seed")] = 77;
+    simulation[QStringLiteral("disturbances")] = disturbances;
+    mission[QStringLiteral("simulation")] = simulation;
+    ASSERT_TRUE(f.open(QIODevice::WriteOnly | QIODevice::Truncate));
+    f.write(QJsonDocument(mission).toJson());
+    f.close();
+
+    const CliRun fromFile = simulate({QStringLiteral("--mission"), path, QStringLiteral("--json")});
+    ASSERT_EQ(fromFile.exitCode, 0) << fromFile.err.toStdString();
+    const QJsonObject a = fromFile.json();
+    EXPECT_EQ(a[QStringLiteral("controller")].toString(), QStringLiteral("stanley"));
+    EXPECT_DOUBLE_EQ(a[QStringLiteral("gains")].toObject()[QStringLiteral("C1")].toDouble(), 3.5);
+    EXPECT_DOUBLE_EQ(a[QStringLiteral("gains")].toObject()[QStringLiteral("stanley_gain")].toDouble(), 1.5);
+    EXPECT_DOUBLE_EQ(number(a, "seed"), 77.0);
+
+    const CliRun overridden = simulate({QStringLiteral("--mission"), path, QStringLiteral("--controller"),
+                                        QStringLiteral("bsmc"), QStringLiteral("--C1"), QStringLiteral("5"),
+                                        QStringLiteral("--seed"), QStringLiteral("3"), QStringLiteral("--json")});
+    ASSERT_EQ(overridden.exitCode, 0) << overridden.err.toStdString();
+    const QJsonObject b = overridden.json();
+    EXPECT_EQ(b[QStringLiteral("controller")].toString(), QStringLiteral("bsmc"));
+    EXPECT_DOUBLE_EQ(b[QStringLiteral("gains")].toObject()[QStringLiteral("C1")].toDouble(), 5.0);
+    EXPECT_DOUBLE_EQ(b[QStringLiteral("gains")].toObject()[QStringLiteral("h")].toDouble(), 4.5);  // the file's
+    EXPECT_DOUBLE_EQ(number(b, "seed"), 3.0);
+
+    // The readable report says where the disturbances came from.
+    const CliRun text = simulate({QStringLiteral("--mission"), path});
+    ASSERT_EQ(text.exitCode, 0) << text.err.toStdString();
+    EXPECT_TRUE(text.out.contains("the mission's disturbances")) << text.out.toStdString();
+    EXPECT_TRUE(text.out.contains("seed 77")) << text.out.toStdString();
 }
 
 TEST(Compare, WritesTheTableOfAllControllersAtBothTimings)

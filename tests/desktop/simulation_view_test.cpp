@@ -308,5 +308,52 @@ TEST(SimulationView, aDisturbanceChangeRerunsTheCurrentAndTheBaselineRun)
     EXPECT_EQ(f.view->currentRun()->result->config.slope.grade, 0.0);
 }
 
+// Issue 11, item 2: a gain change is an undoable edit that marks the mission modified, and the
+// mission file keeps the controller, its gains, the model and the disturbances.
+TEST(SimulationView, aGainChangeIsAnUndoableEditThatIsSavedWithTheMission)
+{
+    SimFixture f;
+    ASSERT_TRUE(f.settle());
+    ASSERT_FALSE(f.doc.isDirty());
+    QDoubleSpinBox* c1 = f.view->tuning()->gainSpinBox(QStringLiteral("C1"));
+    const int generation = f.view->currentRun()->generation;
+    c1->setValue(4.0);
+    c1->setValue(5.0);  // two changes of one gain in a row (a slider's drag): one undo step
+    EXPECT_TRUE(f.doc.isDirty());
+    EXPECT_DOUBLE_EQ(f.doc.tuning().gains.C1, 5.0);
+    ASSERT_EQ(f.doc.undoStack()->count(), 1);
+    EXPECT_EQ(f.doc.undoStack()->undoText(), QStringLiteral("Change C1"));
+    ASSERT_TRUE(f.newRunAfter(generation));
+    ASSERT_TRUE(f.settle());
+    EXPECT_DOUBLE_EQ(f.view->currentRun()->result->controllerParams.C1, 5.0);
+
+    f.view->tuning()->vehicleSpinBox(QStringLiteral("mass"))->setValue(500.0);
+    ASSERT_EQ(f.doc.undoStack()->count(), 2);
+    f.doc.undoStack()->undo();
+    EXPECT_DOUBLE_EQ(f.doc.tuning().simulation.vehicle.massKg, VehicleParams{}.massKg);
+    EXPECT_DOUBLE_EQ(f.view->tuning()->vehicleSpinBox(QStringLiteral("mass"))->value(), VehicleParams{}.massKg);
+    f.doc.undoStack()->undo();
+    EXPECT_DOUBLE_EQ(f.doc.tuning().gains.C1, ControllerParams{}.C1);
+    EXPECT_DOUBLE_EQ(c1->value(), ControllerParams{}.C1);  // the panel shows the document's tuning
+    EXPECT_FALSE(f.doc.isDirty());
+    f.doc.undoStack()->redo();
+    EXPECT_DOUBLE_EQ(c1->value(), 5.0);
+
+    // Saved and reopened, the gain and a disturbance are still there (they were reset to 2.00 before).
+    qobject_cast<QComboBox*>(f.view->tuning()->findChildren<QComboBox*>().front())->setCurrentIndex(2);  // pure pursuit
+    EXPECT_EQ(f.doc.tuning().controller, ControllerKind::PurePursuit);
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("tuned.json"));
+    ASSERT_TRUE(f.doc.saveAs(path));
+    EXPECT_FALSE(f.doc.isDirty());
+    MissionDocument reopened;
+    ASSERT_TRUE(reopened.open(path));
+    EXPECT_DOUBLE_EQ(reopened.tuning().gains.C1, 5.0);
+    EXPECT_EQ(reopened.tuning().controller, ControllerKind::PurePursuit);
+    SimulationView view(&reopened);
+    EXPECT_DOUBLE_EQ(view.tuning()->gainSpinBox(QStringLiteral("C1"))->value(), 5.0);
+    EXPECT_EQ(view.tuning()->tuning(), reopened.tuning());
+}
+
 }  // namespace
 }  // namespace sp

@@ -481,5 +481,109 @@ TEST(MissionFile, SaveIntoMissingDirectoryFails)
     EXPECT_EQ(r.error().kind, Error::Kind::Io);
 }
 
+// Issue 11, item 2: what a mission is tuned and simulated with is part of its file.
+Tuning tunedTuning()
+{
+    Tuning t;
+    t.controller = ControllerKind::PurePursuit;
+    t.gains.C1 = 3.456789;  // more digits than the app's spin box shows
+    t.gains.h = 4.5;
+    t.gains.phi = 0.07;
+    t.gains.lookAheadMinM = 1.25;
+    t.gains.stanleyGain = 2.75;
+    t.simulation.ideal = false;
+    t.simulation.gnssNoiseM = 0.02;
+    t.simulation.latencyS = 0.1;
+    t.simulation.mismatch = 0.3;
+    t.simulation.slopeGrade = 0.04;
+    t.simulation.offsetM = -0.25;
+    t.simulation.seed = 4242;
+    t.simulation.vehicle.massKg = 512.5;
+    t.simulation.vehicle.izKgM2 = 140.0;
+    t.simulation.vehicle.cAlphaF = 700.0;
+    t.simulation.vehicle.cAlphaR = 710.0;
+    t.simulation.vehicle.mu = 0.6;
+    return t;
+}
+
+TEST(MissionFile, TheControllerAndTheSimulationRoundTrip)
+{
+    auto m = demoMission();
+    ASSERT_TRUE(m);
+    const Tuning tuning = tunedTuning();
+    const QByteArray json = missionToJson(*m, tuning);
+    const QJsonObject o = QJsonDocument::fromJson(json).object();
+    const QJsonObject controller = o[QStringLiteral("controller")].toObject();
+    EXPECT_EQ(controller[QStringLiteral("version")].toInt(), 1);
+    EXPECT_EQ(controller[QStringLiteral("name")].toString(), QStringLiteral("pure-pursuit"));
+    EXPECT_DOUBLE_EQ(controller[QStringLiteral("gains")].toObject()[QStringLiteral("C1")].toDouble(), 3.456789);
+    const QJsonObject simulation = o[QStringLiteral("simulation")].toObject();
+    EXPECT_EQ(simulation[QStringLiteral("version")].toInt(), 1);
+    EXPECT_DOUBLE_EQ(simulation[QStringLiteral("model")].toObject()[QStringLiteral("mass_kg")].toDouble(), 512.5);
+    EXPECT_DOUBLE_EQ(simulation[QStringLiteral("disturbances")].toObject()[QStringLiteral("latency_s")].toDouble(), 0.1);
+
+    auto back = missionFromJson(json, QStringLiteral("tuned.json"));
+    ASSERT_TRUE(back) << back.error().toString().toStdString();
+    EXPECT_EQ(back->tuning, tuning);
+    // Written from the mission's own tuning, and saved through a file alike.
+    m->tuning = tuning;
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("tuned.json"));
+    ASSERT_TRUE(saveMission(*m, path));
+    auto loaded = loadMission(path);
+    ASSERT_TRUE(loaded) << loaded.error().toString().toStdString();
+    EXPECT_EQ(loaded->tuning, tuning);
+}
+
+TEST(MissionFile, AFileWithoutTheSectionsReadsWithTheDefaultTuning)
+{
+    QJsonObject j = demoJson();
+    j.remove(QStringLiteral("controller"));
+    j.remove(QStringLiteral("simulation"));
+    auto m = missionFromJson(bytes(j), QStringLiteral("older.json"));
+    ASSERT_TRUE(m) << m.error().toString().toStdString();
+    EXPECT_EQ(m->tuning, Tuning{});
+    // A section may give only some keys; the rest keep their defaults.
+    j[QStringLiteral("controller")] =
+        QJsonObject{{QStringLiteral("version"), 1}, {QStringLiteral("gains"), QJsonObject{{QStringLiteral("k"), 1.5}}}};
+    auto partial = missionFromJson(bytes(j), QStringLiteral("partial.json"));
+    ASSERT_TRUE(partial) << partial.error().toString().toStdString();
+    Tuning expected;
+    expected.gains.k = 1.5;
+    EXPECT_EQ(partial->tuning, expected);
+}
+
+TEST(MissionFile, ABadControllerOrSimulationSectionIsNamedWithItsKey)
+{
+    const auto errorOf = [](const char* section, const QJsonObject& value) {
+        QJsonObject j = demoJson();
+        j[QLatin1String(section)] = value;
+        auto m = missionFromJson(bytes(j), QStringLiteral("m.json"));
+        EXPECT_FALSE(m.has_value()) << section;
+        return m ? QString() : m.error().toString();
+    };
+    const QJsonValue v1 = 1;
+    EXPECT_TRUE(errorOf("controller", {{QStringLiteral("version"), v1},
+                                       {QStringLiteral("gains"), QJsonObject{{QStringLiteral("Cl"), 2.0}}}})
+                    .contains(QStringLiteral("controller.gains.Cl: unknown key")));
+    EXPECT_TRUE(errorOf("controller", {{QStringLiteral("version"), v1}, {QStringLiteral("name"), QStringLiteral("lqr")}})
+                    .contains(QStringLiteral("controller.name")));
+    EXPECT_TRUE(errorOf("controller", {{QStringLiteral("version"), v1},
+                                       {QStringLiteral("gains"), QJsonObject{{QStringLiteral("phi"), -1.0}}}})
+                    .contains(QStringLiteral("controller.gains")));
+    EXPECT_TRUE(errorOf("controller", {{QStringLiteral("version"), 2}}).contains(QStringLiteral("version 2")));
+    EXPECT_TRUE(errorOf("controller", {{QStringLiteral("name"), QStringLiteral("bsmc")}})
+                    .contains(QStringLiteral("controller.version")));
+    EXPECT_TRUE(errorOf("simulation", {{QStringLiteral("version"), v1},
+                                       {QStringLiteral("disturbances"), QJsonObject{{QStringLiteral("latency_s"), 5.0}}}})
+                    .contains(QStringLiteral("simulation")));
+    EXPECT_TRUE(errorOf("simulation", {{QStringLiteral("version"), v1},
+                                       {QStringLiteral("model"), QJsonObject{{QStringLiteral("mass_kg"), QStringLiteral("heavy")}}}})
+                    .contains(QStringLiteral("simulation.model.mass_kg: expected a number of kg")));
+    EXPECT_TRUE(errorOf("simulation", {{QStringLiteral("version"), v1},
+                                       {QStringLiteral("disturbances"), QJsonObject{{QStringLiteral("seed"), 1.5}}}})
+                    .contains(QStringLiteral("simulation.disturbances.seed")));
+}
+
 }  // namespace
 }  // namespace sp

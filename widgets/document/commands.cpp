@@ -18,7 +18,7 @@ QString tr(const char* text)
     return QCoreApplication::translate("sp::commands", text);
 }
 
-enum MergeId { kMoveAnchorId = 1 };
+enum MergeId { kMoveAnchorId = 1, kTuningId = 2 };
 
 // Every edit stores the whole state before and after: undo then restores exactly what was there,
 // bit for bit, whatever the edit did. Cheap even for a farm of 600 anchors: their names and
@@ -59,6 +59,35 @@ private:
     MissionSettings afterSettings_;
     int mergeId_;
     std::pair<int, int> mergeKey_;  // (anchor, gesture)
+};
+
+// A change of what the mission is simulated with: no re-plan, only the tuning before and after.
+class TuningCommand : public QUndoCommand {
+public:
+    TuningCommand(MissionDocument& doc, const QString& text, Tuning after, QString mergeKey)
+        : QUndoCommand(text), doc_(doc), before_(doc.tuning()), after_(std::move(after)), mergeKey_(std::move(mergeKey))
+    {
+    }
+
+    void redo() override { doc_.applyTuning(after_); }
+    void undo() override { doc_.applyTuning(before_); }
+    [[nodiscard]] int id() const override { return mergeKey_.isEmpty() ? -1 : kTuningId; }
+    bool mergeWith(const QUndoCommand* other) override
+    {
+        const auto* o = static_cast<const TuningCommand*>(other);
+        if (o->mergeKey_ != mergeKey_)
+            return false;
+        after_ = o->after_;
+        // A drag that ends where it began is no edit at all (QUndoStack drops an obsolete command).
+        setObsolete(after_ == before_);
+        return true;
+    }
+
+private:
+    MissionDocument& doc_;
+    Tuning before_;
+    Tuning after_;
+    QString mergeKey_;
 };
 
 Expected<void> checkIndex(const MissionDocument& doc, int index)
@@ -275,6 +304,17 @@ Expected<void> setCrs(MissionDocument& doc, int epsg)
         return fail(Error::Kind::Crs, tr("The mission has no map frame to change the CRS of."));
     }
     push(doc, new StateCommand(doc, tr("Change CRS to %1").arg(crs->authorityCode()), doc.anchors(), std::move(s)));
+    return {};
+}
+
+Expected<void> setTuning(MissionDocument& doc, const Tuning& tuning, const QString& what)
+{
+    if (auto ok = validate(tuning); !ok)
+        return ok;
+    if (tuning == doc.tuning())
+        return {};
+    const QString text = what.isEmpty() ? tr("Change the simulation settings") : tr("Change %1").arg(what);
+    doc.undoStack()->push(new TuningCommand(doc, text, tuning, what));
     return {};
 }
 

@@ -14,6 +14,7 @@
 #include "geo/anchor.h"
 #include "geo/coordinates.h"
 #include "plan/path_planner.h"
+#include "sim/tuning.h"
 
 #include <QString>
 
@@ -48,6 +49,12 @@ Expected<void> setAnchorOrder(MissionDocument& doc, AnchorOrder order);
 /// Changes the mission CRS to EPSG:`epsg`. The local origin moves with it (the old origin's
 /// position in the new CRS, rounded to 1 m), so the field stays where it was on the map.
 Expected<void> setCrs(MissionDocument& doc, int epsg);
+
+/// The controller, its gains, the vehicle model and the disturbances the mission is simulated with
+/// (validate(Tuning) first; an unchanged tuning pushes nothing). No re-plan. `what` names the change
+/// for the undo stack ("C1" gives "Change C1"); consecutive changes with the same non-empty `what`
+/// merge into one undo step, so that a slider's drag is one step.
+Expected<void> setTuning(MissionDocument& doc, const Tuning& tuning, const QString& what = {});
 
 /// A fresh anchor name not used in the document: "a<n>".
 [[nodiscard]] QString freshAnchorName(const MissionDocument& doc);

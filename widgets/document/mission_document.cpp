@@ -62,7 +62,8 @@ bool MissionDocument::isDirty() const
     return forcedDirty_ || !undoStack_.isClean();
 }
 
-Expected<void> MissionDocument::reset(AnchorSet anchors, MissionSettings settings, const QString& filePath)
+Expected<void> MissionDocument::reset(AnchorSet anchors, MissionSettings settings, const QString& filePath,
+                                      const Tuning& tuning)
 {
     auto pinned = pinFrame(anchors, std::move(settings));
     if (!pinned)
@@ -72,8 +73,12 @@ Expected<void> MissionDocument::reset(AnchorSet anchors, MissionSettings setting
     forcedDirty_ = false;
     anchors_ = std::move(anchors);
     settings_ = std::move(*pinned);
+    const bool tuningDiffers = tuning != tuning_;
+    tuning_ = tuning;
     setFilePath(filePath);
     stateWasSet();
+    if (tuningDiffers)
+        emit tuningChanged();
     // The plan of the document before belongs to another field: gone at once, not shown faded
     // under the new anchors until their plan is in.
     if (mission_ || planError_) {
@@ -104,7 +109,7 @@ Expected<void> MissionDocument::open(const QString& path)
     auto loaded = loadMission(path);
     if (!loaded)
         return std::unexpected(loaded.error());
-    return reset(std::move(loaded->anchors), loaded->settings, path);
+    return reset(std::move(loaded->anchors), loaded->settings, path, loaded->tuning);
 }
 
 Expected<void> MissionDocument::recover(const QString& recoveryPath, const QString& originalPath)
@@ -112,7 +117,7 @@ Expected<void> MissionDocument::recover(const QString& recoveryPath, const QStri
     auto loaded = loadMission(recoveryPath);
     if (!loaded)
         return std::unexpected(loaded.error());
-    if (auto ok = reset(std::move(loaded->anchors), loaded->settings, originalPath); !ok)
+    if (auto ok = reset(std::move(loaded->anchors), loaded->settings, originalPath, loaded->tuning); !ok)
         return ok;
     setForcedDirty(true);
     return {};
@@ -128,7 +133,7 @@ Expected<void> MissionDocument::save()
                     tr("The mission cannot be saved while it cannot be planned: %1")
                         .arg(planError_ ? planError_->toString() : QString()),
                     filePath_);
-    if (auto ok = saveMission(*mission_, filePath_); !ok)
+    if (auto ok = saveMission(*mission_, tuning_, filePath_); !ok)
         return ok;
     undoStack_.setClean();
     setForcedDirty(false);
@@ -197,6 +202,19 @@ void MissionDocument::applyState(const AnchorSet& anchors, const MissionSettings
     anchors_ = anchors;
     settings_ = settings;
     stateWasSet();
+}
+
+void MissionDocument::applyTuning(const Tuning& tuning)
+{
+    if (tuning == tuning_)
+        return;
+    tuning_ = tuning;
+    emit tuningChanged();
+}
+
+QByteArray MissionDocument::missionFileBytes() const
+{
+    return mission_ ? missionToJson(*mission_, tuning_) : QByteArray();
 }
 
 void MissionDocument::stateWasSet()

@@ -42,6 +42,10 @@ public:
     /// The user's settings, with the CRS and the local origin pinned when the document was loaded
     /// (so that the map does not shift while anchors move).
     [[nodiscard]] const MissionSettings& settings() const { return settings_; }
+    /// What the mission is simulated with: the controller, its gains, the vehicle model and the
+    /// disturbances (the mission file's "controller" and "simulation" sections). Edited through
+    /// commands::setTuning, undoable, and saved with the mission; a change does not re-plan.
+    [[nodiscard]] const Tuning& tuning() const { return tuning_; }
     /// The last plan delivered, or nullptr if that planning failed (or nothing was planned yet).
     /// It is the plan of anchors() and settings() once planIsCurrent(); before, that of the edit
     /// before (a new document, reset(), starts without one).
@@ -74,7 +78,8 @@ public:
     /// Replaces the whole document (clears the undo stack, not dirty). Fails only if the CRS and
     /// origin cannot be determined (no anchors and none given, unknown EPSG code); a failed plan
     /// is kept as planError().
-    Expected<void> reset(AnchorSet anchors, MissionSettings settings, const QString& filePath = {});
+    Expected<void> reset(AnchorSet anchors, MissionSettings settings, const QString& filePath = {},
+                         const Tuning& tuning = {});
     /// The embedded demo field (sp::demoAnchors, sp::demoSettings), as a new unsaved document.
     Expected<void> loadDemo();
     /// Opens a mission file (sp::loadMission). On failure the document is unchanged.
@@ -98,6 +103,10 @@ public:
     /// is cleared and the document is dirty. On failure the document is unchanged.
     Expected<void> importAnchors(const QString& path, const AnchorImportOptions& options = {});
 
+    /// The mission file of the last plan delivered with the current tuning (sp::missionToJson), as
+    /// Save writes it; empty if there is no plan. For the autosave, the export and the upload.
+    [[nodiscard]] QByteArray missionFileBytes() const;
+
     /// Local frame (m) -> WGS-84, through the pinned CRS and origin. Height in metres.
     [[nodiscard]] Expected<Geodetic> localToGeodetic(const Eigen::Vector2d& local, double heightM = 0.0) const;
     /// Local frame (m) -> mission CRS easting/northing (m).
@@ -107,10 +116,14 @@ public:
 
     /// Sets anchors and settings and starts their plan; for commands.h only (widgets push commands).
     void applyState(const AnchorSet& anchors, const MissionSettings& settings);
+    /// Sets the tuning; for commands.h only.
+    void applyTuning(const Tuning& tuning);
 
 signals:
     /// Anchors or settings changed (an edit, an undo, a new document); their plan follows.
     void stateChanged();
+    /// tuning() changed (an edit, an undo, a new document).
+    void tuningChanged();
     /// A new document replaced the one before (reset(), and so loadDemo, open, recover and
     /// importAnchors): whatever was shown of the one before (a simulated run to compare with, the
     /// map's extent) belongs to another field. Emitted after the new state's stateChanged() (and the
@@ -134,6 +147,7 @@ private:
 
     AnchorSet anchors_;
     MissionSettings settings_;
+    Tuning tuning_;
     std::shared_ptr<const Mission> mission_;
     std::shared_ptr<const PlanDecoration> decoration_;
     std::optional<Error> planError_;

@@ -1,5 +1,6 @@
 #include "simulation_view.h"
 
+#include "commands.h"
 #include "map_view.h"
 #include "metrics_table.h"
 #include "mission_document.h"
@@ -197,12 +198,25 @@ SimulationView::SimulationView(MissionDocument* doc, QWidget* parent)
     connect(doc_, &MissionDocument::planChanged, this, &SimulationView::planChanged);
     // A new document: its runs compare with nothing of the field before (its map refits itself).
     connect(doc_, &MissionDocument::replaced, this, &SimulationView::dropRuns);
-    connect(tuning_, &TuningPanel::controllerChanged, this, [this] {
-        currentStale_ = true;
-        refresh();
+    // The document's tuning is the truth: the panel's edits become undoable commands, and the
+    // panel shows whatever the document has (an undo, a mission opened with its own tuning).
+    tuning_->setTuning(doc_->tuning());
+    simulatedTuning_ = doc_->tuning();
+    connect(tuning_, &TuningPanel::edited, this, [this](const Tuning& tuning, const QString& what) {
+        if (auto ok = commands::setTuning(*doc_, tuning, what); !ok) {
+            tuning_->setTuning(doc_->tuning());
+            emit message(ok.error().toString());
+        }
     });
-    connect(tuning_, &TuningPanel::disturbancesChanged, this, [this] {
-        currentStale_ = baselineStale_ = true;
+    connect(doc_, &MissionDocument::tuningChanged, this, [this] {
+        const Tuning& now = doc_->tuning();
+        if (tuning_->tuning() != now)
+            tuning_->setTuning(now);
+        // The baseline runs with its own default gains: only the model and disturbances touch it.
+        if (now.simulation != simulatedTuning_.simulation)
+            baselineStale_ = true;
+        currentStale_ = true;
+        simulatedTuning_ = now;
         refresh();
     });
     metrics_->setBaselineName(baselineCombo_->currentText());  // in the column header's tooltip
@@ -333,12 +347,13 @@ void SimulationView::refresh()
 void SimulationView::startCurrent()
 {
     currentStale_ = false;
-    auto config = toSimConfig(tuning_->disturbances(), mission_->settings.vehicle);
+    const Tuning& tuning = doc_->tuning();
+    auto config = toSimConfig(tuning.simulation, mission_->settings.vehicle);
     if (!config) {
         showBanner(tr("The disturbances are not valid: %1").arg(config.error().toString()));
         return;
     }
-    const ControllerParams params = tuning_->controllerParams();
+    const ControllerParams params = tuning.gains;
     if (auto ok = validate(params); !ok) {
         showBanner(tr("The controller gains are not valid: %1").arg(ok.error().toString()));
         return;
@@ -354,7 +369,7 @@ void SimulationView::startCurrent()
         run.plots = SimPlotWidget::prepareAll(*run.result, columns);
         run.mapPaths = mapPaths.get();
     };
-    currentRunner_.start({mission_, *config, tuning_->controllerKind(), params, prepare});
+    currentRunner_.start({mission_, *config, tuning.controller, params, prepare});
     metricsPending_ = true;
     metrics_->setColumn(MetricsTable::Current, current_ && current_->metrics ? current_->metrics : std::nullopt, true);
     if (!busyTimer_->isActive())
@@ -364,7 +379,7 @@ void SimulationView::startCurrent()
 void SimulationView::startBaseline()
 {
     baselineStale_ = false;
-    auto config = toSimConfig(tuning_->disturbances(), mission_->settings.vehicle);
+    auto config = toSimConfig(doc_->tuning().simulation, mission_->settings.vehicle);
     if (!config)
         return;  // the current run says why
     baseline_.reset();

@@ -2,6 +2,7 @@
 
 #include "sim_plot_widget.h"
 #include "sim_runner.h"
+#include "sim/tuning.h"
 
 #include <QElapsedTimer>
 #include <QWidget>
@@ -127,6 +128,7 @@ private:
     SimRunner currentRunner_;
     SimRunner baselineRunner_;
     std::shared_ptr<const Mission> mission_;  // snapshot of the plan the runs use
+    Tuning simulatedTuning_;                  // the document's tuning the runs were last marked stale for
     std::shared_ptr<SimRun> current_, previous_, baseline_;
     bool currentStale_ = true;
     bool baselineStale_ = true;

@@ -128,16 +128,22 @@ TuningPanel::TuningPanel(QWidget* parent)
 
     connect(controller_, &QComboBox::currentIndexChanged, this, [this] {
         updateEnabled();
-        emit controllerChanged();
+        userChanged(tr("the controller"));
     });
     connect(ideal_, &QCheckBox::toggled, this, [this] {
         updateEnabled();
-        emit disturbancesChanged();
+        userChanged(tr("Ideal (no disturbances)"));
     });
-    for (QDoubleSpinBox* s : {gnssNoise_, latency_, mismatch_, slope_, offset_, mass_, iz_, cAlphaF_, cAlphaR_, mu_})
-        connect(s, &QDoubleSpinBox::valueChanged, this, &TuningPanel::disturbancesChanged);
-    connect(seed_, &QSpinBox::valueChanged, this, &TuningPanel::disturbancesChanged);
-    updateEnabled();
+    // Each setting's name in the undo history is its label in the panel.
+    const std::pair<QDoubleSpinBox*, QString> named[] = {
+        {gnssNoise_, tr("GNSS noise")}, {latency_, tr("Latency")},        {mismatch_, tr("Mismatch")},
+        {slope_, tr("Slope")},          {offset_, tr("Start offset")},   {mass_, tr("Mass m")},
+        {iz_, tr("Yaw inertia I_z")},   {cAlphaF_, tr("C_α front")},      {cAlphaR_, tr("C_α rear")},
+        {mu_, tr("Friction μ")}};
+    for (const auto& [spin, name] : named)
+        connect(spin, &QDoubleSpinBox::valueChanged, this, [this, name] { userChanged(name); });
+    connect(seed_, &QSpinBox::valueChanged, this, [this] { userChanged(tr("Seed")); });
+    setTuning(Tuning{});
 }
 
 void TuningPanel::addGain(QGridLayout* grid, const QString& key, const QString& label, double ControllerParams::*member,
@@ -165,10 +171,10 @@ void TuningPanel::addGain(QGridLayout* grid, const QString& key, const QString& 
     spin->setValue(ControllerParams{}.*member);
     slider->setValue(toSlider(spin->value()));
     connect(slider, &QSlider::valueChanged, spin, [spin, fromSlider](int pos) { spin->setValue(fromSlider(pos)); });
-    connect(spin, &QDoubleSpinBox::valueChanged, this, [this, slider, toSlider](double v) {
+    connect(spin, &QDoubleSpinBox::valueChanged, this, [this, slider, toSlider, label](double v) {
         const QSignalBlocker block(slider);
         slider->setValue(toSlider(v));
-        emit controllerChanged();
+        userChanged(label);
     });
     grid->addWidget(name, row, 0);
     grid->addWidget(spin, row, 1);
@@ -177,7 +183,7 @@ void TuningPanel::addGain(QGridLayout* grid, const QString& key, const QString& 
 
 void TuningPanel::updateEnabled()
 {
-    const bool bsmc = controllerKind() == ControllerKind::Bsmc;
+    const bool bsmc = static_cast<ControllerKind>(controller_->currentData().toInt()) == ControllerKind::Bsmc;
     for (const Gain& g : gains_) {
         g.spin->setEnabled(bsmc);
         g.slider->setEnabled(bsmc);
@@ -189,36 +195,62 @@ void TuningPanel::updateEnabled()
         w->setEnabled(real);
 }
 
-ControllerKind TuningPanel::controllerKind() const
+Tuning TuningPanel::tuning() const
 {
-    return static_cast<ControllerKind>(controller_->currentData().toInt());
-}
-
-void TuningPanel::setControllerKind(ControllerKind kind)
-{
-    controller_->setCurrentIndex(controller_->findData(static_cast<int>(kind)));
-}
-
-ControllerParams TuningPanel::controllerParams() const
-{
-    ControllerParams p;
+    // A spin box rounds to its decimals; a value it still shows as set keeps its exact value (a
+    // mission file may hold more digits), so that an edit of one setting changes no other.
+    const auto value = [](const QDoubleSpinBox* spin, double exact, double scale = 1.0) {
+        return spin->textFromValue(spin->value()) == spin->textFromValue(exact * scale) ? exact : spin->value() / scale;
+    };
+    Tuning t = shown_;
+    t.controller = static_cast<ControllerKind>(controller_->currentData().toInt());
     for (const Gain& g : gains_)
-        p.*g.member = g.spin->value();
-    return p;
+        t.gains.*g.member = value(g.spin, shown_.gains.*g.member);
+    const DisturbanceSettings& was = shown_.simulation;
+    DisturbanceSettings& d = t.simulation;
+    d.ideal = ideal_->isChecked();
+    d.gnssNoiseM = value(gnssNoise_, was.gnssNoiseM);
+    d.latencyS = value(latency_, was.latencyS);
+    d.mismatch = value(mismatch_, was.mismatch, 100.0);
+    d.slopeGrade = value(slope_, was.slopeGrade, 100.0);
+    d.offsetM = value(offset_, was.offsetM);
+    if (static_cast<std::uint64_t>(seed_->value()) != std::min<std::uint64_t>(was.seed, static_cast<std::uint64_t>(seed_->maximum())))
+        d.seed = static_cast<std::uint64_t>(seed_->value());
+    d.vehicle = VehicleDynamics{value(mass_, was.vehicle.massKg), value(iz_, was.vehicle.izKgM2),
+                                value(cAlphaF_, was.vehicle.cAlphaF), value(cAlphaR_, was.vehicle.cAlphaR),
+                                value(mu_, was.vehicle.mu)};
+    return t;
 }
 
-DisturbanceSettings TuningPanel::disturbances() const
+void TuningPanel::setTuning(const Tuning& tuning)
 {
-    DisturbanceSettings d;
-    d.ideal = ideal_->isChecked();
-    d.gnssNoiseM = gnssNoise_->value();
-    d.latencyS = latency_->value();
-    d.mismatch = mismatch_->value() / 100.0;
-    d.slopeGrade = slope_->value() / 100.0;
-    d.offsetM = offset_->value();
-    d.seed = static_cast<std::uint64_t>(seed_->value());
-    d.vehicle = VehicleDynamics{mass_->value(), iz_->value(), cAlphaF_->value(), cAlphaR_->value(), mu_->value()};
-    return d;
+    setting_ = true;
+    shown_ = tuning;
+    const DisturbanceSettings& d = tuning.simulation;
+    controller_->setCurrentIndex(controller_->findData(static_cast<int>(tuning.controller)));
+    for (const Gain& g : gains_)
+        g.spin->setValue(tuning.gains.*g.member);  // the slider follows
+    ideal_->setChecked(d.ideal);
+    gnssNoise_->setValue(d.gnssNoiseM);
+    latency_->setValue(d.latencyS);
+    mismatch_->setValue(d.mismatch * 100.0);
+    slope_->setValue(d.slopeGrade * 100.0);
+    offset_->setValue(d.offsetM);
+    seed_->setValue(static_cast<int>(std::min<std::uint64_t>(d.seed, static_cast<std::uint64_t>(seed_->maximum()))));
+    mass_->setValue(d.vehicle.massKg);
+    iz_->setValue(d.vehicle.izKgM2);
+    cAlphaF_->setValue(d.vehicle.cAlphaF);
+    cAlphaR_->setValue(d.vehicle.cAlphaR);
+    mu_->setValue(d.vehicle.mu);
+    setting_ = false;
+    updateEnabled();
+}
+
+void TuningPanel::userChanged(const QString& what)
+{
+    if (setting_)
+        return;
+    emit edited(tuning(), what);
 }
 
 QDoubleSpinBox* TuningPanel::vehicleSpinBox(const QString& key) const

@@ -18,19 +18,20 @@ class QSpinBox;
 namespace sp {
 
 /// The controller and its gains (C1, h, k, rho_bar, Phi), the nominal vehicle model (Table I) and
-/// the disturbance set, each with its
-/// unit and a tooltip. Gains have a spin box and a slider (logarithmic over the gain's range);
-/// every change is signalled at once, so the view re-simulates while a slider moves.
+/// the disturbance set, each with its unit and a tooltip. Gains have a spin box and a slider
+/// (logarithmic over the gain's range). The panel shows a Tuning (setTuning) and says what the
+/// user changed (edited) at once, so that the view re-simulates while a slider moves; it keeps no
+/// state of its own beyond what it shows: the document's tuning is the truth (commands::setTuning).
 class TuningPanel : public QWidget {
     Q_OBJECT
 
 public:
     explicit TuningPanel(QWidget* parent = nullptr);
 
-    [[nodiscard]] ControllerKind controllerKind() const;
-    [[nodiscard]] ControllerParams controllerParams() const;
-    [[nodiscard]] DisturbanceSettings disturbances() const;
-    void setControllerKind(ControllerKind kind);
+    /// What the panel shows: the tuning last set, with the user's changes since.
+    [[nodiscard]] Tuning tuning() const;
+    /// Shows `tuning` without signalling edited().
+    void setTuning(const Tuning& tuning);
 
     /// The spin box of a vehicle-model parameter by its key ("mass", "iz", "c_alpha_f",
     /// "c_alpha_r", "mu"), for tests and tools.
@@ -40,10 +41,9 @@ public:
     [[nodiscard]] QSlider* gainSlider(const QString& key) const;
 
 signals:
-    /// The controller or a gain changed.
-    void controllerChanged();
-    /// A disturbance changed.
-    void disturbancesChanged();
+    /// The user changed the controller, a gain, the model or a disturbance: `tuning` is what the
+    /// panel shows now, `what` names the changed setting for people ("C1", "GNSS noise").
+    void edited(const Tuning& tuning, const QString& what);
 
 private:
     struct Gain {
@@ -57,7 +57,10 @@ private:
     void addGain(QGridLayout* grid, const QString& key, const QString& label, double ControllerParams::*member,
                  double min, double max, int decimals, const QString& unit, const QString& tip);
     void updateEnabled();
+    void userChanged(const QString& what);
 
+    Tuning shown_;  // the last tuning set; keeps the gains the panel has no widget for
+    bool setting_ = false;
     QComboBox* controller_;
     QLabel* gainNote_;
     std::vector<Gain> gains_;

@@ -52,6 +52,7 @@ Autosave::Autosave(MissionDocument* doc, QString dir, QObject* parent)
     timer_.setInterval(60 * 1000);
     connect(&timer_, &QTimer::timeout, this, &Autosave::saveNow);
     connect(doc_, &MissionDocument::planChanged, this, &Autosave::onChanged);
+    connect(doc_, &MissionDocument::tuningChanged, this, &Autosave::onChanged);
     connect(doc_, &MissionDocument::dirtyChanged, this, [this](bool dirty) {
         if (!dirty)
             discard();  // saved, or undone back to the saved state: nothing to recover
@@ -94,7 +95,7 @@ bool Autosave::saveNow()
                            {QStringLiteral("saved_at"), QDateTime::currentDateTime().toString(Qt::ISODateWithMs)},
                            {QStringLiteral("pid"), QCoreApplication::applicationPid()}};
     // Mission first, sidecar second: a sidecar always describes a complete recovery file.
-    auto ok = writeAtomically(recoveryFilePath(), missionToJson(*doc_->mission()));
+    auto ok = writeAtomically(recoveryFilePath(), doc_->missionFileBytes());
     if (ok)
         ok = writeAtomically(metaFilePath(), QJsonDocument(meta).toJson());
     if (!ok) {

@@ -219,7 +219,7 @@ Expected<QStringList> ExportDialog::exportFiles()
         return fail(Error::Kind::Invalid, tr("The mission file and the trajectory must be different files."), csvPath);
 
     // Everything in memory first, so that nothing is written unless both files can be made.
-    const QByteArray json = missionToJson(m);
+    const QByteArray json = doc_->missionFileBytes();
     QByteArray csv;
     if (withCsv) {
         auto c = trajectoryCsv(m, period_->value());

@@ -30,7 +30,7 @@ Expected<QStringList> restartArguments(const MissionDocument& doc, const QString
                     QCoreApplication::translate("sp::Restart", "Cannot create the folder %1 for the restart.").arg(dir));
     const QString path = dir + QStringLiteral("/resume-%1.json").arg(QCoreApplication::applicationPid());
     QSaveFile f(path);
-    const QByteArray bytes = missionToJson(*doc.mission());
+    const QByteArray bytes = doc.missionFileBytes();
     if (!f.open(QIODevice::WriteOnly) || f.write(bytes) != bytes.size() || !f.commit())
         return fail(Error::Kind::Io,
                     QCoreApplication::translate("sp::Restart", "Cannot write the mission for the restart: %1")
@@ -54,7 +54,7 @@ Expected<void> resumeSession(MissionDocument& doc, const QString& resumePath, co
         auto loaded = loadMission(resumePath);
         if (!loaded)
             return std::unexpected(loaded.error());
-        if (auto ok = doc.reset(std::move(loaded->anchors), loaded->settings, originalPath); !ok)
+        if (auto ok = doc.reset(std::move(loaded->anchors), loaded->settings, originalPath, loaded->tuning); !ok)
             return ok;
     }
     QFile::remove(resumePath);

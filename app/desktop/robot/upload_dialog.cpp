@@ -300,7 +300,7 @@ Expected<void> UploadDialog::upload()
         return fail(Error::Kind::Invalid, itemsError_.isEmpty() ? tr("The mission has no items to upload.") : itemsError_);
     std::optional<mavlink::FtpUpload> ftp;
     if (ftp_->isChecked()) {
-        const QByteArray json = missionToJson(*doc_->mission());
+        const QByteArray json = doc_->missionFileBytes();
         ftp = mavlink::FtpUpload{QLatin1String(mavlink::kMissionFtpPath), mavlink::Bytes(json.begin(), json.end()), {}};
         bytesBar_->setRange(0, static_cast<int>(json.size()));
         bytesBar_->setValue(0);
