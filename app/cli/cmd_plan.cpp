@@ -39,6 +39,8 @@ constexpr NumberOption kFieldOptions[] = {
     {"wheelbase", "metres", "Wheelbase L = l_f + l_r."},
     {"tyre-width", "metres", "Tyre width (a wheel is on the bed within w_f/2 + half of it)."},
     {"steer-limit", "degrees", "Steering angle limit per axle."},
+    {"max-row-speed", "m/s", "Fastest the robot may drive along a row (default 1); a faster row fails the checks."},
+    {"max-turn-speed", "m/s", "Fastest the robot may drive in a turn (default 0.6); a faster turn fails the checks."},
 };
 
 double* targetFor(const char* name, MissionSettings& s)
@@ -53,6 +55,8 @@ double* targetFor(const char* name, MissionSettings& s)
     if (n == QLatin1String("body-length")) return &s.vehicle.bodyLength;
     if (n == QLatin1String("wheelbase")) return &s.vehicle.wheelbase;
     if (n == QLatin1String("tyre-width")) return &s.vehicle.tyreWidth;
+    if (n == QLatin1String("max-row-speed")) return &s.vehicle.maxRowSpeedMps;
+    if (n == QLatin1String("max-turn-speed")) return &s.vehicle.maxTurnSpeedMps;
     return nullptr;  // steer-limit is converted from degrees by the caller
 }
 
@@ -187,6 +191,13 @@ void printReport(const Mission& m, const QString& outPath)
                        metres(r.rearRight.minMarginM)));
     printLine(QStringLiteral("  Smallest lane margin            %1 (negative: on the bed)").arg(metres(r.minLaneMarginM)));
     printLine(QStringLiteral("  Wheels over a bed               %1 (wheel-metres, all four wheels)").arg(metres(r.wheelOnBedM)));
+    printLine(QStringLiteral("  Fastest on rows, in turns       %1 m/s, %2 m/s (robot's maximum %3 m/s, %4 m/s)")
+                  .arg(r.rowSpeedMaxMps, 0, 'f', 2)
+                  .arg(r.turnSpeedMaxMps, 0, 'f', 2)
+                  .arg(m.settings.vehicle.maxRowSpeedMps, 0, 'f', 2)
+                  .arg(m.settings.vehicle.maxTurnSpeedMps, 0, 'f', 2));
+    printLine(QStringLiteral("  Slowest turn over its row       %1 of the row's speed (flagged below 0.1)")
+                  .arg(r.slowestTurnSpeedRatio, 0, 'f', 2));
     printLine(QStringLiteral("  Footprint inside headland       %1 (closest corner %2 %3 the field boundary)")
                   .arg(r.headlandOk ? QStringLiteral("yes") : QStringLiteral("NO"))
                   .arg(metres(std::abs(r.headlandWorstM)))

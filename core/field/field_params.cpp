@@ -1,6 +1,7 @@
 #include "field/field_params.h"
 
 #include <cmath>
+#include <tuple>
 
 #include <QCoreApplication>
 
@@ -89,6 +90,15 @@ Expected<void> validate(const VehicleFootprint& v)
             QCoreApplication::translate(
                 "sp::Field", "The steering limit must lie strictly between 0 and 90 degrees; it is %1 degrees.")
                 .arg(v.steerLimitRad * 180.0 / std::numbers::pi, 0, 'g', 6));
+    for (const auto& [value, name, display] :
+         {std::tuple{v.maxRowSpeedMps, QStringLiteral("maxRowSpeed"), QCoreApplication::translate("sp::Field", "maximum row speed")},
+          std::tuple{v.maxTurnSpeedMps, QStringLiteral("maxTurnSpeed"),
+                     QCoreApplication::translate("sp::Field", "maximum turn speed")}})
+        if (!std::isfinite(value) || value <= 0.0)
+            return badParameter(name, QCoreApplication::translate("sp::Field",
+                                                                  "The %1 must be a finite speed greater than 0 m/s; it is %2 m/s.")
+                                          .arg(display)
+                                          .arg(value, 0, 'g', 6));
     return {};
 }
 

@@ -34,6 +34,12 @@ struct VehicleFootprint {
     /// The robot may drive backwards, so the planner may use a three-point turn (K-turn) with a
     /// reverse leg where no forward turn fits the headland (docs/uturn.md).
     bool canReverse = true;
+    /// The fastest the robot may drive along a row, m/s: what its drive and the crop allow (a
+    /// mounted implement, spray drift). The checks flag a row driven faster (docs/field-and-checks.md).
+    double maxRowSpeedMps = 1.0;
+    /// The fastest it may drive in a headland turn, m/s (at r_m = 1.785 m, 0.6 m/s is 0.2 m/s² of
+    /// lateral acceleration, a twentieth of what the tyres grip with).
+    double maxTurnSpeedMps = 0.6;
 
     /// Kinematic minimum turning radius of the four-wheel-steered robot in opposite-phase
     /// steering, L / (2 tan(delta_max)) (READING-NOTES §3): 1.386 m with the defaults.

@@ -138,6 +138,8 @@ QString kindName(PathFinding::Kind k)
     case PathFinding::Kind::WheelOnBed: return QStringLiteral("wheel-on-bed");
     case PathFinding::Kind::OutsideHeadland: return QStringLiteral("outside-headland");
     case PathFinding::Kind::AnchorNotFixed: return QStringLiteral("anchor-not-fixed");
+    case PathFinding::Kind::SpeedAboveLimit: return QStringLiteral("speed-above-limit");
+    case PathFinding::Kind::TurnTooSlow: return QStringLiteral("turn-too-slow");
     }
     return QStringLiteral("unknown");
 }
@@ -813,6 +815,9 @@ QJsonObject reportToJson(const PathReport& report)
                        {QStringLiteral("wheel_on_bed_m"), report.wheelOnBedM},
                        {QStringLiteral("headland_ok"), report.headlandOk},
                        {QStringLiteral("headland_worst_clearance_m"), report.headlandWorstM},
+                       {QStringLiteral("row_speed_max_mps"), report.rowSpeedMaxMps},
+                       {QStringLiteral("turn_speed_max_mps"), report.turnSpeedMaxMps},
+                       {QStringLiteral("slowest_turn_speed_ratio"), report.slowestTurnSpeedRatio},
                        {QStringLiteral("errors"), errors},
                        {QStringLiteral("warnings"), warnings},
                        {QStringLiteral("findings"), findings}};
@@ -837,7 +842,9 @@ QJsonObject settingsToJson(const MissionSettings& s)
                             {QStringLiteral("wheelbase_m"), s.vehicle.wheelbase},
                             {QStringLiteral("tyre_width_m"), s.vehicle.tyreWidth},
                             {QStringLiteral("steer_limit_deg"), s.vehicle.steerLimitRad * kDegPerRad},
-                            {QStringLiteral("can_reverse"), s.vehicle.canReverse}});
+                            {QStringLiteral("can_reverse"), s.vehicle.canReverse},
+                            {QStringLiteral("max_row_speed_mps"), s.vehicle.maxRowSpeedMps},
+                            {QStringLiteral("max_turn_speed_mps"), s.vehicle.maxTurnSpeedMps}});
     QJsonObject timing;
     if (s.timing.segmentTimeS)
         timing.insert(QStringLiteral("segment_time_s"), *s.timing.segmentTimeS);
@@ -903,7 +910,8 @@ Expected<MissionSettings> settingsFromJson(const QJsonObject& json, const Missio
             return std::unexpected(v.error());
         const QString p = QStringLiteral("vehicle");
         const QString m = QStringLiteral("metres");
-        SP_TRY(r.onlyKeys(*v, p, {"track_m", "body_length_m", "wheelbase_m", "tyre_width_m", "steer_limit_deg", "can_reverse"}));
+        SP_TRY(r.onlyKeys(*v, p, {"track_m", "body_length_m", "wheelbase_m", "tyre_width_m", "steer_limit_deg", "can_reverse",
+                                   "max_row_speed_mps", "max_turn_speed_mps"}));
         if (v->contains(QStringLiteral("can_reverse"))) {
             const QJsonValue b = v->value(QStringLiteral("can_reverse"));
             if (!b.isBool())
@@ -918,6 +926,8 @@ Expected<MissionSettings> settingsFromJson(const QJsonObject& json, const Missio
         double steerDeg = s.vehicle.steerLimitRad * kDegPerRad;
         SP_TRY(r.optionalNumber(*v, p, "steer_limit_deg", QStringLiteral("degrees"), &steerDeg));
         s.vehicle.steerLimitRad = steerDeg / kDegPerRad;
+        SP_TRY(r.optionalNumber(*v, p, "max_row_speed_mps", QStringLiteral("m/s"), &s.vehicle.maxRowSpeedMps));
+        SP_TRY(r.optionalNumber(*v, p, "max_turn_speed_mps", QStringLiteral("m/s"), &s.vehicle.maxTurnSpeedMps));
     }
     if (json.contains(QStringLiteral("timing"))) {
         auto t = r.object(json, {}, "timing");

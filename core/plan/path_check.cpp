@@ -2248,7 +2248,125 @@ PathReport checkPath(const PlannedPath& path, const FieldModel& field, const Veh
     }
     std::vector<Range> pieces = splitPieces(path);
     const std::vector<PieceMeasure> measures = measureAll(shared, pieces, data);
-    return Reporter(shared).run(pieces, measures);
+    PathReport report = Reporter(shared).run(pieces, measures);
+    checkSpeeds(path, vehicle, report);
+    return report;
+}
+
+void checkSpeeds(const PlannedPath& path, const VehicleFootprint& vehicle, PathReport& report)
+{
+    // A turn slower than this share of the row it leaves is flagged (issue 11, item 3).
+    constexpr double kSlowTurnShare = 0.1;
+    constexpr int kSpeedSamples = 16;  // intervals per segment where the speed is sampled
+    const auto& segments = path.spline.segments();
+    const std::vector<double>& knotTimes = path.spline.knotTimes();
+    struct Run {
+        SegmentRole role = SegmentRole::Row;
+        int row = -1;
+        double chordM = 0.0, durationS = 0.0;
+        double maxSpeed = 0.0, maxT = 0.0;
+        Eigen::Vector2d maxAt = Eigen::Vector2d::Zero();
+        double midT = 0.0;
+        Eigen::Vector2d midAt = Eigen::Vector2d::Zero();
+    };
+    std::vector<Run> runs;
+    for (std::size_t i = 0; i < segments.size(); ++i) {
+        const SplineSegment& g = segments[i];
+        const SegmentRole role = i < path.roles.size() ? path.roles[i] : SegmentRole::Row;
+        const int row = i < path.segmentRow.size() ? path.segmentRow[i] : -1;
+        if (runs.empty() || runs.back().role != role || runs.back().row != row)
+            runs.push_back(Run{role, row});
+        Run& run = runs.back();
+        // p'(tau) = b + 2 c tau + 3 d tau^2 per axis (eq. (7)'s cubic).
+        const auto speed = [&](double tau) {
+            return std::hypot(g.x[1] + (2.0 * g.x[2] + 3.0 * g.x[3] * tau) * tau,
+                              g.y[1] + (2.0 * g.y[2] + 3.0 * g.y[3] * tau) * tau);
+        };
+        const auto position = [&](double tau) {
+            return Eigen::Vector2d(g.x[0] + (g.x[1] + (g.x[2] + g.x[3] * tau) * tau) * tau,
+                                   g.y[0] + (g.y[1] + (g.y[2] + g.y[3] * tau) * tau) * tau);
+        };
+        const double h = g.T / kSpeedSamples;
+        for (int k = 0; k <= kSpeedSamples; ++k) {
+            const double tau = k * h;
+            const double v = speed(tau);
+            if (v > run.maxSpeed) {
+                run.maxSpeed = v;
+                run.maxT = knotTimes[i] + tau;
+                run.maxAt = position(tau);
+            }
+        }
+        const double before = run.durationS;
+        run.chordM += (position(g.T) - position(0.0)).norm();
+        run.durationS += g.T;
+        // The run's middle in time, where a finding about the whole turn is placed.
+        if (before <= run.durationS / 2.0) {
+            const double tau = std::clamp(run.durationS / 2.0 - before, 0.0, g.T);
+            run.midT = knotTimes[i] + tau;
+            run.midAt = position(tau);
+        }
+    }
+
+    const auto mps = [](double v) { return QString::number(v, 'f', 2); };
+    const Run* lastRow = nullptr;
+    for (std::size_t r = 0; r < runs.size(); ++r) {
+        const Run& run = runs[r];
+        const bool isRow = run.role == SegmentRole::Row;
+        double& fastest = isRow ? report.rowSpeedMaxMps : report.turnSpeedMaxMps;
+        fastest = std::max(fastest, run.maxSpeed);
+        const double limit = isRow ? vehicle.maxRowSpeedMps : vehicle.maxTurnSpeedMps;
+        if (run.maxSpeed > limit * (1.0 + 1e-9)) {
+            PathFinding f;
+            f.severity = PathFinding::Severity::Error;
+            f.kind = PathFinding::Kind::SpeedAboveLimit;
+            f.message = isRow ? QCoreApplication::translate("sp::PathCheck",
+                                                            "Row %1 is driven at up to %2 m/s (t = %3 s), faster than the "
+                                                            "%4 m/s the robot may drive along a row. Lower the row speed, "
+                                                            "or the maximum row speed if the robot and the crop allow it.")
+                                    .arg(run.row + 1)
+                                    .arg(mps(run.maxSpeed), QString::number(run.maxT, 'f', 1), mps(limit))
+                              : QCoreApplication::translate("sp::PathCheck",
+                                                            "The turn after row %1 is driven at up to %2 m/s (t = %3 s), "
+                                                            "faster than the %4 m/s the robot may drive in a turn. Lower "
+                                                            "the turn speed, or the maximum turn speed.")
+                                    .arg(run.row + 1)
+                                    .arg(mps(run.maxSpeed), QString::number(run.maxT, 'f', 1), mps(limit));
+            f.tS = run.maxT;
+            f.position = run.maxAt;
+            f.row = run.row;
+            report.findings.push_back(std::move(f));
+        }
+        if (isRow) {
+            lastRow = &run;
+            continue;
+        }
+        if (lastRow == nullptr || lastRow->durationS <= 0.0 || run.durationS <= 0.0)
+            continue;
+        // The speeds the timing asks for: the knots' polygon over the time. A spline that loops
+        // through a crawling turn drives a longer way, but the turn still crawls.
+        const double rowMean = lastRow->chordM / lastRow->durationS;
+        const double turnMean = run.chordM / run.durationS;
+        if (rowMean <= 0.0)
+            continue;
+        report.slowestTurnSpeedRatio = std::min(report.slowestTurnSpeedRatio, turnMean / rowMean);
+        if (turnMean >= kSlowTurnShare * rowMean)
+            continue;
+        const Run* next = r + 1 < runs.size() ? &runs[r + 1] : nullptr;
+        PathFinding f;
+        f.severity = PathFinding::Severity::Warning;
+        f.kind = PathFinding::Kind::TurnTooSlow;
+        f.message = QCoreApplication::translate("sp::PathCheck",
+                                                "The turn from row %1 to row %2 is driven at %3 m/s on average, less than "
+                                                "a tenth of row %1's %4 m/s: the robot crawls through the headland. Plan "
+                                                "by row and turn speeds rather than one time for every segment.")
+                        .arg(run.row + 1)
+                        .arg(next ? next->row + 1 : run.row + 1)
+                        .arg(QString::number(turnMean, 'f', 3), mps(rowMean));
+        f.tS = run.midT;
+        f.position = run.midAt;
+        f.row = run.row;
+        report.findings.push_back(std::move(f));
+    }
 }
 
 }  // namespace sp

@@ -24,6 +24,11 @@ struct PathFinding {
         /// an anchor surveyed without an RTK fixed solution (warning; buildMission adds it: the
         /// anchor may lie decimetres off, more than a wheel's clearance beside its bed)
         AnchorNotFixed,
+        /// a row or turn driven faster than the vehicle's maxRowSpeedMps / maxTurnSpeedMps (error)
+        SpeedAboveLimit,
+        /// a turn driven on average slower than a tenth of the row it leaves (warning): the
+        /// timing makes the robot crawl through the headland (one time for every segment)
+        TurnTooSlow,
     };
     Severity severity = Severity::Warning;
     Kind kind = Kind::RowDeviation;
@@ -67,6 +72,10 @@ struct PathReport {
     double wheelOnBedM = 0.0;        ///< sum of the four wheels' onBedM (wheel-metres over beds)
     bool headlandOk = true;          ///< footprint inside the field boundary on every turn
     double headlandWorstM = 0.0;     ///< smallest clearance of a footprint corner to the boundary on a turn (m, < 0 outside)
+    double rowSpeedMaxMps = 0.0;     ///< fastest speed on any row segment, m/s (sampled, docs/field-and-checks.md)
+    double turnSpeedMaxMps = 0.0;    ///< fastest speed in any turn, m/s
+    /// Slowest turn's mean speed over the mean speed of the row it leaves (1 with no turns).
+    double slowestTurnSpeedRatio = 1.0;
     std::vector<PathFinding> findings;
 
     [[nodiscard]] bool hasErrors() const;
@@ -145,6 +154,13 @@ private:
 /// by everything they depend on, exactly (its segments, the beds and boundary edges it can reach,
 /// the vehicle and the options), so that a re-check after an edit measures only the pieces that
 /// changed. The report is the same with or without it.
+/// The speed checks alone (checkPath runs them): adds SpeedAboveLimit and TurnTooSlow findings
+/// and sets report.rowSpeedMaxMps, turnSpeedMaxMps and slowestTurnSpeedRatio. A row or a turn is a
+/// maximal run of consecutive segments with one role and one row; its speed is sampled at 17
+/// points per segment, its mean speed is the length of its knots' polygon over its duration (the
+/// speed its timing asks for: a spline that loops through a crawling turn still crawls).
+void checkSpeeds(const PlannedPath& path, const VehicleFootprint& vehicle, PathReport& report);
+
 [[nodiscard]] PathReport checkPath(const PlannedPath& path, const FieldModel& field, const VehicleFootprint& vehicle,
                                    const PathCheckOptions& options = {}, PathCheckCache* cache = nullptr);
 

@@ -12,8 +12,10 @@
 
 #include <QCheckBox>
 #include <QComboBox>
+#include <QDoubleSpinBox>
 #include <QFile>
 #include <QLabel>
+#include <QRegularExpression>
 #include <QSpinBox>
 #include <QStandardPaths>
 #include <QTableWidget>
@@ -226,6 +228,51 @@ TEST(MainWindow, anAnchorFileOpensWithTheDocumentedDefaults)
     ASSERT_TRUE(testing::waitForPlan(doc));
     ASSERT_NE(doc.mission(), nullptr) << (doc.planError() ? doc.planError()->toString().toStdString() : "");
     EXPECT_EQ(doc.mission()->settings.pathStyle, PathStyle::StraightRows);
+}
+
+// Issue 11, item 3: the paper's one time for every segment on an 8-row field with 60 m rows makes
+// the turns crawl at a fifteenth of the row speed; the check says so, and a maximum row speed in the
+// vehicle parameters below what the rows are driven at fails the plan.
+TEST(CheckReport, speedsTheVehicleOrTheCropCannotTakeAreFlagged)
+{
+    QTemporaryDir dir;
+    MissionDocument doc;
+    ASSERT_TRUE(doc.importAnchors(writeFarm(dir, 8, 60.0), AnchorImportOptions{.csvEpsg = 3826}).has_value());
+    ASSERT_TRUE(testing::waitForPlan(doc));
+    CheckReportDock report(&doc);
+    ParameterDock params(&doc);
+    const auto groupTitles = [&] {
+        QStringList titles;
+        for (int i = 0; i < report.tree()->topLevelItemCount(); ++i)
+            titles << report.tree()->topLevelItem(i)->text(0);
+        return titles.join(u'\n');
+    };
+    ASSERT_NE(doc.mission(), nullptr);
+    EXPECT_FALSE(groupTitles().contains(QStringLiteral("tenth"))) << groupTitles().toStdString();  // 0.5/0.3 m/s
+
+    ASSERT_TRUE(commands::setTiming(doc, Timing{40.0, 0.5, 0.3}));
+    ASSERT_TRUE(testing::waitForPlan(doc));
+    ASSERT_NE(doc.mission(), nullptr);
+    // One group naming the seven turns' rows ("7 row(s)" untranslated), not seven lines.
+    EXPECT_TRUE(groupTitles().contains(QRegularExpression(QStringLiteral("^7 row.*: turn slower than a tenth of its row$"),
+                                                          QRegularExpression::MultilineOption)))
+        << groupTitles().toStdString();
+    EXPECT_LT(doc.mission()->report.slowestTurnSpeedRatio, 0.1);
+    EXPECT_FALSE(doc.mission()->report.hasErrors());
+
+    // The rows reach ~0.7 m/s; a robot allowed 0.5 m/s on rows fails the checks.
+    QDoubleSpinBox* maxRow = params.findChild<QDoubleSpinBox*>(QStringLiteral("max_row_speed"));
+    ASSERT_NE(maxRow, nullptr);
+    EXPECT_DOUBLE_EQ(maxRow->value(), 1.0);
+    maxRow->setValue(0.5);
+    EXPECT_DOUBLE_EQ(doc.settings().vehicle.maxRowSpeedMps, 0.5);
+    ASSERT_TRUE(testing::waitForPlan(doc));
+    ASSERT_NE(doc.mission(), nullptr);
+    EXPECT_TRUE(doc.mission()->report.hasErrors());
+    EXPECT_TRUE(groupTitles().contains(QStringLiteral("faster than the robot may drive"))) << groupTitles().toStdString();
+    doc.undoStack()->undo();
+    ASSERT_TRUE(testing::waitForPlan(doc));
+    EXPECT_FALSE(doc.mission()->report.hasErrors());
 }
 
 }  // namespace

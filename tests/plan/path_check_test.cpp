@@ -786,6 +786,14 @@ TEST(PathCheck, findingsNameTheirRow)
         case Kind::AnchorNotFixed:  // buildMission's, never checkPath's
             ADD_FAILURE() << fd.message.toStdString();
             break;
+        case Kind::SpeedAboveLimit:  // "Row 2 is driven at up to ..." or "The turn after row 1 ..."
+            EXPECT_TRUE(fd.message.startsWith(QStringLiteral("Row %1 ").arg(fd.row + 1)) ||
+                        fd.message.contains(QStringLiteral("after row %1 ").arg(fd.row + 1)))
+                << fd.message.toStdString();
+            break;
+        case Kind::TurnTooSlow:  // "The turn from row 1 to row 2 ..."
+            EXPECT_TRUE(fd.message.contains(QStringLiteral("from row %1 ").arg(fd.row + 1))) << fd.message.toStdString();
+            break;
         }
     }
     // The turn pushed out of a single row's headland: "During the turn after row 1".
@@ -1091,6 +1099,69 @@ TEST(PathCheck, aStopJustBeforeAPieceEndLeavesOutArcOfTheNextPiece)
     EXPECT_GT(a.minRadiusTS, T1 + 0.2);
     PathCheckCache cache;
     expectSameReport(checkPath(twoPieces, f, VehicleFootprint{}, {}, &cache), a);
+}
+
+// --- Speeds the vehicle or the crop cannot take (issue 11, item 3) ---------------------------------
+
+// Two 20 m rows 1.5 m apart with a turn between them, the rows in `rowT` s each and the turn in
+// `turnT` s (three segments of the turn's arc).
+PlannedPath timedPath(double rowT, double turnT)
+{
+    return knotsPath({{0.0, 0.0}, {0.0, 20.0}, {0.5, 21.0}, {1.0, 21.0}, {1.5, 20.0}, {1.5, 0.0}},
+                     {SegmentRole::Row, SegmentRole::Turn, SegmentRole::Turn, SegmentRole::Turn, SegmentRole::Row},
+                     {0, 0, 0, 0, 1}, {rowT, turnT / 3.0, turnT / 3.0, turnT / 3.0, rowT});
+}
+
+TEST(PathCheck, aRowOrTurnFasterThanTheVehicleMayDriveIsAnError)
+{
+    VehicleFootprint vehicle;
+    vehicle.maxRowSpeedMps = 1.0;
+    vehicle.maxTurnSpeedMps = 0.6;
+    PathReport calm;
+    checkSpeeds(timedPath(40.0, 8.0), vehicle, calm);  // rows 0.5 m/s on average, the turn ~0.35 m/s
+    EXPECT_EQ(find(calm, Kind::SpeedAboveLimit), nullptr);
+    EXPECT_EQ(find(calm, Kind::TurnTooSlow), nullptr);
+    EXPECT_GT(calm.rowSpeedMaxMps, 0.5);  // the clamped spline overshoots the mean somewhere
+    EXPECT_LT(calm.rowSpeedMaxMps, 1.0);
+
+    PathReport fast;
+    checkSpeeds(timedPath(12.0, 8.0), vehicle, fast);  // 20 m in 12 s: faster than 1 m/s at its peak
+    const PathFinding* f = find(fast, Kind::SpeedAboveLimit);
+    ASSERT_NE(f, nullptr);
+    EXPECT_EQ(f->severity, PathFinding::Severity::Error);
+    EXPECT_GT(fast.rowSpeedMaxMps, 1.0);
+    EXPECT_TRUE(f->message.contains(QStringLiteral("faster than the 1.00 m/s"))) << f->message.toStdString();
+
+    PathReport fastTurn;
+    vehicle.maxRowSpeedMps = 10.0;  // the rows' ends hurry into the turn too (one clamped spline)
+    checkSpeeds(timedPath(40.0, 2.0), vehicle, fastTurn);  // ~2.6 m of turn in 2 s
+    const PathFinding* t = find(fastTurn, Kind::SpeedAboveLimit);
+    ASSERT_NE(t, nullptr);
+    EXPECT_TRUE(t->message.contains(QStringLiteral("turn after row 1"))) << t->message.toStdString();
+    EXPECT_GT(fastTurn.turnSpeedMaxMps, 0.6);
+}
+
+TEST(PathCheck, aTurnSlowerThanATenthOfItsRowIsAWarning)
+{
+    // The issue's case: rows at ~1 m/s on average, the turn crawling at 0.06 m/s.
+    VehicleFootprint vehicle;
+    vehicle.maxRowSpeedMps = 2.0;
+    PathReport r;
+    checkSpeeds(timedPath(20.0, 45.0), vehicle, r);
+    const PathFinding* f = find(r, Kind::TurnTooSlow);
+    ASSERT_NE(f, nullptr);
+    EXPECT_EQ(f->severity, PathFinding::Severity::Warning);
+    EXPECT_EQ(f->row, 0);
+    EXPECT_TRUE(f->message.contains(QStringLiteral("from row 1 to row 2"))) << f->message.toStdString();
+    EXPECT_LT(r.slowestTurnSpeedRatio, 0.1);
+    // At a fifth of the row speed it is not flagged.
+    PathReport ok;
+    checkSpeeds(timedPath(20.0, 13.0), vehicle, ok);
+    EXPECT_EQ(find(ok, Kind::TurnTooSlow), nullptr);
+    EXPECT_GT(ok.slowestTurnSpeedRatio, 0.1);
+    // checkPath runs the speed checks too.
+    const PathReport whole = checkPath(timedPath(20.0, 45.0), field({row({0.0, 0.0}, {0.0, 20.0}), row({1.5, 20.0}, {1.5, 0.0})}), vehicle);
+    EXPECT_NE(find(whole, Kind::TurnTooSlow), nullptr);
 }
 
 }  // namespace

@@ -40,6 +40,8 @@ QString kindText(PathFinding::Kind kind)
     case PathFinding::Kind::WheelOnBed: return CheckReportDock::tr("wheel on a bed");
     case PathFinding::Kind::OutsideHeadland: return CheckReportDock::tr("footprint outside the headland");
     case PathFinding::Kind::AnchorNotFixed: return CheckReportDock::tr("anchor not surveyed RTK fixed");
+    case PathFinding::Kind::SpeedAboveLimit: return CheckReportDock::tr("faster than the robot may drive");
+    case PathFinding::Kind::TurnTooSlow: return CheckReportDock::tr("turn slower than a tenth of its row");
     }
     return {};
 }

@@ -44,6 +44,12 @@ ParameterDock::ParameterDock(MissionDocument* doc, QWidget* parent)
                                          tr("Width of a tyre; a wheel is on a bed when its edge crosses the bed edge, metres")));
     vf->addRow(tr("Steering limit δmax"), addSpin(QStringLiteral("steer_limit"), 1, 89, 0.5, 1, tr(" °"),
                                                   tr("Largest steering angle of each axle, degrees")));
+    vf->addRow(tr("Max row speed"), addSpin(QStringLiteral("max_row_speed"), 0.05, 10, 0.05, 2, tr(" m/s"),
+                                            tr("Fastest the robot may drive along a row (its drive, the crop, a mounted "
+                                               "implement), metres per second; a faster row fails the checks")));
+    vf->addRow(tr("Max turn speed"), addSpin(QStringLiteral("max_turn_speed"), 0.05, 10, 0.05, 2, tr(" m/s"),
+                                             tr("Fastest the robot may drive in a headland turn, metres per second; a "
+                                                "faster turn fails the checks")));
     canReverse_ = new QCheckBox(tr("May reverse (K-turns)"));
     canReverse_->setToolTip(tr("On: where no forward turn fits the headland, the planner may use a three-point turn "
                                "with a reverse leg. Off: forward turns only."));
@@ -187,7 +193,8 @@ QDoubleSpinBox* ParameterDock::addSpin(const QString& key, double min, double ma
         if (refreshing_)
             return;
         if (key == QLatin1String("track") || key == QLatin1String("body_length") || key == QLatin1String("wheelbase")
-            || key == QLatin1String("tyre_width") || key == QLatin1String("steer_limit"))
+            || key == QLatin1String("tyre_width") || key == QLatin1String("steer_limit")
+            || key.startsWith(QLatin1String("max_")))
             applyVehicle();
         else if (key.startsWith(QLatin1String("w_")) || key == QLatin1String("r_m"))
             applyField();
@@ -211,6 +218,8 @@ void ParameterDock::refresh()
     spinBox(QStringLiteral("wheelbase"))->setValue(s.vehicle.wheelbase);
     spinBox(QStringLiteral("tyre_width"))->setValue(s.vehicle.tyreWidth);
     spinBox(QStringLiteral("steer_limit"))->setValue(s.vehicle.steerLimitRad / kDeg);
+    spinBox(QStringLiteral("max_row_speed"))->setValue(s.vehicle.maxRowSpeedMps);
+    spinBox(QStringLiteral("max_turn_speed"))->setValue(s.vehicle.maxTurnSpeedMps);
     spinBox(QStringLiteral("w_f"))->setValue(s.field.wf);
     spinBox(QStringLiteral("w_p"))->setValue(s.field.wp);
     spinBox(QStringLiteral("w_w"))->setValue(s.field.ww);
@@ -242,6 +251,8 @@ void ParameterDock::applyVehicle()
     v.wheelbase = spinBox(QStringLiteral("wheelbase"))->value();
     v.tyreWidth = spinBox(QStringLiteral("tyre_width"))->value();
     v.steerLimitRad = spinBox(QStringLiteral("steer_limit"))->value() * kDeg;
+    v.maxRowSpeedMps = spinBox(QStringLiteral("max_row_speed"))->value();
+    v.maxTurnSpeedMps = spinBox(QStringLiteral("max_turn_speed"))->value();
     v.canReverse = canReverse_->isChecked();
     if (auto ok = commands::setVehicleFootprint(*doc_, v); !ok) {
         emit message(ok.error().toString());
