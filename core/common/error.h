@@ -3,6 +3,7 @@
 #include <QString>
 
 #include <expected>
+#include <vector>
 
 namespace sp {
 
@@ -26,8 +27,12 @@ struct Error {
     int line = -1;    ///< 1-based line in `file`, or -1
     QString feature;  ///< feature / record / point the error refers to, if any
     QString field;    ///< column or property name, if any
+    /// 0-based field rows the error concerns, for marking them on a map: a turn that does not fit
+    /// gives the row it leaves and the row it enters. Empty if none applies.
+    std::vector<int> rows;
 
-    /// "file:line: feature: message", leaving out the parts that are empty.
+    /// "file:line: feature: message", leaving out the parts that are empty, and the feature when
+    /// the message starts with it already ("r8s has no end", not "r8s: r8s has no end").
     [[nodiscard]] QString toString() const
     {
         QString where;
@@ -35,9 +40,20 @@ struct Error {
             where += file;
         if (line > 0)
             where += (where.isEmpty() ? QString() : QStringLiteral(":")) + QString::number(line);
-        if (!feature.isEmpty())
+        if (!feature.isEmpty() && !startsWithFeature())
             where += (where.isEmpty() ? QString() : QStringLiteral(": ")) + feature;
         return where.isEmpty() ? message : where + QStringLiteral(": ") + message;
+    }
+
+    /// The message names the feature first (followed by a space, a colon or its end).
+    [[nodiscard]] bool startsWithFeature() const
+    {
+        if (feature.isEmpty() || !message.startsWith(feature))
+            return false;
+        if (message.size() == feature.size())
+            return true;
+        const QChar next = message.at(feature.size());
+        return next.isSpace() || next == u':' || next == u',';
     }
 };
 
@@ -49,7 +65,7 @@ inline std::unexpected<Error> fail(Error::Kind kind, QString message, QString fi
                                    QString feature = {}, QString field = {})
 {
     return std::unexpected(Error{kind, std::move(message), std::move(file), line, std::move(feature),
-                                 std::move(field)});
+                                 std::move(field), {}});
 }
 
 }  // namespace sp

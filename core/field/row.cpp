@@ -42,7 +42,7 @@ QString display(const LocalAnchor& a)
 Error anchorInputError(const LocalAnchor& a, const QString& message)
 {
     const auto [file, line] = splitSource(a.source);
-    return Error{Error::Kind::Invalid, message, file, line, a.name, {}};
+    return Error{Error::Kind::Invalid, message, file, line, a.name, {}, {}};
 }
 
 QString toString(AnchorOrder o)

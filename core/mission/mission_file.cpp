@@ -27,7 +27,7 @@ public:
 
     [[nodiscard]] Error error(const QString& keyPath, const QString& what) const
     {
-        return Error{Error::Kind::Parse, QStringLiteral("%1: %2").arg(keyPath, what), source_, -1, {}, keyPath};
+        return Error{Error::Kind::Parse, QStringLiteral("%1: %2").arg(keyPath, what), source_, -1, {}, keyPath, {}};
     }
 
     /// Fails if `obj` has a key outside `allowed`, so that typos do not pass silently.

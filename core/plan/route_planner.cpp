@@ -252,8 +252,10 @@ std::unexpected<Error> turnError(const std::vector<Row>& rows, const TurnFailure
                 .arg(what, plan_text::metres(wb), plan_text::metres(planner.minRadiusM()))
                 .arg(planner.safetyFactor(), 0, 'f', 2)
                 .arg(plan_text::metres(planner.physicalMinRadiusM()), f.describe()));
-    return fail(Error::Kind::Geometry, message, {}, -1,
-                QCoreApplication::translate("sp::Planner", "row %1 -> row %2").arg(f.fromRow + 1).arg(f.toRow + 1));
+    auto error = fail(Error::Kind::Geometry, message, {}, -1,
+                      QCoreApplication::translate("sp::Planner", "row %1 -> row %2").arg(f.fromRow + 1).arg(f.toRow + 1));
+    error.error().rows = {f.fromRow, f.toRow};
+    return error;
 }
 
 /// A fixed sequence of route positions (Serpentine, Skip): its turns, or the first that fails.
@@ -507,11 +509,15 @@ Expected<RouteChoice> planRoute(const std::vector<Row>& rows, const RowOrder& or
             // the field, that names the rows it broke. Failing that, the turns from the first row
             // to its two neighbours.
             QStringList why;
+            std::vector<int> failing;  // the first turn named, to mark on a map
             const auto explain = [&](int a, int b, int side) {
                 const auto e = table.get(a, b, side);
-                if (e.failure)
+                if (e.failure) {
                     why << QCoreApplication::translate("sp::Planner", "for %1, %2")
                                .arg(turnName(rows, e.failure->fromRow, e.failure->toRow), e.failure->describe());
+                    if (failing.empty())
+                        failing = {e.failure->fromRow, e.failure->toRow};
+                }
             };
             for (int a = 0; a + 1 < n && why.size() < 2; ++a)
                 explain(a, a + 1, (a + 1) % 2);
@@ -521,15 +527,17 @@ Expected<RouteChoice> planRoute(const std::vector<Row>& rows, const RowOrder& or
             if (why.isEmpty())  // every neighbouring turn fits, but no route joins them all
                 why << QCoreApplication::translate("sp::Planner", "every turn to a neighbouring row fits, but no route "
                                                                   "through all the rows does");
-            return fail(Error::Kind::Geometry,
-                        QCoreApplication::translate(
-                            "sp::Planner",
-                            "No row order fits every turn into the headland of w_b = %1 (routes whose turns span "
-                            "up to %2 rows were tried): %3. A deeper headland (w_b) or a smaller steering-limited "
-                            "radius is needed.")
-                            .arg(plan_text::metres(wb))
-                            .arg(kWindow)
-                            .arg(why.join(QStringLiteral("; "))));
+            auto error = fail(Error::Kind::Geometry,
+                              QCoreApplication::translate(
+                                  "sp::Planner",
+                                  "No row order fits every turn into the headland of w_b = %1 (routes whose turns span "
+                                  "up to %2 rows were tried): %3. A deeper headland (w_b) or a smaller steering-limited "
+                                  "radius is needed.")
+                                  .arg(plan_text::metres(wb))
+                                  .arg(kWindow)
+                                  .arg(why.join(QStringLiteral("; "))));
+            error.error().rows = std::move(failing);
+            return error;
         }
         auto c = follow(rows, *best, table, classify(*best));
         if (c)

@@ -1,3 +1,4 @@
+#include "../support/farm_field.h"
 #include "anchor_table_dock.h"
 #include "check_report_dock.h"
 #include "commands.h"
@@ -7,6 +8,9 @@
 #include "plan_wait.h"
 
 #include <QDoubleSpinBox>
+#include <QFile>
+#include <QLabel>
+#include <QTemporaryDir>
 #include <QTreeWidget>
 #include <QSignalSpy>
 #include <QTableWidget>
@@ -213,7 +217,10 @@ TEST(Docks, parameterDockEditsAreUndoableAndFailuresReported)
     ASSERT_TRUE(testing::waitForPlan(f.doc));
     EXPECT_EQ(f.doc.mission(), nullptr);
     EXPECT_EQ(report.tree()->topLevelItemCount(), 1);  // the planning error
-    EXPECT_EQ(f.map->featureCount(MapView::Layer::Path), 0);
+    // The last good plan stays drawn, faded (issue 11, item 4).
+    EXPECT_EQ(f.map->featureCount(MapView::Layer::Path), 1);
+    EXPECT_TRUE(f.map->showsLastGoodPlan());
+    EXPECT_TRUE(f.map->planFaded());
     f.doc.undoStack()->undo();
     EXPECT_DOUBLE_EQ(dock.spinBox(QStringLiteral("w_p"))->value(), 2.797);  // at once
     ASSERT_TRUE(testing::waitForPlan(f.doc));
@@ -247,6 +254,87 @@ TEST(Docks, clickingAFindingGivesItsPositionAndTheMapCentresOnIt)
     EXPECT_TRUE(known);
     const QPointF centre = f.map->mapToScene(f.map->viewport()->rect().center());
     EXPECT_LT(std::hypot(centre.x() - p.x(), centre.y() - p.y()), 0.2);
+}
+
+// Issue 11, item 4: a plan that fails keeps the field on the map (the last good plan, faded, the
+// failure marked), its message covers nothing, and it names the edit rather than the survey file.
+TEST(MapView, aFailedPlanKeepsTheLastGoodPlanAndItsMessageCoversNothing)
+{
+    QTemporaryDir dir;
+    testing::FarmFieldSpec spec;
+    spec.rows = 8;
+    spec.rowLengthM = 60.0;
+    const QString csv = dir.filePath(QStringLiteral("yunlin-farm.csv"));
+    {
+        QFile file(csv);
+        ASSERT_TRUE(file.open(QIODevice::WriteOnly));
+        file.write(testing::farmCsv(spec));
+    }
+    MissionDocument doc;
+    ASSERT_TRUE(doc.importAnchors(csv, AnchorImportOptions{.csvEpsg = 3826}));
+    ASSERT_TRUE(testing::waitForPlan(doc));
+    ASSERT_NE(doc.mission(), nullptr);
+    MapView map(&doc);
+    map.resize(1000, 640);
+    map.show();
+    QCoreApplication::processEvents();
+    map.fitToField();
+    const int beds = map.featureCount(MapView::Layer::Beds);
+    EXPECT_EQ(beds, 8);
+    EXPECT_FALSE(map.errorBar()->isVisible());
+
+    // Delete r8e: r8s has no partner.
+    int r8e = -1;
+    for (std::size_t i = 0; i < doc.anchors().anchors.size(); ++i)
+        if (doc.anchors().anchors[i].name == QLatin1String("r8e"))
+            r8e = static_cast<int>(i);
+    ASSERT_GE(r8e, 0);
+    ASSERT_TRUE(commands::deleteAnchor(doc, r8e));
+    ASSERT_TRUE(testing::waitForPlan(doc));
+    QCoreApplication::processEvents();
+    ASSERT_EQ(doc.mission(), nullptr);
+    ASSERT_TRUE(doc.planError());
+    EXPECT_TRUE(map.showsLastGoodPlan());
+    EXPECT_TRUE(map.planFaded());
+    EXPECT_EQ(map.featureCount(MapView::Layer::Beds), beds);
+    EXPECT_EQ(map.featureCount(MapView::Layer::Path), 1);
+
+    const QString text = map.errorBar()->text();
+    EXPECT_TRUE(map.errorBar()->isVisible());
+    EXPECT_TRUE(text.contains(QStringLiteral("After “Delete anchor r8e”"))) << text.toStdString();
+    EXPECT_TRUE(text.contains(QStringLiteral("r8s has no end"))) << text.toStdString();
+    EXPECT_FALSE(text.contains(QStringLiteral("yunlin-farm.csv"))) << text.toStdString();
+    EXPECT_FALSE(text.contains(QStringLiteral("r8s: r8s"))) << text.toStdString();
+    EXPECT_EQ(doc.planErrorText(), text.mid(text.indexOf(QStringLiteral("After")), doc.planErrorText().size()));
+
+    // The bar is above the viewport, and every anchor is inside the viewport below it.
+    const QRect viewport = map.viewport()->geometry();
+    EXPECT_GE(viewport.top(), map.errorBar()->geometry().bottom());
+    for (int i = 0; i < static_cast<int>(doc.anchors().anchors.size()); ++i) {
+        const QPoint at = map.anchorViewportPos(i);
+        EXPECT_TRUE(map.viewport()->rect().adjusted(4, 4, -4, -4).contains(at))
+            << doc.anchors().anchors[static_cast<std::size_t>(i)].name.toStdString() << " at " << at.x() << ", " << at.y();
+    }
+
+    // Undo: the plan is back, unfaded, and the bar gone.
+    doc.undoStack()->undo();
+    ASSERT_TRUE(testing::waitForPlan(doc));
+    QCoreApplication::processEvents();
+    EXPECT_NE(doc.mission(), nullptr);
+    EXPECT_FALSE(map.showsLastGoodPlan());
+    EXPECT_FALSE(map.planFaded());
+    EXPECT_FALSE(map.errorBar()->isVisible());
+    EXPECT_EQ(map.viewport()->geometry().top(), map.frameWidth());
+
+    // A turn that does not fit names its two rows, which the map marks.
+    FieldParams shallow = doc.settings().field;
+    shallow.wb = 1.0;
+    ASSERT_TRUE(commands::setFieldParams(doc, shallow));
+    ASSERT_TRUE(testing::waitForPlan(doc));
+    ASSERT_TRUE(doc.planError());
+    EXPECT_EQ(doc.planError()->rows.size(), 2u) << doc.planErrorText().toStdString();
+    EXPECT_TRUE(doc.planErrorText().startsWith(QStringLiteral("After “Change field parameters”"))) << doc.planErrorText().toStdString();
+    EXPECT_TRUE(map.showsLastGoodPlan());
 }
 
 }  // namespace

@@ -103,7 +103,13 @@ TEST(AnchorInputError, namesTheAnchorAndSplitsItsSource)
     EXPECT_EQ(e.file, QStringLiteral("farm.csv"));
     EXPECT_EQ(e.line, 7);
     EXPECT_EQ(e.feature, QStringLiteral("r3s"));
-    EXPECT_EQ(e.toString(), QStringLiteral("farm.csv:7: r3s: r3s has no end."));
+    // The message names the anchor first: not "r3s: r3s has no end." (issue 11, item 4).
+    EXPECT_EQ(e.toString(), QStringLiteral("farm.csv:7: r3s has no end."));
+    const Error other = anchorInputError(anchor(1.0, 2.0, "r3s", "farm.csv:7"), QStringLiteral("duplicate of r4s."));
+    EXPECT_EQ(other.toString(), QStringLiteral("farm.csv:7: r3s: duplicate of r4s."));
+    // A name that only begins like the feature's is not it.
+    const Error prefix = anchorInputError(anchor(1.0, 2.0, "r3", "farm.csv:7"), QStringLiteral("r3s is too close."));
+    EXPECT_EQ(prefix.toString(), QStringLiteral("farm.csv:7: r3: r3s is too close."));
     // A source without a line number stays whole.
     const Error f = anchorInputError(anchor(1.0, 2.0, "row 1 end", "rows.kml: placemark 1 (row 1), last vertex"),
                                      QStringLiteral("x"));

@@ -114,9 +114,9 @@ void CheckReportDock::refresh()
     const QIcon errorIcon = themeIcon("dialog-error", QStyle::SP_MessageBoxCritical);
     const QIcon warningIcon = themeIcon("dialog-warning", QStyle::SP_MessageBoxWarning);
     const QIcon infoIcon = themeIcon("dialog-information", QStyle::SP_MessageBoxInformation);
-    if (const auto& err = doc_->planError()) {
+    if (doc_->planError()) {
         summary_->setText(tr("<b style='color:#c00000'>Not planned.</b> Fix the error below or undo the last edit."));
-        auto* item = new QTreeWidgetItem(tree_, {err->toString()});
+        auto* item = new QTreeWidgetItem(tree_, {doc_->planErrorText()});
         item->setIcon(0, errorIcon);
         return;
     }

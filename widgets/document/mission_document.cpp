@@ -81,7 +81,10 @@ Expected<void> MissionDocument::reset(AnchorSet anchors, MissionSettings setting
         emit tuningChanged();
     // The plan of the document before belongs to another field: gone at once, not shown faded
     // under the new anchors until their plan is in.
-    if (mission_ || planError_) {
+    const bool hadPlan = mission_ || planError_;
+    lastGood_.reset();
+    lastGoodDecoration_.reset();
+    if (hadPlan) {
         mission_.reset();
         decoration_.reset();
         planError_.reset();
@@ -212,6 +215,21 @@ void MissionDocument::applyTuning(const Tuning& tuning)
     emit tuningChanged();
 }
 
+QString MissionDocument::planErrorText() const
+{
+    if (!planError_)
+        return {};
+    // The state planned is the undo stack's current one when the plan is current (the usual case
+    // by the time anyone reads this); its last command is the edit that broke the plan.
+    const int index = undoStack_.index();
+    if (index == 0)
+        return planError_->toString();
+    Error e = *planError_;
+    e.file.clear();  // the file the anchors came from did not fail; the edit did
+    e.line = -1;
+    return tr("After “%1”: %2").arg(undoStack_.text(index - 1), e.toString());
+}
+
 QByteArray MissionDocument::missionFileBytes() const
 {
     return mission_ ? missionToJson(*mission_, tuning_) : QByteArray();
@@ -246,6 +264,10 @@ void MissionDocument::accept(const PlanRunner::Outcome& outcome)
     mission_ = outcome.mission;
     decoration_ = outcome.decoration;
     planError_ = outcome.error;
+    if (mission_) {
+        lastGood_ = mission_;
+        lastGoodDecoration_ = decoration_;
+    }
     plannedGeneration_ = outcome.generation;
     emit planChanged();
     if (mission_)

@@ -59,6 +59,15 @@ public:
     void setPlanDecorator(PlanDecorator decorator) { runner_.setDecorator(std::move(decorator)); }
     /// Why the last plan delivered failed, if it did.
     [[nodiscard]] const std::optional<Error>& planError() const { return planError_; }
+    /// The planning error for people, naming the edit that caused it rather than the file the
+    /// anchors came from: "After “Delete anchor r8s”: r8s has no end: …". Without an edit since
+    /// the document was opened, Error::toString() (the file and line). Empty if the plan succeeded.
+    [[nodiscard]] QString planErrorText() const;
+    /// The last plan of this document that succeeded, and its decoration: mission() while that
+    /// is set; while the current edits fail to plan, the plan before them (the map shows it faded
+    /// with the failure marked). Null for a new document until its first plan succeeds.
+    [[nodiscard]] std::shared_ptr<const Mission> lastGoodMission() const { return lastGood_; }
+    [[nodiscard]] std::shared_ptr<const PlanDecoration> lastGoodDecoration() const { return lastGoodDecoration_; }
     /// mission() and planError() are those of the current anchors and settings: no plan is in flight.
     [[nodiscard]] bool planIsCurrent() const { return plannedGeneration_ == stateGeneration_; }
     /// Numbers the states: every change of the anchors or settings gets the next one.
@@ -150,6 +159,8 @@ private:
     Tuning tuning_;
     std::shared_ptr<const Mission> mission_;
     std::shared_ptr<const PlanDecoration> decoration_;
+    std::shared_ptr<const Mission> lastGood_;
+    std::shared_ptr<const PlanDecoration> lastGoodDecoration_;
     std::optional<Error> planError_;
     PlanRunner runner_;
     int stateGeneration_ = 0;    // the runner's generation of the current state

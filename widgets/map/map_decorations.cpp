@@ -76,16 +76,4 @@ void drawNorthArrow(QPainter* painter, const QRect& vp)
     painter->setFont(font);
 }
 
-void drawError(QPainter* painter, const QRect& vp, const QString& text)
-{
-    const QFontMetrics fm(painter->font());
-    const QRect r = fm.boundingRect(QRect(0, 0, vp.width() - 200, 200), Qt::TextWordWrap, text);
-    const QRectF box(20, 16, r.width() + 24, r.height() + 16);
-    painter->setPen(QPen(mapcolors::violation(), 2));
-    painter->setBrush(QColor(255, 240, 240, 235));
-    painter->drawRoundedRect(box, 4, 4);
-    painter->setPen(mapcolors::violation().darker(130));
-    painter->drawText(box.adjusted(12, 8, -12, -8), Qt::TextWordWrap, text);
-}
-
 }  // namespace sp::map::decorations

@@ -27,8 +27,6 @@ inline constexpr double kScaleBarBandPx = 64.0;
 void drawScaleBar(QPainter* painter, const QRect& viewport, double pixelsPerMetre, double obstacleLeft);
 /// Grid north of the mission CRS (the view is aligned with easting and northing).
 void drawNorthArrow(QPainter* painter, const QRect& viewport);
-/// `text` in a red box at the top left, where the user is looking.
-void drawError(QPainter* painter, const QRect& viewport, const QString& text);
 
 }  // namespace decorations
 

@@ -23,7 +23,9 @@
 #include <QGraphicsItem>
 #include <QGraphicsScene>
 #include <QHelpEvent>
+#include <QGuiApplication>
 #include <QKeyEvent>
+#include <QLabel>
 #include <QMouseEvent>
 #include <QPainter>
 #include <QScrollBar>
@@ -56,7 +58,22 @@ MapView::MapView(MissionDocument* doc, QWidget* parent)
     , addTool_(std::make_unique<map::AddAnchorTool>(static_cast<map::MapToolHost&>(*this)))
     , panTool_(std::make_unique<map::PanTool>(static_cast<map::MapToolHost&>(*this)))
     , fadeTimer_(new QTimer(this))
+    , errorBar_(new QLabel(this))
 {
+    // The error bar sits in the viewport's top margin (updateErrorBar): it pushes the map down
+    // instead of covering the anchors at the top of the field.
+    errorBar_->setObjectName(QStringLiteral("mapErrorBar"));
+    errorBar_->setWordWrap(true);
+    errorBar_->setTextFormat(Qt::PlainText);
+    errorBar_->setMargin(8);
+    errorBar_->setAutoFillBackground(true);
+    {
+        QPalette pal = errorBar_->palette();
+        pal.setColor(QPalette::Window, QColor(255, 240, 240));
+        pal.setColor(QPalette::WindowText, mapcolors::violation().darker(130));
+        errorBar_->setPalette(pal);
+    }
+    errorBar_->hide();
     // A few large items per layer: an index costs more than it saves.
     scene_->setItemIndexMethod(QGraphicsScene::NoIndex);
     setScene(scene_);
@@ -90,7 +107,7 @@ MapView::MapView(MissionDocument* doc, QWidget* parent)
 
     fadeTimer_->setSingleShot(true);
     fadeTimer_->setInterval(kFadeDelayMs);
-    connect(fadeTimer_, &QTimer::timeout, this, [this] { setFaded(!doc_->planIsCurrent()); });
+    connect(fadeTimer_, &QTimer::timeout, this, [this] { setFaded(showsLastGood_ || !doc_->planIsCurrent()); });
     connect(doc_, &MissionDocument::stateChanged, this, &MapView::stateChanged);
     // The path and wheel tracks are sampled and simplified with the plan, on the planning worker.
     doc_->setPlanDecorator([](const Mission& m) -> std::shared_ptr<const PlanDecoration> { return map::PlanGeometry::sample(m); });
@@ -154,8 +171,16 @@ void MapView::stateChanged()
 void MapView::planChanged()
 {
     context_.mission = doc_->sharedMission();
+    std::shared_ptr<const PlanDecoration> decoration = doc_->planDecoration();
+    // A plan that fails keeps the field on the map: the last one that worked, faded, with what
+    // failed marked (drawFailure), rather than an empty canvas under an error.
+    showsLastGood_ = !context_.mission && doc_->planError() && doc_->lastGoodMission();
+    if (showsLastGood_) {
+        context_.mission = doc_->lastGoodMission();
+        decoration = doc_->lastGoodDecoration();
+    }
     // Made on the worker with the plan; sampled here only for a plan that came another way.
-    std::shared_ptr<const map::PlanGeometry> geometry = std::dynamic_pointer_cast<const map::PlanGeometry>(doc_->planDecoration());
+    std::shared_ptr<const map::PlanGeometry> geometry = std::dynamic_pointer_cast<const map::PlanGeometry>(decoration);
     if (!geometry && context_.mission)
         geometry = map::PlanGeometry::sample(*context_.mission);
     // A plan that draws the same as the last one (a change of the tyre width, say) keeps the
@@ -164,8 +189,9 @@ void MapView::planChanged()
         geometry = context_.geometry;
     context_.geometry = std::move(geometry);
     fadeTimer_->stop();
-    setFaded(false);
+    setFaded(showsLastGood_);
     updateLayers(Change::Plan);
+    updateErrorBar();
     if (fitWhenPlanned_ && doc_->planIsCurrent()) {
         fitWhenPlanned_ = false;
         if (!userAdjusted_)
@@ -510,6 +536,11 @@ void MapView::mouseReleaseEvent(QMouseEvent* event)
         viewport()->setCursor(addMode_ ? Qt::CrossCursor : Qt::ArrowCursor);
     }
     event->accept();
+    if (refitAfterGesture_ && event->buttons() == Qt::NoButton) {
+        refitAfterGesture_ = false;
+        if (!userAdjusted_)
+            fitToField();
+    }
 }
 
 void MapView::keyPressEvent(QKeyEvent* event)
@@ -546,8 +577,88 @@ void MapView::keyPressEvent(QKeyEvent* event)
 void MapView::resizeEvent(QResizeEvent* event)
 {
     QGraphicsView::resizeEvent(event);
+    updateErrorBar();  // its height follows the width
     if (!userAdjusted_)
         fitToField();
+}
+
+void MapView::updateErrorBar()
+{
+    const QString text = doc_->planError()
+                             ? (showsLastGood_ ? tr("Not planned: %1 The last plan that worked is shown faded; the "
+                                                    "failing part is marked in red. Undo (Ctrl+Z) or fix the edit.")
+                                               : tr("Not planned: %1"))
+                                   .arg(doc_->planErrorText())
+                             : QString();
+    const int before = viewportMargins().top();
+    int height = 0;
+    if (!text.isEmpty()) {
+        errorBar_->setText(text);
+        const int fw = frameWidth();
+        const int w = std::max(1, width() - 2 * fw);
+        height = errorBar_->heightForWidth(w);
+        errorBar_->setGeometry(fw, fw, w, height);
+        errorBar_->show();
+    } else {
+        errorBar_->hide();
+    }
+    if (height == before)
+        return;
+    setViewportMargins(0, height, 0, 0);
+    if (userAdjusted_)
+        return;
+    // The field goes into what the bar leaves, but not under a drag in progress: after it.
+    if (QGuiApplication::mouseButtons() != Qt::NoButton)
+        refitAfterGesture_ = true;
+    else
+        fitToField();
+}
+
+void MapView::drawFailure(QPainter* painter) const
+{
+    const auto& err = doc_->planError();
+    if (!err || !showsLastGood_ || !context_.mission)
+        return;
+    const QColor red = mapcolors::violation();
+    const auto toViewport = [this](const Eigen::Vector2d& p) { return QPointF(mapFromScene(QPointF(p.x(), p.y()))); };
+    const std::vector<Row>& rows = context_.mission->field.rows();
+    std::vector<const Row*> marked;
+    for (int r : err->rows)
+        if (r >= 0 && r < static_cast<int>(rows.size()))
+            marked.push_back(&rows[static_cast<std::size_t>(r)]);
+    QColor halo = red;
+    halo.setAlpha(110);
+    painter->setBrush(Qt::NoBrush);
+    for (const Row* row : marked) {
+        painter->setPen(QPen(halo, 10, Qt::SolidLine, Qt::RoundCap));
+        painter->drawLine(toViewport(row->start), toViewport(row->end));
+    }
+    if (marked.size() == 2) {
+        // The turn between them: across the headland between their nearest ends.
+        const Row& a = *marked[0];
+        const Row& b = *marked[1];
+        std::pair<Eigen::Vector2d, Eigen::Vector2d> best{a.end, b.start};
+        for (const Eigen::Vector2d& p : {a.start, a.end})
+            for (const Eigen::Vector2d& q : {b.start, b.end})
+                if ((p - q).norm() < (best.first - best.second).norm())
+                    best = {p, q};
+        painter->setPen(QPen(red, 3, Qt::DashLine, Qt::RoundCap));
+        painter->drawLine(toViewport(best.first), toViewport(best.second));
+    }
+    // An anchor the error names ("r8s has no end"), where it is now.
+    if (!err->feature.isEmpty()) {
+        const auto& anchors = doc_->anchors().anchors;
+        for (std::size_t i = 0; i < anchors.size(); ++i) {
+            if (anchors[i].name != err->feature)
+                continue;
+            const QPoint at = anchorViewportPos(static_cast<int>(i));
+            if (at.x() < 0)
+                break;
+            painter->setPen(QPen(red, 3));
+            painter->drawEllipse(QPointF(at), 14.0, 14.0);
+            break;
+        }
+    }
 }
 
 void MapView::drawBackground(QPainter* painter, const QRectF& rect)
@@ -565,8 +676,7 @@ void MapView::drawForeground(QPainter* painter, const QRectF&)
     map::decorations::drawScaleBar(painter, vp, pixelsPerMetre(), legend.isEmpty() ? vp.width() : legend.box(vp).left());
     map::decorations::drawNorthArrow(painter, vp);
     legend.paint(painter, vp);
-    if (const auto& err = doc_->planError())
-        map::decorations::drawError(painter, vp, tr("Not planned: %1").arg(err->toString()));
+    drawFailure(painter);
     painter->restore();
 }
 

@@ -15,6 +15,8 @@
 
 class QTimer;
 
+class QLabel;
+
 namespace sp {
 
 class MissionDocument;
@@ -81,6 +83,12 @@ public:
     [[nodiscard]] const map::MapLayer& layer(Layer layer) const;
     /// The plan drawn is of an earlier state of the document, and its layers are faded.
     [[nodiscard]] bool planFaded() const { return faded_; }
+    /// The current edits cannot be planned, and the last plan that worked is drawn (faded) in
+    /// place of the field, with the failing row, turn or anchor marked.
+    [[nodiscard]] bool showsLastGoodPlan() const { return showsLastGood_; }
+    /// The bar above the map that says why the plan failed: outside the viewport, so that it
+    /// covers nothing of the field (hidden while the plan succeeds).
+    [[nodiscard]] QLabel* errorBar() const { return errorBar_; }
 
     /// In add mode a click on the map adds an anchor there (otherwise Ctrl+click does).
     void setAddMode(bool on);
@@ -169,6 +177,12 @@ private:
     void stateChanged();
     void planChanged();
     void setFaded(bool faded);
+    /// Shows or hides the error bar above the viewport for the document's plan error, and fits
+    /// the field into what is left if the user has not moved the view (after a gesture under way).
+    void updateErrorBar();
+    /// Marks what made the plan fail on the last good plan: the rows of a turn that does not fit,
+    /// the anchor an error names. Viewport pixels.
+    void drawFailure(QPainter* painter) const;
     /// The layers the legend lists: visible and not empty.
     [[nodiscard]] std::vector<const map::MapLayer*> legendLayers() const;
     /// Fits the field again if the legend grew or shrank since the last fit and the user has not
@@ -194,6 +208,9 @@ private:
     map::MapTool* activeTool_ = nullptr;  // the tool of the gesture under way
     QTimer* fadeTimer_;
     bool faded_ = false;
+    bool showsLastGood_ = false;
+    QLabel* errorBar_;
+    bool refitAfterGesture_ = false;  // the error bar came or went during a drag
     QRectF fieldRect_;
     bool userAdjusted_ = false;  // zoomed or panned by the user: a resize keeps their view
     bool fitWhenPlanned_ = false;  // fitToField() ran before the new document's plan was in

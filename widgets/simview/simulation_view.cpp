@@ -331,7 +331,7 @@ void SimulationView::refresh()
         if (!doc_->planIsCurrent())
             showBanner(tr("The path is being planned; the simulation follows when it is in."));
         else
-            showBanner(err ? tr("Nothing to simulate: the path could not be planned. %1 Fix it in the Plan view.").arg(err->toString())
+            showBanner(err ? tr("Nothing to simulate: the path could not be planned. %1 Fix it in the Plan view.").arg(doc_->planErrorText())
                            : tr("Nothing to simulate: there is no planned path yet. Import or add anchors in the Plan view."));
         currentStale_ = baselineStale_ = false;
         updateBusy();
