@@ -43,7 +43,9 @@ void drawScaleBar(QPainter* painter, const QRect& vp, double ppm, double obstacl
         if (k * p10 <= target)
             len = k * p10;
     const double px = len * ppm;
-    const bool onTop = obstacleLeft < 20 + px + 30 + fm.horizontalAdvance(QStringLiteral("0000 m"));
+    // The rule MapView::fitToField reserves room by (the longest bar), not this bar's length: a
+    // bar drawn at the bottom where the fit kept the top free would cover the field's end.
+    const bool onTop = scaleBarOnTop(fm, obstacleLeft);
     const QPointF o(20, onTop ? lineH + 34 : vp.height() - 24);
     painter->setPen(Qt::NoPen);
     painter->setBrush(QColor(255, 255, 255, 210));
