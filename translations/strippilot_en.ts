@@ -4,7 +4,7 @@
 <context>
     <name>sp::CheckReportDock</name>
     <message numerus="yes">
-        <location filename="../widgets/docks/check_report_dock.cpp" line="+162"/>
+        <location filename="../widgets/docks/check_report_dock.cpp" line="+164"/>
         <source>%n row(s): %1</source>
         <translation>
             <numerusform>%n row: %1</numerusform>

@@ -623,7 +623,7 @@
 <context>
     <name>sp::Autosave</name>
     <message>
-        <location filename="../app/desktop/files/autosave.cpp" line="+87"/>
+        <location filename="../app/desktop/files/autosave.cpp" line="+88"/>
         <source>Cannot create the recovery folder %1.</source>
         <translation>無法建立回復資料夾 %1。</translation>
     </message>
@@ -664,6 +664,16 @@
         <location line="+1"/>
         <source>anchor not surveyed RTK fixed</source>
         <translation>測量點非以 RTK 固定解測量</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>faster than the robot may drive</source>
+        <translation>比機器人容許的速度快</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>turn slower than a tenth of its row</source>
+        <translation>迴轉慢於其所在行速度的十分之一</translation>
     </message>
     <message>
         <location line="+21"/>
@@ -1250,7 +1260,7 @@ serial number: %3</source>
         <translation>第 %1 行（%2 到 %3）的長度不是有限的非零值。</translation>
     </message>
     <message>
-        <location filename="../core/field/field_params.cpp" line="+24"/>
+        <location filename="../core/field/field_params.cpp" line="+25"/>
         <source>The %1 must be a finite length greater than 0 m; it is %2.</source>
         <translation>%1必須是大於 0 m 的有限長度；目前為 %2。</translation>
     </message>
@@ -1305,7 +1315,22 @@ serial number: %3</source>
         <translation>轉向極限必須嚴格介於 0 與 90 度之間；目前為 %1 度。</translation>
     </message>
     <message>
-        <location line="+17"/>
+        <location line="+4"/>
+        <source>maximum row speed</source>
+        <translation>最大行上速度</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>maximum turn speed</source>
+        <translation>最大迴轉速度</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>The %1 must be a finite speed greater than 0 m/s; it is %2 m/s.</source>
+        <translation>%1必須是大於 0 m/s 的有限速度；目前為 %2 m/s。</translation>
+    </message>
+    <message>
+        <location line="+18"/>
         <source>The wheel clearance w_w = %1 m does not match the vehicle: with track w = %2 m and bed width w_f = %3 m the wheel centre lines clear the bed edges by w/2 - w_f/2 = %4 m. The path checks use the vehicle&apos;s value.</source>
         <translation>車輪間隙 w_w = %1 m 與車輛不符：輪距 w = %2 m、畦寬 w_f = %3 m 時，車輪中心線與畦邊的間隙為 w/2 - w_f/2 = %4 m。路徑檢查採用車輛的數值。</translation>
     </message>
@@ -2067,12 +2092,17 @@ drag to move, Delete to remove</source>
         <translation>已在本地 x %2 m、y %3 m 新增測量點 %1。</translation>
     </message>
     <message>
-        <location filename="../widgets/map/map_decorations.cpp" line="+53"/>
+        <location filename="../widgets/map/map_decorations.cpp" line="+55"/>
         <source>N</source>
         <translation>北</translation>
     </message>
     <message>
-        <location filename="../widgets/map/map_view.cpp" line="+569"/>
+        <location filename="../widgets/map/map_view.cpp" line="+588"/>
+        <source>Not planned: %1 The last plan that worked is shown faded; the failing part is marked in red. Undo (Ctrl+Z) or fix the edit.</source>
+        <translation>未規劃：%1 以淡色顯示上一個可行的規劃；失敗的部分以紅色標示。請復原（Ctrl+Z）或修正此編輯。</translation>
+    </message>
+    <message>
+        <location line="+2"/>
         <source>Not planned: %1</source>
         <translation>未規劃：%1</translation>
     </message>
@@ -2186,7 +2216,7 @@ drag to move, Delete to remove</source>
 <context>
     <name>sp::MissionDocument</name>
     <message>
-        <location filename="../widgets/document/mission_document.cpp" line="+96"/>
+        <location filename="../widgets/document/mission_document.cpp" line="+104"/>
         <source>The mission has no file yet; choose one with Save As.</source>
         <translation>任務還沒有檔案；請用「另存新檔」選擇一個。</translation>
     </message>
@@ -2200,6 +2230,11 @@ drag to move, Delete to remove</source>
         <location line="+10"/>
         <source>The mission has no CRS yet.</source>
         <translation>任務還沒有座標參考系統。</translation>
+    </message>
+    <message>
+        <location line="+37"/>
+        <source>After “%1”: %2</source>
+        <translation>在「%1」之後：%2</translation>
     </message>
 </context>
 <context>
@@ -2221,35 +2256,36 @@ drag to move, Delete to remove</source>
     </message>
     <message>
         <location filename="../core/mission/mission_file.cpp" line="+47"/>
+        <location line="+626"/>
         <source>unknown key (expected one of %1)</source>
         <translation>未知的鍵（應為 %1 其中之一）</translation>
     </message>
     <message>
-        <location line="+14"/>
-        <location line="+326"/>
+        <location line="-612"/>
+        <location line="+328"/>
         <source>expected a number</source>
         <translation>應為數字</translation>
     </message>
     <message>
-        <location line="-325"/>
-        <location line="+326"/>
+        <location line="-327"/>
+        <location line="+328"/>
         <source>expected a number of %1</source>
         <translation>應為以 %1 為單位的數字</translation>
     </message>
     <message>
-        <location line="-304"/>
-        <location line="+921"/>
+        <location line="-306"/>
+        <location line="+1153"/>
         <source>expected an object</source>
         <translation>應為物件</translation>
     </message>
     <message>
-        <location line="-912"/>
+        <location line="-1144"/>
         <source>expected an array</source>
         <translation>應為陣列</translation>
     </message>
     <message>
         <location line="+9"/>
-        <location line="+303"/>
+        <location line="+305"/>
         <source>expected a string</source>
         <translation>應為字串</translation>
     </message>
@@ -2282,17 +2318,33 @@ drag to move, Delete to remove</source>
         <translation>應為線圖徵的編號（0、1、…），點則為 -1</translation>
     </message>
     <message>
-        <location line="+217"/>
+        <location line="+428"/>
         <source>expected a positive whole EPSG code</source>
         <translation>應為正整數的 EPSG 代碼</translation>
     </message>
     <message>
-        <location line="+40"/>
+        <location line="-169"/>
+        <location line="+210"/>
         <source>expected true or false</source>
         <translation>應為 true 或 false</translation>
     </message>
     <message>
-        <location line="+21"/>
+        <location line="-286"/>
+        <source>expected the section&apos;s version number</source>
+        <translation>應為此區段的版本號碼</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>the &quot;%1&quot; section has version %2, which this StripPilot does not read (it reads version %3)</source>
+        <translation>「%1」區段的版本為 %2，此版 StripPilot 無法讀取（可讀取版本 %3）</translation>
+    </message>
+    <message>
+        <location line="+83"/>
+        <source>expected a whole number from 0 to 2^53</source>
+        <translation>應為 0 到 2^53 的整數</translation>
+    </message>
+    <message>
+        <location line="+223"/>
         <source>give either segment_time_s or row_speed_mps and turn_speed_mps, not both</source>
         <translation>請擇一給定 segment_time_s，或 row_speed_mps 與 turn_speed_mps，不可同時給定</translation>
     </message>
@@ -2321,17 +2373,17 @@ drag to move, Delete to remove</source>
     </message>
     <message>
         <location line="+6"/>
-        <location line="+157"/>
+        <location line="+169"/>
         <source>not valid JSON at byte %1: %2</source>
         <translation>第 %1 位元組處不是有效的 JSON：%2</translation>
     </message>
     <message>
-        <location line="-150"/>
+        <location line="-162"/>
         <source>expected a JSON object with crs, origin, field, vehicle, timing, path_style, anchor_order or row_order</source>
         <translation>應為含有 crs、origin、field、vehicle、timing、path_style、anchor_order 或 row_order 的 JSON 物件</translation>
     </message>
     <message>
-        <location line="+126"/>
+        <location line="+138"/>
         <source>cannot write the mission file: %1</source>
         <translation>無法寫入任務檔：%1</translation>
     </message>
@@ -2366,7 +2418,7 @@ drag to move, Delete to remove</source>
         <translation>此版 StripPilot 不支援任務格式版本 %1（可讀取版本 1 到 %2）</translation>
     </message>
     <message>
-        <location line="+55"/>
+        <location line="+60"/>
         <source>%1: the stored path differs from the one planned from its anchors and settings; the re-planned path is used.</source>
         <translation>%1：儲存的路徑與依其測量點和設定規劃出的不同；改用重新規劃的路徑。</translation>
     </message>
@@ -2403,7 +2455,7 @@ drag to move, Delete to remove</source>
         <location line="+2"/>
         <location line="+2"/>
         <location line="+2"/>
-        <location line="+16"/>
+        <location line="+22"/>
         <location line="+1"/>
         <location line="+1"/>
         <location line="+1"/>
@@ -2412,7 +2464,7 @@ drag to move, Delete to remove</source>
         <translation> m</translation>
     </message>
     <message>
-        <location line="-25"/>
+        <location line="-31"/>
         <source>Distance between the left and right wheel centre lines, metres</source>
         <translation>左右車輪中心線之間的距離，公尺</translation>
     </message>
@@ -2463,6 +2515,26 @@ drag to move, Delete to remove</source>
     </message>
     <message>
         <location line="+1"/>
+        <source>Max row speed</source>
+        <translation>最大行上速度</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Fastest the robot may drive along a row (its drive, the crop, a mounted implement), metres per second; a faster row fails the checks</source>
+        <translation>機器人沿行行駛的最高容許速度（受驅動、作物與掛載機具限制），單位為公尺每秒；行駛更快的行無法通過檢查</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Max turn speed</source>
+        <translation>最大迴轉速度</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Fastest the robot may drive in a headland turn, metres per second; a faster turn fails the checks</source>
+        <translation>機器人在田頭迴轉時的最高容許速度，單位為公尺每秒；更快的迴轉無法通過檢查</translation>
+    </message>
+    <message>
+        <location line="+2"/>
         <source>May reverse (K-turns)</source>
         <translation>可倒車（K 形迴轉）</translation>
     </message>
@@ -2642,7 +2714,9 @@ drag to move, Delete to remove</source>
         <translation>行進速度</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="-97"/>
+        <location line="+3"/>
+        <location line="+94"/>
         <location line="+1"/>
         <source> m/s</source>
         <translation> m/s</translation>
@@ -2683,7 +2757,7 @@ drag to move, Delete to remove</source>
         <translation>EPSG</translation>
     </message>
     <message>
-        <location line="+126"/>
+        <location line="+131"/>
         <source>Rows bulge up to %1 m: the straight-rows style keeps them on their centre lines.</source>
         <translation>各行最多偏離 %1 m：直行樣式讓它們保持在中心線上。</translation>
     </message>
@@ -2701,7 +2775,7 @@ drag to move, Delete to remove</source>
 <context>
     <name>sp::PathCheck</name>
     <message>
-        <location filename="../core/plan/path_check.cpp" line="+2090"/>
+        <location filename="../core/plan/path_check.cpp" line="+2094"/>
         <source>Row %1 bulges %2 off its straight centre line at %3 %4; the tolerance is %5.</source>
         <translation>第 %1 行在 %3 %4 偏離其直線中心線 %2；容許值為 %5。</translation>
     </message>
@@ -2771,9 +2845,24 @@ drag to move, Delete to remove</source>
         <translation>右後</translation>
     </message>
     <message>
-        <location line="+13"/>
+        <location line="+10"/>
         <source>During the turn after row %1 the robot&apos;s %2 corner leaves the field by %3 at %4 %5.</source>
         <translation>在第 %1 行之後的迴轉中，機器人的%2角於 %4 %5 超出田區 %3。</translation>
+    </message>
+    <message>
+        <location line="+114"/>
+        <source>Row %1 is driven at up to %2 m/s (t = %3 s), faster than the %4 m/s the robot may drive along a row. Lower the row speed, or the maximum row speed if the robot and the crop allow it.</source>
+        <translation>第 %1 行的行駛速度最高達 %2 m/s（t = %3 s），超過機器人沿行容許的 %4 m/s。請降低行上速度；若機器人與作物允許，也可提高最大行上速度。</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>The turn after row %1 is driven at up to %2 m/s (t = %3 s), faster than the %4 m/s the robot may drive in a turn. Lower the turn speed, or the maximum turn speed.</source>
+        <translation>第 %1 行之後的迴轉速度最高達 %2 m/s（t = %3 s），超過機器人迴轉時容許的 %4 m/s。請降低迴轉速度，或調整最大迴轉速度。</translation>
+    </message>
+    <message>
+        <location line="+30"/>
+        <source>The turn from row %1 to row %2 is driven at %3 m/s on average, less than a tenth of row %1&apos;s %4 m/s: the robot crawls through the headland. Plan by row and turn speeds rather than one time for every segment.</source>
+        <translation>從第 %1 行到第 %2 行的迴轉平均速度為 %3 m/s，不到第 %1 行 %4 m/s 的十分之一：機器人在田頭幾乎是爬行。請改以行上與迴轉速度規劃，而非每段使用相同時間。</translation>
     </message>
 </context>
 <context>
@@ -2900,7 +2989,7 @@ drag to move, Delete to remove</source>
     </message>
     <message>
         <location line="+23"/>
-        <location filename="../core/plan/route_planner.cpp" line="+459"/>
+        <location filename="../core/plan/route_planner.cpp" line="+461"/>
         <location filename="../core/plan/straight_rows.cpp" line="+110"/>
         <source>There are no rows to plan a path through.</source>
         <translation>沒有可規劃路徑的行。</translation>
@@ -2918,7 +3007,7 @@ drag to move, Delete to remove</source>
     </message>
     <message>
         <location line="+2"/>
-        <location filename="../core/plan/route_planner.cpp" line="-203"/>
+        <location filename="../core/plan/route_planner.cpp" line="-205"/>
         <location filename="../core/plan/straight_rows.cpp" line="-27"/>
         <source>row %1 -&gt; row %2</source>
         <translation>第 %1 行 -&gt; 第 %2 行</translation>
@@ -3014,12 +3103,12 @@ drag to move, Delete to remove</source>
         <translation>無法把%1放進 w_b = %2 的田頭，且彎道半徑至少 %3（車輛物理最小半徑 %5 的 %4 倍）：%6。需要更深的田頭（w_b）、更小的轉向限制半徑，或另一種行駛順序。</translation>
     </message>
     <message>
-        <location line="+265"/>
+        <location line="+268"/>
         <source>for %1, %2</source>
         <translation>%1：%2</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+12"/>
         <source>every turn to a neighbouring row fits, but no route through all the rows does</source>
         <translation>每個到相鄰行的迴轉都放得下，但沒有任何路線能走完所有的行</translation>
     </message>
@@ -4196,7 +4285,7 @@ drag to move, Delete to remove</source>
 <context>
     <name>sp::SimulationView</name>
     <message>
-        <location filename="../widgets/simview/sim_settings.cpp" line="+35"/>
+        <location filename="../widgets/simview/sim_settings.cpp" line="+10"/>
         <source>BSMC</source>
         <translation>BSMC</translation>
     </message>
@@ -4216,7 +4305,7 @@ drag to move, Delete to remove</source>
         <translation>Stanley</translation>
     </message>
     <message>
-        <location filename="../widgets/simview/simulation_view.cpp" line="+62"/>
+        <location filename="../widgets/simview/simulation_view.cpp" line="+63"/>
         <source>Follow robot</source>
         <translation>跟隨機器人</translation>
     </message>
@@ -4311,7 +4400,7 @@ drag to move, Delete to remove</source>
         <translation>速度</translation>
     </message>
     <message>
-        <location line="+57"/>
+        <location line="+70"/>
         <source>The simulation failed: %1</source>
         <translation>模擬失敗：%1</translation>
     </message>
@@ -4341,7 +4430,7 @@ drag to move, Delete to remove</source>
         <translation>沒有可模擬的內容：還沒有規劃路徑。請在規劃畫面中匯入或新增測量點。</translation>
     </message>
     <message>
-        <location line="+17"/>
+        <location line="+18"/>
         <source>The disturbances are not valid: %1</source>
         <translation>擾動設定無效：%1</translation>
     </message>
@@ -4408,11 +4497,12 @@ drag to move, Delete to remove</source>
     <name>sp::TuningPanel</name>
     <message>
         <location filename="../widgets/simview/tuning_panel.cpp" line="+45"/>
+        <location line="+90"/>
         <source>Ideal (no disturbances)</source>
         <translation>理想（無擾動）</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="-85"/>
         <source>Controller</source>
         <translation>控制器</translation>
     </message>
@@ -4515,11 +4605,12 @@ drag to move, Delete to remove</source>
     </message>
     <message>
         <location line="+2"/>
+        <location line="+57"/>
         <source>Mass m</source>
         <translation>質量 m</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="-56"/>
         <source> kg·m²</source>
         <translation> kg·m²</translation>
     </message>
@@ -4530,11 +4621,12 @@ drag to move, Delete to remove</source>
     </message>
     <message>
         <location line="+2"/>
+        <location line="+55"/>
         <source>Yaw inertia I_z</source>
         <translation>偏航慣量 I_z</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="-54"/>
         <location line="+3"/>
         <source> N/rad</source>
         <translation> N/rad</translation>
@@ -4546,31 +4638,34 @@ drag to move, Delete to remove</source>
     </message>
     <message>
         <location line="+2"/>
+        <location line="+52"/>
         <source>C_α front</source>
         <translation>前軸 C_α</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="-51"/>
         <source>Cornering stiffness C_α of the rear axle, newtons per radian</source>
         <translation>後軸的轉彎剛性 C_α，牛頓／弳</translation>
     </message>
     <message>
         <location line="+2"/>
+        <location line="+49"/>
         <source>C_α rear</source>
         <translation>後軸 C_α</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="-48"/>
         <source>Tyre-ground friction coefficient μ (dimensionless)</source>
         <translation>輪胎與地面的摩擦係數 μ（無因次）</translation>
     </message>
     <message>
         <location line="+2"/>
+        <location line="+47"/>
         <source>Friction μ</source>
         <translation>摩擦係數 μ</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="-44"/>
         <source>Disturbances</source>
         <translation>擾動</translation>
     </message>
@@ -4592,11 +4687,12 @@ drag to move, Delete to remove</source>
     </message>
     <message>
         <location line="+2"/>
+        <location line="+33"/>
         <source>GNSS noise</source>
         <translation>GNSS 雜訊</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="-32"/>
         <source> s</source>
         <translation> s</translation>
     </message>
@@ -4607,11 +4703,12 @@ drag to move, Delete to remove</source>
     </message>
     <message>
         <location line="+2"/>
+        <location line="+30"/>
         <source>Latency</source>
         <translation>延遲</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="-29"/>
         <location line="+4"/>
         <source> %</source>
         <translation> %</translation>
@@ -4623,38 +4720,47 @@ drag to move, Delete to remove</source>
     </message>
     <message>
         <location line="+2"/>
+        <location line="+26"/>
         <source>Mismatch</source>
         <translation>模型誤差</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="-25"/>
         <source>Cross slope, % (rise over run); positive pushes the robot east (+x)</source>
         <translation>橫坡，%（高差比水平距）；正值把機器人往東（+x）推</translation>
     </message>
     <message>
         <location line="+2"/>
+        <location line="+24"/>
         <source>Slope</source>
         <translation>橫坡</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="-23"/>
         <source>Initial lateral offset from the path&apos;s start, m, positive to the left</source>
         <translation>相對路徑起點的初始側向偏移，m，向左為正</translation>
     </message>
     <message>
         <location line="+2"/>
+        <location line="+21"/>
         <source>Start offset</source>
         <translation>起始偏移</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="-16"/>
         <source>Seed of the sensor noise: the same seed gives the same run</source>
         <translation>感測雜訊的亂數種子：相同的種子得到相同的模擬</translation>
     </message>
     <message>
         <location line="+1"/>
+        <location line="+20"/>
         <source>Seed</source>
         <translation>亂數種子</translation>
+    </message>
+    <message>
+        <location line="-14"/>
+        <source>the controller</source>
+        <translation>控制器</translation>
     </message>
 </context>
 <context>
@@ -4948,7 +5054,7 @@ that the robot may drive over the crop or leave the headland.</source>
 <context>
     <name>sp::commands</name>
     <message>
-        <location filename="../widgets/document/commands.cpp" line="+69"/>
+        <location filename="../widgets/document/commands.cpp" line="+98"/>
         <source>There is no anchor number %1; the mission has %2 anchors.</source>
         <translation>沒有第 %1 個測量點；任務共有 %2 個測量點。</translation>
     </message>
@@ -5067,6 +5173,16 @@ that the robot may drive over the crop or leave the headland.</source>
         <location line="+2"/>
         <source>Change CRS to %1</source>
         <translation>將座標參考系統變更為 %1</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Change the simulation settings</source>
+        <translation>變更模擬設定</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Change %1</source>
+        <translation>變更%1</translation>
     </message>
 </context>
 </TS>
