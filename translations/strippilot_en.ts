@@ -110,6 +110,33 @@
     </message>
 </context>
 <context>
+    <name>sp::Planner</name>
+    <message numerus="yes">
+        <location filename="../core/plan/straight_rows.cpp" line="+95"/>
+        <source> and %n more</source>
+        <translation>
+            <numerusform> and %n more</numerusform>
+            <numerusform> and %n more</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location line="+356"/>
+        <source>%n turn(s) bend with a radius of %1, less than r_m = %2: a turn of radius r_m would not fit the headland of w_b = %3, and this is the largest that fits (%4).</source>
+        <translation>
+            <numerusform>%n turn bends with a radius of %1, less than r_m = %2: a turn of radius r_m would not fit the headland of w_b = %3, and this is the largest that fits (%4).</numerusform>
+            <numerusform>%n turns bend with a radius of %1, less than r_m = %2: a turn of radius r_m would not fit the headland of w_b = %3, and this is the largest that fits (%4).</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location line="+8"/>
+        <source>%n turn(s) are K-turns with reverse legs, since no forward turn fits the headland of w_b = %1 (%2).</source>
+        <translation>
+            <numerusform>%n turn is a K-turn with reverse legs, since no forward turn fits the headland of w_b = %1 (%2).</numerusform>
+            <numerusform>%n turns are K-turns with reverse legs, since no forward turn fits the headland of w_b = %1 (%2).</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
     <name>sp::RobotConnection</name>
     <message numerus="yes">
         <location filename="../app/desktop/robot/robot_connection.cpp" line="+202"/>

@@ -3067,8 +3067,15 @@ drag to move, Delete to remove</source>
         <source>Segment %1 has zero length: knots %1 and %2 coincide at (%3 m, %4 m), so no segment time follows from a speed.</source>
         <translation>第 %1 段長度為零：節點 %1 與 %2 重合於（%3 m，%4 m），因此無法由速度算出段落時間。</translation>
     </message>
+    <message numerus="yes">
+        <location filename="../core/plan/straight_rows.cpp" line="+4"/>
+        <source> and %n more</source>
+        <translation>
+            <numerusform>，另有 %n 個</numerusform>
+        </translation>
+    </message>
     <message>
-        <location filename="../core/plan/straight_rows.cpp" line="+35"/>
+        <location line="+31"/>
         <source>The %1 speed is %2 m/s; it must be finite and positive.</source>
         <translation>%1速度為 %2 m/s；必須是有限的正數。</translation>
     </message>
@@ -3086,6 +3093,20 @@ drag to move, Delete to remove</source>
         <location line="+303"/>
         <source>%1 to %2</source>
         <translation>%1 到 %2</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+2"/>
+        <source>%n turn(s) bend with a radius of %1, less than r_m = %2: a turn of radius r_m would not fit the headland of w_b = %3, and this is the largest that fits (%4).</source>
+        <translation>
+            <numerusform>%n 個迴轉的轉彎半徑為 %1，小於 r_m = %2：半徑 r_m 的迴轉放不進 w_b = %3 的田頭，這是放得下的最大半徑（%4）。</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location line="+8"/>
+        <source>%n turn(s) are K-turns with reverse legs, since no forward turn fits the headland of w_b = %1 (%2).</source>
+        <translation>
+            <numerusform>%n 個迴轉為含倒車段的 K 形迴轉，因為沒有前進迴轉放得進 w_b = %1 的田頭（%2）。</numerusform>
+        </translation>
     </message>
     <message>
         <location filename="../core/plan/route_planner.cpp" line="-180"/>
@@ -3118,7 +3139,7 @@ drag to move, Delete to remove</source>
         <translation>沒有任何行駛順序能把每個迴轉都放進 w_b = %1 的田頭（已嘗試迴轉跨越至多 %2 行的路線）：%3。需要更深的田頭（w_b）或更小的轉向限制半徑。</translation>
     </message>
     <message>
-        <location filename="../core/plan/straight_rows.cpp" line="-70"/>
+        <location filename="../core/plan/straight_rows.cpp" line="-80"/>
         <source>%1 of the straight-rows path leaves its centre line by up to %2, more than %3: the spline fit lost its straightness.</source>
         <translation>直行樣式路徑的%1偏離其中心線最多 %2，超過 %3：雲形曲線擬合失去了直線性。</translation>
     </message>

@@ -90,9 +90,9 @@ QString turnList(const std::vector<Row>& rows, const std::vector<int>& from, con
     for (std::size_t i = 0; i < from.size() && static_cast<int>(i) < kTurnsNamed; ++i)
         names << QCoreApplication::translate("sp::Planner", "row %1 -> row %2").arg(from[i] + 1).arg(to[i] + 1);
     QString list = names.join(QStringLiteral(", "));
-    if (static_cast<int>(from.size()) > kTurnsNamed)
-        list += QCoreApplication::translate("sp::Planner", " and %n more", nullptr,
-                                            static_cast<int>(from.size()) - kTurnsNamed);
+    // lupdate misses a translate() whose count is a cast expression: name the count first.
+    if (const int more = static_cast<int>(from.size()) - kTurnsNamed; more > 0)
+        list += QCoreApplication::translate("sp::Planner", " and %n more", nullptr, more);
     Q_UNUSED(rows);
     return list;
 }
@@ -447,19 +447,20 @@ Expected<PlannedPath> planStraightRows(const std::vector<Row>& rows, const Field
         const QString radius = narrowMax - narrowMin < 5e-4
                                    ? metres(narrowMin)
                                    : QCoreApplication::translate("sp::Planner", "%1 to %2").arg(metres(narrowMin), metres(narrowMax));
+        const int narrow = static_cast<int>(narrowFrom.size());
         path.warnings << QCoreApplication::translate(
                              "sp::Planner",
                              "%n turn(s) bend with a radius of %1, less than r_m = %2: a turn of radius r_m would "
                              "not fit the headland of w_b = %3, and this is the largest that fits (%4).",
-                             nullptr, static_cast<int>(narrowFrom.size()))
+                             nullptr, narrow)
                              .arg(radius, metres(field.rm), metres(field.wb), turnList(rows, narrowFrom, narrowTo));
     }
-    if (!kFrom.empty())
+    if (const int kTurns = static_cast<int>(kFrom.size()); kTurns > 0)
         path.warnings << QCoreApplication::translate(
                              "sp::Planner",
                              "%n turn(s) are K-turns with reverse legs, since no forward turn fits the headland of "
                              "w_b = %1 (%2).",
-                             nullptr, static_cast<int>(kFrom.size()))
+                             nullptr, kTurns)
                              .arg(metres(field.wb), turnList(rows, kFrom, kTo));
 
     auto spline = CubicSpline::fromSegments(std::move(segments));
