@@ -65,6 +65,7 @@ strippilot_add_test_binary(desktop_tests
     SOURCES desktop/desktop_test_main.cpp desktop/plan_wait.h desktop/mission_document_test.cpp desktop/map_view_test.cpp
         desktop/map_layers_test.cpp desktop/plan_docks_test.cpp
         desktop/main_window_test.cpp desktop/simulation_view_test.cpp desktop/robot_menu_test.cpp
+        desktop/help_and_image_test.cpp
     LIBS sp_desktop_window sp_desktop_robot sp_document sp_map sp_docks sp_simview Qt6::Widgets Qt6::Test)
 add_dependencies(desktop_tests strippilot strippilot-cli)
 # The Robot menu tests run the emulator (strippilot-cli robot-sim) over socat pty pairs.

@@ -83,6 +83,17 @@
     </message>
 </context>
 <context>
+    <name>sp::MainWindow</name>
+    <message numerus="yes">
+        <location filename="../app/desktop/main_window.cpp" line="+642"/>
+        <source>The version, the platform and the last %n log line(s) are on the clipboard. Paste them into your report, with what you did, what you expected and what happened.</source>
+        <translation>
+            <numerusform>The version, the platform and the last %n log line are on the clipboard. Paste them into your report, with what you did, what you expected and what happened.</numerusform>
+            <numerusform>The version, the platform and the last %n log lines are on the clipboard. Paste them into your report, with what you did, what you expected and what happened.</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
     <name>sp::MapView</name>
     <message numerus="yes">
         <location filename="../widgets/map/layers/live_robot_layer.cpp" line="+67"/>

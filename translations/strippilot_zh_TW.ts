@@ -33,7 +33,7 @@
 <context>
     <name>main</name>
     <message>
-        <location filename="../app/desktop/main.cpp" line="+44"/>
+        <location filename="../app/desktop/main.cpp" line="+46"/>
         <source>Mission planner for a four-wheel-steered strip-farming robot.</source>
         <translation>四輪轉向畦作農業機器人的任務規劃程式。</translation>
     </message>
@@ -1463,6 +1463,29 @@ serial number: %3</source>
     </message>
 </context>
 <context>
+    <name>sp::Help</name>
+    <message>
+        <location filename="../app/desktop/help.cpp" line="+160"/>
+        <source>&lt;h3&gt;StripPilot %1&lt;/h3&gt;&lt;p&gt;Mission planner for a four-wheel-steered strip-farming robot.&lt;/p&gt;&lt;p&gt;Version %1, commit %2.&lt;/p&gt;&lt;p&gt;StripPilot uses these libraries, under their licences:&lt;/p&gt;</source>
+        <translation>&lt;h3&gt;StripPilot %1&lt;/h3&gt;&lt;p&gt;四輪轉向條植農場機器人的任務規劃工具。&lt;/p&gt;&lt;p&gt;版本 %1，提交 %2。&lt;/p&gt;&lt;p&gt;StripPilot 使用下列程式庫，依其授權條款：&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Library</source>
+        <translation>程式庫</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Version</source>
+        <translation>版本</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Licence</source>
+        <translation>授權</translation>
+    </message>
+</context>
+<context>
     <name>sp::Language</name>
     <message>
         <location filename="../app/desktop/language.cpp" line="+104"/>
@@ -1503,7 +1526,7 @@ serial number: %3</source>
 <context>
     <name>sp::MainWindow</name>
     <message>
-        <location filename="../app/desktop/main_window.cpp" line="+84"/>
+        <location filename="../app/desktop/main_window.cpp" line="+94"/>
         <source>Plan</source>
         <translation>規劃</translation>
     </message>
@@ -1523,7 +1546,7 @@ serial number: %3</source>
         <translation>觀看受控機器人沿路徑行駛，並調整控制器（Ctrl+2）</translation>
     </message>
     <message>
-        <location line="+318"/>
+        <location line="+344"/>
         <source>&lt;b style=&apos;color:#c00000&apos;&gt;not planned&lt;/b&gt;</source>
         <translation>&lt;b style=&apos;color:#c00000&apos;&gt;未規劃&lt;/b&gt;</translation>
     </message>
@@ -1538,17 +1561,17 @@ serial number: %3</source>
         <translation>檢查通過</translation>
     </message>
     <message>
-        <location line="-261"/>
+        <location line="-276"/>
         <source>Drag an anchor to move it; Ctrl+click adds one; the wheel zooms.</source>
         <translation>拖曳測量點可移動它；Ctrl+點選可新增；滾輪可縮放。</translation>
     </message>
     <message>
-        <location line="-38"/>
+        <location line="-49"/>
         <source>The path of the current edits is being planned; the map shows the previous plan faded until it is in.</source>
         <translation>正在規劃目前編輯的路徑；在完成之前，地圖以淡色顯示前一版規劃。</translation>
     </message>
     <message>
-        <location line="+43"/>
+        <location line="+54"/>
         <source>&amp;File</source>
         <translation>檔案(&amp;F)</translation>
     </message>
@@ -1583,7 +1606,12 @@ serial number: %3</source>
         <translation>檢查路徑後，為機器人寫出任務 JSON 與軌跡 CSV</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
+        <source>Export &amp;Map Image...</source>
+        <translation>匯出地圖影像(&amp;M)...</translation>
+    </message>
+    <message>
+        <location line="+1"/>
         <source>&amp;Import anchors...</source>
         <translation>匯入測量點(&amp;I)...</translation>
     </message>
@@ -1679,6 +1707,36 @@ serial number: %3</source>
     </message>
     <message>
         <location line="+19"/>
+        <source>&amp;Help</source>
+        <translation>說明(&amp;H)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>StripPilot &amp;Manual</source>
+        <translation>StripPilot 使用手冊(&amp;M)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>The manual, at the section about the part of the window you are in (F1)</source>
+        <translation>使用手冊，開在您目前所在視窗部分的章節（F1）</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>&amp;Report a Problem…</source>
+        <translation>回報問題(&amp;R)…</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>&amp;About StripPilot</source>
+        <translation>關於 StripPilot(&amp;A)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>About StripPilot</source>
+        <translation>關於 StripPilot</translation>
+    </message>
+    <message>
+        <location line="+2"/>
         <source>Main</source>
         <translation>主工具列</translation>
     </message>
@@ -1864,6 +1922,74 @@ serial number: %3</source>
         <location line="+8"/>
         <source>Exported the robot mission: wrote %1.</source>
         <translation>已匯出機器人任務：寫入 %1。</translation>
+    </message>
+    <message>
+        <location line="+44"/>
+        <source>Report a problem</source>
+        <translation>回報問題</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+1"/>
+        <source>The version, the platform and the last %n log line(s) are on the clipboard. Paste them into your report, with what you did, what you expected and what happened.</source>
+        <translation>
+            <numerusform>版本、平台與最後 %n 行記錄已複製到剪貼簿。請貼到您的回報中，並說明您做了什麼、預期什麼、以及實際發生了什麼。</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>The image must be 16 to 20000 pixels wide and high; %1 x %2 was asked for.</source>
+        <translation>影像的寬與高須為 16 到 20000 像素；要求的是 %1 x %2。</translation>
+    </message>
+    <message>
+        <location line="+26"/>
+        <source>Cannot write the PDF.</source>
+        <translation>無法寫入 PDF。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Writing the PDF failed.</source>
+        <translation>寫入 PDF 失敗。</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Cannot write the image (is the folder writable?).</source>
+        <translation>無法寫入影像（資料夾可寫入嗎？）。</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <location line="+29"/>
+        <source>Export Map Image</source>
+        <translation>匯出地圖影像</translation>
+    </message>
+    <message>
+        <location line="-28"/>
+        <source>PNG image (*.png);;PDF document (*.pdf)</source>
+        <translation>PNG 影像 (*.png);;PDF 文件 (*.pdf)</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Map image size</source>
+        <translation>地圖影像大小</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source> px</source>
+        <translation> px</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Width</source>
+        <translation>寬度</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Height</source>
+        <translation>高度</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>Wrote the map image %1 (%2 x %3 px).</source>
+        <translation>已寫入地圖影像 %1（%2 x %3 px）。</translation>
     </message>
 </context>
 <context>
@@ -2097,7 +2223,7 @@ drag to move, Delete to remove</source>
         <translation>北</translation>
     </message>
     <message>
-        <location filename="../widgets/map/map_view.cpp" line="+588"/>
+        <location filename="../widgets/map/map_view.cpp" line="+599"/>
         <source>Not planned: %1 The last plan that worked is shown faded; the failing part is marked in red. Undo (Ctrl+Z) or fix the edit.</source>
         <translation>未規劃：%1 以淡色顯示上一個可行的規劃；失敗的部分以紅色標示。請復原（Ctrl+Z）或修正此編輯。</translation>
     </message>
@@ -5204,6 +5330,14 @@ that the robot may drive over the crop or leave the headland.</source>
         <location line="+0"/>
         <source>Change %1</source>
         <translation>變更%1</translation>
+    </message>
+</context>
+<context>
+    <name>sp::help::HelpWindow</name>
+    <message>
+        <location filename="../app/desktop/help.cpp" line="-92"/>
+        <source>StripPilot manual</source>
+        <translation>StripPilot 使用手冊</translation>
     </message>
 </context>
 </TS>

@@ -12,6 +12,7 @@
 #include "mission_document.h"
 #include "autosave.h"
 #include "geo/crs.h"
+#include "help.h"
 #include "plan_wait.h"
 #include "recovery_prompt.h"
 #include "restart_session.h"
@@ -35,6 +36,7 @@
 int main(int argc, char** argv)
 {
     QApplication app(argc, argv);
+    sp::help::installLogCapture();  // the last log lines for Help > Report a Problem
     QCoreApplication::setOrganizationName(QStringLiteral("StripPilot"));
     QCoreApplication::setApplicationName(QStringLiteral("StripPilot"));
     QCoreApplication::setApplicationVersion(QStringLiteral(STRIPPILOT_VERSION));

@@ -1,10 +1,12 @@
 #include "main_window.h"
 
 #include "anchor_table_dock.h"
+#include "app_icons.h"
 #include "autosave.h"
 #include "check_report_dock.h"
 #include "commands.h"
 #include "export_dialog.h"
+#include "help.h"
 #include "language.h"
 #include "map_view.h"
 #include "mission_document.h"
@@ -16,17 +18,24 @@
 #include <QAction>
 #include <QActionGroup>
 #include <QApplication>
+#include <QClipboard>
 #include <QCloseEvent>
 #include <QDragEnterEvent>
+#include <QDialogButtonBox>
 #include <QDir>
 #include <QDropEvent>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QFormLayout>
+#include <QImage>
 #include <QLabel>
 #include <QLocale>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QMimeData>
+#include <QPageSize>
+#include <QPainter>
+#include <QPdfWriter>
 #include <QProgressBar>
 #include <QSettings>
 #include <QStatusBar>
@@ -37,6 +46,7 @@
 #include <QToolBar>
 #include <QScreen>
 #include <QSignalBlocker>
+#include <QSpinBox>
 #include <QUndoStack>
 
 #include <algorithm>
@@ -117,7 +127,7 @@ MainWindow::MainWindow(MissionDocument* doc, QWidget* parent)
     connect(map_, &MapView::cursorMoved, this, &MainWindow::showCursor);
     connect(map_, &MapView::anchorSelected, anchorDock_, &AnchorTableDock::selectAnchor);
     connect(anchorDock_, &AnchorTableDock::anchorSelected, map_, &MapView::selectAnchor);
-    connect(checkDock_, &CheckReportDock::findingActivated, map_, &MapView::centreOn);
+    connect(checkDock_, &CheckReportDock::findingActivated, map_, [this](const QPointF& at) { map_->zoomTo(at); });
     connect(simulation_, &SimulationView::message, this, [this](const QString& text) { statusBar()->showMessage(text, 6000); });
     connect(simulation_->map(), &MapView::cursorMoved, this, &MainWindow::showCursor);
     connect(views_, &QTabWidget::currentChanged, this, &MainWindow::viewChanged);
@@ -137,6 +147,17 @@ MainWindow::MainWindow(MissionDocument* doc, QWidget* parent)
         else
             planBusyTimer_->stop();
         updatePlanStatus();
+    });
+
+    // F1 on a widget opens the manual at the section about it (help.h).
+    help::setSection(map_, QStringLiteral("The map"));
+    help::setSection(anchorDock_, QStringLiteral("Editing a whole farm"));
+    help::setSection(parameterDock_, QStringLiteral("Planning settings"));
+    help::setSection(checkDock_, QStringLiteral("The check report"));
+    help::setSection(simulation_, QStringLiteral("The simulation view"));
+    connect(statusBar(), &QStatusBar::messageChanged, this, [](const QString& text) {
+        if (!text.isEmpty())
+            help::appendLog(QStringLiteral("status ") + text);
     });
 
     createActions();
@@ -161,7 +182,9 @@ void MainWindow::createActions()
     exportAct->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_E));
     exportAct->setStatusTip(tr("Write the mission JSON and the trajectory CSV for the robot, after the path checks"));
     file->addSeparator();
-    QAction* importAct = file->addAction(themeIcon("document-import", QStyle::SP_FileDialogNewFolder), tr("&Import anchors..."), this,
+    file->addAction(icons::themed("image-x-generic", style()->standardIcon(QStyle::SP_FileDialogContentsView)),
+                    tr("Export &Map Image..."), this, &MainWindow::exportMapImage);
+    QAction* importAct = file->addAction(icons::themed("document-import", icons::importAnchors()), tr("&Import anchors..."), this,
                                          &MainWindow::importAnchors);
     importAct->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_I));
     importAct->setStatusTip(tr("Replace the anchors with those of a CSV, GeoJSON, GPX or KML survey file"));
@@ -198,7 +221,7 @@ void MainWindow::createActions()
     edit->addAction(undo);
     edit->addAction(redo);
     edit->addSeparator();
-    QAction* addMode = edit->addAction(themeIcon("list-add", QStyle::SP_FileDialogNewFolder), tr("&Add Anchors by Clicking"));
+    QAction* addMode = edit->addAction(icons::addAnchor(), tr("&Add Anchors by Clicking"));
     addMode->setCheckable(true);
     addMode->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_A));
     addMode->setStatusTip(tr("Each click on the map adds an anchor (Ctrl+click does so at any time)"));
@@ -218,7 +241,7 @@ void MainWindow::createActions()
     map_->addAction(del);
 
     QMenu* view = menuBar()->addMenu(tr("&View"));
-    QAction* fit = view->addAction(themeIcon("zoom-fit-best", QStyle::SP_DesktopIcon), tr("&Fit to Field"), map_, &MapView::fitToField);
+    QAction* fit = view->addAction(icons::themed("zoom-fit-best", icons::fitToField()), tr("&Fit to Field"), map_, &MapView::fitToField);
     fit->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_0));
     view->addAction(tr("Zoom &In"), map_, [this] { map_->scale(1.25, 1.25); })->setShortcut(QKeySequence::ZoomIn);
     view->addAction(tr("Zoom &Out"), map_, [this] { map_->scale(0.8, 0.8); })->setShortcut(QKeySequence::ZoomOut);
@@ -241,6 +264,19 @@ void MainWindow::createActions()
     view->addAction(checkDock_->toggleViewAction());
     createSimulationActions(view);
     menuBar()->addMenu(robotMenu_->menu());
+
+    QMenu* helpMenu = menuBar()->addMenu(tr("&Help"));
+    helpAction_ = helpMenu->addAction(icons::themed("help-contents", style()->standardIcon(QStyle::SP_DialogHelpButton)),
+                                      tr("StripPilot &Manual"), this,
+                                      [this] { showHelp(help::sectionOf(QApplication::focusWidget())); });
+    helpAction_->setShortcut(QKeySequence::HelpContents);
+    helpAction_->setToolTip(tr("The manual, at the section about the part of the window you are in (F1)"));
+    helpMenu->addAction(icons::themed("tools-report-bug", style()->standardIcon(QStyle::SP_MessageBoxWarning)),
+                        tr("&Report a Problem…"), this, &MainWindow::reportProblem);
+    helpMenu->addSeparator();
+    helpMenu->addAction(icons::themed("help-about", style()->standardIcon(QStyle::SP_MessageBoxInformation)),
+                        tr("&About StripPilot"), this,
+                        [this] { QMessageBox::about(this, tr("About StripPilot"), help::aboutText()); });
 
     QToolBar* tools = addToolBar(tr("Main"));
     tools->setObjectName(QStringLiteral("mainToolBar"));
@@ -588,6 +624,112 @@ void MainWindow::dropEvent(QDropEvent* event)
     event->acceptProposedAction();
     if (maybeSave())
         openPath(path);
+}
+
+void MainWindow::showHelp(const QString& section)
+{
+    if (!helpWindow_)
+        helpWindow_ = new help::HelpWindow(this);
+    helpWindow_->showSection(section);
+}
+
+void MainWindow::reportProblem()
+{
+    const QStringList lines = help::recentLog(50);
+    const QString report = help::problemReport(lines);
+    QApplication::clipboard()->setText(report);
+    QMessageBox box(QMessageBox::Information, tr("Report a problem"),
+                    tr("The version, the platform and the last %n log line(s) are on the clipboard. Paste them into "
+                       "your report, with what you did, what you expected and what happened.",
+                       nullptr, static_cast<int>(lines.size())),
+                    QMessageBox::Ok, this);
+    box.setDetailedText(report);
+    box.exec();
+}
+
+Expected<void> MainWindow::writeMapImage(const QString& path, const QSize& sizePx) const
+{
+    if (sizePx.width() < 16 || sizePx.height() < 16 || sizePx.width() > 20000 || sizePx.height() > 20000)
+        return fail(Error::Kind::Invalid, tr("The image must be 16 to 20000 pixels wide and high; %1 x %2 was asked for.")
+                                              .arg(sizePx.width())
+                                              .arg(sizePx.height()));
+    const bool pdf = QFileInfo(path).suffix().compare(QLatin1String("pdf"), Qt::CaseInsensitive) == 0;
+    // A second view of the document at the size asked for, with the layers shown as in the plan
+    // view, the whole field fitted in: what a report or a print needs, whatever the screen shows.
+    MapView view(doc_);
+    view.setAttribute(Qt::WA_DontShowOnScreen);
+    view.setFrameShape(QFrame::NoFrame);
+    view.setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    view.setVerticalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    for (int l = 0; l < MapView::kLayerCount; ++l)
+        view.setLayerVisible(static_cast<MapView::Layer>(l), map_->isLayerVisible(static_cast<MapView::Layer>(l)));
+    view.resize(sizePx);
+    view.show();
+    QCoreApplication::sendPostedEvents(&view);
+    view.fitToField();
+    if (pdf) {
+        QPdfWriter writer(path);
+        writer.setCreator(QStringLiteral("StripPilot"));
+        writer.setTitle(QFileInfo(path).completeBaseName());
+        writer.setResolution(96);  // one pixel of the view is one PDF pixel at 96 dpi: the sizes carry over
+        writer.setPageSize(QPageSize(QSizeF(sizePx) * 72.0 / 96.0, QPageSize::Point));
+        writer.setPageMargins(QMarginsF(0, 0, 0, 0));
+        QPainter painter;
+        if (!painter.begin(&writer))
+            return fail(Error::Kind::Io, tr("Cannot write the PDF."), path);
+        view.viewport()->render(&painter);
+        if (!painter.end())
+            return fail(Error::Kind::Io, tr("Writing the PDF failed."), path);
+        return {};
+    }
+    QImage image(sizePx, QImage::Format_ARGB32_Premultiplied);
+    image.fill(Qt::white);
+    {
+        QPainter painter(&image);
+        view.viewport()->render(&painter);
+    }
+    if (!image.save(path, "PNG"))
+        return fail(Error::Kind::Io, tr("Cannot write the image (is the folder writable?)."), path);
+    return {};
+}
+
+void MainWindow::exportMapImage()
+{
+    QSettings settings;
+    const QString dir = settings.value(QStringLiteral("mapImage/dir"), QDir::homePath()).toString();
+    QString path = QFileDialog::getSaveFileName(this, tr("Export Map Image"), dir + QStringLiteral("/plan.png"),
+                                                tr("PNG image (*.png);;PDF document (*.pdf)"));
+    if (path.isEmpty())
+        return;
+    if (QFileInfo(path).suffix().isEmpty())
+        path += QStringLiteral(".png");
+    QDialog ask(this);
+    ask.setWindowTitle(tr("Map image size"));
+    auto* form = new QFormLayout(&ask);
+    auto* width = new QSpinBox(&ask);
+    auto* height = new QSpinBox(&ask);
+    for (QSpinBox* b : {width, height}) {
+        b->setRange(16, 20000);
+        b->setSuffix(tr(" px"));
+    }
+    width->setValue(settings.value(QStringLiteral("mapImage/width"), 1600).toInt());
+    height->setValue(settings.value(QStringLiteral("mapImage/height"), 1000).toInt());
+    form->addRow(tr("Width"), width);
+    form->addRow(tr("Height"), height);
+    auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, &ask);
+    connect(buttons, &QDialogButtonBox::accepted, &ask, &QDialog::accept);
+    connect(buttons, &QDialogButtonBox::rejected, &ask, &QDialog::reject);
+    form->addRow(buttons);
+    if (ask.exec() != QDialog::Accepted)
+        return;
+    settings.setValue(QStringLiteral("mapImage/dir"), QFileInfo(path).absolutePath());
+    settings.setValue(QStringLiteral("mapImage/width"), width->value());
+    settings.setValue(QStringLiteral("mapImage/height"), height->value());
+    if (auto ok = writeMapImage(path, QSize(width->value(), height->value())); !ok)
+        showError(tr("Export Map Image"), ok.error().toString());
+    else
+        statusBar()->showMessage(tr("Wrote the map image %1 (%2 x %3 px).").arg(QDir::toNativeSeparators(path)).arg(width->value()).arg(height->value()),
+                                 8000);
 }
 
 }  // namespace sp

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "common/error.h"
 #include "geo/anchor_import.h"
 
 #include <QMainWindow>
@@ -24,6 +25,9 @@ class MissionDocument;
 class ParameterDock;
 class RobotMenu;
 class SimulationView;
+namespace help {
+class HelpWindow;
+}
 struct CursorPosition;
 
 /// Two views on one document, as tabs: the plan view (the map in the middle, the anchor table
@@ -60,6 +64,14 @@ public:
     /// File > Export robot mission: the export dialog (modal), which refuses failed checks unless
     /// the user overrides.
     void exportMission();
+    /// Writes the plan view, the whole field fitted in with its legend and scale bar, to `path`
+    /// as PNG or (by the extension .pdf) PDF, `sizePx` pixels (the PDF page: the same at 96 dpi).
+    /// File > Export Map Image asks for both.
+    Expected<void> writeMapImage(const QString& path, const QSize& sizePx) const;
+    /// Help > Manual (F1): the manual at `section` (a heading of docs/desktop-app.md).
+    void showHelp(const QString& section = {});
+    [[nodiscard]] help::HelpWindow* helpWindow() const { return helpWindow_; }
+    [[nodiscard]] QAction* helpAction() const { return helpAction_; }
     /// The Robot menu: the connection to a robot, upload, start and its live position.
     [[nodiscard]] RobotMenu* robotMenu() const { return robotMenu_; }
 
@@ -83,6 +95,8 @@ private:
     void showCursor(const CursorPosition& c);
     void updatePlanStatus();
     void showError(const QString& title, const QString& text);
+    void exportMapImage();
+    void reportProblem();
 
     MissionDocument* doc_;
     MapView* map_;
@@ -97,6 +111,8 @@ private:
     QMenu* recentMenu_ = nullptr;
     Autosave* autosave_ = nullptr;
     RobotMenu* robotMenu_ = nullptr;
+    help::HelpWindow* helpWindow_ = nullptr;
+    QAction* helpAction_ = nullptr;
     QLabel* cursorLabel_;
     QLabel* crsLabel_;
     QLabel* planLabel_;

@@ -1311,4 +1311,9 @@ Expected<AnchorSet> importAnchorsFromBytes(const QByteArray& data, const QString
     return importImpl(data, displayName, displayName, options);
 }
 
+QString gdalVersion()
+{
+    return QString::fromLatin1(GDALVersionInfo("RELEASE_NAME"));
+}
+
 }  // namespace sp

@@ -43,4 +43,7 @@ struct AnchorImportOptions {
 [[nodiscard]] Expected<AnchorSet> importAnchorsFromBytes(const QByteArray& data, const QString& displayName,
                                                          const AnchorImportOptions& options = {});
 
+/// The GDAL library's version at run time, e.g. "3.6.2" (for About and problem reports).
+[[nodiscard]] QString gdalVersion();
+
 }  // namespace sp

@@ -529,4 +529,9 @@ Expected<int> parseEpsg(const QString& text)
     return code;
 }
 
+QString projVersion()
+{
+    return QString::fromLatin1(proj_info().release).section(u' ', 1, 1);
+}
+
 }  // namespace sp

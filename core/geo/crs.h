@@ -70,4 +70,7 @@ private:
 /// Parses "EPSG:3826", "epsg:3826" or "3826". Error::Kind::Parse names the text if not.
 [[nodiscard]] Expected<int> parseEpsg(const QString& text);
 
+/// The PROJ library's version at run time, e.g. "9.1.1" (for About and problem reports).
+[[nodiscard]] QString projVersion();
+
 }  // namespace sp

@@ -287,6 +287,17 @@ void MapView::fitToField()
     userAdjusted_ = false;
 }
 
+void MapView::zoomTo(const QPointF& local, double spanM)
+{
+    const double side = std::max(1, std::min(viewport()->width(), viewport()->height()));
+    const double wanted = side / std::max(spanM, 1e-3);
+    if (pixelsPerMetre() < wanted)
+        setTransform(QTransform::fromScale(wanted, -wanted));
+    centerOn(local);
+    userAdjusted_ = true;  // a resize keeps what the user asked to see
+    viewport()->update();
+}
+
 void MapView::centreOn(const QPointF& local)
 {
     centerOn(local);

@@ -119,6 +119,9 @@ public:
     void fitToField();
     /// Centres the view on a local position (m), e.g. a finding from the report.
     void centreOn(const QPointF& local);
+    /// Centres on `local` (m) and zooms in until about `spanM` metres around it fill the view's
+    /// shorter side (never out): a finding clicked in the report, shown with its surroundings.
+    void zoomTo(const QPointF& local, double spanM = 12.0);
 
     /// Draws `run` (its centre-of-gravity path on SimPath, its four wheels' tracks on
     /// SimWheelTracks, the robot on Robot) and `ghost`, the previous run, faded on SimPath.
