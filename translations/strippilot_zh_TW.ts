@@ -1546,7 +1546,7 @@ serial number: %3</source>
         <translation>觀看受控機器人沿路徑行駛，並調整控制器（Ctrl+2）</translation>
     </message>
     <message>
-        <location line="+344"/>
+        <location line="+364"/>
         <source>&lt;b style=&apos;color:#c00000&apos;&gt;not planned&lt;/b&gt;</source>
         <translation>&lt;b style=&apos;color:#c00000&apos;&gt;未規劃&lt;/b&gt;</translation>
     </message>
@@ -1561,7 +1561,7 @@ serial number: %3</source>
         <translation>檢查通過</translation>
     </message>
     <message>
-        <location line="-276"/>
+        <location line="-296"/>
         <source>Drag an anchor to move it; Ctrl+click adds one; the wheel zooms.</source>
         <translation>拖曳測量點可移動它；Ctrl+點選可新增；滾輪可縮放。</translation>
     </message>
@@ -1706,7 +1706,27 @@ serial number: %3</source>
         <translation>圖層(&amp;L)</translation>
     </message>
     <message>
-        <location line="+19"/>
+        <location line="+14"/>
+        <source>La&amp;bels</source>
+        <translation>標籤(&amp;B)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>The anchors&apos; and generated points&apos; names beside their markers</source>
+        <translation>測量點與產生點標記旁的名稱</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Le&amp;gend</source>
+        <translation>圖例(&amp;G)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>The legend; a click on it collapses it to one line, another opens it</source>
+        <translation>圖例；點一下收合成一行，再點一下展開</translation>
+    </message>
+    <message>
+        <location line="+11"/>
         <source>&amp;Help</source>
         <translation>說明(&amp;H)</translation>
     </message>
@@ -1806,7 +1826,7 @@ serial number: %3</source>
         <translation>讓機器人保持在模擬地圖的中央</translation>
     </message>
     <message>
-        <location line="+87"/>
+        <location line="+91"/>
         <source>Untitled mission</source>
         <translation>未命名任務</translation>
     </message>
@@ -2177,7 +2197,7 @@ at t = %3 s, local x %4 m, y %5 m (E %6 m, N %7 m)</source>
         </translation>
     </message>
     <message>
-        <location filename="../widgets/map/layers/anchors_layer.cpp" line="+187"/>
+        <location filename="../widgets/map/layers/anchors_layer.cpp" line="+189"/>
         <source>Surveyed anchor %1 (%2)
 lat %3°, lon %4°
 drag to move, Delete to remove</source>
@@ -2223,7 +2243,17 @@ drag to move, Delete to remove</source>
         <translation>北</translation>
     </message>
     <message>
-        <location filename="../widgets/map/map_view.cpp" line="+599"/>
+        <location filename="../widgets/map/map_view.cpp" line="+494"/>
+        <source>Click to open the legend</source>
+        <translation>點一下展開圖例</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Click to collapse the legend</source>
+        <translation>點一下收合圖例</translation>
+    </message>
+    <message>
+        <location line="+146"/>
         <source>Not planned: %1 The last plan that worked is shown faded; the failing part is marked in red. Undo (Ctrl+Z) or fix the edit.</source>
         <translation>未規劃：%1 以淡色顯示上一個可行的規劃；失敗的部分以紅色標示。請復原（Ctrl+Z）或修正此編輯。</translation>
     </message>
@@ -2231,6 +2261,11 @@ drag to move, Delete to remove</source>
         <location line="+2"/>
         <source>Not planned: %1</source>
         <translation>未規劃：%1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/map/map_legend.cpp" line="+31"/>
+        <source>Legend (%1)</source>
+        <translation>圖例（%1）</translation>
     </message>
 </context>
 <context>
@@ -2316,7 +2351,7 @@ drag to move, Delete to remove</source>
         <translation>使用預設增益的基準控制器，路徑與擾動相同</translation>
     </message>
     <message>
-        <location line="+26"/>
+        <location line="+29"/>
         <source>…</source>
         <translation>…</translation>
     </message>
@@ -4250,7 +4285,7 @@ drag to move, Delete to remove</source>
         <translation>滑動變數 S（式 25）</translation>
     </message>
     <message>
-        <location line="+387"/>
+        <location line="+388"/>
         <source>t (s)</source>
         <translation>t (s)</translation>
     </message>
@@ -4260,7 +4295,7 @@ drag to move, Delete to remove</source>
         <translation>匯出</translation>
     </message>
     <message>
-        <location line="-384"/>
+        <location line="-385"/>
         <source>Heading (deg)</source>
         <translation>航向 (deg)</translation>
     </message>
@@ -4315,7 +4350,7 @@ drag to move, Delete to remove</source>
         <translation>S_ψ (rad/s)</translation>
     </message>
     <message>
-        <location line="+349"/>
+        <location line="+350"/>
         <source>Save this plot as PNG or PDF, or its data as CSV (also on the right-click menu)</source>
         <translation>將此圖存成 PNG 或 PDF，或將資料存成 CSV（右鍵選單也有）</translation>
     </message>

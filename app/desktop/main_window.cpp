@@ -258,6 +258,22 @@ void MainWindow::createActions()
         });
         layerActions_.push_back(a);
     }
+    // Not layers, but what the map draws over them: names beside markers, and the legend.
+    layers->addSeparator();
+    labelsAction_ = layers->addAction(tr("La&bels"));
+    labelsAction_->setCheckable(true);
+    labelsAction_->setChecked(true);
+    labelsAction_->setStatusTip(tr("The anchors' and generated points' names beside their markers"));
+    connect(labelsAction_, &QAction::toggled, this, [this](bool on) {
+        (currentView() == View::Simulation ? simulation_->map() : map_)->setLabelsVisible(on);
+    });
+    legendAction_ = layers->addAction(tr("Le&gend"));
+    legendAction_->setCheckable(true);
+    legendAction_->setChecked(true);
+    legendAction_->setStatusTip(tr("The legend; a click on it collapses it to one line, another opens it"));
+    connect(legendAction_, &QAction::toggled, this, [this](bool on) {
+        (currentView() == View::Simulation ? simulation_->map() : map_)->setLegendVisible(on);
+    });
     view->addSeparator();
     view->addAction(anchorDock_->toggleViewAction());
     view->addAction(parameterDock_->toggleViewAction());
@@ -363,6 +379,10 @@ void MainWindow::viewChanged(int index)
     for (QAction* a : simulationActions_)
         a->setEnabled(sim);
     const MapView* shown = sim ? simulation_->map() : map_;
+    for (QAction* a : {labelsAction_, legendAction_}) {
+        const QSignalBlocker block(a);
+        a->setChecked(a == labelsAction_ ? shown->labelsVisible() : shown->legendVisible());
+    }
     for (int i = 0; i < layerActions_.size(); ++i) {
         const QSignalBlocker block(layerActions_[i]);
         layerActions_[i]->setChecked(shown->isLayerVisible(static_cast<MapView::Layer>(i)));

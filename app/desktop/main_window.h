@@ -113,6 +113,8 @@ private:
     RobotMenu* robotMenu_ = nullptr;
     help::HelpWindow* helpWindow_ = nullptr;
     QAction* helpAction_ = nullptr;
+    QAction* labelsAction_ = nullptr;
+    QAction* legendAction_ = nullptr;
     QLabel* cursorLabel_;
     QLabel* crsLabel_;
     QLabel* planLabel_;

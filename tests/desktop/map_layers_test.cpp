@@ -260,5 +260,40 @@ TEST(MapLayers, tooltipsComeFromTheLayerUnderTheMouse)
     EXPECT_TRUE(path.toolTipAt(QPointF(mid.x(), mid.y()), f.map->pixelsPerMetre()).contains(QStringLiteral("Planned path")));
 }
 
+// Issue 11, "Readable at every size": View > Layers switches the labels and the legend, and a
+// click on the legend collapses it to one row (and opens it again); the field is fitted anew.
+TEST(MapLayers, labelsAndTheLegendCanBeHiddenAndTheLegendCollapsed)
+{
+    FarmMap f(QSize(900, 700));
+    const auto& anchors = f.layer<map::AnchorsLayer>(MapView::Layer::Anchors);
+    f.paint();
+    ASSERT_GT(anchors.labelsDrawn(), 0);
+    f.map->setLabelsVisible(false);
+    f.paint();
+    EXPECT_EQ(anchors.labelsDrawn(), 0);
+    EXPECT_EQ(anchors.featureCount(), 16);  // the markers stay
+    f.map->setLabelsVisible(true);
+    f.paint();
+    EXPECT_GT(anchors.labelsDrawn(), 0);
+
+    const QRectF open = f.map->legendBox();
+    ASSERT_FALSE(open.isEmpty());
+    const double ppm = f.map->pixelsPerMetre();
+    QTest::mouseClick(f.map->viewport(), Qt::LeftButton, {}, open.center().toPoint());
+    EXPECT_TRUE(f.map->legendCollapsed());
+    const QRectF closed = f.map->legendBox();
+    EXPECT_LT(closed.height(), open.height() / 3.0);
+    EXPECT_GE(f.map->pixelsPerMetre(), ppm);  // the field may take the room the legend left
+    QTest::mouseClick(f.map->viewport(), Qt::LeftButton, {}, closed.center().toPoint());
+    EXPECT_FALSE(f.map->legendCollapsed());
+    EXPECT_EQ(f.map->legendBox(), open);
+
+    f.map->setLegendVisible(false);
+    EXPECT_TRUE(f.map->legendBox().isEmpty());
+    f.map->setLegendVisible(true);
+    EXPECT_EQ(f.map->legendBox(), open);
+    EXPECT_EQ(f.map->selectedAnchor(), -1);  // the clicks on the legend selected nothing
+}
+
 }  // namespace
 }  // namespace sp

@@ -1,5 +1,8 @@
 #include "map_legend.h"
 
+#include <QCoreApplication>
+#include <QPolygonF>
+
 #include "map_layer.h"
 
 #include <QFontMetrics>
@@ -9,13 +12,23 @@
 
 namespace sp::map {
 
-MapLegend::MapLegend(std::vector<const MapLayer*> shown, const QFont& font)
+MapLegend::MapLegend(std::vector<const MapLayer*> shown, const QFont& font, bool collapsed)
     : shown_(std::move(shown))
     , font_(font)
+    , collapsed_(collapsed)
 {
     const QFontMetrics fm(font_);
+    if (collapsed_) {
+        textWidth_ = fm.horizontalAdvance(title());
+        return;
+    }
     for (const MapLayer* l : shown_)
         textWidth_ = std::max(textWidth_, fm.horizontalAdvance(l->name()));
+}
+
+QString MapLegend::title() const
+{
+    return QCoreApplication::translate("sp::MapView", "Legend (%1)").arg(shown_.size());
 }
 
 int MapLegend::rowHeight() const
@@ -49,6 +62,16 @@ void MapLegend::paint(QPainter* painter, const QRect& viewport) const
     painter->setBrush(QColor(255, 255, 255, 225));
     painter->drawRoundedRect(b, 4, 4);
     double y = b.top() + 6 + rowH / 2.0;
+    if (collapsed_) {
+        // A triangle pointing right (closed), then the title.
+        painter->setPen(Qt::NoPen);
+        painter->setBrush(QColor(60, 60, 60));
+        painter->drawPolygon(QPolygonF({QPointF(b.left() + 15, y - 5), QPointF(b.left() + 24, y), QPointF(b.left() + 15, y + 5)}));
+        painter->setPen(Qt::black);
+        painter->drawText(QPointF(b.left() + 40, y + fm.ascent() / 2.0 - 1), title());
+        painter->restore();
+        return;
+    }
     for (const MapLayer* l : shown_) {
         painter->save();
         painter->setBrush(Qt::NoBrush);

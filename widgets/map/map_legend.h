@@ -14,13 +14,15 @@ class MapLayer;
 
 /// The map's legend: one row per layer that is visible and has something to show, with the
 /// symbol the layer draws (MapLayer::drawLegendSymbol) and its name, in a box at the bottom
-/// right of the viewport.
+/// right of the viewport. Collapsed, it is one row, "▸ Legend (8)", that a click opens again.
 class MapLegend {
 public:
-    MapLegend(std::vector<const MapLayer*> shown, const QFont& font);
+    MapLegend(std::vector<const MapLayer*> shown, const QFont& font, bool collapsed = false);
 
     [[nodiscard]] bool isEmpty() const { return shown_.empty(); }
-    [[nodiscard]] int rows() const { return static_cast<int>(shown_.size()); }
+    /// Rows drawn: the layers', or the one title row when collapsed.
+    [[nodiscard]] int rows() const { return collapsed_ && !shown_.empty() ? 1 : static_cast<int>(shown_.size()); }
+    [[nodiscard]] bool isCollapsed() const { return collapsed_; }
     /// The box's size, pixels (empty without rows).
     [[nodiscard]] QSizeF size() const;
     /// The box's place in a viewport of `viewport` (pixels): 14 px from the right, 12 from the bottom.
@@ -30,8 +32,11 @@ public:
 private:
     [[nodiscard]] int rowHeight() const;
 
+    [[nodiscard]] QString title() const;
+
     std::vector<const MapLayer*> shown_;
     QFont font_;
+    bool collapsed_ = false;
     int textWidth_ = 0;
 };
 

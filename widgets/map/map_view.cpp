@@ -229,9 +229,39 @@ void MapView::updateLayers(map::Changes changes)
     viewport()->update();
 }
 
+void MapView::setLabelsVisible(bool visible)
+{
+    labelsVisible_ = visible;
+    anchorsLayer().setLabelsShown(visible);
+    static_cast<map::GeneratedPointsLayer&>(*layerAt(Layer::Generated)).setLabelsShown(visible);
+    viewport()->update();
+}
+
+void MapView::setLegendVisible(bool visible)
+{
+    legendVisible_ = visible;
+    refitIfLegendChanged();
+    viewport()->update();
+}
+
+void MapView::setLegendCollapsed(bool collapsed)
+{
+    legendCollapsed_ = collapsed;
+    refitIfLegendChanged();
+    viewport()->update();
+}
+
+QRectF MapView::legendBox() const
+{
+    const map::MapLegend legend(legendLayers(), viewport()->font(), legendCollapsed_);
+    return legend.isEmpty() ? QRectF() : legend.box(viewport()->rect());
+}
+
 std::vector<const map::MapLayer*> MapView::legendLayers() const
 {
     std::vector<const map::MapLayer*> shown;
+    if (!legendVisible_)
+        return shown;
     for (const auto& l : layers_)
         if (l->isVisible() && l->featureCount() > 0)
             shown.push_back(l.get());
@@ -240,7 +270,7 @@ std::vector<const map::MapLayer*> MapView::legendLayers() const
 
 void MapView::refitIfLegendChanged()
 {
-    if (!userAdjusted_ && static_cast<int>(legendLayers().size()) != fittedLegendRows_)
+    if (!userAdjusted_ && map::MapLegend(legendLayers(), viewport()->font(), legendCollapsed_).rows() != fittedLegendRows_)
         fitToField();
 }
 
@@ -256,7 +286,7 @@ void MapView::fitToField()
     const QSizeF vp = viewport()->size();
     // The field goes where neither the legend (bottom right) nor the scale bar and north arrow
     // (drawForeground) cover it: left of the legend, or above it, whichever shows it larger.
-    const map::MapLegend legendBox(legendLayers(), viewport()->font());
+    const map::MapLegend legendBox(legendLayers(), viewport()->font(), legendCollapsed_);
     fittedLegendRows_ = legendBox.rows();
     const QSizeF legend = legendBox.size();
     const double gap = 8.0;
@@ -460,6 +490,11 @@ bool MapView::viewportEvent(QEvent* event)
 
 void MapView::showToolTip(QHelpEvent* event)
 {
+    if (legendBox().contains(event->pos())) {
+        QToolTip::showText(event->globalPos(), legendCollapsed_ ? tr("Click to open the legend") : tr("Click to collapse the legend"),
+                           viewport());
+        return;
+    }
     // What is under the mouse, asked of the layers from the top down (QGIS's identify tool).
     const QPointF at = mapToScene(event->pos());
     const double ppm = pixelsPerMetre();
@@ -510,6 +545,12 @@ void MapView::mousePressEvent(QMouseEvent* event)
         return;
     }
     activeTool_ = nullptr;
+    // A click on the legend opens or collapses it, and goes to no tool.
+    if (legendBox().contains(event->position())) {
+        setLegendCollapsed(!legendCollapsed_);
+        event->accept();
+        return;
+    }
     for (map::MapTool* tool : {static_cast<map::MapTool*>(dragTool_.get()), static_cast<map::MapTool*>(addTool_.get()),
                                static_cast<map::MapTool*>(panTool_.get())}) {
         if (tool->press(*event)) {
@@ -682,7 +723,7 @@ void MapView::drawForeground(QPainter* painter, const QRectF&)
     painter->save();
     painter->resetTransform();
     painter->setRenderHint(QPainter::Antialiasing);
-    const map::MapLegend legend(legendLayers(), painter->font());
+    const map::MapLegend legend(legendLayers(), painter->font(), legendCollapsed_);
     const QRect vp = viewport()->rect();
     map::decorations::drawScaleBar(painter, vp, pixelsPerMetre(), legend.isEmpty() ? vp.width() : legend.box(vp).left());
     map::decorations::drawNorthArrow(painter, vp);

@@ -90,6 +90,19 @@ public:
     /// covers nothing of the field (hidden while the plan succeeds).
     [[nodiscard]] QLabel* errorBar() const { return errorBar_; }
 
+    /// The anchors' and generated points' names (View > Layers > Labels); on by default.
+    void setLabelsVisible(bool visible);
+    [[nodiscard]] bool labelsVisible() const { return labelsVisible_; }
+    /// The legend (View > Layers > Legend); on by default. Collapsed, it is one row that a click
+    /// opens again (a click on the open legend collapses it). Both refit the field when the user
+    /// has not moved the view, since the legend's box is kept free.
+    void setLegendVisible(bool visible);
+    [[nodiscard]] bool legendVisible() const { return legendVisible_; }
+    void setLegendCollapsed(bool collapsed);
+    [[nodiscard]] bool legendCollapsed() const { return legendCollapsed_; }
+    /// The legend's box, viewport pixels (empty when there is none).
+    [[nodiscard]] QRectF legendBox() const;
+
     /// In add mode a click on the map adds an anchor there (otherwise Ctrl+click does).
     void setAddMode(bool on);
     [[nodiscard]] bool addMode() const override { return addMode_; }
@@ -212,6 +225,9 @@ private:
     QTimer* fadeTimer_;
     bool faded_ = false;
     bool showsLastGood_ = false;
+    bool labelsVisible_ = true;
+    bool legendVisible_ = true;
+    bool legendCollapsed_ = false;
     QLabel* errorBar_;
     bool refitAfterGesture_ = false;  // the error bar came or went during a drag
     QRectF fieldRect_;

@@ -81,11 +81,14 @@ QSize MetricsTable::sizeHint() const
 
 void MetricsTable::setColumn(Column column, const std::optional<SimMetrics>& metrics, bool pending)
 {
+    // No thousands separator: a narrow column keeps "2820.41" whole where "2,820.41" is cut.
+    QLocale locale;
+    locale.setNumberOptions(QLocale::OmitGroupSeparator);
     for (int r = 0; r < kRows; ++r) {
         QString text = pending ? tr("…") : QStringLiteral("–");
         if (metrics) {
             const double v = kRowDefs[r].value(*metrics);
-            text = std::isfinite(v) ? QLocale().toString(v, 'f', kRowDefs[r].decimals) : tr("none");
+            text = std::isfinite(v) ? locale.toString(v, 'f', kRowDefs[r].decimals) : tr("none");
         }
         item(r, column)->setText(text);
     }

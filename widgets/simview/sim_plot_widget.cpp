@@ -387,7 +387,8 @@ SimPlotWidget::SimPlotWidget(SimPlotKind kind, QWidget* parent)
         rect->axis(QCPAxis::atBottom)->setPadding(0);
         // Panels of one plot share the time axis: only the lowest one numbers it.
         rect->axis(QCPAxis::atBottom)->setTickLabels(p + 1 == d.panels.size());
-        rect->setMinimumMargins(QMargins(0, 2, 0, 0));
+        // Room on the right for the last time label ("1000" centred on its tick) at every width.
+        rect->setMinimumMargins(QMargins(0, 2, 18, 0));
         auto* cursor = new QCPItemStraightLine(d.plot);
         cursor->setLayer(QStringLiteral("cursor"));
         cursor->setClipAxisRect(rect);

@@ -158,6 +158,8 @@ void AnchorsLayer::paint(QPainter* painter, const QRectF& exposed, double ppm)
     if (selected_ >= 0 && selected_ < static_cast<int>(order.size()))
         std::rotate(order.begin(), order.begin() + selected_, order.begin() + selected_ + 1);
     for (std::size_t i : order) {
+        if (!labelsShown_)
+            break;
         if (!local_[i] || !area.contains(*local_[i]))
             continue;
         const QPointF d = toScreen.map(*local_[i]);

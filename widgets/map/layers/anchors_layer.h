@@ -33,6 +33,8 @@ public:
     void update(const MapContext& context, Changes changes) override;
     [[nodiscard]] int featureCount() const override;
     void drawLegendSymbol(QPainter* painter, const QPointF& centre) const override;
+    /// Names drawn beside the markers (View > Layers > Labels); the markers stay.
+    void setLabelsShown(bool shown) { labelsShown_ = shown; }
     [[nodiscard]] QString toolTipAt(const QPointF& scenePos, double pixelsPerMetre) const override;
 
     /// The anchor (0-based) whose marker is under `scenePos` at `pixelsPerMetre`, or -1.
@@ -48,6 +50,7 @@ public:
     [[nodiscard]] double radiusAt(double pixelsPerMetre) const;
 
 private:
+    bool labelsShown_ = true;
     void paint(QPainter* painter, const QRectF& exposed, double pixelsPerMetre);
     void measureSpacing();
 

@@ -78,7 +78,7 @@ void GeneratedPointsLayer::paint(QPainter* painter, const QRectF& exposed, doubl
     if (!markersShownAt(ppm))
         return;
     const double r = radiusAt(ppm);
-    const bool labels = medianSpacingM_ * ppm >= kLabelSpacingPx;
+    const bool labels = labelsShown_ && medianSpacingM_ * ppm >= kLabelSpacingPx;
     const QRectF area = exposed.adjusted(-20.0 / ppm, -20.0 / ppm, 20.0 / ppm, 20.0 / ppm);
     const QTransform toScreen = painter->worldTransform();
     painter->save();

@@ -29,6 +29,8 @@ public:
     void update(const MapContext& context, Changes changes) override;
     [[nodiscard]] int featureCount() const override { return static_cast<int>(points_.size()); }
     void drawLegendSymbol(QPainter* painter, const QPointF& centre) const override;
+    /// Names drawn beside the markers (View > Layers > Labels); the markers stay.
+    void setLabelsShown(bool shown) { labelsShown_ = shown; }
     [[nodiscard]] QString toolTipAt(const QPointF& scenePos, double pixelsPerMetre) const override;
 
     /// Markers and labels drawn in the last paint, for tests and the benchmarks.
@@ -38,6 +40,7 @@ public:
     [[nodiscard]] bool markersShownAt(double pixelsPerMetre) const;
 
 private:
+    bool labelsShown_ = true;
     struct Point {
         QPointF position;  // m
         bool uturn = false;
