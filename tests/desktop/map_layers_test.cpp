@@ -288,6 +288,14 @@ TEST(MapLayers, labelsAndTheLegendCanBeHiddenAndTheLegendCollapsed)
     EXPECT_FALSE(f.map->legendCollapsed());
     EXPECT_EQ(f.map->legendBox(), open);
 
+    // The rows carry their order in the route as numbers, with the labels.
+    f.paint();
+    EXPECT_EQ(f.map->rowNumbersDrawn(), 8);
+    f.map->setLabelsVisible(false);
+    f.paint();
+    EXPECT_EQ(f.map->rowNumbersDrawn(), 0);
+    f.map->setLabelsVisible(true);
+
     f.map->setLegendVisible(false);
     EXPECT_TRUE(f.map->legendBox().isEmpty());
     f.map->setLegendVisible(true);

@@ -1,6 +1,7 @@
 #include "map_view.h"
 
 #include "commands.h"
+#include "label_placer.h"
 #include "layers/anchors_layer.h"
 #include "layers/field_layers.h"
 #include "layers/findings_layer.h"
@@ -26,6 +27,7 @@
 #include <QGuiApplication>
 #include <QKeyEvent>
 #include <QLabel>
+#include <QLineF>
 #include <QMouseEvent>
 #include <QPainter>
 #include <QScrollBar>
@@ -666,6 +668,45 @@ void MapView::updateErrorBar()
         fitToField();
 }
 
+void MapView::drawRowOrder(QPainter* painter) const
+{
+    rowNumbersDrawn_ = 0;
+    if (!labelsVisible_ || !context_.mission || !isLayerVisible(Layer::Path))
+        return;
+    const Mission& m = *context_.mission;
+    const std::vector<Row>& rows = m.field.rows();
+    const QFontMetricsF fm(painter->font());
+    const QRectF inside = QRectF(viewport()->rect()).adjusted(4, 4, -4, -4);
+    map::LabelPlacer placer;
+    const QRectF legend = legendBox();
+    if (!legend.isEmpty())
+        placer.place(legend);
+    painter->save();
+    for (std::size_t k = 0; k < m.path.route.size(); ++k) {
+        const int r = m.path.route[k].row;
+        if (r < 0 || r >= static_cast<int>(rows.size()))
+            continue;
+        const Row& row = rows[static_cast<std::size_t>(r)];
+        const QPointF a = mapFromScene(QPointF(row.start.x(), row.start.y()));
+        const QPointF b = mapFromScene(QPointF(row.end.x(), row.end.y()));
+        if (QLineF(a, b).length() < 60.0)
+            continue;  // a row a few pixels long has no room for its number
+        const QString text = QString::number(k + 1);
+        const QSizeF size(std::max(fm.height(), fm.horizontalAdvance(text) + 8.0), fm.height());
+        const QPointF mid = (a + b) / 2.0;
+        const QRectF badge(mid - QPointF(size.width() / 2.0, size.height() / 2.0), size);
+        if (!inside.contains(badge) || !placer.place(badge))
+            continue;
+        painter->setPen(QPen(QColor(60, 60, 60), 1));
+        painter->setBrush(QColor(255, 255, 255, 230));
+        painter->drawRoundedRect(badge, size.height() / 2.0, size.height() / 2.0);
+        painter->setPen(Qt::black);
+        painter->drawText(badge, Qt::AlignCenter, text);
+        ++rowNumbersDrawn_;
+    }
+    painter->restore();
+}
+
 void MapView::drawFailure(QPainter* painter) const
 {
     const auto& err = doc_->planError();
@@ -728,6 +769,7 @@ void MapView::drawForeground(QPainter* painter, const QRectF&)
     map::decorations::drawScaleBar(painter, vp, pixelsPerMetre(), legend.isEmpty() ? vp.width() : legend.box(vp).left());
     map::decorations::drawNorthArrow(painter, vp);
     legend.paint(painter, vp);
+    drawRowOrder(painter);
     drawFailure(painter);
     painter->restore();
 }

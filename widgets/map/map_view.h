@@ -90,9 +90,12 @@ public:
     /// covers nothing of the field (hidden while the plan succeeds).
     [[nodiscard]] QLabel* errorBar() const { return errorBar_; }
 
-    /// The anchors' and generated points' names (View > Layers > Labels); on by default.
+    /// The anchors' and generated points' names and the rows' order numbers (View > Layers >
+    /// Labels); on by default.
     void setLabelsVisible(bool visible);
     [[nodiscard]] bool labelsVisible() const { return labelsVisible_; }
+    /// Row order badges drawn in the last paint, for tests.
+    [[nodiscard]] int rowNumbersDrawn() const { return rowNumbersDrawn_; }
     /// The legend (View > Layers > Legend); on by default. Collapsed, it is one row that a click
     /// opens again (a click on the open legend collapses it). Both refit the field when the user
     /// has not moved the view, since the legend's box is kept free.
@@ -199,6 +202,9 @@ private:
     /// Marks what made the plan fail on the last good plan: the rows of a turn that does not fit,
     /// the anchor an error names. Viewport pixels.
     void drawFailure(QPainter* painter) const;
+    /// The route's order as numbers on the rows ("1" on the row driven first), each at its row's
+    /// middle, where the row is long enough on screen and the badge overlaps no other. With the labels.
+    void drawRowOrder(QPainter* painter) const;
     /// The layers the legend lists: visible and not empty.
     [[nodiscard]] std::vector<const map::MapLayer*> legendLayers() const;
     /// Fits the field again if the legend grew or shrank since the last fit and the user has not
@@ -226,6 +232,7 @@ private:
     bool faded_ = false;
     bool showsLastGood_ = false;
     bool labelsVisible_ = true;
+    mutable int rowNumbersDrawn_ = 0;
     bool legendVisible_ = true;
     bool legendCollapsed_ = false;
     QLabel* errorBar_;
