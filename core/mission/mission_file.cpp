@@ -570,13 +570,16 @@ double pathDifference(const StoredPath& stored, const PlannedPath& path)
     return std::isnan(worst) ? INFINITY : worst;
 }
 
-/// The mission file's names of ControllerParams (docs/mission-format.md, "controller").
-struct GainKey {
+/// A number of the controller and simulation sections: its key, the member of `T` it is, its unit.
+template <typename T>
+struct NumberKey {
     const char* key;
-    double ControllerParams::*member;
+    double T::*member;
     const char* unit;
 };
-constexpr GainKey kGainKeys[] = {
+
+/// The mission file's names of ControllerParams (docs/mission-format.md, "controller").
+constexpr NumberKey<ControllerParams> kGainKeys[] = {
     {"C1", &ControllerParams::C1, "1/s"},
     {"h", &ControllerParams::h, "1/s"},
     {"k", &ControllerParams::k, "1/s"},
@@ -594,24 +597,14 @@ constexpr GainKey kGainKeys[] = {
 };
 
 /// The simulation section's model and disturbance keys (docs/mission-format.md, "simulation").
-struct ModelKey {
-    const char* key;
-    double VehicleDynamics::*member;
-    const char* unit;
-};
-constexpr ModelKey kModelKeys[] = {
+constexpr NumberKey<VehicleDynamics> kModelKeys[] = {
     {"mass_kg", &VehicleDynamics::massKg, "kg"},
     {"iz_kg_m2", &VehicleDynamics::izKgM2, "kg m^2"},
     {"c_alpha_f_n_per_rad", &VehicleDynamics::cAlphaF, "N/rad"},
     {"c_alpha_r_n_per_rad", &VehicleDynamics::cAlphaR, "N/rad"},
     {"mu", &VehicleDynamics::mu, ""},
 };
-struct DisturbanceKey {
-    const char* key;
-    double DisturbanceSettings::*member;
-    const char* unit;
-};
-constexpr DisturbanceKey kDisturbanceKeys[] = {
+constexpr NumberKey<DisturbanceSettings> kDisturbanceKeys[] = {
     {"gnss_noise_m", &DisturbanceSettings::gnssNoiseM, "metres"},
     {"latency_s", &DisturbanceSettings::latencyS, "seconds"},
     {"mismatch", &DisturbanceSettings::mismatch, ""},
@@ -664,10 +657,10 @@ Expected<void> controllerFromJson(const JsonReader& r, const QJsonObject& sectio
         const QString gp = JsonReader::join(p, QStringLiteral("gains"));
         for (auto it = gains->begin(); it != gains->end(); ++it) {
             const auto known = std::find_if(std::begin(kGainKeys), std::end(kGainKeys),
-                                            [&](const GainKey& g) { return it.key() == QLatin1String(g.key); });
+                                            [&](const auto& g) { return it.key() == QLatin1String(g.key); });
             if (known == std::end(kGainKeys)) {
                 QStringList names;
-                for (const GainKey& g : kGainKeys)
+                for (const auto& g : kGainKeys)
                     names << QString::fromLatin1(g.key);
                 return std::unexpected(r.error(JsonReader::join(gp, it.key()),
                                                QCoreApplication::translate("sp::MissionFile", "unknown key (expected one of %1)")
@@ -693,7 +686,7 @@ Expected<void> simulationFromJson(const JsonReader& r, const QJsonObject& sectio
             return std::unexpected(model.error());
         const QString mp = JsonReader::join(p, QStringLiteral("model"));
         SP_TRY(r.onlyKeys(*model, mp, {"mass_kg", "iz_kg_m2", "c_alpha_f_n_per_rad", "c_alpha_r_n_per_rad", "mu"}));
-        for (const ModelKey& k : kModelKeys)
+        for (const auto& k : kModelKeys)
             SP_TRY(r.optionalNumber(*model, mp, k.key, QString::fromLatin1(k.unit), &(d.vehicle.*k.member)));
     }
     if (section.contains(QStringLiteral("disturbances"))) {
@@ -709,7 +702,7 @@ Expected<void> simulationFromJson(const JsonReader& r, const QJsonObject& sectio
                                                QCoreApplication::translate("sp::MissionFile", "expected true or false")));
             d.ideal = b.toBool();
         }
-        for (const DisturbanceKey& k : kDisturbanceKeys)
+        for (const auto& k : kDisturbanceKeys)
             SP_TRY(r.optionalNumber(*dist, dp, k.key, QString::fromLatin1(k.unit), &(d.*k.member)));
         if (dist->contains(QStringLiteral("seed"))) {
             const QJsonValue v = dist->value(QStringLiteral("seed"));
@@ -731,7 +724,7 @@ Expected<void> simulationFromJson(const JsonReader& r, const QJsonObject& sectio
 QJsonObject gainsToJson(const ControllerParams& gains)
 {
     QJsonObject json;
-    for (const GainKey& g : kGainKeys)
+    for (const auto& g : kGainKeys)
         json.insert(QLatin1String(g.key), gains.*g.member);
     return json;
 }
@@ -747,10 +740,10 @@ QJsonObject simulationSectionToJson(const Tuning& tuning)
 {
     const DisturbanceSettings& d = tuning.simulation;
     QJsonObject model;
-    for (const ModelKey& k : kModelKeys)
+    for (const auto& k : kModelKeys)
         model.insert(QLatin1String(k.key), d.vehicle.*k.member);
     QJsonObject disturbances{{QStringLiteral("ideal"), d.ideal}};
-    for (const DisturbanceKey& k : kDisturbanceKeys)
+    for (const auto& k : kDisturbanceKeys)
         disturbances.insert(QLatin1String(k.key), d.*k.member);
     disturbances.insert(QStringLiteral("seed"), static_cast<double>(std::min<std::uint64_t>(d.seed, 1ull << 53)));
     return QJsonObject{{QStringLiteral("version"), kSimulationSectionVersion},
