@@ -337,5 +337,40 @@ TEST(MapView, aFailedPlanKeepsTheLastGoodPlanAndItsMessageCoversNothing)
     EXPECT_TRUE(map.showsLastGoodPlan());
 }
 
+// Issue 11, "Readable at every size": an undo that changes the field's extent fits the field
+// again, even when the user had zoomed in; an undo that leaves the extent alone keeps the view.
+TEST(MapView, anUndoThatChangesTheExtentRefitsTheField)
+{
+    Fixture f;
+    const double fitted = f.map->pixelsPerMetre();
+    // Move the first anchor 20 m west: the field grows, and the view is left as it was.
+    const Anchor a = f.doc.anchors().anchors.front();
+    auto local = f.doc.geodeticToLocal(a.position);
+    ASSERT_TRUE(local);
+    auto far = f.doc.localToGeodetic(*local + Eigen::Vector2d(-20.0, 0.0), a.position.heightM);
+    ASSERT_TRUE(far);
+    ASSERT_TRUE(commands::moveAnchor(f.doc, 0, *far));
+    ASSERT_TRUE(testing::waitForPlan(f.doc));
+    QCoreApplication::processEvents();
+    // The user zooms in; the undo brings the small field back, and it is fitted whole.
+    f.map->scale(3.0, 3.0);
+    const double zoomed = f.map->pixelsPerMetre();
+    f.doc.undoStack()->undo();
+    ASSERT_TRUE(testing::waitForPlan(f.doc));
+    QCoreApplication::processEvents();
+    EXPECT_NEAR(f.map->pixelsPerMetre(), fitted, fitted * 0.02);
+    EXPECT_LT(f.map->pixelsPerMetre(), zoomed);
+
+    // An edit and its undo that leave the extent alone (a rename) keep the user's zoom.
+    f.map->scale(2.0, 2.0);
+    const double kept = f.map->pixelsPerMetre();
+    ASSERT_TRUE(commands::renameAnchor(f.doc, 0, QStringLiteral("renamed")));
+    ASSERT_TRUE(testing::waitForPlan(f.doc));
+    f.doc.undoStack()->undo();
+    ASSERT_TRUE(testing::waitForPlan(f.doc));
+    QCoreApplication::processEvents();
+    EXPECT_DOUBLE_EQ(f.map->pixelsPerMetre(), kept);
+}
+
 }  // namespace
 }  // namespace sp

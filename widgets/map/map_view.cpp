@@ -32,6 +32,7 @@
 #include <QPainter>
 #include <QScrollBar>
 #include <QTimer>
+#include <QUndoStack>
 #include <QToolTip>
 #include <QWheelEvent>
 
@@ -120,6 +121,15 @@ MapView::MapView(MissionDocument* doc, QWidget* parent)
         if (planning)
             fadeTimer_->start();
     });
+    // An undo or redo moves the stack's index without changing its count (a new edit changes the
+    // count, or merges and changes neither): once its plan is in, a changed extent is fitted.
+    undoCount_ = doc_->undoStack()->count();
+    connect(doc_->undoStack(), &QUndoStack::indexChanged, this, [this] {
+        const int count = doc_->undoStack()->count();
+        if (count == undoCount_)
+            undoPending_ = true;
+        undoCount_ = count;
+    });
     context_.doc = doc_;
     context_.selectedAnchor = selected_;
     planChanged();
@@ -192,8 +202,18 @@ void MapView::planChanged()
     context_.geometry = std::move(geometry);
     fadeTimer_->stop();
     setFaded(showsLastGood_);
+    const QRectF extentBefore = fieldRect_;
     updateLayers(Change::Plan);
     updateErrorBar();
+    if (undoPending_ && doc_->planIsCurrent()) {
+        undoPending_ = false;
+        // The field grew or shrank by more than a few centimetres: show it whole again.
+        const auto moved = [](double a, double b) { return std::abs(a - b) > 0.05; };
+        if (!extentBefore.isNull() && !fieldRect_.isNull()
+            && (moved(extentBefore.left(), fieldRect_.left()) || moved(extentBefore.right(), fieldRect_.right())
+                || moved(extentBefore.top(), fieldRect_.top()) || moved(extentBefore.bottom(), fieldRect_.bottom())))
+            fitToField();
+    }
     if (fitWhenPlanned_ && doc_->planIsCurrent()) {
         fitWhenPlanned_ = false;
         if (!userAdjusted_)

@@ -237,6 +237,8 @@ private:
     bool legendCollapsed_ = false;
     QLabel* errorBar_;
     bool refitAfterGesture_ = false;  // the error bar came or went during a drag
+    bool undoPending_ = false;        // an undo or redo whose plan is not in yet
+    int undoCount_ = 0;               // the undo stack's count at its last index change
     QRectF fieldRect_;
     bool userAdjusted_ = false;  // zoomed or panned by the user: a resize keeps their view
     bool fitWhenPlanned_ = false;  // fitToField() ran before the new document's plan was in
