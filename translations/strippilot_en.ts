@@ -85,7 +85,7 @@
 <context>
     <name>sp::MainWindow</name>
     <message numerus="yes">
-        <location filename="../app/desktop/main_window.cpp" line="+662"/>
+        <location filename="../app/desktop/main_window.cpp" line="+677"/>
         <source>The version, the platform and the last %n log line(s) are on the clipboard. Paste them into your report, with what you did, what you expected and what happened.</source>
         <translation>
             <numerusform>The version, the platform and the last %n log line are on the clipboard. Paste them into your report, with what you did, what you expected and what happened.</numerusform>

@@ -1546,7 +1546,7 @@ serial number: %3</source>
         <translation>觀看受控機器人沿路徑行駛，並調整控制器（Ctrl+2）</translation>
     </message>
     <message>
-        <location line="+364"/>
+        <location line="+379"/>
         <source>&lt;b style=&apos;color:#c00000&apos;&gt;not planned&lt;/b&gt;</source>
         <translation>&lt;b style=&apos;color:#c00000&apos;&gt;未規劃&lt;/b&gt;</translation>
     </message>
@@ -1561,7 +1561,7 @@ serial number: %3</source>
         <translation>檢查通過</translation>
     </message>
     <message>
-        <location line="-296"/>
+        <location line="-311"/>
         <source>Drag an anchor to move it; Ctrl+click adds one; the wheel zooms.</source>
         <translation>拖曳測量點可移動它；Ctrl+點選可新增；滾輪可縮放。</translation>
     </message>
@@ -1672,6 +1672,16 @@ serial number: %3</source>
     </message>
     <message>
         <location line="+2"/>
+        <source>&amp;Measure Distance and Area</source>
+        <translation>測量距離與面積(&amp;M)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Each click on the map adds a point; the map shows the length in metres and, from three points, the area in square metres. Esc starts again.</source>
+        <translation>在地圖上每點一下就加一個點；地圖顯示長度（公尺），三點以上時也顯示面積（平方公尺）。按 Esc 重新開始。</translation>
+    </message>
+    <message>
+        <location line="+11"/>
         <source>&amp;Delete Anchor</source>
         <translation>刪除測量點(&amp;D)</translation>
     </message>
@@ -1761,7 +1771,7 @@ serial number: %3</source>
         <translation>主工具列</translation>
     </message>
     <message>
-        <location line="+17"/>
+        <location line="+18"/>
         <source>&amp;Plan View</source>
         <translation>規劃畫面(&amp;P)</translation>
     </message>
@@ -2243,7 +2253,7 @@ drag to move, Delete to remove</source>
         <translation>北</translation>
     </message>
     <message>
-        <location filename="../widgets/map/map_view.cpp" line="+494"/>
+        <location filename="../widgets/map/map_view.cpp" line="+518"/>
         <source>Click to open the legend</source>
         <translation>點一下展開圖例</translation>
     </message>
@@ -2253,7 +2263,7 @@ drag to move, Delete to remove</source>
         <translation>點一下收合圖例</translation>
     </message>
     <message>
-        <location line="+146"/>
+        <location line="+158"/>
         <source>Not planned: %1 The last plan that worked is shown faded; the failing part is marked in red. Undo (Ctrl+Z) or fix the edit.</source>
         <translation>未規劃：%1 以淡色顯示上一個可行的規劃；失敗的部分以紅色標示。請復原（Ctrl+Z）或修正此編輯。</translation>
     </message>
@@ -2261,6 +2271,16 @@ drag to move, Delete to remove</source>
         <location line="+2"/>
         <source>Not planned: %1</source>
         <translation>未規劃：%1</translation>
+    </message>
+    <message>
+        <location line="+60"/>
+        <source>%1 m</source>
+        <translation>%1 m</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>%1, area %2 m²</source>
+        <translation>%1，面積 %2 m²</translation>
     </message>
     <message>
         <location filename="../widgets/map/map_legend.cpp" line="+31"/>
@@ -2417,12 +2437,12 @@ drag to move, Delete to remove</source>
     </message>
     <message>
         <location filename="../core/mission/mission_file.cpp" line="+47"/>
-        <location line="+626"/>
+        <location line="+619"/>
         <source>unknown key (expected one of %1)</source>
         <translation>未知的鍵（應為 %1 其中之一）</translation>
     </message>
     <message>
-        <location line="-612"/>
+        <location line="-605"/>
         <location line="+328"/>
         <source>expected a number</source>
         <translation>應為數字</translation>
@@ -2435,12 +2455,12 @@ drag to move, Delete to remove</source>
     </message>
     <message>
         <location line="-306"/>
-        <location line="+1153"/>
+        <location line="+1146"/>
         <source>expected an object</source>
         <translation>應為物件</translation>
     </message>
     <message>
-        <location line="-1144"/>
+        <location line="-1137"/>
         <source>expected an array</source>
         <translation>應為陣列</translation>
     </message>
@@ -2479,7 +2499,7 @@ drag to move, Delete to remove</source>
         <translation>應為線圖徵的編號（0、1、…），點則為 -1</translation>
     </message>
     <message>
-        <location line="+428"/>
+        <location line="+421"/>
         <source>expected a positive whole EPSG code</source>
         <translation>應為正整數的 EPSG 代碼</translation>
     </message>

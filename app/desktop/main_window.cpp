@@ -226,6 +226,20 @@ void MainWindow::createActions()
     addMode->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_A));
     addMode->setStatusTip(tr("Each click on the map adds an anchor (Ctrl+click does so at any time)"));
     connect(addMode, &QAction::toggled, map_, &MapView::setAddMode);
+    QAction* measure = edit->addAction(icons::measure(), tr("&Measure Distance and Area"));
+    measure->setCheckable(true);
+    measure->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_M));
+    measure->setStatusTip(tr("Each click on the map adds a point; the map shows the length in metres and, from three "
+                             "points, the area in square metres. Esc starts again."));
+    connect(measure, &QAction::toggled, map_, &MapView::setMeasureMode);
+    connect(measure, &QAction::toggled, this, [addMode](bool on) {
+        if (on)
+            addMode->setChecked(false);
+    });
+    connect(addMode, &QAction::toggled, this, [measure](bool on) {
+        if (on)
+            measure->setChecked(false);
+    });
     QAction* del = edit->addAction(themeIcon("edit-delete", QStyle::SP_TrashIcon), tr("&Delete Anchor"), this, [this] {
         const int i = map_->selectedAnchor();
         if (i < 0) {
@@ -304,6 +318,7 @@ void MainWindow::createActions()
     tools->addAction(redo);
     tools->addSeparator();
     tools->addAction(addMode);
+    tools->addAction(measure);
     tools->addAction(fit);
 }
 

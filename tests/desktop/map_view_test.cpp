@@ -372,5 +372,42 @@ TEST(MapView, anUndoThatChangesTheExtentRefitsTheField)
     EXPECT_DOUBLE_EQ(f.map->pixelsPerMetre(), kept);
 }
 
+// Issue 11, "What a desktop tool has": the measure tool gives distance and area in metres and
+// square metres, and changes nothing of the mission.
+TEST(MapView, theMeasureToolGivesDistanceAndArea)
+{
+    Fixture f;
+    const int edits = f.doc.undoStack()->count();
+    const std::size_t anchors = f.doc.anchors().anchors.size();
+    f.map->setMeasureMode(true);
+    QSignalSpy said(f.map.get(), &MapView::message);
+    // A 3 m x 4 m right triangle in the local frame, clicked where its corners are on screen.
+    const QPointF origin = f.map->mapToScene(f.map->viewport()->rect().center());
+    for (const QPointF& d : {QPointF(0, 0), QPointF(3, 0), QPointF(3, 4)}) {
+        const QPoint at = f.map->mapFromScene(origin + d);
+        QTest::mouseClick(f.map->viewport(), Qt::LeftButton, {}, at);
+    }
+    ASSERT_EQ(f.map->measurePoints().size(), 3u);
+    const double tolerance = 2.0 / f.map->pixelsPerMetre();  // a click lands on a whole pixel
+    EXPECT_NEAR(f.map->measuredLengthM(), 7.0, 2.0 * tolerance);
+    EXPECT_NEAR(f.map->measuredAreaM2(), 6.0, 8.0 * tolerance);
+    EXPECT_TRUE(f.map->measureText().contains(QStringLiteral(" m, area "))) << f.map->measureText().toStdString();
+    EXPECT_TRUE(f.map->measureText().endsWith(QStringLiteral(" m²")));
+    EXPECT_EQ(said.count(), 3);
+    (void)f.map->viewport()->grab();  // draws without trouble
+    // Nothing of the mission changed: no anchor added, no undo step.
+    EXPECT_EQ(f.doc.anchors().anchors.size(), anchors);
+    EXPECT_EQ(f.doc.undoStack()->count(), edits);
+    // Esc starts a new measurement; leaving the mode clears it.
+    QTest::keyClick(f.map.get(), Qt::Key_Escape);
+    EXPECT_TRUE(f.map->measurePoints().empty());
+    EXPECT_TRUE(f.map->measureMode());
+    QTest::mouseClick(f.map->viewport(), Qt::LeftButton, {}, f.map->viewport()->rect().center());
+    EXPECT_EQ(f.map->measurePoints().size(), 1u);
+    EXPECT_TRUE(f.map->measureText().endsWith(QStringLiteral("0.00 m")));
+    f.map->setMeasureMode(false);
+    EXPECT_TRUE(f.map->measurePoints().empty());
+}
+
 }  // namespace
 }  // namespace sp

@@ -28,8 +28,10 @@
 #include <QKeyEvent>
 #include <QLabel>
 #include <QLineF>
+#include <QLocale>
 #include <QMouseEvent>
 #include <QPainter>
+#include <QPolygonF>
 #include <QScrollBar>
 #include <QTimer>
 #include <QUndoStack>
@@ -567,6 +569,14 @@ void MapView::mousePressEvent(QMouseEvent* event)
         return;
     }
     activeTool_ = nullptr;
+    // In measure mode a click adds a point to the measured line, and nothing else happens.
+    if (measureMode_) {
+        measurePoints_.push_back(mapToScene(event->position().toPoint()));
+        emit message(measureText());
+        viewport()->update();
+        event->accept();
+        return;
+    }
     // A click on the legend opens or collapses it, and goes to no tool.
     if (legendBox().contains(event->position())) {
         setLegendCollapsed(!legendCollapsed_);
@@ -639,6 +649,10 @@ void MapView::keyPressEvent(QKeyEvent* event)
     case Qt::Key_Escape:
         selectAnchor(-1);
         setAddMode(false);
+        if (measureMode_) {
+            measurePoints_.clear();  // a new measurement; the mode stays until switched off
+            viewport()->update();
+        }
         return;
     default:
         break;
@@ -686,6 +700,75 @@ void MapView::updateErrorBar()
         refitAfterGesture_ = true;
     else
         fitToField();
+}
+
+void MapView::setMeasureMode(bool on)
+{
+    measureMode_ = on;
+    measurePoints_.clear();
+    viewport()->setCursor(on || addMode_ ? Qt::CrossCursor : Qt::ArrowCursor);
+    viewport()->update();
+}
+
+double MapView::measuredLengthM() const
+{
+    double length = 0.0;
+    for (std::size_t i = 1; i < measurePoints_.size(); ++i)
+        length += QLineF(measurePoints_[i - 1], measurePoints_[i]).length();
+    return length;
+}
+
+double MapView::measuredAreaM2() const
+{
+    if (measurePoints_.size() < 3)
+        return 0.0;
+    double twice = 0.0;  // the shoelace formula over the closed polygon
+    for (std::size_t i = 0; i < measurePoints_.size(); ++i) {
+        const QPointF& a = measurePoints_[i];
+        const QPointF& b = measurePoints_[(i + 1) % measurePoints_.size()];
+        twice += a.x() * b.y() - b.x() * a.y();
+    }
+    return std::abs(twice) / 2.0;
+}
+
+QString MapView::measureText() const
+{
+    if (measurePoints_.empty())
+        return {};
+    const QString length = tr("%1 m").arg(QLocale().toString(measuredLengthM(), 'f', 2));
+    if (measurePoints_.size() < 3)
+        return length;
+    return tr("%1, area %2 m²").arg(length, QLocale().toString(measuredAreaM2(), 'f', 1));
+}
+
+void MapView::drawMeasure(QPainter* painter) const
+{
+    if (!measureMode_ || measurePoints_.empty())
+        return;
+    QPolygonF line;
+    for (const QPointF& p : measurePoints_)
+        line << QPointF(mapFromScene(p));
+    painter->save();
+    if (line.size() >= 3) {
+        painter->setPen(Qt::NoPen);
+        painter->setBrush(QColor(250, 200, 40, 50));
+        painter->drawPolygon(line);
+    }
+    painter->setPen(QPen(QColor(200, 120, 0), 2, Qt::DashLine));
+    painter->setBrush(Qt::NoBrush);
+    painter->drawPolyline(line);
+    painter->setBrush(QColor(200, 120, 0));
+    for (const QPointF& p : line)
+        painter->drawEllipse(p, 3.5, 3.5);
+    const QString text = measureText();
+    const QFontMetricsF fm(painter->font());
+    const QRectF box(line.back() + QPointF(10, -fm.height() - 8), QSizeF(fm.horizontalAdvance(text) + 12, fm.height() + 6));
+    painter->setPen(QPen(QColor(200, 120, 0), 1));
+    painter->setBrush(QColor(255, 255, 255, 235));
+    painter->drawRoundedRect(box, 3, 3);
+    painter->setPen(Qt::black);
+    painter->drawText(box, Qt::AlignCenter, text);
+    painter->restore();
 }
 
 void MapView::drawRowOrder(QPainter* painter) const
@@ -791,6 +874,7 @@ void MapView::drawForeground(QPainter* painter, const QRectF&)
     legend.paint(painter, vp);
     drawRowOrder(painter);
     drawFailure(painter);
+    drawMeasure(painter);
     painter->restore();
 }
 

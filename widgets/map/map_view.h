@@ -106,6 +106,19 @@ public:
     /// The legend's box, viewport pixels (empty when there is none).
     [[nodiscard]] QRectF legendBox() const;
 
+    /// Measure mode (Edit > Measure): each click adds a point of a polyline; the map shows its
+    /// length and, from three points on, the area of the polygon it closes, in metres and square
+    /// metres. Escape, or leaving the mode, clears it. Nothing of the mission changes.
+    void setMeasureMode(bool on);
+    [[nodiscard]] bool measureMode() const { return measureMode_; }
+    [[nodiscard]] const std::vector<QPointF>& measurePoints() const { return measurePoints_; }
+    /// Length of the measured polyline, m (0 with fewer than two points).
+    [[nodiscard]] double measuredLengthM() const;
+    /// Area of the polygon the points close, m² (shoelace formula; 0 with fewer than three points).
+    [[nodiscard]] double measuredAreaM2() const;
+    /// "12.35 m" or "34.20 m, area 56.7 m²" (empty without points).
+    [[nodiscard]] QString measureText() const;
+
     /// In add mode a click on the map adds an anchor there (otherwise Ctrl+click does).
     void setAddMode(bool on);
     [[nodiscard]] bool addMode() const override { return addMode_; }
@@ -205,6 +218,8 @@ private:
     /// The route's order as numbers on the rows ("1" on the row driven first), each at its row's
     /// middle, where the row is long enough on screen and the badge overlaps no other. With the labels.
     void drawRowOrder(QPainter* painter) const;
+    /// The measured polyline and its length (and area) label.
+    void drawMeasure(QPainter* painter) const;
     /// The layers the legend lists: visible and not empty.
     [[nodiscard]] std::vector<const map::MapLayer*> legendLayers() const;
     /// Fits the field again if the legend grew or shrank since the last fit and the user has not
@@ -232,6 +247,8 @@ private:
     bool faded_ = false;
     bool showsLastGood_ = false;
     bool labelsVisible_ = true;
+    bool measureMode_ = false;
+    std::vector<QPointF> measurePoints_;  // local frame, m
     mutable int rowNumbersDrawn_ = 0;
     bool legendVisible_ = true;
     bool legendCollapsed_ = false;
